@@ -1,0 +1,322 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// featurelines: the command-line tool (see docs/cli.md).
+#include "flCommandLine.h"
+
+#include "flGroundTruth.h"
+#include "flParallel.h"
+#include "flROC.h"
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkDihedralHysteresis.h"
+#include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesIO.h"
+#include "vtkMeshNoise.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+
+using namespace fl::cli;
+
+namespace
+{
+
+const char* const MainUsage = R"(usage: featurelines COMMAND [ARGS] [--help]
+
+Feature lines (creases, sharp edges) of CAD triangle meshes.
+
+commands:
+  detect    IN -o OUT.vtp   write the feature edges of a mesh
+  evaluate  IN --truth T    score a method against a ground truth (.edges)
+  noise     IN -o OUT       add the paper's Gaussian vertex noise
+
+Meshes: .vtp .vtk .stl .ply .obj .off. Run 'featurelines COMMAND --help'.
+)";
+
+const char* const MethodOptionsHelp = R"(methods (--method NAME):
+  threshold    dihedral angle >= --angle DEG (default 30), like vtkFeatureEdges
+  hysteresis   seeds at >= --high DEG (default 40), grown along >= --low DEG (default 20)
+border and non-manifold edges are always feature edges.
+)";
+
+// Options every method-running command accepts.
+const std::set<std::string> MethodValueOptions = { "--method", "--angle", "--high", "--low",
+  "--threads" };
+
+vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh = vtkFeatureLinesIO::ReadMesh(path, error);
+  if (!mesh)
+  {
+    throw UsageError(error);
+  }
+  return mesh;
+}
+
+void writePolyData(vtkPolyData* data, const std::string& path)
+{
+  std::string error;
+  if (!vtkFeatureLinesIO::WritePolyData(data, path, error))
+  {
+    throw UsageError(error);
+  }
+}
+
+std::string defaultMethod()
+{
+  return "hysteresis";
+}
+
+/// Runs the chosen method on a mesh and returns every edge with its arrays.
+vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
+{
+  const std::string method = args.text("--method", defaultMethod());
+  vtkSmartPointer<vtkEdgeLinesAlgorithm> filter;
+  if (method == "threshold")
+  {
+    auto f = vtkSmartPointer<vtkDihedralAngleThreshold>::New();
+    f->SetFeatureAngle(args.number("--angle", f->GetFeatureAngle()));
+    filter = f;
+  }
+  else if (method == "hysteresis")
+  {
+    auto f = vtkSmartPointer<vtkDihedralHysteresis>::New();
+    f->SetHighAngle(args.number("--high", f->GetHighAngle()));
+    f->SetLowAngle(args.number("--low", f->GetLowAngle()));
+    filter = f;
+  }
+  else
+  {
+    throw UsageError("unknown method '" + method + "' (threshold, hysteresis)");
+  }
+  filter->SetInputData(mesh);
+  runAlgorithm(filter, method);
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(filter->GetOutput());
+  return result;
+}
+
+void setThreads(const Arguments& args)
+{
+  const long long threads = args.integer("--threads", 0);
+  if (threads < 0)
+  {
+    throw UsageError("--threads must be positive");
+  }
+  fl::initializeParallel(static_cast<int>(threads));
+}
+
+std::string requireOne(const Arguments& args, const char* what)
+{
+  if (args.positional().size() != 1)
+  {
+    throw UsageError(std::string("expected one ") + what + " (see --help)");
+  }
+  return args.positional()[0];
+}
+
+int detect(const std::vector<std::string>& argv)
+{
+  std::set<std::string> values = MethodValueOptions;
+  values.insert({ "-o", "--output" });
+  const Arguments args(argv, values, { "--all-edges" });
+  if (args.help())
+  {
+    std::printf("usage: featurelines detect IN -o OUT.vtp [--method NAME] [--all-edges]\n"
+                "                           [method options] [--threads N]\n\n"
+                "Writes the feature edges of mesh IN as edge lines (docs/edge-lines-schema.md):\n"
+                "the mesh's points and one line per feature edge (every edge with --all-edges)\n"
+                "with DihedralAngle, EdgeType, FeatureScore and FeatureEdge cell arrays.\n\n%s",
+      MethodOptionsHelp);
+    return 0;
+  }
+  const std::string in = requireOne(args, "input mesh");
+  const std::string out = args.text("-o", args.text("--output", ""));
+  if (out.empty())
+  {
+    throw UsageError("missing -o OUT");
+  }
+  setThreads(args);
+  vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
+  vtkSmartPointer<vtkPolyData> result =
+    args.has("--all-edges") ? edges : vtkEdgeLinesAlgorithm::ExtractFeatureEdges(edges);
+  writePolyData(result, out);
+  std::vector<double> labels;
+  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", labels);
+  std::size_t features = 0;
+  for (double l : labels)
+  {
+    features += l != 0.0;
+  }
+  std::printf(
+    "%s: %zu edges, %zu feature edges -> %s\n", in.c_str(), labels.size(), features, out.c_str());
+  return 0;
+}
+
+std::vector<std::uint8_t> toBytes(const std::vector<double>& values)
+{
+  return std::vector<std::uint8_t>(values.begin(), values.end());
+}
+
+void writeCurve(const fl::RocCurve& curve, const std::string& path)
+{
+  std::ofstream out(path);
+  if (!out)
+  {
+    throw UsageError("cannot write '" + path + "'");
+  }
+  out.precision(10);
+  out << "fpr,tpr,threshold\n";
+  for (std::size_t i = 0; i < curve.fpr.size(); ++i)
+  {
+    out << curve.fpr[i] << ',' << curve.tpr[i] << ',' << curve.threshold[i] << '\n';
+  }
+}
+
+int evaluate(const std::vector<std::string>& argv)
+{
+  std::set<std::string> values = MethodValueOptions;
+  values.insert({ "--truth", "--max-fpr", "--curve" });
+  const Arguments args(argv, values, {});
+  if (args.help())
+  {
+    std::printf("usage: featurelines evaluate IN --truth IN.edges [--method NAME]\n"
+                "                             [--max-fpr F] [--curve ROC.csv] [method options]\n\n"
+                "Prints the ROC AUC of FeatureScore, the AUC over FPR in [0, F] (default\n"
+                "0.01) divided by F, and precision, recall and F1 of FeatureEdge.\n\n%s",
+      MethodOptionsHelp);
+    return 0;
+  }
+  const std::string in = requireOne(args, "input mesh");
+  const std::string truthFile = args.text("--truth", "");
+  if (truthFile.empty())
+  {
+    throw UsageError("missing --truth IN.edges");
+  }
+  const double maxFpr = args.number("--max-fpr", 0.01);
+  if (!(maxFpr > 0.0 && maxFpr <= 1.0))
+  {
+    throw UsageError("--max-fpr must lie in (0, 1]");
+  }
+  setThreads(args);
+  vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
+
+  std::vector<double> scores, predicted, types;
+  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureScore", scores);
+  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", predicted);
+  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "EdgeType", types);
+  std::vector<std::array<std::int32_t, 2>> segments;
+  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    edges->GetCellPoints(c, n, ids);
+    segments.push_back({ static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[1]) });
+  }
+  const fl::MeshEdges meshEdges = fl::buildEdgesFromSegments(
+    static_cast<std::size_t>(edges->GetNumberOfPoints()), segments, toBytes(types));
+  std::vector<std::uint8_t> truth;
+  std::string error;
+  if (!fl::readGroundTruth(truthFile, meshEdges, truth, error))
+  {
+    throw UsageError(error);
+  }
+  const fl::RocCurve curve = fl::computeRoc(scores, truth);
+  const fl::BinaryScores s = fl::scoreLabels(toBytes(predicted), truth);
+  std::printf("mesh            %s\n", in.c_str());
+  std::printf("method          %s\n", args.text("--method", defaultMethod()).c_str());
+  std::printf("edges           %zu\n", truth.size());
+  std::printf("feature edges   %zu (truth), %zu (detected)\n", curve.positives,
+    s.truePositives + s.falsePositives);
+  std::printf("AUC             %.6f\n", fl::rocArea(curve, 1.0));
+  std::printf("AUC[0,%g]       %.6f\n", maxFpr, fl::rocArea(curve, maxFpr));
+  std::printf("precision       %.6f\n", s.precision);
+  std::printf("recall          %.6f\n", s.recall);
+  std::printf("F1              %.6f\n", s.f1);
+  if (args.has("--curve"))
+  {
+    writeCurve(curve, args.text("--curve", ""));
+  }
+  return 0;
+}
+
+int noise(const std::vector<std::string>& argv)
+{
+  const Arguments args(argv, { "-o", "--output", "--sigma", "--seed" }, { "--normalize" });
+  if (args.help())
+  {
+    std::printf("usage: featurelines noise IN -o OUT --sigma PCT [--seed N] [--normalize]\n\n"
+                "Adds Gaussian noise to every vertex: standard deviation PCT %% of the largest\n"
+                "bounding-box side, per coordinate (the paper uses 0.5). --normalize first\n"
+                "scales the mesh to a largest side of 1, centred at the origin. Same seed\n"
+                "(default 1), same result. OUT keeps IN's cells and vertex order.\n");
+    return 0;
+  }
+  const std::string in = requireOne(args, "input mesh");
+  const std::string out = args.text("-o", args.text("--output", ""));
+  if (out.empty() || !args.has("--sigma"))
+  {
+    throw UsageError("noise needs -o OUT and --sigma PCT");
+  }
+  const double sigma = args.number("--sigma", 0.0);
+  if (!(sigma >= 0.0 && sigma <= 100.0))
+  {
+    throw UsageError("--sigma must lie in [0, 100]");
+  }
+  const long long seed = args.integer("--seed", 1);
+  if (seed < 0 || seed > 2147483647LL)
+  {
+    throw UsageError("--seed must lie in [0, 2147483647]");
+  }
+  vtkNew<vtkMeshNoise> filter;
+  filter->SetInputData(readMesh(in));
+  filter->SetSigma(sigma);
+  filter->SetSeed(static_cast<int>(seed));
+  filter->SetNormalize(args.has("--normalize"));
+  runAlgorithm(filter, "noise");
+  writePolyData(filter->GetOutput(), out);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
+    { "detect", detect },
+    { "evaluate", evaluate },
+    { "noise", noise },
+  };
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
+  {
+    std::fputs(MainUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const auto command = commands.find(argv[1]);
+  if (command == commands.end())
+  {
+    std::fprintf(stderr, "featurelines: error: unknown command '%s' (see --help)\n", argv[1]);
+    return 2;
+  }
+  try
+  {
+    return command->second(std::vector<std::string>(argv + 2, argv + argc));
+  }
+  catch (const UsageError& e)
+  {
+    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+  }
+  return 1;
+}

@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flCommandLine.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkNew.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+
+namespace fl::cli
+{
+
+Arguments::Arguments(const std::vector<std::string>& args,
+  const std::set<std::string>& valueOptions, const std::set<std::string>& flagOptions)
+{
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    if (a == "-h" || a == "--help")
+    {
+      Help = true;
+      continue;
+    }
+    if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(a[1]) || a[1] == '.')))
+    {
+      std::string name = a;
+      std::string value;
+      bool hasValue = false;
+      const std::size_t eq = a.find('=');
+      if (eq != std::string::npos)
+      {
+        name = a.substr(0, eq);
+        value = a.substr(eq + 1);
+        hasValue = true;
+      }
+      if (flagOptions.count(name))
+      {
+        if (hasValue)
+        {
+          throw UsageError("option " + name + " takes no value");
+        }
+        Flags.insert(name);
+        continue;
+      }
+      if (!valueOptions.count(name))
+      {
+        throw UsageError("unknown option '" + name + "' (see --help)");
+      }
+      if (!hasValue)
+      {
+        if (i + 1 >= args.size())
+        {
+          throw UsageError("option " + name + " needs a value");
+        }
+        value = args[++i];
+      }
+      Values.emplace(name, value);
+      continue;
+    }
+    Positional.push_back(a);
+  }
+}
+
+bool Arguments::has(const std::string& name) const
+{
+  return Flags.count(name) > 0 || Values.count(name) > 0;
+}
+
+std::string Arguments::text(const std::string& name, const std::string& fallback) const
+{
+  auto range = Values.equal_range(name);
+  return range.first == range.second ? fallback : std::prev(range.second)->second;
+}
+
+std::vector<std::string> Arguments::all(const std::string& name) const
+{
+  std::vector<std::string> out;
+  auto range = Values.equal_range(name);
+  for (auto it = range.first; it != range.second; ++it)
+  {
+    out.push_back(it->second);
+  }
+  return out;
+}
+
+double Arguments::number(const std::string& name, double fallback) const
+{
+  if (!Values.count(name))
+  {
+    return fallback;
+  }
+  const std::string s = text(name, "");
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0')
+  {
+    throw UsageError("option " + name + " needs a number, got '" + s + "'");
+  }
+  return v;
+}
+
+long long Arguments::integer(const std::string& name, long long fallback) const
+{
+  if (!Values.count(name))
+  {
+    return fallback;
+  }
+  const std::string s = text(name, "");
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (end == s.c_str() || *end != '\0')
+  {
+    throw UsageError("option " + name + " needs an integer, got '" + s + "'");
+  }
+  return v;
+}
+
+ProgressBar::ProgressBar(std::string label)
+  : Label(std::move(label))
+  , Terminal(isatty(STDERR_FILENO) != 0)
+{
+}
+
+ProgressBar::~ProgressBar()
+{
+  if (Shown >= 0 && !Done && Terminal)
+  {
+    std::fputc('\n', stderr);
+  }
+}
+
+void ProgressBar::update(double fraction)
+{
+  const int percent = static_cast<int>(std::max(0.0, std::min(1.0, fraction)) * 100.0 + 0.5);
+  // On a terminal redraw every percent; in a log write 0, 50 and 100 only.
+  const int step = Terminal ? 1 : 50;
+  if (percent / step == Shown / step && Shown >= 0)
+  {
+    return;
+  }
+  Shown = percent;
+  constexpr int width = 30;
+  const int filled = percent * width / 100;
+  std::string bar(filled, '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, "%s%-24s [%s] %3d%%%s", Terminal ? "\r" : "", Label.c_str(), bar.c_str(),
+    percent, Terminal ? "" : "\n");
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish()
+{
+  update(1.0);
+  if (Terminal && !Done)
+  {
+    std::fputc('\n', stderr);
+  }
+  Done = true;
+}
+
+namespace
+{
+struct RunState
+{
+  ProgressBar* Bar;
+  std::string Error;
+};
+} // namespace
+
+void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label)
+{
+  ProgressBar bar(label);
+  RunState state{ &bar, {} };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&state);
+  onProgress->SetCallback([](vtkObject*, unsigned long, void* client, void* data)
+    { static_cast<RunState*>(client)->Bar->update(*static_cast<double*>(data)); });
+  vtkNew<vtkCallbackCommand> onMessage;
+  onMessage->SetClientData(&state);
+  onMessage->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* s = static_cast<RunState*>(client);
+      std::string text = data ? static_cast<const char*>(data) : "unknown error";
+      // VTK prefixes "ERROR: In file, line N\nclass (address): ": keep the message.
+      const std::size_t colon = text.find("): ");
+      if (colon != std::string::npos)
+      {
+        text = text.substr(colon + 3);
+      }
+      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+      {
+        text.pop_back();
+      }
+      if (event == vtkCommand::ErrorEvent)
+      {
+        if (s->Error.empty())
+        {
+          s->Error = text;
+        }
+      }
+      else
+      {
+        std::fprintf(stderr, "featurelines: warning: %s\n", text.c_str());
+      }
+    });
+  algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  algorithm->AddObserver(vtkCommand::ErrorEvent, onMessage);
+  algorithm->AddObserver(vtkCommand::WarningEvent, onMessage);
+  algorithm->Update();
+  algorithm->RemoveObserver(onProgress);
+  algorithm->RemoveObserver(onMessage);
+  if (!state.Error.empty())
+  {
+    throw UsageError(state.Error);
+  }
+  bar.finish();
+}
+
+} // namespace fl::cli

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Argument parsing, error reporting and the progress bar of the CLI.
+#ifndef flCommandLine_h
+#define flCommandLine_h
+
+#include <vtkCommand.h>
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+
+namespace fl::cli
+{
+
+/// Thrown for any user error: main prints "featurelines: error: what()" and exits 1.
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// Positional arguments and --options of one command. Options are declared
+/// first (flags take no value), so a typo is an error, not ignored.
+class Arguments
+{
+public:
+  Arguments(const std::vector<std::string>& args, const std::set<std::string>& valueOptions,
+    const std::set<std::string>& flagOptions);
+
+  const std::vector<std::string>& positional() const { return Positional; }
+  bool has(const std::string& name) const;
+  std::string text(const std::string& name, const std::string& fallback) const;
+  std::vector<std::string> all(const std::string& name) const;
+  double number(const std::string& name, double fallback) const;
+  long long integer(const std::string& name, long long fallback) const;
+  bool help() const { return Help; }
+
+private:
+  std::vector<std::string> Positional;
+  std::multimap<std::string, std::string> Values;
+  std::set<std::string> Flags;
+  bool Help = false;
+};
+
+/// Runs an algorithm: a progress bar on stderr while it runs, its warnings
+/// as "featurelines: warning:" lines, its first error thrown as UsageError.
+void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label);
+
+/// A text progress bar on stderr (redrawn in place on a terminal, a few
+/// lines in a log otherwise).
+class ProgressBar
+{
+public:
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();
+  void update(double fraction);
+  void finish();
+
+private:
+  std::string Label;
+  int Shown = -1;
+  bool Terminal;
+  bool Done = false;
+};
+
+} // namespace fl::cli
+
+#endif

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The classic baselines: dihedral-angle threshold and hysteresis thresholding
+// (the paper's "thres." and "Hys." columns).
+#ifndef flThreshold_h
+#define flThreshold_h
+
+#include "flMeshEdges.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace fl
+{
+
+/// 1 where the dihedral angle (degrees) is at least angle, or the edge is a
+/// border or non-manifold edge; 0 elsewhere. Same rule as vtkFeatureEdges
+/// with feature, boundary and non-manifold edges on.
+FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> thresholdEdges(
+  const std::vector<double>& dihedralDegrees, const std::vector<std::uint8_t>& types, double angle);
+
+/// Hysteresis thresholding: edges at or above high (and border and
+/// non-manifold edges) seed feature lines, which grow through edges at or
+/// above low that share a vertex with a feature edge. low > high is an error
+/// the caller must refuse (see checkHysteresis).
+FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> hysteresisEdges(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees, double high, double low);
+
+/// Empty when (high, low) is valid, otherwise why not.
+FEATURELINESFILTERS_EXPORT std::string checkHysteresis(double high, double low);
+
+} // namespace fl
+
+#endif

@@ -1,0 +1,27 @@
+include(GoogleTest)
+set(test_sources
+
+
+  TestMeshEdges.cxx
+
+
+
+  TestThreshold.cxx
+  flTestMeshes.cxx)
+add_executable(FeatureLinesTests ${test_sources})
+target_link_libraries(FeatureLinesTests PRIVATE
+  FeatureLines::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::FiltersCore
+  VTK::FiltersSources
+  VTK::FiltersGeneral
+  GTest::gtest_main)
+target_compile_definitions(FeatureLinesTests PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+gtest_discover_tests(FeatureLinesTests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 LABELS cxx)

@@ -1,0 +1,692 @@
+#!/usr/bin/python3
+"""Labelled CAD triangle-mesh data set for FeatureLines.
+
+Builds CAD solids with gmsh + OpenCASCADE (scripts/dataset_parts.py), meshes
+their surfaces with several gmsh mesher settings and writes, per mesh,
+
+  NAME.off    ASCII OFF, one closed, outward-oriented triangle surface
+  NAME.edges  ground-truth feature edges: '#' header, then "i j" (0-based
+              vertex ids, i < j, sorted), one feature edge per line
+
+plus DIR/manifest.tsv.  Ground truth comes from the B-rep, not from the
+mesh: a mesh edge is a feature edge when it is a 1D mesh element of a B-rep
+curve across which the exact outward normals of the two surfaces differ by
+more than FEATURE_ANGLE_DEG, or when it is a border edge.
+
+Run with Debian's interpreter (it has gmsh and numpy):
+
+  /usr/bin/python3 scripts/generate_dataset.py --out build/dataset --check
+  /usr/bin/python3 scripts/generate_dataset.py --default-data Data
+  /usr/bin/python3 scripts/generate_dataset.py --list
+
+See docs/dataset.md.
+"""
+
+import argparse
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import gmsh  # noqa: E402
+
+import dataset_parts  # noqa: E402
+
+FEATURE_ANGLE_DEG = 5.0
+
+ALGORITHMS = {1: "MeshAdapt", 5: "Delaunay", 6: "Frontal-Delaunay"}
+
+# Mesher settings.  `target_edges` calibrates the mesh size (see
+# calibrated_mesh); `curvature` is Mesh.MeshSizeFromCurvature (elements per
+# 2 pi); the "cadlike" variant imitates a CAD tessellation export: no
+# curvature sizing, no size propagation from the boundary, a large maximal
+# size and a fixed number of points per circle, so that curved faces become
+# long thin strips and planar faces large fans.
+VARIANTS = {
+    "coarse": dict(algorithm=6, target_edges=4000, curvature=12),
+    "fine": dict(algorithm=5, target_edges=16000, curvature=20),
+    "cadlike": dict(algorithm=1, target_edges=2500, curvature=0,
+                    cadlike=True, circle_points=36, curve_points=8),
+    # only used for the default mesh Data/bracket.off
+    "medium": dict(algorithm=6, target_edges=11000, curvature=16),
+}
+DATASET_VARIANTS = ["coarse", "fine", "cadlike"]
+
+# Data/ (the files the README works with): (file name, part, variant)
+DEFAULT_DATA = [
+    ("bracket", "bracket", "medium"),
+    ("sphere", "sphere", "coarse"),
+    ("chamfer_box", "chamfer_box", "coarse"),
+    ("roof_box", "roof_box", "coarse"),
+    ("fandisk", "fandisk", "coarse"),
+]
+
+
+# --------------------------------------------------------------------------
+# gmsh session and meshing
+# --------------------------------------------------------------------------
+def _set(name, value):
+    gmsh.option.setNumber(name, value)
+
+
+def set_common_options():
+    _set("General.Terminal", 0)
+    _set("General.Verbosity", 1)
+    _set("General.NumThreads", 1)
+    _set("Mesh.MaxNumThreads1D", 1)
+    _set("Mesh.MaxNumThreads2D", 1)
+    _set("Mesh.MaxNumThreads3D", 1)
+    _set("Geometry.OCCParallel", 0)
+    _set("Mesh.RandomSeed", 1)
+    _set("Mesh.RandomFactor", 1e-9)
+    _set("Mesh.ElementOrder", 1)
+    _set("Mesh.RecombineAll", 0)
+    _set("Mesh.Smoothing", 1)
+
+
+def mesher_options(variant, h):
+    """gmsh options (name -> value) of `variant` at mesh size h."""
+    v = VARIANTS[variant]
+    opts = {"Mesh.Algorithm": v["algorithm"], "Mesh.MeshSizeMax": h,
+            "Mesh.MeshSizeFromPoints": 0}
+    if v.get("cadlike"):
+        opts.update({"Mesh.MeshSizeMin": 0,
+                     "Mesh.MeshSizeFromCurvature": 0,
+                     "Mesh.MeshSizeExtendFromBoundary": 0,
+                     "Mesh.MinimumCirclePoints": v["circle_points"],
+                     "Mesh.MinimumCurvePoints": v["curve_points"]})
+    else:
+        opts.update({"Mesh.MeshSizeMin": h / 12.0,
+                     "Mesh.MeshSizeFromCurvature": v["curvature"],
+                     "Mesh.MeshSizeExtendFromBoundary": 0,
+                     "Mesh.MinimumCirclePoints": 7,
+                     "Mesh.MinimumCurvePoints": 3})
+    return opts
+
+
+def build_and_mesh(part, variant, h):
+    """Fresh gmsh model of `part`, meshed (2D) with `variant` at size h."""
+    gmsh.clear()
+    set_common_options()
+    gmsh.model.add(part)
+    vol = dataset_parts.build(part)
+    opts = mesher_options(variant, h)
+    for k, val in opts.items():
+        _set(k, val)
+    gmsh.model.mesh.generate(2)
+    return vol, opts
+
+
+def count_mesh_edges():
+    tris = []
+    for _, s in gmsh.model.getEntities(2):
+        types, _, nodes = gmsh.model.mesh.getElements(2, s)
+        for ty, nd in zip(types, nodes):
+            tris.append(np.asarray(nd, dtype=np.int64).reshape(-1, 3))
+    t = np.concatenate(tris)
+    e = np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]),
+                axis=1)
+    return len(np.unique(e[:, 0] * (int(e.max()) + 1) + e[:, 1]))
+
+
+def total_area():
+    return sum(gmsh.model.occ.getMass(2, s)
+               for _, s in gmsh.model.getEntities(2))
+
+
+def calibrated_mesh(part, variant, max_iter=4):
+    """Mesh `part` so that its edge count is near the variant's target.
+
+    The first size comes from the B-rep area (an equilateral mesh of size h
+    has about 3.46 A / h^2 edges); it is then corrected a few times by
+    sqrt(edges / target).  Every trial rebuilds the model from scratch, so
+    the final mesh depends on its (recorded) size h only."""
+    target = VARIANTS[variant]["target_edges"]
+    gmsh.clear()
+    set_common_options()
+    gmsh.model.add(part)
+    dataset_parts.build(part)
+    h = math.sqrt(3.46 * total_area() / target)
+    h = float("%.4g" % h)
+    for it in range(max_iter):
+        vol, opts = build_and_mesh(part, variant, h)
+        ne = count_mesh_edges()
+        ratio = ne / float(target)
+        if 0.8 <= ratio <= 1.25 or it == max_iter - 1:
+            break
+        h = float("%.4g" % (h * math.sqrt(ratio)))
+    return vol, opts, h
+
+
+# --------------------------------------------------------------------------
+# mesh extraction, orientation and ground truth
+# --------------------------------------------------------------------------
+class MeshError(RuntimeError):
+    pass
+
+
+def tri_normals(V, F):
+    n = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    a = np.linalg.norm(n, axis=1)
+    return n / np.maximum(a, 1e-300)[:, None], 0.5 * a
+
+
+def edge_table(F):
+    """Unique undirected edges of F and, for each, its incident triangles.
+
+    Returns E (ne x 2, i < j, sorted lexicographically), the list of
+    incident triangles per edge as (ne x 2) array (-1 where missing) and the
+    count of incident triangles per edge."""
+    m = len(F)
+    he = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    tri = np.tile(np.arange(m), 3)
+    lo = he.min(axis=1)
+    hi = he.max(axis=1)
+    n = int(F.max()) + 1
+    key = lo * n + hi
+    order = np.argsort(key, kind="stable")
+    ks = key[order]
+    uniq, start, count = np.unique(ks, return_index=True, return_counts=True)
+    E = np.stack([uniq // n, uniq % n], axis=1)
+    inc = -np.ones((len(uniq), 2), dtype=np.int64)
+    inc[:, 0] = tri[order[start]]
+    two = count >= 2
+    inc[two, 1] = tri[order[start[two] + 1]]
+    return E, inc, count
+
+
+def orient_consistently(F):
+    """Flip triangles so that neighbours agree (BFS); one pass per
+    connected component.  Requires a manifold mesh.  Returns (F, ncomp)."""
+    F = F.copy()
+    m = len(F)
+    E, inc, count = edge_table(F)
+    if np.any(count != 2):
+        raise MeshError("not a closed 2-manifold: %d edges with 1 triangle, "
+                        "%d with >2" % (np.sum(count == 1),
+                                        np.sum(count > 2)))
+    # direction of each edge in each incident triangle (+1: i->j appears)
+    def has_dir(t, i, j):
+        f = F[t]
+        return ((f[:, 0] == i) & (f[:, 1] == j)) | \
+               ((f[:, 1] == i) & (f[:, 2] == j)) | \
+               ((f[:, 2] == i) & (f[:, 0] == j))
+    d0 = has_dir(inc[:, 0], E[:, 0], E[:, 1])
+    d1 = has_dir(inc[:, 1], E[:, 0], E[:, 1])
+    same = d0 == d1  # same direction: the two triangles disagree
+    nbr = [[] for _ in range(m)]
+    for (a, b), s in zip(inc.tolist(), same.tolist()):
+        nbr[a].append((b, s))
+        nbr[b].append((a, s))
+    flip = np.zeros(m, dtype=bool)
+    seen = np.zeros(m, dtype=bool)
+    ncomp = 0
+    comp = np.zeros(m, dtype=np.int64)
+    for seed in range(m):
+        if seen[seed]:
+            continue
+        ncomp += 1
+        seen[seed] = True
+        comp[seed] = ncomp - 1
+        stack = [seed]
+        while stack:
+            t = stack.pop()
+            ft = flip[t]
+            for u, s in nbr[t]:
+                want = ft ^ s
+                if not seen[u]:
+                    seen[u] = True
+                    flip[u] = want
+                    comp[u] = ncomp - 1
+                    stack.append(u)
+                elif flip[u] != want:
+                    raise MeshError("non-orientable surface")
+    F[flip] = F[flip][:, [0, 2, 1]]
+    return F, ncomp, comp
+
+
+def signed_volume(V, F):
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.sum(np.einsum("ij,ij->i", a, np.cross(b, c)))) / 6.0
+
+
+def curve_params(c, lines, tag_xyz, tol):
+    """Curve parameters (u0, u1) of the end nodes of the 1D elements
+    `lines` (node tags, in mesh order) of curve c, checked against the
+    node coordinates with gmsh.model.getValue."""
+    ntag, _, par = gmsh.model.mesh.getNodes(1, c, includeBoundary=False,
+                                            returnParametricCoord=True)
+    pmap = dict(zip(np.asarray(ntag).tolist(), np.asarray(par).tolist()))
+    tmin, tmax = [float(x[0]) for x in gmsh.model.getParametrizationBounds(1, c)]
+    nl = len(lines)
+    for ends in ((tmin, tmax), (tmax, tmin)):
+        u = np.empty((nl, 2))
+        ok = True
+        for k, (a, b) in enumerate(lines.tolist()):
+            for j, n in enumerate((a, b)):
+                if n in pmap:
+                    u[k, j] = pmap[n]
+                elif k == 0 and j == 0:
+                    u[k, j] = ends[0]
+                elif k == nl - 1 and j == 1:
+                    u[k, j] = ends[1]
+                else:
+                    ok = False
+        if not ok:
+            continue
+        xyz = np.asarray(gmsh.model.getValue(1, c, u.ravel().tolist()))
+        xyz = xyz.reshape(nl, 2, 3)
+        ref = np.stack([tag_xyz(lines[:, 0]), tag_xyz(lines[:, 1])], axis=1)
+        if np.max(np.abs(xyz - ref)) <= tol:
+            return u
+    raise MeshError("cannot recover the parameters of curve %d" % c)
+
+
+def extract(vol):
+    """Mesh of the model as (V, F, tri_surf) plus ground truth.
+
+    Returns a dict with V (nv x 3), F (nf x 3, outward oriented), E (all
+    edges), feature mask over E, exact angle over E (nan off curves), and
+    bookkeeping for the header and the self-check."""
+    # ---- triangles, with the B-rep surface of each
+    surfs = [s for _, s in gmsh.model.getEntities(2)]
+    bnd = sorted(abs(t) for _, t in gmsh.model.getBoundary([(3, vol)],
+                                                            oriented=False))
+    if sorted(surfs) != bnd:
+        raise MeshError("surfaces %r are not the boundary %r of the solid"
+                        % (surfs, bnd))
+    T, TS = [], []
+    for s in surfs:
+        types, _, nodes = gmsh.model.mesh.getElements(2, s)
+        for ty, nd in zip(types, nodes):
+            if ty != 2:
+                raise MeshError("surface %d has element type %d" % (s, ty))
+            a = np.asarray(nd, dtype=np.int64).reshape(-1, 3)
+            T.append(a)
+            TS.append(np.full(len(a), s, dtype=np.int64))
+    T = np.concatenate(T)
+    TS = np.concatenate(TS)
+    ntags, coords, _ = gmsh.model.mesh.getNodes()
+    ntags = np.asarray(ntags, dtype=np.int64)
+    coords = np.asarray(coords).reshape(-1, 3)
+    xyz_of = np.full((int(ntags.max()) + 1, 3), np.nan)
+    xyz_of[ntags] = coords
+    used = np.unique(T)
+    V = xyz_of[used]
+    if np.isnan(V).any():
+        raise MeshError("triangle node without coordinates")
+    F = np.searchsorted(used, T)
+    index_of = -np.ones(int(ntags.max()) + 1, dtype=np.int64)
+    index_of[used] = np.arange(len(used))
+
+    diag = float(np.linalg.norm(V.max(0) - V.min(0)))
+    # duplicated vertices would break the conformity
+    q = np.round((V - V.min(0)) / (1e-9 * diag)).astype(np.int64)
+    if len(np.unique(q, axis=0)) != len(V):
+        raise MeshError("duplicate vertex positions")
+    if len(np.unique(np.sort(F, axis=1), axis=0)) != len(F):
+        raise MeshError("duplicate triangles")
+
+    # ---- orientation: consistent by propagation, then outward
+    F, ncomp, comp = orient_consistently(F)
+    for k in range(ncomp):
+        sel = comp == k
+        if signed_volume(V, F[sel]) < 0:
+            F[sel] = F[sel][:, [0, 2, 1]]
+    vol_mesh = signed_volume(V, F)
+    vol_cad = gmsh.model.occ.getMass(3, vol)
+    N, A = tri_normals(V, F)
+
+    E, inc, _ = edge_table(F)
+    ne = len(E)
+    nv = len(V)
+    ekey = E[:, 0] * nv + E[:, 1]
+
+    def edge_ids(i, j):
+        lo, hi = np.minimum(i, j), np.maximum(i, j)
+        pos = np.searchsorted(ekey, lo * nv + hi)
+        if np.any(pos >= ne) or np.any(ekey[np.minimum(pos, ne - 1)]
+                                       != lo * nv + hi):
+            raise MeshError("1D element is not a triangle edge")
+        return pos
+
+    # ---- B-rep curves: exact normals of both surfaces at edge midpoints
+    on_curve = np.full(ne, -1, dtype=np.int64)  # curve tag per edge
+    angle = np.full(ne, np.nan)                  # exact angle (degrees)
+    border = np.zeros(ne, dtype=bool)
+    seam = np.zeros(ne, dtype=bool)
+    records = []  # (edge ids, surface, exact normals, triangle normals)
+    curve_info = []
+    for _, c in gmsh.model.getEntities(1):
+        types, _, nodes = gmsh.model.mesh.getElements(1, c)
+        if len(types) == 0:
+            continue  # degenerate curve (pole, apex): no mesh edge
+        if list(types) != [1]:
+            raise MeshError("curve %d has element types %r" % (c, types))
+        lines = np.asarray(nodes[0], dtype=np.int64).reshape(-1, 2)
+        u = curve_params(c, lines, lambda t: xyz_of[t], 1e-6 * diag)
+        tmid = u.mean(axis=1)
+        ids = edge_ids(index_of[lines[:, 0]], index_of[lines[:, 1]])
+        if np.any(on_curve[ids] >= 0):
+            raise MeshError("mesh edge on two curves")
+        on_curve[ids] = c
+        t0, t1 = inc[ids, 0], inc[ids, 1]
+        s0 = TS[t0]
+        s1 = np.where(t1 >= 0, TS[np.maximum(t1, 0)], -1)
+        up = set(int(x) for x in gmsh.model.getAdjacencies(1, c)[0])
+        kinds = set()
+        for k in range(len(ids)):
+            if t1[k] < 0:
+                border[ids[k]] = True
+                kinds.add("border")
+            elif s0[k] == s1[k]:
+                seam[ids[k]] = True
+                kinds.add("seam")
+            else:
+                kinds.add("crease")
+            for s in (s0[k], s1[k]):
+                if s >= 0 and int(s) not in up:
+                    raise MeshError("curve %d: triangle of surface %d is "
+                                    "not adjacent" % (c, s))
+        # exact normals, per surface, for the edges between two surfaces
+        two = (t1 >= 0) & (s0 != s1)
+        if np.any(two):
+            for side in (0, 1):
+                tt = (t0 if side == 0 else t1)[two]
+                ss = (s0 if side == 0 else s1)[two]
+                for s in np.unique(ss):
+                    sel = ss == s
+                    uv = gmsh.model.reparametrizeOnSurface(
+                        1, c, tmid[two][sel].tolist(), int(s))
+                    n = np.asarray(gmsh.model.getNormal(int(s), uv))
+                    n = n.reshape(-1, 3)
+                    n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
+                    records.append((ids[two][sel], side, int(s), n,
+                                    N[tt[sel]]))
+        curve_info.append((c, gmsh.model.getType(1, c), len(ids), kinds))
+
+    # one sign per surface: orient gmsh's normal like the outward triangles
+    # next to the curves (majority of the boundary edges of the surface)
+    vote = {}
+    for ids, side, s, n, nt in records:
+        vote[s] = vote.get(s, 0.0) + float(np.sum(np.sign(
+            np.einsum("ij,ij->i", n, nt))))
+    sign = {s: (1.0 if v >= 0 else -1.0) for s, v in vote.items()}
+    disagree = 0
+    nrm = [np.full((ne, 3), np.nan), np.full((ne, 3), np.nan)]
+    for ids, side, s, n, nt in records:
+        n = n * sign[s]
+        disagree += int(np.sum(np.einsum("ij,ij->i", n, nt) <= 0))
+        nrm[side][ids] = n
+    crease = ~np.isnan(nrm[0][:, 0])
+    d = np.einsum("ij,ij->i", nrm[0][crease], nrm[1][crease])
+    angle[crease] = np.degrees(np.arccos(np.clip(d, -1.0, 1.0)))
+    # mesh edges between two surfaces must all lie on curves
+    sA = TS[inc[:, 0]]
+    sB = np.where(inc[:, 1] >= 0, TS[np.maximum(inc[:, 1], 0)], -1)
+    off_curve = np.sum((sA != sB) & (on_curve < 0))
+    if off_curve:
+        raise MeshError("%d mesh edges between two surfaces are not on a "
+                        "curve" % off_curve)
+
+    feature = border | (crease & (np.nan_to_num(angle) > FEATURE_ANGLE_DEG))
+
+    # curve summary
+    ncurv = dict(feature=0, smooth=0, seam=0, mixed=0)
+    for c, ctype, n, kinds in curve_info:
+        sel = on_curve == c
+        f = feature[sel]
+        if "seam" in kinds and len(kinds) == 1:
+            ncurv["seam"] += 1
+        elif f.all():
+            ncurv["feature"] += 1
+        elif not f.any():
+            ncurv["smooth"] += 1
+        else:
+            ncurv["mixed"] += 1
+    near = crease & (np.abs(np.nan_to_num(angle) - FEATURE_ANGLE_DEG) < 3.0)
+    return dict(V=V, F=F, E=E, inc=inc, N=N, A=A, TS=TS, feature=feature,
+                angle=angle, border=border, seam=seam, on_curve=on_curve,
+                ncurves=len(curve_info), curve_counts=ncurv,
+                sign_disagree=disagree, near_threshold=int(np.sum(near)),
+                vol_mesh=vol_mesh, vol_cad=vol_cad, ncomp=ncomp)
+
+
+# --------------------------------------------------------------------------
+# self-check (independent of the B-rep normals: discrete dihedral angles)
+# --------------------------------------------------------------------------
+def self_check(m, surf_types):
+    E, inc, N, feature = m["E"], m["inc"], m["N"], m["feature"]
+    closed = inc[:, 1] >= 0
+    dih = np.full(len(E), 180.0)
+    d = np.einsum("ij,ij->i", N[inc[closed, 0]], N[inc[closed, 1]])
+    dih[closed] = np.degrees(np.arccos(np.clip(d, -1.0, 1.0)))
+    TS = m["TS"]
+    sA = TS[inc[:, 0]]
+    sB = np.where(closed, TS[np.maximum(inc[:, 1], 0)], -1)
+    planar_tri = np.array([surf_types.get(int(s)) == "Plane" for s in TS])
+    inside_plane = closed & (sA == sB) & planar_tri[inc[:, 0]]
+    pp = closed & (sA != sB) & planar_tri[inc[:, 0]] & \
+        planar_tri[np.maximum(inc[:, 1], 0)]
+    fd = dih[feature]
+    V, F = m["V"], m["F"]
+    ang = np.full(len(F), 180.0)
+    for k in range(3):
+        a = V[F[:, (k + 1) % 3]] - V[F[:, k]]
+        b = V[F[:, (k + 2) % 3]] - V[F[:, k]]
+        c = np.einsum("ij,ij->i", a, b) / np.maximum(
+            np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1), 1e-300)
+        ang = np.minimum(ang, np.degrees(np.arccos(np.clip(c, -1, 1))))
+    res = dict(
+        feature_edges=int(feature.sum()),
+        feat_min=float(fd.min()) if len(fd) else float("nan"),
+        feat_median=float(np.median(fd)) if len(fd) else float("nan"),
+        feat_below5=int(np.sum(fd < 5.0)),
+        normal_over20=int(np.sum(~feature & (dih > 20.0))),
+        normal_max=float(dih[~feature].max()) if (~feature).any() else 0.0,
+        plane_max=float(dih[inside_plane].max()) if inside_plane.any()
+        else 0.0,
+        pp_err=float(np.max(np.abs(dih[pp] - m["angle"][pp])))
+        if pp.any() else 0.0,
+        vol_err=abs(m["vol_mesh"] - m["vol_cad"]) / m["vol_cad"],
+        sign_disagree=m["sign_disagree"],
+        ncomp=m["ncomp"],
+        min_angle=float(ang.min()),
+        thin_pct=100.0 * float(np.mean(ang < 10.0)),
+    )
+    ok = (res["plane_max"] < 1e-3 and res["pp_err"] < 1e-3
+          and res["ncomp"] == 1 and m["vol_mesh"] > 0
+          and res["vol_err"] < 0.05 and res["sign_disagree"] == 0)
+    res["ok"] = ok
+    return res
+
+
+CHECK_HEADER = ("name\tedges\tfeat\tfeat_dih_min\tfeat_dih_med\tfeat_dih<5"
+                "\tnormal_dih>20\tnormal_dih_max\tplanar_dih_max"
+                "\tplane_pair_err\tvol_err\tsign_disagree\tmin_tri_angle"
+                "\ttri_angle<10(%)\tok")
+
+
+def check_line(name, ne, r):
+    return ("%s\t%d\t%d\t%.2f\t%.2f\t%d\t%d\t%.2f\t%.1e\t%.1e\t%.1e\t%d"
+            "\t%.2f\t%.1f\t%s"
+            % (name, ne, r["feature_edges"], r["feat_min"], r["feat_median"],
+               r["feat_below5"], r["normal_over20"], r["normal_max"],
+               r["plane_max"], r["pp_err"], r["vol_err"],
+               r["sign_disagree"], r["min_angle"], r["thin_pct"],
+               "ok" if r["ok"] else "FAIL"))
+
+
+# --------------------------------------------------------------------------
+# output
+# --------------------------------------------------------------------------
+def write_off(path, V, F):
+    with open(path, "w", newline="\n") as f:
+        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        f.write("".join("%.17g %.17g %.17g\n" % tuple(p)
+                        for p in V.tolist()))
+        f.write("".join("3 %d %d %d\n" % tuple(t) for t in F.tolist()))
+
+
+def write_edges(path, name, part, variant, opts, h, m):
+    FE = m["E"][m["feature"]]  # E is sorted, i < j
+    cc = m["curve_counts"]
+    lines = [
+        "# FeatureLines ground truth: feature edges of %s.off" % name,
+        "# part: %s - %s" % (part, dataset_parts.describe(part)),
+        "# variant: %s" % variant,
+        "# mesher: gmsh %s + OpenCASCADE, 2D mesh; %s" % (
+            gmsh.__version__, ", ".join(
+                "%s=%s" % (k, ("%.6g" % v) if isinstance(v, float) else v)
+                for k, v in sorted(opts.items()))),
+        "# mesh size h: %.6g (Mesh.Algorithm %d = %s)" % (
+            h, opts["Mesh.Algorithm"], ALGORITHMS[opts["Mesh.Algorithm"]]),
+        "# rule: a mesh edge is a feature edge iff it is a 1D mesh element "
+        "of a B-rep curve across which the exact outward normals of the two "
+        "surfaces (gmsh.model.getNormal at the edge midpoint) differ by "
+        "more than the feature angle, or a border edge. Seams of periodic "
+        "surfaces and tangent (fillet) curves are normal edges.",
+        "# feature_angle_deg: %g" % FEATURE_ANGLE_DEG,
+        "# vertices: %d" % len(m["V"]),
+        "# triangles: %d" % len(m["F"]),
+        "# edges: %d" % len(m["E"]),
+        "# feature_edges: %d" % len(FE),
+        "# border_edges: %d" % int(m["border"].sum()),
+        "# curves: %d (feature %d, smooth %d, seam %d, mixed %d)" % (
+            m["ncurves"], cc["feature"], cc["smooth"], cc["seam"],
+            cc["mixed"]),
+        "# curve_edges_within_3deg_of_threshold: %d" % m["near_threshold"],
+        "# format: one feature edge per line, two 0-based vertex ids of the "
+        "OFF file, i < j, sorted",
+    ]
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join(lines) + "\n")
+        f.write("".join("%d %d\n" % (i, j) for i, j in FE.tolist()))
+
+
+def make_mesh(job):
+    """Worker: build, mesh, label and write one mesh. Returns a summary."""
+    name, part, variant, out, check = job
+    t0 = time.time()
+    gmsh.initialize(readConfigFiles=False)
+    try:
+        set_common_options()
+        vol, opts, h = calibrated_mesh(part, variant)
+        m = extract(vol)
+        write_off(os.path.join(out, name + ".off"), m["V"], m["F"])
+        write_edges(os.path.join(out, name + ".edges"), name, part, variant,
+                    opts, h, m)
+        res = None
+        if check:
+            types = {s: gmsh.model.getType(2, s)
+                     for _, s in gmsh.model.getEntities(2)}
+            res = self_check(m, types)
+    finally:
+        gmsh.finalize()
+    return dict(name=name, part=part, variant=variant, vertices=len(m["V"]),
+                triangles=len(m["F"]), edges=len(m["E"]),
+                feature_edges=int(m["feature"].sum()), check=res,
+                seconds=time.time() - t0,
+                mixed=m["curve_counts"]["mixed"],
+                near=m["near_threshold"])
+
+
+def run(jobs, njobs):
+    if njobs > 1:
+        import multiprocessing
+        ctx = multiprocessing.get_context("spawn")
+        with ctx.Pool(njobs) as pool:
+            results = pool.map(make_mesh, jobs, chunksize=1)
+    else:
+        results = [make_mesh(j) for j in jobs]
+    return results
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[1],
+                                 formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--out", help="output directory of the full data set")
+    ap.add_argument("--parts", help="comma-separated part names (default all)")
+    ap.add_argument("--variants", help="comma-separated variants (default "
+                    + ",".join(DATASET_VARIANTS) + ")")
+    ap.add_argument("--default-data", "--data-dir", dest="default_data",
+                    metavar="DIR", help="regenerate the default meshes of "
+                    "Data/ (" + ", ".join(n for n, _, _ in DEFAULT_DATA)
+                    + ") into DIR")
+    ap.add_argument("--list", action="store_true",
+                    help="list parts and variants and exit")
+    ap.add_argument("--check", action="store_true",
+                    help="self-check every mesh (discrete dihedral angles "
+                    "against the ground truth) and print a summary")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="parallel processes (output is identical)")
+    a = ap.parse_args(argv)
+
+    if a.list:
+        print("parts:")
+        for p in dataset_parts.PARTS:
+            print("  %-16s %s" % (p, dataset_parts.describe(p)))
+        print("variants:")
+        for v, s in VARIANTS.items():
+            print("  %-8s %s" % (v, s))
+        print("default data (--default-data): "
+              + ", ".join("%s=%s/%s" % d for d in DEFAULT_DATA))
+        return 0
+
+    if a.default_data:
+        out = a.default_data
+        jobs = [(n, p, v, out, a.check) for n, p, v in DEFAULT_DATA]
+        manifest = None
+    elif a.out:
+        out = a.out
+        parts = a.parts.split(",") if a.parts else list(dataset_parts.PARTS)
+        variants = a.variants.split(",") if a.variants else DATASET_VARIANTS
+        for p in parts:
+            if p not in dataset_parts.PARTS:
+                ap.error("unknown part %r (see --list)" % p)
+        for v in variants:
+            if v not in VARIANTS:
+                ap.error("unknown variant %r (see --list)" % v)
+        jobs = [("%s_%s" % (p, v), p, v, out, a.check)
+                for p in parts for v in variants]
+        manifest = os.path.join(out, "manifest.tsv")
+    else:
+        ap.error("give --out DIR, --default-data DIR or --list")
+    os.makedirs(out, exist_ok=True)
+
+    t0 = time.time()
+    results = run(jobs, max(1, a.jobs))
+    if manifest:
+        with open(manifest, "w", newline="\n") as f:
+            f.write("name\tpart\tvariant\tvertices\ttriangles\tedges"
+                    "\tfeature_edges\n")
+            for r in results:
+                f.write("%(name)s\t%(part)s\t%(variant)s\t%(vertices)d\t"
+                        "%(triangles)d\t%(edges)d\t%(feature_edges)d\n" % r)
+    print("name\tvertices\ttriangles\tedges\tfeature_edges\tmixed_curves"
+          "\tnear_threshold\tseconds")
+    for r in results:
+        print("%(name)s\t%(vertices)d\t%(triangles)d\t%(edges)d\t"
+              "%(feature_edges)d\t%(mixed)d\t%(near)d\t%(seconds).1f" % r)
+    print("total: %d meshes, %d edges, %d feature edges, %.1f s" % (
+        len(results), sum(r["edges"] for r in results),
+        sum(r["feature_edges"] for r in results), time.time() - t0))
+    if a.check:
+        print()
+        print(CHECK_HEADER)
+        bad = 0
+        for r in results:
+            print(check_line(r["name"], r["edges"], r["check"]))
+            bad += not r["check"]["ok"]
+        print("self-check: %d of %d meshes ok" % (len(results) - bad,
+                                                 len(results)))
+        return 1 if bad else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
