@@ -50,26 +50,6 @@ border and non-manifold edges are always feature edges.
 const std::set<std::string> MethodValueOptions = { "--method", "--angle", "--high", "--low",
   "--threads" };
 
-vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
-{
-  std::string error;
-  vtkSmartPointer<vtkPolyData> mesh = vtkFeatureLinesIO::ReadMesh(path, error);
-  if (!mesh)
-  {
-    throw UsageError(error);
-  }
-  return mesh;
-}
-
-void writePolyData(vtkPolyData* data, const std::string& path)
-{
-  std::string error;
-  if (!vtkFeatureLinesIO::WritePolyData(data, path, error))
-  {
-    throw UsageError(error);
-  }
-}
-
 std::string defaultMethod()
 {
   return "hysteresis";
@@ -102,25 +82,6 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->ShallowCopy(filter->GetOutput());
   return result;
-}
-
-void setThreads(const Arguments& args)
-{
-  const long long threads = args.integer("--threads", 0);
-  if (threads < 0)
-  {
-    throw UsageError("--threads must be positive");
-  }
-  fl::initializeParallel(static_cast<int>(threads));
-}
-
-std::string requireOne(const Arguments& args, const char* what)
-{
-  if (args.positional().size() != 1)
-  {
-    throw UsageError(std::string("expected one ") + what + " (see --help)");
-  }
-  return args.positional()[0];
 }
 
 int detect(const std::vector<std::string>& argv)
@@ -290,7 +251,7 @@ int noise(const std::vector<std::string>& argv)
 
 int main(int argc, char* argv[])
 {
-  const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
+  const std::map<std::string, Command> commands = {
     { "detect", detect },
     { "evaluate", evaluate },
     { "noise", noise },

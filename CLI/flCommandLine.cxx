@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flCommandLine.h"
 
+#include "flParallel.h"
+#include "vtkFeatureLinesIO.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -115,6 +119,45 @@ long long Arguments::integer(const std::string& name, long long fallback) const
     throw UsageError("option " + name + " needs an integer, got '" + s + "'");
   }
   return v;
+}
+
+vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh = vtkFeatureLinesIO::ReadMesh(path, error);
+  if (!mesh)
+  {
+    throw UsageError(error);
+  }
+  return mesh;
+}
+
+void writePolyData(vtkPolyData* data, const std::string& path)
+{
+  std::string error;
+  if (!vtkFeatureLinesIO::WritePolyData(data, path, error))
+  {
+    throw UsageError(error);
+  }
+}
+
+std::string requireOne(const Arguments& args, const char* what)
+{
+  if (args.positional().size() != 1)
+  {
+    throw UsageError(std::string("expected one ") + what + " (see --help)");
+  }
+  return args.positional()[0];
+}
+
+void setThreads(const Arguments& args)
+{
+  const long long threads = args.integer("--threads", 0);
+  if (threads < 0)
+  {
+    throw UsageError("--threads must be positive");
+  }
+  fl::initializeParallel(static_cast<int>(threads));
 }
 
 ProgressBar::ProgressBar(std::string label)

@@ -13,6 +13,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkPolyData;
 
 namespace fl::cli
 {
@@ -49,6 +50,21 @@ private:
 /// Runs an algorithm: a progress bar on stderr while it runs, its warnings
 /// as "featurelines: warning:" lines, its first error thrown as UsageError.
 void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label);
+
+/// Reads a mesh (any supported format) or throws UsageError.
+vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);
+
+/// Writes polydata by extension (.vtp inline binary, ...) or throws UsageError.
+void writePolyData(vtkPolyData* data, const std::string& path);
+
+/// The single positional argument, or UsageError naming what was expected.
+std::string requireOne(const Arguments& args, const char* what);
+
+/// Applies --threads N (0 or absent: all cores) to vtkSMPTools.
+void setThreads(const Arguments& args);
+
+/// A command: its arguments after the command name; returns the exit code.
+using Command = int (*)(const std::vector<std::string>& args);
 
 /// A text progress bar on stderr (redrawn in place on a terminal, a few
 /// lines in a log otherwise).
