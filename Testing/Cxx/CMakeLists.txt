@@ -1,11 +1,11 @@
 include(GoogleTest)
 set(test_sources
-
-
+  TestBadInput.cxx
+  TestGroundTruth.cxx
+  TestMeshIO.cxx
+  TestNoise.cxx
+  TestROC.cxx
   TestMeshEdges.cxx
-
-
-
   TestThreshold.cxx
   flTestMeshes.cxx)
 add_executable(FeatureLinesTests ${test_sources})

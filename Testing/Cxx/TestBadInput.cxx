@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bad input: a correct result or a clear error, never a crash or garbage.
+#include "flTestMeshes.h"
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkDihedralHysteresis.h"
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace fl;
+
+namespace
+{
+std::string thresholdError(vtkPolyData* input)
+{
+  vtkNew<vtkDihedralAngleThreshold> filter;
+  filter->SetInputData(input);
+  return test::updateAndCaptureError(filter);
+}
+
+vtkSmartPointer<vtkPolyData> runThreshold(vtkPolyData* input, std::string& error)
+{
+  vtkNew<vtkDihedralAngleThreshold> filter;
+  filter->SetInputData(input);
+  error = test::updateAndCaptureError(filter);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(filter->GetOutput());
+  return out;
+}
+
+std::size_t countFeatures(vtkPolyData* edges)
+{
+  vtkDataArray* f = edges->GetCellData()->GetArray("FeatureEdge");
+  std::size_t n = 0;
+  for (vtkIdType c = 0; f && c < f->GetNumberOfTuples(); ++c)
+  {
+    n += f->GetComponent(c, 0) != 0.0;
+  }
+  return n;
+}
+} // namespace
+
+TEST(BadInput, EmptyMesh)
+{
+  vtkNew<vtkPolyData> empty;
+  EXPECT_NE(thresholdError(empty).find("empty"), std::string::npos);
+  // Points but no polygon.
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  cloud->SetPoints(points);
+  EXPECT_NE(thresholdError(cloud).find("no polygons"), std::string::npos);
+}
+
+TEST(BadInput, NaNAndInfiniteCoordinates)
+{
+  auto mesh = test::toPolyData(test::box(2));
+  mesh->GetPoints()->SetPoint(4, std::nan(""), 0, 0);
+  EXPECT_NE(thresholdError(mesh).find("NaN or infinite"), std::string::npos);
+  mesh->GetPoints()->SetPoint(4, INFINITY, 0, 0);
+  EXPECT_NE(thresholdError(mesh).find("point 4"), std::string::npos);
+}
+
+TEST(BadInput, NaNOnAnIsolatedPointIsHarmless)
+{
+  TriangleMesh box = test::box(2);
+  box.points.emplace_back(std::nan(""), 0.0, 0.0);
+  std::string error;
+  auto out = runThreshold(test::toPolyData(box), error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(box.points.size()));
+  EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, DegenerateTriangles)
+{
+  // A zero-area sliver glued into a flat square (collinear vertices 1, 4, 2)
+  // and a triangle that repeats a vertex id.
+  TriangleMesh mesh;
+  mesh.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(1, 0.5, 0) };
+  mesh.triangles = { { 0, 1, 3 }, { 1, 2, 3 }, { 1, 4, 2 }, { 0, 0, 3 } };
+  std::string error;
+  auto out = runThreshold(test::toPolyData(mesh), error);
+  EXPECT_TRUE(error.empty()) << error;
+  // Edges: 6 of the square split, plus (1,4) and (2,4) of the sliver.
+  EXPECT_EQ(out->GetNumberOfLines(), 7);
+  vtkDataArray* angle = out->GetCellData()->GetArray("DihedralAngle");
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_TRUE(std::isfinite(angle->GetComponent(c, 0)));
+  }
+}
+
+TEST(BadInput, RepeatedTrianglesAreRemovedNotNonManifold)
+{
+  TriangleMesh box = test::box(2);
+  box.triangles.push_back(box.triangles[3]);
+  box.triangles.push_back({ box.triangles[5][2], box.triangles[5][1], box.triangles[5][0] });
+  std::string error;
+  auto out = runThreshold(test::toPolyData(box), error);
+  EXPECT_TRUE(error.empty()) << error;
+  vtkDataArray* type = out->GetCellData()->GetArray("EdgeType");
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(type->GetComponent(c, 0), 0.0);
+  }
+  EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, NonManifoldEdgesAreReportedAsFeatures)
+{
+  // Two boxes glued along one edge: 4 triangles meet there.
+  TriangleMesh a;
+  a.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, -1, 0), Vec3(0.5, 0, 1),
+    Vec3(0.5, 0, -1) };
+  a.triangles = { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 }, { 1, 0, 5 } };
+  std::string error;
+  auto out = runThreshold(test::toPolyData(a), error);
+  EXPECT_TRUE(error.empty()) << error;
+  vtkDataArray* type = out->GetCellData()->GetArray("EdgeType");
+  vtkDataArray* feature = out->GetCellData()->GetArray("FeatureEdge");
+  int nonManifold = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (type->GetComponent(c, 0) == 2.0)
+    {
+      ++nonManifold;
+      EXPECT_EQ(feature->GetComponent(c, 0), 1.0);
+    }
+  }
+  EXPECT_EQ(nonManifold, 1);
+}
+
+TEST(BadInput, IsolatedVerticesKeepTheirIds)
+{
+  TriangleMesh box = test::box(2);
+  box.points.insert(box.points.begin(), Vec3(5, 5, 5)); // id 0 unused
+  for (Triangle& t : box.triangles)
+  {
+    for (auto& v : t)
+    {
+      ++v;
+    }
+  }
+  std::string error;
+  auto out = runThreshold(test::toPolyData(box), error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(box.points.size()));
+  EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, QuadMeshIsTriangulated)
+{
+  // The box's faces as quads: 12 feature edges of 2 segments each, plus
+  // flat diagonals.
+  TriangleMesh box = test::box(2);
+  vtkNew<vtkPolyData> quads;
+  auto tri = test::toPolyData(box);
+  quads->SetPoints(tri->GetPoints());
+  vtkNew<vtkCellArray> cells;
+  for (std::size_t t = 0; t + 1 < box.triangles.size(); t += 2)
+  {
+    const auto& a = box.triangles[t];
+    const auto& b = box.triangles[t + 1];
+    const vtkIdType quad[4] = { a[0], a[1], a[2], b[2] };
+    cells->InsertNextCell(4, quad);
+  }
+  quads->SetPolys(cells);
+  std::string error;
+  auto out = runThreshold(quads, error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(out->GetNumberOfLines(), static_cast<vtkIdType>(3 * box.triangles.size() / 2));
+  EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, DuplicatePointsAreMergedForTopology)
+{
+  // Every triangle with its own three points, as STL stores them.
+  TriangleMesh box = test::box(2);
+  TriangleMesh soup;
+  for (const Triangle& t : box.triangles)
+  {
+    const auto base = static_cast<std::int32_t>(soup.points.size());
+    for (auto v : t)
+    {
+      soup.points.push_back(box.points[v]);
+    }
+    soup.triangles.push_back({ base, base + 1, base + 2 });
+  }
+  std::string error;
+  auto out = runThreshold(test::toPolyData(soup), error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(soup.points.size()));
+  EXPECT_EQ(out->GetNumberOfLines(), static_cast<vtkIdType>(3 * box.triangles.size() / 2));
+  EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, EdgeLinesWithoutArrays)
+{
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  lines->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType seg[2] = { 0, 1 };
+  cells->InsertNextCell(2, seg);
+  lines->SetLines(cells);
+  EXPECT_NE(thresholdError(lines).find("no polygons"), std::string::npos);
+}
+
+TEST(BadInput, CommandLineErrorsAreOneLine)
+{
+  std::string out;
+  EXPECT_NE(test::runCli("detect " + test::tempFile("missing.off") + " -o x.vtp", out), 0);
+  EXPECT_NE(out.find("featurelines: error: cannot open"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+
+  const std::string garbage = test::tempFile("garbage.off");
+  std::ofstream(garbage) << "OFF\n2 1 0\n0 0 0\n";
+  EXPECT_NE(test::runCli("detect " + garbage + " -o x.vtp", out), 0);
+  EXPECT_NE(out.find("featurelines: error:"), std::string::npos) << out;
+
+  const std::string garbageVtp = test::tempFile("garbage.vtp");
+  std::ofstream(garbageVtp) << "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=";
+  EXPECT_NE(test::runCli("detect " + garbageVtp + " -o x.vtp", out), 0);
+  EXPECT_NE(out.find("featurelines: error:"), std::string::npos) << out;
+
+  EXPECT_NE(test::runCli("detect --bogus", out), 0);
+  EXPECT_NE(out.find("unknown option '--bogus'"), std::string::npos) << out;
+  EXPECT_NE(test::runCli("frobnicate", out), 0);
+  EXPECT_EQ(test::runCli("detect --help", out), 0);
+  EXPECT_NE(out.find("usage: featurelines detect"), std::string::npos);
+  EXPECT_NE(test::runCli("detect x.off -o y.vtp --method hysteresis --high 10 --low 50", out), 0);
+}

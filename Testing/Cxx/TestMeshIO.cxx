@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flMeshIO.h"
+#include "flTestMeshes.h"
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkFeatureLinesIO.h"
+#include "vtkOFFReader.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+
+using namespace fl;
+
+namespace
+{
+std::string writeText(const std::string& name, const std::string& text)
+{
+  const std::string path = test::tempFile(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string readText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+} // namespace
+
+TEST(MeshIO, OFFKeepsVertexOrderAndPolygons)
+{
+  const std::string path =
+    writeText("square.off", "OFF # a comment\n# another\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 2 2\n"
+                            "4 0 1 2 3\n3 1 4 2 255 0 0\n");
+  PolygonSoup soup;
+  std::string error;
+  ASSERT_TRUE(readOFF(path, soup, error)) << error;
+  ASSERT_EQ(soup.points.size(), 5u);
+  EXPECT_EQ(soup.points[4], Vec3(2, 2, 2));
+  EXPECT_EQ(soup.offsets, (std::vector<std::int64_t>{ 0, 4, 7 }));
+  EXPECT_EQ(soup.indices, (std::vector<std::int64_t>{ 0, 1, 2, 3, 1, 4, 2 }));
+
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 5);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 2);
+  EXPECT_EQ(vtkOFFReader::CanReadFile(path.c_str()), 1);
+}
+
+TEST(MeshIO, OFFHeaderVariants)
+{
+  PolygonSoup soup;
+  std::string error;
+  // Counts on their own line, COFF vertex colours.
+  const std::string path =
+    writeText("coff.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n3 0 1 2\n");
+  ASSERT_TRUE(readOFF(path, soup, error)) << error;
+  EXPECT_EQ(soup.points[1], Vec3(1, 0, 0));
+  const std::string split = writeText("split.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_TRUE(readOFF(split, soup, error)) << error;
+}
+
+TEST(MeshIO, OFFErrorsNameFileAndLine)
+{
+  PolygonSoup soup;
+  std::string error;
+  EXPECT_FALSE(readOFF(test::tempFile("nope.off"), soup, error));
+  EXPECT_NE(error.find("cannot open"), std::string::npos);
+  EXPECT_FALSE(readOFF(writeText("bad1.off", "PLY\n"), soup, error));
+  EXPECT_NE(error.find("not an OFF file"), std::string::npos) << error;
+  EXPECT_FALSE(readOFF(writeText("bad2.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), soup, error));
+  EXPECT_NE(error.find("2 of 3 vertices"), std::string::npos) << error;
+  EXPECT_FALSE(
+    readOFF(writeText("bad3.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"), soup, error));
+  EXPECT_NE(error.find("bad3.off:6"), std::string::npos) << error;
+  EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+  EXPECT_FALSE(
+    readOFF(writeText("bad4.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n"), soup, error));
+  EXPECT_FALSE(
+    readOFF(writeText("bad5.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), soup, error));
+  EXPECT_NE(error.find("bad coordinate"), std::string::npos) << error;
+  EXPECT_FALSE(readOFF(writeText("bad6.off", ""), soup, error));
+}
+
+TEST(MeshIO, OBJKeepsVertexOrder)
+{
+  const std::string path =
+    writeText("quad.obj", "# obj\nv 0 0 0\nv 1 0 0\nvt 0 0\nvn 0 0 1\nv 1 1 0\nv 0 1 0\n"
+                          "f 1/1/1 2/1/1 3/1/1\nf -4 -2 -1\ng group\n");
+  PolygonSoup soup;
+  std::string error;
+  ASSERT_TRUE(readOBJ(path, soup, error)) << error;
+  EXPECT_EQ(soup.points.size(), 4u);
+  EXPECT_EQ(soup.indices, (std::vector<std::int64_t>{ 0, 1, 2, 0, 2, 3 }));
+  EXPECT_FALSE(readOBJ(writeText("bad.obj", "v 0 0 0\nf 1 2 3\n"), soup, error));
+  EXPECT_NE(error.find("out of range"), std::string::npos) << error;
+}
+
+TEST(MeshIO, VtpIsInlineAndRoundTripsOnALargeMesh)
+{
+  // More than 20k edges, with every array the threshold writes.
+  auto mesh = test::toPolyData(test::box(34));
+  vtkNew<vtkDihedralAngleThreshold> threshold;
+  threshold->SetInputData(mesh);
+  threshold->Update();
+  vtkPolyData* edges = threshold->GetOutput();
+  ASSERT_GT(edges->GetNumberOfLines(), 20000);
+  const std::string path = test::tempFile("roundtrip.vtp");
+  std::string error;
+  ASSERT_TRUE(vtkFeatureLinesIO::WritePolyData(edges, path, error)) << error;
+  const std::string text = readText(path);
+  EXPECT_EQ(text.find("AppendedData"), std::string::npos);
+  EXPECT_EQ(text.find("format=\"appended\""), std::string::npos);
+
+  auto back = vtkFeatureLinesIO::ReadMesh(path, error);
+  ASSERT_TRUE(back) << error;
+  ASSERT_EQ(back->GetNumberOfLines(), edges->GetNumberOfLines());
+  ASSERT_EQ(back->GetNumberOfPoints(), edges->GetNumberOfPoints());
+  for (const char* name : { "FeatureEdge", "DihedralAngle", "EdgeType", "FeatureScore" })
+  {
+    vtkDataArray* a = edges->GetCellData()->GetArray(name);
+    vtkDataArray* b = back->GetCellData()->GetArray(name);
+    ASSERT_TRUE(a && b) << name;
+    ASSERT_EQ(a->GetDataType(), b->GetDataType()) << name;
+    for (vtkIdType c = 0; c < a->GetNumberOfTuples(); c += 97)
+    {
+      ASSERT_EQ(a->GetComponent(c, 0), b->GetComponent(c, 0)) << name;
+    }
+  }
+}
+
+TEST(MeshIO, ReadMeshByExtensionAndWriteOFF)
+{
+  TriangleMesh box = test::box(2);
+  auto poly = test::toPolyData(box);
+  std::string error;
+  for (const char* ext : { "vtp", "vtk", "off", "ply", "stl" })
+  {
+    const std::string path = test::tempFile(std::string("box.") + ext);
+    ASSERT_TRUE(vtkFeatureLinesIO::WritePolyData(poly, path, error)) << ext << ": " << error;
+    auto back = vtkFeatureLinesIO::ReadMesh(path, error);
+    ASSERT_TRUE(back) << ext << ": " << error;
+    EXPECT_EQ(back->GetNumberOfPolys(), poly->GetNumberOfPolys()) << ext;
+    if (std::string(ext) != "stl") // STL stores corners, not indexed vertices
+    {
+      ASSERT_EQ(back->GetNumberOfPoints(), poly->GetNumberOfPoints()) << ext;
+      double p[3];
+      back->GetPoint(7, p);
+      EXPECT_NEAR(p[0], box.points[7].x(), 1e-6) << ext;
+    }
+  }
+  EXPECT_FALSE(vtkFeatureLinesIO::ReadMesh(test::tempFile("box.xyz"), error));
+  EXPECT_FALSE(vtkFeatureLinesIO::WritePolyData(poly, test::tempFile("box.xyz"), error));
+  EXPECT_NE(error.find("unknown output format"), std::string::npos);
+}
