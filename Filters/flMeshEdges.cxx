@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flMeshEdges.h"
 
+#include "flParallel.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -229,22 +231,20 @@ std::vector<double> computeDihedralAngles(const MeshEdges& edges, const Triangle
 {
   constexpr double toDegrees = 180.0 / 3.14159265358979323846;
   std::vector<double> angles(edges.size());
-  for (std::size_t e = 0; e < edges.size(); ++e)
-  {
-    if (edges.types[e] != InteriorEdge)
+  parallelFor(0, edges.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t e = begin; e < end; ++e)
     {
-      angles[e] = 180.0;
-      continue;
+      if (edges.types[e] != InteriorEdge)
+      {
+        angles[e] = 180.0;
+        continue;
+      }
+      const Vec3 n0 = orientedNormal(edges, geometry, e, 0);
+      const Vec3 n1 = orientedNormal(edges, geometry, e, 1);
+      const bool degenerate = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0;
+      angles[e] = degenerate ? 0.0 : angleBetween(n0, n1) * toDegrees;
     }
-    const Vec3 n0 = orientedNormal(edges, geometry, e, 0);
-    const Vec3 n1 = orientedNormal(edges, geometry, e, 1);
-    if (n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0)
-    {
-      angles[e] = 0.0;
-      continue;
-    }
-    angles[e] = angleBetween(n0, n1) * toDegrees;
-  }
+  });
   return angles;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTriangleMesh.h"
 
+#include "flParallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,18 +39,20 @@ TriangleGeometry computeTriangleGeometry(const TriangleMesh& mesh)
   g.normals.resize(n);
   g.areas.resize(n);
   g.barycentres.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const Triangle& t = mesh.triangles[i];
-    const Vec3& a = mesh.points[t[0]];
-    const Vec3& b = mesh.points[t[1]];
-    const Vec3& c = mesh.points[t[2]];
-    const Vec3 cross = (b - a).cross(c - a);
-    const double norm = cross.norm();
-    g.areas[i] = 0.5 * norm;
-    g.normals[i] = norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
-    g.barycentres[i] = (a + b + c) / 3.0;
-  }
+  parallelFor(0, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      const Triangle& t = mesh.triangles[i];
+      const Vec3& a = mesh.points[t[0]];
+      const Vec3& b = mesh.points[t[1]];
+      const Vec3& c = mesh.points[t[2]];
+      const Vec3 cross = (b - a).cross(c - a);
+      const double norm = cross.norm();
+      g.areas[i] = 0.5 * norm;
+      g.normals[i] = norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
+      g.barycentres[i] = (a + b + c) / 3.0;
+    }
+  });
   return g;
 }
 

@@ -9,6 +9,7 @@ foreach (name IN LISTS python_tests)
       "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py"
       --plugin "$<TARGET_FILE:FeatureLines>"
       --data "${PROJECT_SOURCE_DIR}/Data"
-      --temp "${CMAKE_CURRENT_BINARY_DIR}")
+      --temp "${CMAKE_CURRENT_BINARY_DIR}"
+      --cli "$<TARGET_FILE:featurelines>")
   set_tests_properties(Python.${name} PROPERTIES TIMEOUT 300 LABELS python)
 endforeach ()

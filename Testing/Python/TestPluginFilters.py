@@ -1,0 +1,83 @@
+"""pvpython test: the plugin loads from the build tree and each foundation
+filter runs through paraview.simple on a mesh from Data/, with its output
+checked against numbers computed here from the output arrays."""
+import argparse
+import os
+import subprocess
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+from vtk.numpy_interface import dataset_adapter as dsa
+import numpy as np
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", required=True)
+parser.add_argument("--data", required=True)
+parser.add_argument("--temp", required=True)
+parser.add_argument("--cli", required=True)
+args = parser.parse_args()
+
+failures = []
+passes = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    (passes if condition else failures).append(message)
+
+
+LoadPlugin(args.plugin, remote=False, ns=globals())
+mesh_file = os.path.join(args.data, "bracket.off")
+truth_file = os.path.join(args.data, "bracket.edges")
+
+reader = OFFReader(FileName=[mesh_file])
+mesh = servermanager.Fetch(reader)
+check(mesh.GetNumberOfPolys() > 1000, "OFF Reader reads %d triangles" % mesh.GetNumberOfPolys())
+
+threshold = DihedralAngleThreshold(Input=reader, FeatureAngle=30.0)
+out = dsa.WrapDataObject(servermanager.Fetch(threshold))
+angle = out.CellData["DihedralAngle"]
+etype = out.CellData["EdgeType"]
+feature = out.CellData["FeatureEdge"]
+check(out.GetNumberOfPoints() == mesh.GetNumberOfPoints(), "threshold keeps the mesh's points")
+check(out.GetNumberOfCells() == 3 * mesh.GetNumberOfPolys() // 2,
+      "one line per edge of a closed mesh (%d lines)" % out.GetNumberOfCells())
+expected = (angle >= 30.0) | (etype != 0)
+check(np.array_equal(feature.astype(bool), expected), "FeatureEdge == (DihedralAngle >= 30)")
+check(np.array_equal(out.CellData["FeatureScore"], angle), "FeatureScore is the dihedral angle")
+n_threshold = int(feature.sum())
+
+hysteresis = DihedralHysteresis(Input=reader, HighAngle=40.0, LowAngle=20.0)
+hys = dsa.WrapDataObject(servermanager.Fetch(hysteresis))
+hf = hys.CellData["FeatureEdge"].astype(bool)
+check(np.all(hf[(angle >= 40.0)]), "hysteresis keeps every seed")
+check(not np.any(hf[(angle < 20.0) & (etype == 0)]), "hysteresis never takes an edge below low")
+check(int(hf.sum()) >= int(((angle >= 40.0) | (etype != 0)).sum()), "hysteresis >= its seeds")
+
+noise = MeshNoise(Input=reader, Sigma=0.5, Seed=3, Normalize=1)
+noisy = dsa.WrapDataObject(servermanager.Fetch(noise))
+pts = noisy.Points
+size = pts.max(axis=0) - pts.min(axis=0)
+check(abs(size.max() - 1.0) < 0.05, "normalised noisy mesh has a largest side near 1 (%.3f)" % size.max())
+check(noisy.GetNumberOfCells() == mesh.GetNumberOfCells(), "noise keeps the cells")
+on_noisy = dsa.WrapDataObject(servermanager.Fetch(DihedralAngleThreshold(Input=noise)))
+check(int(on_noisy.CellData["FeatureEdge"].sum()) > n_threshold,
+      "noise adds false positives to the threshold (%d > %d)"
+      % (int(on_noisy.CellData["FeatureEdge"].sum()), n_threshold))
+
+truth = EdgeGroundTruth(Input=reader, FileName=truth_file)
+gt = dsa.WrapDataObject(servermanager.Fetch(truth)).CellData["GroundTruth"]
+listed = sum(1 for line in open(truth_file) if line.split("#")[0].strip())
+check(int(gt.sum()) == listed, "GroundTruth marks the %d edges of the file" % listed)
+
+# A .vtp written by the CLI loads in this ParaView (inline binary data).
+vtp = os.path.join(args.temp, "bracket-cli.vtp")
+subprocess.run([args.cli, "detect", mesh_file, "-o", vtp, "--all-edges", "--method", "threshold"],
+               check=True, capture_output=True)
+back = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[vtp])))
+check(back.GetNumberOfCells() == out.GetNumberOfCells(), "CLI .vtp reads back in ParaView")
+check(np.array_equal(back.CellData["FeatureEdge"], feature), "CLI and filter agree edge for edge")
+
+print("%d passed, %d failed" % (len(passes), len(failures)))
+sys.exit(1 if failures else 0)

@@ -1,0 +1,9 @@
+# Benchmarks print figures; they are built with the project (so they cannot
+# rot) but are not tests: run them by hand, see docs/benchmarks.md.
+add_executable(BenchmarkEdges BenchmarkEdges.cxx ../Cxx/flTestMeshes.cxx)
+target_include_directories(BenchmarkEdges PRIVATE ../Cxx)
+target_link_libraries(BenchmarkEdges PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(BenchmarkEdges PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
