@@ -6,4 +6,7 @@ target_link_libraries(featurelines PRIVATE
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel)
+# The module library is installed next to the plugin (see docs/building.md).
+set_target_properties(featurelines PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
 install(TARGETS featurelines RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -31,6 +31,9 @@ LoadPlugin(args.plugin, remote=False, ns=globals())
 mesh_file = os.path.join(args.data, "bracket.off")
 truth_file = os.path.join(args.data, "bracket.edges")
 
+opened = OpenDataFile(mesh_file)
+check(opened is not None and opened.GetXMLName() == "OFFReader",
+      "ParaView's file dialog opens .off with the OFF Reader")
 reader = OFFReader(FileName=[mesh_file])
 mesh = servermanager.Fetch(reader)
 check(mesh.GetNumberOfPolys() > 1000, "OFF Reader reads %d triangles" % mesh.GetNumberOfPolys())
