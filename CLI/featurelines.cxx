@@ -2,20 +2,23 @@
 // featurelines: the command-line tool (see docs/cli.md).
 #include "flCommandLine.h"
 
-#include "flGroundTruth.h"
 #include "flParallel.h"
-#include "flROC.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
+#include "vtkEdgeClassificationROC.h"
+#include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkMeshNoise.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 
 #include <cstdio>
 #include <fstream>
@@ -122,12 +125,7 @@ int detect(const std::vector<std::string>& argv)
   return 0;
 }
 
-std::vector<std::uint8_t> toBytes(const std::vector<double>& values)
-{
-  return std::vector<std::uint8_t>(values.begin(), values.end());
-}
-
-void writeCurve(const fl::RocCurve& curve, const std::string& path)
+void writeCurve(vtkTable* curve, const std::string& path)
 {
   std::ofstream out(path);
   if (!out)
@@ -136,9 +134,11 @@ void writeCurve(const fl::RocCurve& curve, const std::string& path)
   }
   out.precision(10);
   out << "fpr,tpr,threshold\n";
-  for (std::size_t i = 0; i < curve.fpr.size(); ++i)
+  for (vtkIdType i = 0; i < curve->GetNumberOfRows(); ++i)
   {
-    out << curve.fpr[i] << ',' << curve.tpr[i] << ',' << curve.threshold[i] << '\n';
+    out << curve->GetValueByName(i, "FPR").ToDouble() << ','
+        << curve->GetValueByName(i, "TPR").ToDouble() << ','
+        << curve->GetValueByName(i, "Threshold").ToDouble() << '\n';
   }
 }
 
@@ -169,42 +169,33 @@ int evaluate(const std::vector<std::string>& argv)
   }
   setThreads(args);
   vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
-
-  std::vector<double> scores, predicted, types;
-  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureScore", scores);
-  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", predicted);
-  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "EdgeType", types);
-  std::vector<std::array<std::int32_t, 2>> segments;
-  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n = 0;
-    const vtkIdType* ids = nullptr;
-    edges->GetCellPoints(c, n, ids);
-    segments.push_back({ static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[1]) });
-  }
-  const fl::MeshEdges meshEdges = fl::buildEdgesFromSegments(
-    static_cast<std::size_t>(edges->GetNumberOfPoints()), segments, toBytes(types));
-  std::vector<std::uint8_t> truth;
-  std::string error;
-  if (!fl::readGroundTruth(truthFile, meshEdges, truth, error))
-  {
-    throw UsageError(error);
-  }
-  const fl::RocCurve curve = fl::computeRoc(scores, truth);
-  const fl::BinaryScores s = fl::scoreLabels(toBytes(predicted), truth);
+  vtkNew<vtkEdgeGroundTruth> truth;
+  truth->SetInputData(edges);
+  truth->SetFileName(truthFile.c_str());
+  runAlgorithm(truth, "ground truth");
+  vtkNew<vtkEdgeClassificationROC> roc;
+  roc->SetInputConnection(truth->GetOutputPort());
+  roc->SetMaxFPR(maxFpr);
+  runAlgorithm(roc, "ROC");
+  vtkTable* table = roc->GetOutput();
+  auto value = [&](const char* name)
+  { return table->GetFieldData()->GetArray(name)->GetComponent(0, 0); };
   std::printf("mesh            %s\n", in.c_str());
   std::printf("method          %s\n", args.text("--method", defaultMethod()).c_str());
-  std::printf("edges           %zu\n", truth.size());
-  std::printf("feature edges   %zu (truth), %zu (detected)\n", curve.positives,
-    s.truePositives + s.falsePositives);
-  std::printf("AUC             %.6f\n", fl::rocArea(curve, 1.0));
-  std::printf("AUC[0,%g]       %.6f\n", maxFpr, fl::rocArea(curve, maxFpr));
-  std::printf("precision       %.6f\n", s.precision);
-  std::printf("recall          %.6f\n", s.recall);
-  std::printf("F1              %.6f\n", s.f1);
+  std::printf("edges           %lld\n", static_cast<long long>(edges->GetNumberOfCells()));
+  std::printf("feature edges   %.0f (truth)\n", value("Positives"));
+  std::printf("AUC             %.6f\n", value("AUC"));
+  char partialLabel[64];
+  std::snprintf(partialLabel, sizeof partialLabel, "AUC[0,%g]", maxFpr);
+  std::printf("%-16s%.6f\n", partialLabel, value("PartialAUC"));
+  std::printf("precision       %.6f\n", value("Precision"));
+  std::printf("recall          %.6f\n", value("Recall"));
+  std::printf("F1              %.6f\n", value("F1"));
+  std::printf(
+    "best F1         %.6f (FeatureScore >= %g)\n", value("BestF1"), value("BestF1Threshold"));
   if (args.has("--curve"))
   {
-    writeCurve(curve, args.text("--curve", ""));
+    writeCurve(table, args.text("--curve", ""));
   }
   return 0;
 }

@@ -1,20 +1,33 @@
 # Plain algorithm classes (namespace fl, no VTK types in their interfaces).
 set(algorithm_sources
+  flBoxTree.cxx
+  flCurvature.cxx
+  flGraphCut.cxx
   flGroundTruth.cxx
   flMeshEdges.cxx
   flMeshIO.cxx
   flNoise.cxx
   flParallel.cxx
   flROC.cxx
+  flSvmModel.cxx
+  flSvmTraining.cxx
+  flTangentPlaneAngle.cxx
   flThreshold.cxx
   flTriangleMesh.cxx)
 set(algorithm_headers
+  flBatchedFor.h
+  flBoxTree.h
+  flCurvature.h
+  flGraphCut.h
   flGroundTruth.h
   flMeshEdges.h
   flMeshIO.h
   flNoise.h
   flParallel.h
   flROC.h
+  flSvmModel.h
+  flSvmTraining.h
+  flTangentPlaneAngle.h
   flThreshold.h
   flTriangleMesh.h)
 
@@ -22,11 +35,16 @@ set(algorithm_headers
 set(classes
   vtkDihedralAngleThreshold
   vtkDihedralHysteresis
+  vtkEdgeClassificationROC
   vtkEdgeGroundTruth
   vtkEdgeLinesAlgorithm
   vtkFeatureLinesIO
+  vtkGraphCutEdgeLabeler
   vtkMeshNoise
-  vtkOFFReader)
+  vtkOFFReader
+  vtkSVMEdgeClassifier
+  vtkSVMTrainer
+  vtkTangentPlaneAngle)
 
 vtk_module_add_module(FeatureLines::Filters
   CLASSES ${classes}
@@ -36,3 +54,10 @@ vtk_module_link(FeatureLines::Filters
   PUBLIC Eigen3::Eigen
   PRIVATE FeatureLines::libsvm Boost::boost)
 vtk_module_definitions(FeatureLines::Filters PRIVATE EIGEN_MPL2_ONLY)
+
+# The SVM model (docs/svm.md): the default model is looked up in the source
+# tree's Data/ from the build tree, and installed to DATADIR/featurelines.
+set_source_files_properties(flSvmModel.cxx PROPERTIES
+  COMPILE_DEFINITIONS "FEATURELINES_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+install(FILES "${PROJECT_SOURCE_DIR}/Data/featurelines-default.model"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/featurelines" OPTIONAL)

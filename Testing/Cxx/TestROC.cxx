@@ -1,5 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flROC.h"
+#include "flTestMeshes.h"
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkEdgeClassificationROC.h"
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 
 #include <gtest/gtest.h>
 
@@ -64,4 +75,50 @@ TEST(ROC, OperatingPointsAreMadeMonotone)
   EXPECT_DOUBLE_EQ(c.tpr[2], 0.8);
   const double area = 0.5 * 0.1 * 0.8 + 0.1 * 0.8 + 0.3 * 0.85 + 0.5 * 0.95;
   EXPECT_NEAR(rocArea(c), area, 1e-12);
+}
+
+TEST(ROC, FilterOnEdgeLines)
+{
+  vtkNew<vtkDihedralAngleThreshold> threshold;
+  threshold->SetInputData(test::toPolyData(test::box(3)));
+  threshold->SetFeatureAngle(100.0); // finds nothing but the truth is the cube's edges
+  threshold->Update();
+  vtkNew<vtkPolyData> edges;
+  edges->ShallowCopy(threshold->GetOutput());
+  std::vector<double> angles;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "DihedralAngle", angles));
+  std::vector<std::uint8_t> truth;
+  for (double a : angles)
+  {
+    truth.push_back(a > 45.0);
+  }
+  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "GroundTruth", truth);
+
+  vtkNew<vtkEdgeClassificationROC> roc;
+  roc->SetInputData(edges);
+  roc->Update();
+  vtkTable* table = roc->GetOutput();
+  auto value = [&](const char* name)
+  { return table->GetFieldData()->GetArray(name)->GetComponent(0, 0); };
+  EXPECT_DOUBLE_EQ(value("AUC"), 1.0);
+  EXPECT_DOUBLE_EQ(value("PartialAUC"), 1.0);
+  EXPECT_DOUBLE_EQ(value("BestF1"), 1.0);
+  EXPECT_EQ(value("Positives"), 36.0);
+  EXPECT_DOUBLE_EQ(value("Recall"), 0.0); // FeatureEdge at 100 degrees found none
+  EXPECT_EQ(table->GetNumberOfRows(), 3); // (0,0), the 90-degree edges, the flat ones
+  EXPECT_EQ(table->GetValueByName(1, "TPR").ToDouble(), 1.0);
+
+  // Scoring by the inverted score ranks every feature last.
+  std::vector<double> inverted;
+  for (double a : angles)
+  {
+    inverted.push_back(-a);
+  }
+  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "Inverted", inverted);
+  roc->SetScoreArrayName("Inverted");
+  roc->Update();
+  EXPECT_DOUBLE_EQ(value("AUC"), 0.0);
+
+  roc->SetScoreArrayName("NoSuchArray");
+  EXPECT_NE(test::updateAndCaptureError(roc).find("NoSuchArray"), std::string::npos);
 }

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkEdgeClassificationROC.h"
+
+#include "flROC.h"
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+
+vtkStandardNewMacro(vtkEdgeClassificationROC);
+
+vtkEdgeClassificationROC::vtkEdgeClassificationROC()
+{
+  this->SetScoreArrayName("FeatureScore");
+}
+
+vtkEdgeClassificationROC::~vtkEdgeClassificationROC()
+{
+  this->SetScoreArrayName(nullptr);
+}
+
+void vtkEdgeClassificationROC::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ScoreArrayName: " << (this->ScoreArrayName ? this->ScoreArrayName : "(none)")
+     << "\n";
+  os << indent << "MaxFPR: " << this->MaxFPR << "\n";
+}
+
+int vtkEdgeClassificationROC::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+namespace
+{
+void addColumn(vtkTable* table, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> column;
+  column->SetName(name);
+  column->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), column->GetPointer(0));
+  table->AddColumn(column);
+}
+
+void addValue(vtkTable* table, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  table->GetFieldData()->AddArray(array);
+}
+} // namespace
+
+int vtkEdgeClassificationROC::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  const char* scoreName = this->ScoreArrayName ? this->ScoreArrayName : "";
+  std::vector<double> scores, truth, predicted;
+  if (input == nullptr || input->GetNumberOfLines() == 0)
+  {
+    vtkErrorMacro(<< "the input has no edge lines");
+    return 0;
+  }
+  if (!vtkEdgeLinesAlgorithm::GetEdgeArray(input, scoreName, scores))
+  {
+    vtkErrorMacro(<< "the input has no one-component cell array '" << scoreName << "'");
+    return 0;
+  }
+  if (!vtkEdgeLinesAlgorithm::GetEdgeArray(input, "GroundTruth", truth))
+  {
+    vtkErrorMacro(<< "the input has no 'GroundTruth' cell array (use Edge Ground Truth first)");
+    return 0;
+  }
+  const std::vector<std::uint8_t> labels(truth.begin(), truth.end());
+  const fl::RocCurve curve = fl::computeRoc(scores, labels);
+  addColumn(output, "FPR", curve.fpr);
+  addColumn(output, "TPR", curve.tpr);
+  addColumn(output, "Threshold", curve.threshold);
+  addValue(output, "AUC", fl::rocArea(curve, 1.0));
+  addValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
+  addValue(output, "MaxFPR", this->MaxFPR);
+  const fl::BestF1 best = fl::bestF1(scores, labels);
+  addValue(output, "BestF1", best.f1);
+  addValue(output, "BestF1Threshold", best.threshold);
+  addValue(output, "Positives", static_cast<double>(curve.positives));
+  addValue(output, "Negatives", static_cast<double>(curve.negatives));
+  if (vtkEdgeLinesAlgorithm::GetEdgeArray(input, "FeatureEdge", predicted))
+  {
+    const fl::BinaryScores s =
+      fl::scoreLabels(std::vector<std::uint8_t>(predicted.begin(), predicted.end()), labels);
+    addValue(output, "Precision", s.precision);
+    addValue(output, "Recall", s.recall);
+    addValue(output, "F1", s.f1);
+  }
+  return 1;
+}
