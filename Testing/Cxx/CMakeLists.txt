@@ -6,11 +6,13 @@ set(test_sources
   TestNoise.cxx
   TestROC.cxx
   TestMeshEdges.cxx
+  TestSvm.cxx
   TestThreshold.cxx
   flTestMeshes.cxx)
 add_executable(FeatureLinesTests ${test_sources})
 target_link_libraries(FeatureLinesTests PRIVATE
   FeatureLines::Filters
+  FeatureLines::libsvm
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

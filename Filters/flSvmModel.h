@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The SVM edge classifier: a two-class RBF C-SVC trained by libsvm, the
+// [-1, 1] scaling of its features, the feature list it was trained on and
+// how it was trained, in one text file (format in docs/svm.md).
+#ifndef flSvmModel_h
+#define flSvmModel_h
+
+#include "FeatureLinesFiltersModule.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace fl
+{
+
+/// Per-feature linear map to [-1, 1] with the minimum and maximum seen in
+/// training, as libsvm's svm-scale: x' = -1 + 2 (x - min) / (max - min), and
+/// 0 for a feature that was constant in training. Values outside the
+/// training range are extrapolated linearly (svm-scale does not clip).
+struct FEATURELINESFILTERS_EXPORT FeatureScaling
+{
+  std::vector<double> minimum;
+  std::vector<double> maximum;
+
+  std::size_t size() const { return minimum.size(); }
+
+  /// Range of every column of samples (row-major, featureCount columns).
+  static FeatureScaling fromSamples(const std::vector<double>& samples, std::size_t featureCount);
+
+  /// Scaled value of feature i.
+  double apply(std::size_t i, double value) const
+  {
+    const double range = maximum[i] - minimum[i];
+    return range > 0.0 ? -1.0 + 2.0 * (value - minimum[i]) / range : 0.0;
+  }
+};
+
+/// How a model is trained (flSvmTraining.h); recorded in the model file.
+struct FEATURELINESFILTERS_EXPORT SvmTrainingParameters
+{
+  /// Class weight of feature edges; normal edges weigh 1 (the paper: 9).
+  double featureWeight = 9.0;
+  /// Cross-validation folds of the grid search.
+  int folds = 5;
+  /// Folds made of whole meshes (their group) instead of stratified random
+  /// samples: measures generalisation to unseen parts, not memorisation.
+  bool groupFolds = false;
+  /// At most this many samples per mesh, class ratio kept (the paper: 5000).
+  std::size_t samplesPerMesh = 5000;
+  /// Stratified subsample of the training set used by the grid search (0 = all).
+  std::size_t searchSamples = 8000;
+  /// Stratified subsample on which the final model is trained (0 = all).
+  std::size_t trainingSamples = 20000;
+  /// When the final model has more support vectors than this, it is
+  /// retrained on fewer samples (0 = no limit); bounds prediction time.
+  std::size_t maxSupportVectors = 3000;
+  /// Seed of every random choice (subsampling, folds).
+  std::uint32_t seed = 1;
+  /// Grid of log2 C and log2 gamma: {min, max, step}.
+  std::array<double, 3> log2C = { -1.0, 11.0, 2.0 };
+  std::array<double, 3> log2Gamma = { -11.0, 1.0, 2.0 };
+  /// Among grid points whose AUC is within this of the best, the one with
+  /// the fewest support vectors wins (a smaller model predicts faster).
+  double aucTolerance = 0.002;
+  /// Worker threads of the grid search (0 = fl::parallelThreads()).
+  int threads = 0;
+  /// libsvm kernel cache per training run, MB (not recorded in the model).
+  double cacheMegabytes = 200.0;
+};
+
+/// What training saw and chose; recorded in the model file.
+struct FEATURELINESFILTERS_EXPORT SvmTrainingSummary
+{
+  double C = 0.0;
+  double gamma = 0.0;
+  double crossValidatedAuc = 0.0; ///< pooled CV decision values of the chosen (C, gamma)
+  std::size_t meshes = 0;
+  std::size_t samples = 0;         ///< training set, after per-mesh caps and duplicates
+  std::size_t positiveSamples = 0; ///< feature edges among them
+  std::size_t searchSamples = 0;   ///< grid search subsample
+  std::size_t finalSamples = 0;    ///< samples the final model was trained on
+};
+
+/// A two-class libsvm RBF decision function, in scaled feature space:
+/// f(x) = sum_i coefficients[i] exp(-gamma |x - sv_i|^2) - rho, f > 0 meaning
+/// labels[0] (libsvm's convention: the first label is the first class met in
+/// the training data).
+struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
+{
+  double gamma = 0.0;
+  double rho = 0.0;
+  std::array<int, 2> labels = { 0, 0 };
+  std::array<std::size_t, 2> classSupportVectors = { 0, 0 };
+  std::vector<double> coefficients;   ///< one per support vector, libsvm's order
+  std::vector<double> supportVectors; ///< row-major, support vectors x features
+
+  std::size_t size() const { return coefficients.size(); }
+
+  /// f of every row of scaledRows (row-major, rows x features, already
+  /// scaled), libsvm's sign, on the calling thread. Rows are taken in
+  /// blocks of 64 from the first one, each block computed the same way
+  /// wherever it lies, so a caller that splits its rows at multiples of 64
+  /// gets the same numbers however it splits them.
+  void evaluate(const double* scaledRows, std::size_t rows, double* out) const;
+};
+
+class FEATURELINESFILTERS_EXPORT SvmModel
+{
+public:
+  /// libsvm label of the feature class; normal edges are -1.
+  static constexpr int FeatureLabel = 1;
+  static constexpr int NormalLabel = -1;
+
+  SvmModel() = default;
+  /// Assembles a model; check isValid() (or validate) afterwards.
+  SvmModel(std::vector<std::string> featureNames, int featureVersion, FeatureScaling scaling,
+    SvmDecisionFunction function, SvmTrainingParameters parameters, SvmTrainingSummary summary);
+
+  /// False with a message when the parts do not fit together (sizes, labels,
+  /// non-finite numbers, names).
+  bool validate(std::string& error) const;
+  bool isValid() const;
+
+  const std::vector<std::string>& featureNames() const { return FeatureNames; }
+  int featureVersion() const { return FeatureVersion; }
+  std::size_t featureCount() const { return FeatureNames.size(); }
+  const FeatureScaling& scaling() const { return Scaling; }
+  const SvmDecisionFunction& function() const { return Function; }
+  const SvmTrainingParameters& parameters() const { return Parameters; }
+  const SvmTrainingSummary& summary() const { return Summary; }
+  std::size_t supportVectorCount() const { return Function.size(); }
+
+  /// False with a message naming the first difference when features with
+  /// these names and this version are not the ones the model was trained on.
+  bool checkFeatures(const std::vector<std::string>& names, int version, std::string& error) const;
+
+  /// d(e) of one raw (unscaled) feature vector: signed distance-like value,
+  /// positive = feature edge, whatever libsvm's label order. Non-finite
+  /// features count as the middle of their training range (scaled 0).
+  double decision(const double* features) const;
+
+  /// d(e) of every row of features (row-major, rows x featureCount()), in
+  /// parallel with fl::parallelFor; the same numbers for any thread count.
+  /// nonFinite (optional) gets the number of non-finite feature values.
+  std::vector<double> decisions(
+    const std::vector<double>& features, std::size_t* nonFinite = nullptr) const;
+
+  /// The same, on the calling thread only (for callers that are already
+  /// parallel, like the grid search).
+  void decisionsSequential(
+    const double* features, std::size_t rows, double* out, std::size_t* nonFinite = nullptr) const;
+
+  /// Writes / reads the model file (docs/svm.md). Errors name the file and
+  /// the line.
+  bool save(const std::string& path, std::string& error) const;
+  static bool load(const std::string& path, SvmModel& model, std::string& error);
+  void write(std::ostream& out) const;
+  static bool read(
+    std::istream& in, const std::string& sourceName, SvmModel& model, std::string& error);
+
+private:
+  std::vector<std::string> FeatureNames;
+  int FeatureVersion = 0;
+  FeatureScaling Scaling;
+  SvmDecisionFunction Function;
+  SvmTrainingParameters Parameters;
+  SvmTrainingSummary Summary;
+  // +1 when labels[0] is the feature label, else -1.
+  double Sign = 1.0;
+
+  void prepare();
+};
+
+/// File name of the shipped default model.
+FEATURELINESFILTERS_EXPORT const char* defaultSvmModelFileName();
+
+/// The places searched for the default model, in order: $FEATURELINES_MODEL
+/// when set (and then only it), the install location relative to the
+/// FeatureLinesFilters library (LIBDIR/../share/featurelines/), the source
+/// tree's Data/ (a path compiled in, for the build tree).
+FEATURELINESFILTERS_EXPORT std::vector<std::string> defaultSvmModelCandidates();
+
+/// The first existing candidate, or false with a message listing where it
+/// looked.
+FEATURELINESFILTERS_EXPORT bool findDefaultSvmModel(std::string& path, std::string& error);
+
+} // namespace fl
+
+#endif

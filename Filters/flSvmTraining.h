@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Training of the SVM edge classifier as in the paper (section 4, NOTES
+// "4. Learning"): samples drawn per mesh, RBF C-SVC by libsvm, (C, gamma) by
+// grid search with k-fold cross-validation maximising the ROC AUC of the
+// decision values. Procedure and defaults in docs/svm.md.
+#ifndef flSvmTraining_h
+#define flSvmTraining_h
+
+#include "flSvmModel.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fl
+{
+
+/// The training samples, mesh after mesh.
+struct FEATURELINESFILTERS_EXPORT SvmSampleSet
+{
+  std::size_t featureCount = 0;
+  std::vector<double> features;     ///< row-major, samples x featureCount
+  std::vector<std::uint8_t> labels; ///< 1 = feature edge, 0 = normal edge
+  std::vector<std::int32_t> groups; ///< group of each sample's mesh (group folds)
+  std::size_t meshes = 0;
+  std::size_t edgesSeen = 0;         ///< edges offered by all meshes
+  std::size_t nonFiniteRemoved = 0;  ///< edges with a NaN or infinite feature
+  std::size_t duplicatesRemoved = 0; ///< same features and label in one mesh
+  std::size_t subsampledAway = 0;    ///< beyond samplesPerMesh
+
+  std::size_t size() const { return labels.size(); }
+  std::size_t positives() const;
+};
+
+/// Adds the edges of one mesh (features row-major, edges x featureCount;
+/// labels 0/1): drops edges with a non-finite feature, removes duplicates
+/// (same features and label), and keeps at most params.samplesPerMesh of them
+/// chosen at random with the class ratio kept (seeded by params.seed and the
+/// mesh's position in the set). False with a message on inconsistent sizes.
+FEATURELINESFILTERS_EXPORT bool addMeshSamples(SvmSampleSet& set,
+  const std::vector<double>& features, const std::vector<std::uint8_t>& labels, std::int32_t group,
+  const SvmTrainingParameters& params, std::string& error);
+
+/// One point of the grid search.
+struct FEATURELINESFILTERS_EXPORT SvmGridPoint
+{
+  double log2C = 0.0;
+  double log2Gamma = 0.0;
+  double auc = 0.0;            ///< ROC AUC of the pooled cross-validation decision values
+  double supportVectors = 0.0; ///< mean over the folds
+  double seconds = 0.0;        ///< training and prediction time summed over the folds
+};
+
+struct FEATURELINESFILTERS_EXPORT SvmTrainingResult
+{
+  SvmModel model;
+  std::vector<SvmGridPoint> grid;      ///< log2 C major, log2 gamma minor
+  std::size_t chosen = 0;              ///< index in grid of the model's (C, gamma)
+  std::size_t crossMeshDuplicates = 0; ///< duplicates found between meshes (removed)
+  int finalAttempts = 0;               ///< final trainings (more than 1 when the SV cap bit)
+  double searchSeconds = 0.0;          ///< wall time of the grid search
+  double finalSeconds = 0.0;           ///< wall time of the final training(s)
+};
+
+/// fraction in [0, 1] and what is being done; always called on the thread
+/// that called trainSvm.
+using SvmProgress = std::function<void(double fraction, const std::string& stage)>;
+
+/// The values of one grid axis {min, max, step}: min, min + step, ... <= max.
+FEATURELINESFILTERS_EXPORT std::vector<double> gridValues(const std::array<double, 3>& axis);
+
+/// Trains the classifier on set, whose columns are the features named
+/// featureNames (version featureVersion):
+/// 1. duplicates between meshes removed; scaling = per-feature min/max;
+/// 2. grid search over params.log2C x params.log2Gamma on a stratified
+///    subsample of params.searchSamples: params.folds-fold cross-validation
+///    (stratified random folds, or whole groups with params.groupFolds),
+///    AUC of the pooled held-out decision values; folds and grid points run
+///    on params.threads worker threads;
+/// 3. the chosen point: the fewest support vectors among those within
+///    params.aucTolerance of the best AUC;
+/// 4. the final model trained with it on a stratified subsample of
+///    params.trainingSamples, retrained on fewer samples while it has more
+///    than params.maxSupportVectors support vectors (at most 4 times).
+/// Deterministic for a given set and parameters. False with a message when
+/// the set cannot be trained on (one class only, fewer samples than folds...).
+FEATURELINESFILTERS_EXPORT bool trainSvm(const SvmSampleSet& set,
+  const std::vector<std::string>& featureNames, int featureVersion,
+  const SvmTrainingParameters& params, SvmTrainingResult& result, std::string& error,
+  const SvmProgress& progress = SvmProgress());
+
+} // namespace fl
+
+#endif
