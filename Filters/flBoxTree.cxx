@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flBoxTree.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace fl
+{
+
+void BoxTree::build(const std::vector<Vec3>& points, const std::vector<Box3>& boxes, int leafSize)
+{
+  Nodes.clear();
+  BottomUp.clear();
+  const auto n = static_cast<std::int32_t>(points.size());
+  Order.resize(points.size());
+  for (std::int32_t i = 0; i < n; ++i)
+  {
+    Order[i] = i;
+  }
+  if (n == 0)
+  {
+    return;
+  }
+  leafSize = std::max(leafSize, 1);
+  Nodes.reserve(2 * static_cast<std::size_t>(n / leafSize + 1));
+
+  // Iterative build with an explicit work list; children are appended, so
+  // every child id is larger than its parent's and the reverse of the node
+  // array is a valid bottom-up order.
+  Nodes.push_back(Node{ Box3(), 0, n, -1, -1 });
+  for (std::size_t k = 0; k < Nodes.size(); ++k)
+  {
+    const std::int32_t begin = Nodes[k].begin, end = Nodes[k].end;
+    Box3 box;
+    Box3 spread; // of the splitting points
+    for (std::int32_t i = begin; i < end; ++i)
+    {
+      box.extend(boxes[Order[i]]);
+      spread.extend(points[Order[i]]);
+    }
+    Nodes[k].box = box;
+    if (end - begin <= leafSize)
+    {
+      continue;
+    }
+    int axis = 0;
+    (spread.max - spread.min).maxCoeff(&axis);
+    const std::int32_t middle = begin + (end - begin) / 2;
+    // Ties broken by item id: the split is a function of the input only.
+    std::nth_element(Order.begin() + begin, Order.begin() + middle, Order.begin() + end,
+      [&](std::int32_t a, std::int32_t b)
+      {
+        const double pa = points[a][axis], pb = points[b][axis];
+        return pa != pb ? pa < pb : a < b;
+      });
+    const auto left = static_cast<std::int32_t>(Nodes.size());
+    Nodes[k].left = left;
+    Nodes[k].right = left + 1;
+    Nodes.push_back(Node{ Box3(), begin, middle, -1, -1 });
+    Nodes.push_back(Node{ Box3(), middle, end, -1, -1 });
+  }
+  BottomUp.resize(Nodes.size());
+  for (std::size_t k = 0; k < Nodes.size(); ++k)
+  {
+    BottomUp[k] = static_cast<std::int32_t>(Nodes.size() - 1 - k);
+  }
+}
+
+} // namespace fl

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Static kd-tree over items with a bounding box (points or segments), used by
+// the ball queries of the curvature tensor and of the saliency measure.
+#ifndef flBoxTree_h
+#define flBoxTree_h
+
+#include "flTriangleMesh.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace fl
+{
+
+/// Axis-aligned box.
+struct FEATURELINESFILTERS_EXPORT Box3
+{
+  // Empty box: extending it by anything gives that thing's box.
+  Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+
+  void extend(const Vec3& p)
+  {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  void extend(const Box3& b)
+  {
+    min = min.cwiseMin(b.min);
+    max = max.cwiseMax(b.max);
+  }
+  /// Squared distance from p to the nearest point of the box.
+  double squaredDistance(const Vec3& p) const
+  {
+    const Vec3 d = (min - p).cwiseMax(p - max).cwiseMax(0.0);
+    return d.squaredNorm();
+  }
+  /// Squared distance from p to the farthest point of the box.
+  double squaredFarthest(const Vec3& p) const
+  {
+    return (p - min).cwiseAbs().cwiseMax((max - p).cwiseAbs()).squaredNorm();
+  }
+  double squaredDiagonal() const { return (max - min).squaredNorm(); }
+};
+
+/// Balanced kd-tree built once over n items, each with a splitting point and
+/// a bounding box. Node k covers items order()[begin, end); its box bounds
+/// the boxes of those items. Leaves hold at most leafSize items. Node 0 is
+/// the root.
+///
+/// Building depends only on the input (median splits with a deterministic
+/// tie order), so every query gives the same result whatever the thread
+/// count. Aggregates over nodes are kept by the users in arrays indexed by
+/// node, filled bottom-up with forEachNodeBottomUp.
+class FEATURELINESFILTERS_EXPORT BoxTree
+{
+public:
+  struct Node
+  {
+    Box3 box;
+    std::int32_t begin = 0;
+    std::int32_t end = 0;
+    std::int32_t left = -1; ///< first child, -1 for a leaf
+    std::int32_t right = -1;
+    bool isLeaf() const { return left < 0; }
+  };
+
+  /// Deepest possible tree for 2^31 items with leaves of one item, plus slack:
+  /// the size of the fixed traversal stacks.
+  static constexpr int MaximumDepth = 64;
+  /// Size of a fixed depth-first traversal stack (two children per level).
+  static constexpr int StackSize = 2 * MaximumDepth + 2;
+
+  void build(const std::vector<Vec3>& points, const std::vector<Box3>& boxes, int leafSize = 8);
+
+  const std::vector<Node>& nodes() const { return Nodes; }
+  /// Item ids in leaf order.
+  const std::vector<std::int32_t>& order() const { return Order; }
+  bool empty() const { return Nodes.empty(); }
+
+  /// Node ids such that every child comes before its parent.
+  const std::vector<std::int32_t>& bottomUpOrder() const { return BottomUp; }
+
+private:
+  std::vector<Node> Nodes;
+  std::vector<std::int32_t> Order;
+  std::vector<std::int32_t> BottomUp;
+};
+
+} // namespace fl
+
+#endif
