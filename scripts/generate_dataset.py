@@ -40,21 +40,31 @@ FEATURE_ANGLE_DEG = 5.0
 
 ALGORITHMS = {1: "MeshAdapt", 5: "Delaunay", 6: "Frontal-Delaunay"}
 
-# Mesher settings.  `target_edges` calibrates the mesh size (see
-# calibrated_mesh); `curvature` is Mesh.MeshSizeFromCurvature (elements per
-# 2 pi); the "cadlike" variant imitates a CAD tessellation export: no
-# curvature sizing, no size propagation from the boundary, a large maximal
-# size and a fixed number of points per circle, so that curved faces become
-# long thin strips and planar faces large fans.
+# Mesher settings (variants).  `target_edges` calibrates the mesh size h
+# (see calibrated_mesh); `curvature` is Mesh.MeshSizeFromCurvature (elements
+# per 2 pi radians).
+#  coarse, fine, medium: isotropic sizes, curvature-adapted.
+#  cadlike: imitates a CAD tessellation export: no curvature sizing, curves
+#    finely subdivided (size h on lines, >= 36 points per circle) but face
+#    interiors coarse (size 8 h, no size propagation from the boundary), with
+#    MeshAdapt: many fans of long thin triangles along the curves.
+#  stretched: anisotropic long thin triangles.  gmsh has no anisotropic 2D
+#    mesher for CAD surfaces, so the solid is compressed by 1/stretch along Z
+#    (occ.dilate), meshed isotropically, and the vertices are mapped back:
+#    triangles on faces parallel to Z are stretched `stretch` times along Z,
+#    so that cylinders with a vertical axis become strips of long thin
+#    triangles.  Exact normals map back with the inverse transpose.
 VARIANTS = {
     "coarse": dict(algorithm=6, target_edges=4000, curvature=12),
     "fine": dict(algorithm=5, target_edges=16000, curvature=20),
-    "cadlike": dict(algorithm=1, target_edges=2500, curvature=0,
-                    cadlike=True, circle_points=36, curve_points=8),
+    "cadlike": dict(algorithm=1, target_edges=3000, cadlike=True,
+                    interior_factor=8.0, circle_points=36, curve_points=8),
+    "stretched": dict(algorithm=6, target_edges=5000, curvature=12,
+                      stretch=5.0),
     # only used for the default mesh Data/bracket.off
     "medium": dict(algorithm=6, target_edges=11000, curvature=16),
 }
-DATASET_VARIANTS = ["coarse", "fine", "cadlike"]
+DATASET_VARIANTS = ["coarse", "fine", "cadlike", "stretched"]
 
 # Data/ (the files the README works with): (file name, part, variant)
 DEFAULT_DATA = [
@@ -91,34 +101,52 @@ def set_common_options():
 def mesher_options(variant, h):
     """gmsh options (name -> value) of `variant` at mesh size h."""
     v = VARIANTS[variant]
-    opts = {"Mesh.Algorithm": v["algorithm"], "Mesh.MeshSizeMax": h,
-            "Mesh.MeshSizeFromPoints": 0}
+    opts = {"Mesh.Algorithm": v["algorithm"],
+            "Mesh.MeshSizeExtendFromBoundary": 0}
     if v.get("cadlike"):
-        opts.update({"Mesh.MeshSizeMin": 0,
+        opts.update({"Mesh.MeshSizeMax": v["interior_factor"] * h,
+                     "Mesh.MeshSizeMin": 0,
+                     "Mesh.MeshSizeFromPoints": 1,  # point sizes = h
                      "Mesh.MeshSizeFromCurvature": 0,
-                     "Mesh.MeshSizeExtendFromBoundary": 0,
                      "Mesh.MinimumCirclePoints": v["circle_points"],
                      "Mesh.MinimumCurvePoints": v["curve_points"]})
     else:
-        opts.update({"Mesh.MeshSizeMin": h / 12.0,
+        opts.update({"Mesh.MeshSizeMax": h,
+                     "Mesh.MeshSizeMin": h / 12.0,
+                     "Mesh.MeshSizeFromPoints": 0,
                      "Mesh.MeshSizeFromCurvature": v["curvature"],
-                     "Mesh.MeshSizeExtendFromBoundary": 0,
                      "Mesh.MinimumCirclePoints": 7,
                      "Mesh.MinimumCurvePoints": 3})
     return opts
 
 
-def build_and_mesh(part, variant, h):
-    """Fresh gmsh model of `part`, meshed (2D) with `variant` at size h."""
+def build_model(part, variant):
+    """Fresh gmsh model of `part` (compressed along Z for a stretched
+    variant).  Returns (volume tag, z scale back to the real part, surface
+    volume of the real part)."""
     gmsh.clear()
     set_common_options()
     gmsh.model.add(part)
     vol = dataset_parts.build(part)
+    volume = gmsh.model.occ.getMass(3, vol)  # of the real part
+    zscale = float(VARIANTS[variant].get("stretch", 1.0))
+    if zscale != 1.0:
+        gmsh.model.occ.dilate([(3, vol)], 0, 0, 0, 1, 1, 1.0 / zscale)
+        gmsh.model.occ.synchronize()
+        vol = dataset_parts._volume()
+    return vol, zscale, volume
+
+
+def build_and_mesh(part, variant, h):
+    """Fresh gmsh model of `part`, meshed (2D) with `variant` at size h."""
+    vol, zscale, volume = build_model(part, variant)
     opts = mesher_options(variant, h)
     for k, val in opts.items():
         _set(k, val)
+    if VARIANTS[variant].get("cadlike"):
+        gmsh.model.mesh.setSize(gmsh.model.getEntities(0), h)
     gmsh.model.mesh.generate(2)
-    return vol, opts
+    return vol, opts, zscale, volume
 
 
 def count_mesh_edges():
@@ -138,28 +166,30 @@ def total_area():
                for _, s in gmsh.model.getEntities(2))
 
 
-def calibrated_mesh(part, variant, max_iter=4):
+def calibrated_mesh(part, variant, max_iter=5):
     """Mesh `part` so that its edge count is near the variant's target.
 
     The first size comes from the B-rep area (an equilateral mesh of size h
     has about 3.46 A / h^2 edges); it is then corrected a few times by
-    sqrt(edges / target).  Every trial rebuilds the model from scratch, so
-    the final mesh depends on its (recorded) size h only."""
-    target = VARIANTS[variant]["target_edges"]
-    gmsh.clear()
-    set_common_options()
-    gmsh.model.add(part)
-    dataset_parts.build(part)
+    (edges / target)^(1/p), p = 2 (1.5 for cadlike, whose edges mostly sit
+    on curves).  Every trial rebuilds the model from scratch, so the final
+    mesh depends on its (recorded) size h only."""
+    v = VARIANTS[variant]
+    target = v["target_edges"]
+    p = 1.5 if v.get("cadlike") else 2.0
+    build_model(part, variant)
     h = math.sqrt(3.46 * total_area() / target)
+    if v.get("cadlike"):
+        h /= 3.0
     h = float("%.4g" % h)
     for it in range(max_iter):
-        vol, opts = build_and_mesh(part, variant, h)
+        vol, opts, zscale, volume = build_and_mesh(part, variant, h)
         ne = count_mesh_edges()
         ratio = ne / float(target)
         if 0.8 <= ratio <= 1.25 or it == max_iter - 1:
             break
-        h = float("%.4g" % (h * math.sqrt(ratio)))
-    return vol, opts, h
+        h = float("%.4g" % (h * ratio ** (1.0 / p)))
+    return vol, opts, h, zscale, volume
 
 
 # --------------------------------------------------------------------------
@@ -286,8 +316,12 @@ def curve_params(c, lines, tag_xyz, tol):
     raise MeshError("cannot recover the parameters of curve %d" % c)
 
 
-def extract(vol):
+def extract(vol, zscale=1.0, vol_cad=None):
     """Mesh of the model as (V, F, tri_surf) plus ground truth.
+
+    zscale: the model was compressed by 1/zscale along Z (stretched
+    variant); vertices are scaled back by zscale and the exact normals by
+    1/zscale (inverse transpose), before any angle is measured.
 
     Returns a dict with V (nv x 3), F (nf x 3, outward oriented), E (all
     edges), feature mask over E, exact angle over E (nan off curves), and
@@ -316,7 +350,7 @@ def extract(vol):
     xyz_of = np.full((int(ntags.max()) + 1, 3), np.nan)
     xyz_of[ntags] = coords
     used = np.unique(T)
-    V = xyz_of[used]
+    V = xyz_of[used] * np.array([1.0, 1.0, zscale])
     if np.isnan(V).any():
         raise MeshError("triangle node without coordinates")
     F = np.searchsorted(used, T)
@@ -338,7 +372,8 @@ def extract(vol):
         if signed_volume(V, F[sel]) < 0:
             F[sel] = F[sel][:, [0, 2, 1]]
     vol_mesh = signed_volume(V, F)
-    vol_cad = gmsh.model.occ.getMass(3, vol)
+    if vol_cad is None:
+        vol_cad = gmsh.model.occ.getMass(3, vol) * zscale
     N, A = tri_normals(V, F)
 
     E, inc, _ = edge_table(F)
@@ -403,7 +438,7 @@ def extract(vol):
                     uv = gmsh.model.reparametrizeOnSurface(
                         1, c, tmid[two][sel].tolist(), int(s))
                     n = np.asarray(gmsh.model.getNormal(int(s), uv))
-                    n = n.reshape(-1, 3)
+                    n = n.reshape(-1, 3) * np.array([1.0, 1.0, 1.0 / zscale])
                     n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
                     records.append((ids[two][sel], side, int(s), n,
                                     N[tt[sel]]))
@@ -459,7 +494,27 @@ def extract(vol):
 # --------------------------------------------------------------------------
 # self-check (independent of the B-rep normals: discrete dihedral angles)
 # --------------------------------------------------------------------------
-def self_check(m, surf_types):
+def planar_surfaces():
+    """Tags of the planar surfaces of the model: gmsh type "Plane", or both
+    principal curvatures zero at 25 points (planes stay planes under the
+    affine map of the stretched variant but become B-spline surfaces)."""
+    out = set()
+    g = np.linspace(0.1, 0.9, 5)
+    uu, vv = np.meshgrid(g, g)
+    for _, s in gmsh.model.getEntities(2):
+        if gmsh.model.getType(2, s) == "Plane":
+            out.add(s)
+            continue
+        b0, b1 = gmsh.model.getParametrizationBounds(2, s)
+        uv = np.c_[b0[0] + uu.ravel() * (b1[0] - b0[0]),
+                   b0[1] + vv.ravel() * (b1[1] - b0[1])].ravel().tolist()
+        kmax, kmin, _, _ = gmsh.model.getPrincipalCurvatures(s, uv)
+        if np.max(np.abs(np.r_[kmax, kmin])) < 1e-9:
+            out.add(s)
+    return out
+
+
+def self_check(m, planar):
     E, inc, N, feature = m["E"], m["inc"], m["N"], m["feature"]
     closed = inc[:, 1] >= 0
     dih = np.full(len(E), 180.0)
@@ -468,7 +523,7 @@ def self_check(m, surf_types):
     TS = m["TS"]
     sA = TS[inc[:, 0]]
     sB = np.where(closed, TS[np.maximum(inc[:, 1], 0)], -1)
-    planar_tri = np.array([surf_types.get(int(s)) == "Plane" for s in TS])
+    planar_tri = np.isin(TS, sorted(planar))
     inside_plane = closed & (sA == sB) & planar_tri[inc[:, 0]]
     pp = closed & (sA != sB) & planar_tri[inc[:, 0]] & \
         planar_tri[np.maximum(inc[:, 1], 0)]
@@ -532,7 +587,7 @@ def write_off(path, V, F):
         f.write("".join("3 %d %d %d\n" % tuple(t) for t in F.tolist()))
 
 
-def write_edges(path, name, part, variant, opts, h, m):
+def write_edges(path, name, part, variant, opts, h, zscale, m):
     FE = m["E"][m["feature"]]  # E is sorted, i < j
     cc = m["curve_counts"]
     lines = [
@@ -543,8 +598,10 @@ def write_edges(path, name, part, variant, opts, h, m):
             gmsh.__version__, ", ".join(
                 "%s=%s" % (k, ("%.6g" % v) if isinstance(v, float) else v)
                 for k, v in sorted(opts.items()))),
-        "# mesh size h: %.6g (Mesh.Algorithm %d = %s)" % (
-            h, opts["Mesh.Algorithm"], ALGORITHMS[opts["Mesh.Algorithm"]]),
+        "# mesh size h: %.6g (Mesh.Algorithm %d = %s)%s" % (
+            h, opts["Mesh.Algorithm"], ALGORITHMS[opts["Mesh.Algorithm"]],
+            "" if zscale == 1.0 else "; meshed compressed by 1/%g along Z "
+            "(occ.dilate), vertices scaled back by %g" % (zscale, zscale)),
         "# rule: a mesh edge is a feature edge iff it is a 1D mesh element "
         "of a B-rep curve across which the exact outward normals of the two "
         "surfaces (gmsh.model.getNormal at the edge midpoint) differ by "
@@ -575,16 +632,12 @@ def make_mesh(job):
     gmsh.initialize(readConfigFiles=False)
     try:
         set_common_options()
-        vol, opts, h = calibrated_mesh(part, variant)
-        m = extract(vol)
+        vol, opts, h, zscale, volume = calibrated_mesh(part, variant)
+        m = extract(vol, zscale, volume)
         write_off(os.path.join(out, name + ".off"), m["V"], m["F"])
         write_edges(os.path.join(out, name + ".edges"), name, part, variant,
-                    opts, h, m)
-        res = None
-        if check:
-            types = {s: gmsh.model.getType(2, s)
-                     for _, s in gmsh.model.getEntities(2)}
-            res = self_check(m, types)
+                    opts, h, zscale, m)
+        res = self_check(m, planar_surfaces()) if check else None
     finally:
         gmsh.finalize()
     return dict(name=name, part=part, variant=variant, vertices=len(m["V"]),

@@ -6,9 +6,15 @@ set(test_sources
   TestNoise.cxx
   TestROC.cxx
   TestMeshEdges.cxx
+  TestCurvature.cxx
+  TestTangentPlaneAngle.cxx
   TestSvm.cxx
+  TestGraphCut.cxx
   TestThreshold.cxx
-  flTestMeshes.cxx)
+  flTestMeshes.cxx
+  flTestMeshesGraphCut.cxx
+  flTestMeshesTPA.cxx
+  flTestMeshesFeatures.cxx)
 add_executable(FeatureLinesTests ${test_sources})
 target_link_libraries(FeatureLinesTests PRIVATE
   FeatureLines::Filters

@@ -1,0 +1,709 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flGraphCut.h"
+
+#include "flParallel.h"
+
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace fl
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// The flow network: vertices 0 .. n-1 are the free edges, n the source and
+/// n + 1 the sink. 32-bit vertex and arc ids keep it small.
+using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
+  boost::no_property, boost::no_property, std::uint32_t, std::uint32_t>;
+using Arc = boost::graph_traits<Graph>::edge_descriptor;
+
+/// Reverse arc of each arc from one 32-bit id per arc: the reverse of u->v
+/// starts at v, the target of the arc, so only its id needs storing.
+struct ReverseArcMap
+{
+  using key_type = Arc;
+  using value_type = Arc;
+  using reference = Arc;
+  using category = boost::readable_property_map_tag;
+  const std::uint32_t* targets;
+  const std::uint32_t* reverse;
+};
+
+inline Arc get(const ReverseArcMap& map, const Arc& arc)
+{
+  return Arc(map.targets[arc.idx], map.reverse[arc.idx]);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Sums term(i) over [0, n) in fixed blocks whose partial sums are added in
+/// block order, so the result does not depend on the number of threads.
+/// term may also write per-item results (each i is visited once).
+template <typename Term>
+double blockedSum(std::size_t n, Term&& term)
+{
+  constexpr std::size_t block = 8192;
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<double> partial(blocks, 0.0);
+  parallelFor(0, blocks,
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t b = first; b < last; ++b)
+      {
+        double sum = 0.0;
+        const std::size_t end = std::min(n, (b + 1) * block);
+        for (std::size_t i = b * block; i < end; ++i)
+        {
+          sum += term(i);
+        }
+        partial[b] = sum;
+      }
+    });
+  double total = 0.0;
+  for (double s : partial)
+  {
+    total += s;
+  }
+  return total;
+}
+
+double pairCount(const GraphCutParameters& p)
+{
+  return p.orderedPairs ? 2.0 : 1.0;
+}
+
+bool isFixed(const GraphCutParameters& p, std::uint8_t type)
+{
+  return p.fixBorderEdges && type != InteriorEdge;
+}
+
+/// Eh(x, y) of equation 3.
+double pairEnergy(const GraphCutParameters& p, std::uint8_t x, std::uint8_t y, double alpha)
+{
+  if (x != y)
+  {
+    return 0.0;
+  }
+  return x ? alpha : p.beta;
+}
+
+std::string checkFinite(const char* name, double value)
+{
+  if (!std::isfinite(value))
+  {
+    return std::string(name) + " must be a finite number (got " + std::to_string(value) + ")";
+  }
+  return {};
+}
+
+std::string describe(const char* name, double value, const char* rule, const char* why)
+{
+  std::ostringstream text;
+  text << name << " must be " << rule << " (got " << value << "): " << why;
+  return text.str();
+}
+} // namespace
+
+const char* dataTermName(GraphCutDataTerm term)
+{
+  return term == GraphCutDataTerm::SVM ? "svm" : "dihedral";
+}
+
+GraphCutParameters GraphCutParameters::paperDefaults(GraphCutDataTerm term)
+{
+  GraphCutParameters p;
+  p.dataTerm = term;
+  if (term == GraphCutDataTerm::SVM)
+  {
+    p.mu = 0.1;
+    p.beta = 0.0;
+  }
+  else
+  {
+    p.mu = 2.0;
+    p.beta = 1e-3;
+  }
+  p.lambda = 15.0;
+  p.sigma = 10.0;
+  return p;
+}
+
+bool isSubmodular(double e00, double e01, double e10, double e11)
+{
+  return e00 + e11 <= e01 + e10;
+}
+
+std::string checkGraphCutParameters(const GraphCutParameters& p)
+{
+  const std::pair<const char*, double> values[] = { { "mu", p.mu }, { "beta", p.beta },
+    { "lambda", p.lambda }, { "sigma", p.sigma }, { "theta_true", p.thetaTrue },
+    { "bias", p.bias } };
+  for (const auto& [name, value] : values)
+  {
+    std::string error = checkFinite(name, value);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  if (p.mu < 0.0)
+  {
+    return describe("mu", p.mu, ">= 0",
+      "a negative weight rewards neighbours with different labels; the energy is then not "
+      "submodular and a graph cut cannot minimise it");
+  }
+  if (p.beta < 0.0)
+  {
+    return describe("beta", p.beta, ">= 0",
+      "Eh(0,0) + Eh(1,1) >= Eh(0,1) + Eh(1,0) = 0 is needed for a submodular energy");
+  }
+  if (p.lambda < 0.0)
+  {
+    return describe("lambda", p.lambda, ">= 0",
+      "a negative lambda makes alpha reward misaligned, dissimilar edges most");
+  }
+  if (p.sigma <= 0.0)
+  {
+    return describe(
+      "sigma", p.sigma, "> 0", "it divides the dihedral-angle difference in alpha");
+  }
+  if (p.thetaTrue < 0.0 || p.thetaTrue > Pi)
+  {
+    return describe("theta_true", p.thetaTrue, "in [0, pi] radians",
+      "it is the dihedral angle at which both labels cost the same");
+  }
+  // With the checks above alpha lies in (0, 1] and the pair energies of
+  // -mu * c * Eh are E00 = -mu c beta, E11 = -mu c alpha, E01 = E10 = 0.
+  const double c = pairCount(p);
+  if (!isSubmodular(-p.mu * c * p.beta, 0.0, 0.0, -p.mu * c))
+  {
+    return "the pairwise term is not submodular";
+  }
+  return {};
+}
+
+GraphCutInput makeGraphCutInput(const TriangleMesh& mesh, const MeshEdges& edges,
+  const std::vector<double>& dihedralDegrees, std::vector<double> svmDecision)
+{
+  GraphCutInput input;
+  input.types = edges.types;
+  input.dihedralAngles.resize(dihedralDegrees.size());
+  parallelFor(0, dihedralDegrees.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t e = first; e < last; ++e)
+      {
+        input.dihedralAngles[e] = dihedralDegrees[e] * (Pi / 180.0);
+      }
+    });
+  input.svmDecision = std::move(svmDecision);
+  input.adjacency = computeEdgeAdjacency(mesh, edges);
+  return input;
+}
+
+std::string checkGraphCutInput(const GraphCutInput& input, GraphCutDataTerm term)
+{
+  const std::size_t n = input.size();
+  if (input.dihedralAngles.size() != n)
+  {
+    return "dihedral angles: " + std::to_string(input.dihedralAngles.size()) + " values for " +
+      std::to_string(n) + " edges";
+  }
+  if (term == GraphCutDataTerm::SVM && input.svmDecision.size() != n)
+  {
+    return "the SVM data term needs one decision value per edge (" +
+      std::to_string(input.svmDecision.size()) + " values for " + std::to_string(n) + " edges)";
+  }
+  const EdgeAdjacency& adj = input.adjacency;
+  if (adj.turningAngle.size() != adj.pairs.size())
+  {
+    return "adjacency: turning angles and pairs differ in number";
+  }
+  std::atomic<std::size_t> badEdges{ 0 }, badDecisions{ 0 }, badPairs{ 0 };
+  parallelFor(0, n,
+    [&](std::size_t first, std::size_t last)
+    {
+      std::size_t bad = 0, badD = 0;
+      for (std::size_t e = first; e < last; ++e)
+      {
+        bad += !std::isfinite(input.dihedralAngles[e]);
+        badD += term == GraphCutDataTerm::SVM && !std::isfinite(input.svmDecision[e]);
+      }
+      badEdges += bad;
+      badDecisions += badD;
+    });
+  parallelFor(0, adj.pairs.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      std::size_t bad = 0;
+      for (std::size_t k = first; k < last; ++k)
+      {
+        const auto& pair = adj.pairs[k];
+        bad += pair[0] < 0 || pair[1] < 0 || static_cast<std::size_t>(pair[0]) >= n ||
+          static_cast<std::size_t>(pair[1]) >= n || pair[0] == pair[1] ||
+          !std::isfinite(adj.turningAngle[k]);
+      }
+      badPairs += bad;
+    });
+  if (badEdges > 0)
+  {
+    return std::to_string(badEdges.load()) + " edges have a NaN or infinite dihedral angle";
+  }
+  if (badDecisions > 0)
+  {
+    return std::to_string(badDecisions.load()) + " edges have a NaN or infinite SVM decision value";
+  }
+  if (badPairs > 0)
+  {
+    return std::to_string(badPairs.load()) +
+      " adjacent pairs name an edge out of range, the same edge twice, or a NaN turning angle";
+  }
+  return {};
+}
+
+UnaryEnergy dataEnergy(const GraphCutParameters& p, double dihedralRadians, double svmDecision)
+{
+  if (p.dataTerm == GraphCutDataTerm::SVM)
+  {
+    const double d = svmDecision + p.bias;
+    return { std::exp(d), std::exp(-d) };
+  }
+  const double t = std::abs(dihedralRadians);
+  const double rest = 2.0 * p.thetaTrue - t;
+  return { t * t, rest * rest };
+}
+
+double alignmentWeight(
+  double lambda, double sigma, double theta, double otherTheta, double turningAngle)
+{
+  const double similarity = std::abs(std::cos(theta) - std::cos(otherTheta)) / sigma;
+  // 1 - cos T without the cancellation of the difference near T = 0.
+  const double s = std::sin(0.5 * turningAngle);
+  const double alignment = 2.0 * s * s;
+  return std::exp(-lambda * (similarity + alignment));
+}
+
+namespace
+{
+/// Equation 1 for labels, with alpha of pair k from alphaOf(k).
+template <typename AlphaOf>
+double energyOf(const GraphCutInput& input, const GraphCutParameters& p,
+  const std::vector<std::uint8_t>& labels, AlphaOf&& alphaOf)
+{
+  const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
+  const double data = blockedSum(input.size(),
+    [&](std::size_t e)
+    {
+      const UnaryEnergy u =
+        dataEnergy(p, input.dihedralAngles[e], svm ? input.svmDecision[e] : 0.0);
+      return labels[e] ? u.label1 : u.label0;
+    });
+  const auto& pairs = input.adjacency.pairs;
+  const double pairwise = blockedSum(pairs.size(),
+    [&](std::size_t k)
+    { return pairEnergy(p, labels[pairs[k][0]], labels[pairs[k][1]], alphaOf(k)); });
+  return data - p.mu * pairCount(p) * pairwise;
+}
+} // namespace
+
+double graphCutEnergy(
+  const GraphCutInput& input, const GraphCutParameters& p, const std::vector<std::uint8_t>& labels)
+{
+  const EdgeAdjacency& adj = input.adjacency;
+  return energyOf(input, p, labels,
+    [&](std::size_t k)
+    {
+      const auto& pair = adj.pairs[k];
+      return alignmentWeight(p.lambda, p.sigma, input.dihedralAngles[pair[0]],
+        input.dihedralAngles[pair[1]], adj.turningAngle[k]);
+    });
+}
+
+/// Everything kept between solves. The energy is rewritten as
+///   E(x) = constant + sum_v a_v x_v + sum_{free pairs} K/2 [x_u != x_v]
+/// (Kolmogorov-Zabih): a pair term with E00 = A = -mu c beta, E11 = D =
+/// -mu c alpha, E01 = E10 = 0 equals A + (D - A)/2 (x_u + x_v) +
+/// K/2 [x_u != x_v] with K = -(A + D) >= 0, so each pair gives two mutually
+/// reverse arcs of capacity K/2 and adds (D - A)/2 to both a_u and a_v.
+/// Fixed edges (label 1) turn their pairs into D on the free neighbour's
+/// a_v, or into a constant. a_v > 0 becomes an arc source->v (cut when v
+/// is on the sink side, label 1), a_v < 0 an arc v->sink of capacity -a_v.
+struct GraphCutSolver::Network
+{
+  bool InputChecked[2] = { false, false }; ///< per GraphCutDataTerm
+
+  // alpha of every pair, for (AlphaLambda, AlphaSigma).
+  bool HasAlpha = false;
+  double AlphaLambda = 0.0, AlphaSigma = 0.0;
+  std::vector<double> Alpha;
+
+  // The network, for the pairwise parameters below.
+  bool Built = false;
+  double Mu = 0.0, Beta = 0.0;
+  bool OrderedPairs = true, FixBorderEdges = true;
+  std::vector<std::int32_t> NodeOfEdge; ///< -1 for fixed edges
+  std::size_t Nodes = 0;
+  Graph FlowGraph;
+  std::vector<std::uint32_t> Reverse;
+  std::vector<double> Capacity, Residual;
+  std::vector<double> PairUnary; ///< sum of the pair terms' share of a_v
+  double PairConstant = 0.0;
+
+  // Scratch of the max-flow, reused.
+  std::vector<Arc> Predecessor;
+  std::vector<boost::default_color_type> Color;
+  std::vector<std::uint32_t> Distance;
+
+  bool matches(const GraphCutParameters& p) const
+  {
+    return Built && Mu == p.mu && Beta == p.beta && OrderedPairs == p.orderedPairs &&
+      FixBorderEdges == p.fixBorderEdges;
+  }
+
+  std::uint32_t sourceVertex() const { return static_cast<std::uint32_t>(Nodes); }
+  std::uint32_t sinkVertex() const { return static_cast<std::uint32_t>(Nodes + 1); }
+  std::vector<std::uint32_t>& rowStart() { return FlowGraph.m_forward.m_rowstart; }
+  std::vector<std::uint32_t>& targets() { return FlowGraph.m_forward.m_column; }
+
+  void computeAlpha(const GraphCutInput& input, const GraphCutParameters& p);
+  std::string build(const GraphCutInput& input, const GraphCutParameters& p);
+  void numberNodes(const GraphCutInput& input, const GraphCutParameters& p);
+  void linkTerminals(std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& column);
+};
+
+void GraphCutSolver::Network::computeAlpha(const GraphCutInput& input, const GraphCutParameters& p)
+{
+  const EdgeAdjacency& adj = input.adjacency;
+  Alpha.resize(adj.pairs.size());
+  parallelFor(0, adj.pairs.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t k = first; k < last; ++k)
+      {
+        Alpha[k] = alignmentWeight(p.lambda, p.sigma, input.dihedralAngles[adj.pairs[k][0]],
+          input.dihedralAngles[adj.pairs[k][1]], adj.turningAngle[k]);
+      }
+    });
+  HasAlpha = true;
+  AlphaLambda = p.lambda;
+  AlphaSigma = p.sigma;
+}
+
+void GraphCutSolver::Network::numberNodes(const GraphCutInput& input, const GraphCutParameters& p)
+{
+  NodeOfEdge.resize(input.size());
+  Nodes = 0;
+  for (std::size_t e = 0; e < input.size(); ++e)
+  {
+    NodeOfEdge[e] = isFixed(p, input.types[e]) ? -1 : static_cast<std::int32_t>(Nodes++);
+  }
+}
+
+/// Rows of node v: [v->sink, v->source, pair arcs...]; the source row lists
+/// source->v and the sink row sink->v, both in node order. The arc to the
+/// sink comes first because Boost's direct-path search looks it up by a
+/// linear scan of the row.
+void GraphCutSolver::Network::linkTerminals(
+  std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& column)
+{
+  const std::uint32_t n = static_cast<std::uint32_t>(Nodes);
+  const std::uint32_t sourceRow = start[n], sinkRow = start[n + 1];
+  parallelFor(0, Nodes,
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t i = first; i < last; ++i)
+      {
+        const auto v = static_cast<std::uint32_t>(i);
+        const std::uint32_t toSink = start[v], toSource = start[v] + 1;
+        const std::uint32_t fromSource = sourceRow + v, fromSink = sinkRow + v;
+        column[toSink] = n + 1;
+        column[toSource] = n;
+        column[fromSource] = v;
+        column[fromSink] = v;
+        Reverse[toSink] = fromSink;
+        Reverse[fromSink] = toSink;
+        Reverse[toSource] = fromSource;
+        Reverse[fromSource] = toSource;
+        Capacity[toSource] = 0.0;
+        Capacity[fromSink] = 0.0;
+      }
+    });
+}
+
+std::string GraphCutSolver::Network::build(const GraphCutInput& input, const GraphCutParameters& p)
+{
+  numberNodes(input, p);
+  const auto& pairs = input.adjacency.pairs;
+  const std::size_t n = Nodes;
+
+  // Row lengths: two terminal arcs per node plus one arc per free-free pair.
+  std::vector<std::uint32_t> start(n + 3, 0);
+  std::uint64_t arcs = 4 * static_cast<std::uint64_t>(n);
+  for (const auto& pair : pairs)
+  {
+    const std::int32_t a = NodeOfEdge[pair[0]], b = NodeOfEdge[pair[1]];
+    if (a >= 0 && b >= 0)
+    {
+      ++start[a + 1];
+      ++start[b + 1];
+      arcs += 2;
+    }
+  }
+  if (arcs >= std::numeric_limits<std::uint32_t>::max() ||
+    n + 2 >= std::numeric_limits<std::uint32_t>::max())
+  {
+    return "the flow network would have more than 2^32 arcs (" + std::to_string(arcs) + ")";
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    start[v + 1] += start[v] + 2;
+  }
+  start[n + 1] = start[n] + static_cast<std::uint32_t>(n);
+  start[n + 2] = start[n + 1] + static_cast<std::uint32_t>(n);
+
+  std::vector<std::uint32_t> column(arcs);
+  Reverse.resize(arcs);
+  Capacity.resize(arcs);
+  Residual.resize(arcs);
+  PairUnary.assign(n, 0.0);
+  linkTerminals(start, column);
+
+  // Pair arcs, in pair order so that the sums below are deterministic.
+  const double c = pairCount(p);
+  const double e00 = -p.mu * c * p.beta;
+  PairConstant = 0.0;
+  std::vector<std::uint32_t> fill(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    fill[v] = start[v] + 2;
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    const std::int32_t a = NodeOfEdge[pairs[k][0]], b = NodeOfEdge[pairs[k][1]];
+    const double e11 = -p.mu * c * Alpha[k];
+    if (a >= 0 && b >= 0)
+    {
+      const std::uint32_t ab = fill[a]++, ba = fill[b]++;
+      column[ab] = static_cast<std::uint32_t>(b);
+      column[ba] = static_cast<std::uint32_t>(a);
+      Reverse[ab] = ba;
+      Reverse[ba] = ab;
+      Capacity[ab] = Capacity[ba] = -0.5 * (e00 + e11);
+      PairUnary[a] += 0.5 * (e11 - e00);
+      PairUnary[b] += 0.5 * (e11 - e00);
+      PairConstant += e00;
+    }
+    else if (a >= 0 || b >= 0)
+    {
+      PairUnary[a >= 0 ? a : b] += e11; // the fixed edge has label 1
+    }
+    else
+    {
+      PairConstant += e11;
+    }
+  }
+
+  rowStart().swap(start);
+  targets().swap(column);
+  Predecessor.resize(n + 2);
+  Color.resize(n + 2);
+  Distance.resize(n + 2);
+  Built = true;
+  Mu = p.mu;
+  Beta = p.beta;
+  OrderedPairs = p.orderedPairs;
+  FixBorderEdges = p.fixBorderEdges;
+  return {};
+}
+
+GraphCutSolver::GraphCutSolver(const GraphCutInput& input)
+  : Input(input)
+  , Net(std::make_unique<Network>())
+{
+}
+
+GraphCutSolver::~GraphCutSolver() = default;
+
+GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
+{
+  GraphCutResult result;
+  result.error = checkGraphCutParameters(p);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  Network& net = *Net;
+  // The input does not change: check it once per data term.
+  bool& checked = net.InputChecked[static_cast<int>(p.dataTerm)];
+  if (!checked)
+  {
+    result.error = checkGraphCutInput(Input, p.dataTerm);
+    if (!result.error.empty())
+    {
+      return result;
+    }
+    checked = true;
+  }
+  auto clock = std::chrono::steady_clock::now();
+  if (!net.HasAlpha || net.AlphaLambda != p.lambda || net.AlphaSigma != p.sigma)
+  {
+    net.computeAlpha(Input, p);
+    net.Built = false;
+    result.timings.weights = secondsSince(clock);
+  }
+  if (!net.matches(p))
+  {
+    clock = std::chrono::steady_clock::now();
+    result.error = net.build(Input, p);
+    result.timings.construction = secondsSince(clock);
+    if (!result.error.empty())
+    {
+      return result;
+    }
+  }
+
+  // Terminal capacities from the data terms; the constant of the rewriting.
+  clock = std::chrono::steady_clock::now();
+  const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
+  const std::vector<std::uint32_t>& start = net.rowStart();
+  const std::uint32_t sourceRow = start[net.Nodes];
+  std::atomic<std::size_t> overflows{ 0 };
+  const double unaryConstant = blockedSum(Input.size(),
+    [&](std::size_t e)
+    {
+      const UnaryEnergy u =
+        dataEnergy(p, Input.dihedralAngles[e], svm ? Input.svmDecision[e] : 0.0);
+      const std::int32_t v = net.NodeOfEdge[e];
+      if (v < 0)
+      {
+        return u.label1;
+      }
+      const double a = u.label1 - u.label0 + net.PairUnary[v];
+      if (!std::isfinite(a))
+      {
+        ++overflows;
+      }
+      net.Capacity[sourceRow + v] = std::max(a, 0.0);
+      net.Capacity[start[v]] = std::max(-a, 0.0);
+      return u.label0 + std::min(a, 0.0);
+    });
+  if (overflows > 0)
+  {
+    result.error = std::to_string(overflows.load()) +
+      " edges have an SVM decision value + bias too large for exp (|d| must stay below 700)";
+    return result;
+  }
+  result.timings.terminals = secondsSince(clock);
+
+  clock = std::chrono::steady_clock::now();
+  result.maxFlow = 0.0;
+  if (net.Nodes > 0)
+  {
+    const auto arcIndex = get(boost::edge_index, net.FlowGraph);
+    const auto vertexIndex = get(boost::vertex_index, net.FlowGraph);
+    result.maxFlow = boost::boykov_kolmogorov_max_flow(net.FlowGraph,
+      boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
+      boost::make_iterator_property_map(net.Residual.begin(), arcIndex),
+      ReverseArcMap{ net.targets().data(), net.Reverse.data() },
+      boost::make_iterator_property_map(net.Predecessor.begin(), vertexIndex),
+      boost::make_iterator_property_map(net.Color.begin(), vertexIndex),
+      boost::make_iterator_property_map(net.Distance.begin(), vertexIndex), vertexIndex,
+      net.sourceVertex(), net.sinkVertex());
+  }
+  result.timings.maxFlow = secondsSince(clock);
+
+  // The source side (black: the source search tree) is label 0.
+  clock = std::chrono::steady_clock::now();
+  result.labels.resize(Input.size());
+  const auto black = boost::color_traits<boost::default_color_type>::black();
+  parallelFor(0, Input.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t e = first; e < last; ++e)
+      {
+        const std::int32_t v = net.NodeOfEdge[e];
+        result.labels[e] = v < 0 || net.Color[v] != black ? 1 : 0;
+      }
+    });
+  result.energy = energyOf(Input, p, result.labels, [&](std::size_t k) { return net.Alpha[k]; });
+  result.flowEnergy = unaryConstant + net.PairConstant + result.maxFlow;
+  result.freeEdges = net.Nodes;
+  result.fixedEdges = Input.size() - net.Nodes;
+  result.graphArcs = net.targets().size();
+  result.timings.energy = secondsSince(clock);
+  return result;
+}
+
+std::string GraphCutSolver::sweepBias(
+  const GraphCutParameters& p, const std::vector<double>& biases, const SweepVisitor& visit)
+{
+  GraphCutParameters q = p;
+  for (std::size_t i = 0; i < biases.size(); ++i)
+  {
+    q.bias = biases[i];
+    const GraphCutResult result = solve(q);
+    if (!result.error.empty())
+    {
+      return result.error;
+    }
+    visit(i, biases[i], result);
+  }
+  return {};
+}
+
+std::string GraphCutSolver::sweepThetaTrue(
+  const GraphCutParameters& p, const std::vector<double>& thetas, const SweepVisitor& visit)
+{
+  GraphCutParameters q = p;
+  for (std::size_t i = 0; i < thetas.size(); ++i)
+  {
+    q.thetaTrue = thetas[i];
+    const GraphCutResult result = solve(q);
+    if (!result.error.empty())
+    {
+      return result.error;
+    }
+    visit(i, thetas[i], result);
+  }
+  return {};
+}
+
+GraphCutResult solveGraphCut(const GraphCutInput& input, const GraphCutParameters& p)
+{
+  GraphCutSolver solver(input);
+  return solver.solve(p);
+}
+
+std::vector<double> linearSweep(double first, double last, std::size_t count)
+{
+  std::vector<double> values(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    values[i] = count == 1 ? first : first + (last - first) * static_cast<double>(i) / (count - 1);
+  }
+  return values;
+}
+
+std::vector<double> paperBiasSweep()
+{
+  return linearSweep(-2.0, 1.0, 200);
+}
+
+std::vector<double> paperThetaTrueSweep()
+{
+  return linearSweep(0.0, Pi, 200);
+}
+
+} // namespace fl

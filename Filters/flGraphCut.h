@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Globally consistent edge labelling (paper section 5): the exact minimum of
+// the energy of equation (1) by an s-t minimum cut (Kolmogorov and Zabih
+// 2004), solved with Boost.Graph's Boykov-Kolmogorov max-flow.
+//
+//   E(w) = sum_e Ed(w_e) - mu * c * sum_{unordered pairs {e, e'}} Eh(w_e, w_e')
+//
+// The pairs are the unordered pairs of distinct edges that share a vertex
+// (fl::computeEdgeAdjacency). The paper sums over "the set of ordered pairs
+// of adjacent edges", which visits every unordered pair twice: c = 2 with
+// GraphCutParameters::orderedPairs (the default, so that the paper's mu
+// means what it meant there), c = 1 without. Every choice is explained in
+// docs/graph-cut.md.
+//
+// Data terms, with label 1 = feature edge:
+//   SVM (eq. 2):      Ed(1) = exp(-d), Ed(0) = exp(d), d = SVMDecision + bias
+//   dihedral (eq. 5): Ed(1) = (2 theta_true - |theta|)^2, Ed(0) = theta^2
+// Pairwise term (eq. 3, 4): Eh(0,1) = Eh(1,0) = 0, Eh(0,0) = beta,
+//   Eh(1,1) = alpha = exp(-lambda (|cos theta - cos theta'| / sigma + 1 - cos T))
+// with theta the unsigned dihedral angles (radians) of the two edges and T
+// the turning angle at their shared vertex.
+#ifndef flGraphCut_h
+#define flGraphCut_h
+
+#include "flMeshEdges.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fl
+{
+
+enum class GraphCutDataTerm : std::uint8_t
+{
+  SVM = 0,     ///< equation 2, from the SVM decision value d(e)
+  Dihedral = 1 ///< equation 5, from the dihedral angle
+};
+
+/// "svm" or "dihedral".
+FEATURELINESFILTERS_EXPORT const char* dataTermName(GraphCutDataTerm term);
+
+/// Default theta_true of the dihedral term in degrees. The paper gives none
+/// (it sweeps theta_true over [0, pi] for its ROC curves); see
+/// docs/graph-cut.md for how this value was chosen.
+constexpr double DefaultThetaTrueDegrees = 65.0;
+
+struct FEATURELINESFILTERS_EXPORT GraphCutParameters
+{
+  GraphCutDataTerm dataTerm = GraphCutDataTerm::Dihedral;
+  double mu = 2.0;       ///< weight of the pairwise term, >= 0
+  double beta = 1e-3;    ///< Eh(0, 0), >= 0
+  double lambda = 15.0;  ///< alignment tolerance of alpha, >= 0
+  double sigma = 10.0;   ///< similarity tolerance of alpha, > 0
+  double thetaTrue = DefaultThetaTrueDegrees * 3.14159265358979323846 / 180.0; ///< radians, [0, pi]
+  double bias = 0.0;     ///< added to every SVM decision value (SVM term only)
+  /// Count each unordered pair of adjacent edges twice, as the paper's sum
+  /// over ordered pairs does (equivalent to doubling mu). Default true.
+  bool orderedPairs = true;
+  /// Border and non-manifold edges are feature edges by definition (paper
+  /// section 2): when true (default) they are fixed to label 1 and only
+  /// shape their neighbours' labels through the pairwise term; when false
+  /// they get their data term like any other edge (dihedral angle pi).
+  bool fixBorderEdges = true;
+
+  /// The paper's values for a data term (section 6): SVM mu 0.1, beta 0;
+  /// dihedral mu 2, beta 1e-3; both lambda 15, sigma 10. bias 0,
+  /// theta_true DefaultThetaTrueDegrees.
+  static GraphCutParameters paperDefaults(GraphCutDataTerm term);
+};
+
+/// Empty when the parameters give a submodular energy that can be
+/// minimised, otherwise a message saying which parameter is wrong and why:
+/// NaN or infinite values, mu < 0, beta < 0, lambda < 0, sigma <= 0,
+/// theta_true outside [0, pi].
+FEATURELINESFILTERS_EXPORT std::string checkGraphCutParameters(const GraphCutParameters& p);
+
+/// Kolmogorov-Zabih regularity of a pair term: e00 + e11 <= e01 + e10.
+FEATURELINESFILTERS_EXPORT bool isSubmodular(double e00, double e01, double e10, double e11);
+
+/// What the energy reads, one entry per edge (fl::MeshEdges order).
+struct FEATURELINESFILTERS_EXPORT GraphCutInput
+{
+  std::vector<std::uint8_t> types;    ///< EdgeType of each edge
+  std::vector<double> dihedralAngles; ///< unsigned dihedral angle, radians (pi on borders)
+  std::vector<double> svmDecision;    ///< d(e) without bias; SVM term only
+  EdgeAdjacency adjacency;            ///< adjacent pairs with their turning angles
+
+  std::size_t size() const { return types.size(); }
+};
+
+/// Builds the input from mesh edges: points (only they are read from mesh),
+/// the dihedral angles in degrees as vtkEdgeLinesAlgorithm computes them,
+/// and, for the SVM term, the decision values (may be empty).
+FEATURELINESFILTERS_EXPORT GraphCutInput makeGraphCutInput(const TriangleMesh& mesh,
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees,
+  std::vector<double> svmDecision = {});
+
+/// Empty when input can be labelled with the data term, else why not
+/// (sizes differ, pair indices out of range, non-finite values, no
+/// decision values for the SVM term).
+FEATURELINESFILTERS_EXPORT std::string checkGraphCutInput(
+  const GraphCutInput& input, GraphCutDataTerm term);
+
+/// Ed(0) and Ed(1) of one edge.
+struct UnaryEnergy
+{
+  double label0 = 0.0;
+  double label1 = 0.0;
+};
+FEATURELINESFILTERS_EXPORT UnaryEnergy dataEnergy(
+  const GraphCutParameters& p, double dihedralRadians, double svmDecision);
+
+/// alpha of equation 4.
+FEATURELINESFILTERS_EXPORT double alignmentWeight(
+  double lambda, double sigma, double theta, double otherTheta, double turningAngle);
+
+/// E(labels) evaluated term by term from equation 1 (not from a flow).
+/// Labels are 0 or 1 per edge; input and parameters must have passed the
+/// checks. Deterministic: the same value for any number of threads.
+FEATURELINESFILTERS_EXPORT double graphCutEnergy(
+  const GraphCutInput& input, const GraphCutParameters& p, const std::vector<std::uint8_t>& labels);
+
+struct FEATURELINESFILTERS_EXPORT GraphCutTimings
+{
+  double weights = 0.0;      ///< alpha of every pair, seconds (0 when reused)
+  double construction = 0.0; ///< arcs and pairwise capacities, seconds (0 when reused)
+  double terminals = 0.0;    ///< data terms and terminal capacities, seconds
+  double maxFlow = 0.0;      ///< Boykov-Kolmogorov, seconds
+  double energy = 0.0;       ///< labels and energy from the definition, seconds
+  double total() const { return weights + construction + terminals + maxFlow + energy; }
+};
+
+struct FEATURELINESFILTERS_EXPORT GraphCutResult
+{
+  std::string error;                ///< empty on success
+  std::vector<std::uint8_t> labels; ///< 1 = feature edge
+  double energy = 0.0;              ///< E(labels), from the definition
+  /// Max flow plus the constant of the construction: the minimum energy as
+  /// the cut sees it. Equal to energy up to rounding (a consistency check).
+  double flowEnergy = 0.0;
+  double maxFlow = 0.0;
+  std::size_t freeEdges = 0;   ///< variables of the cut
+  std::size_t fixedEdges = 0;  ///< border and non-manifold edges fixed to 1
+  std::size_t graphArcs = 0;   ///< arcs of the flow network, reverse arcs included
+  GraphCutTimings timings;
+};
+
+/// Solves the energy for one input, several times if needed: the flow
+/// network (arcs, pairwise capacities) is built on the first solve and kept
+/// while mu, beta, lambda, sigma, orderedPairs and fixBorderEdges stay the
+/// same, so that a sweep over bias or theta_true only recomputes the
+/// terminal capacities. The input must outlive the solver and not change.
+class FEATURELINESFILTERS_EXPORT GraphCutSolver
+{
+public:
+  explicit GraphCutSolver(const GraphCutInput& input);
+  ~GraphCutSolver();
+  GraphCutSolver(const GraphCutSolver&) = delete;
+  GraphCutSolver& operator=(const GraphCutSolver&) = delete;
+
+  /// Checks input and parameters (result.error on failure), then labels.
+  GraphCutResult solve(const GraphCutParameters& p);
+
+  /// Called once per sweep value, in order, with that value's result.
+  using SweepVisitor =
+    std::function<void(std::size_t index, double value, const GraphCutResult& result)>;
+
+  /// Solves with p.bias = each of biases (SVM term); returns the first error
+  /// (empty on success), after which the sweep stops.
+  std::string sweepBias(
+    const GraphCutParameters& p, const std::vector<double>& biases, const SweepVisitor& visit);
+
+  /// Solves with p.thetaTrue = each of thetas (radians, dihedral term).
+  std::string sweepThetaTrue(
+    const GraphCutParameters& p, const std::vector<double>& thetas, const SweepVisitor& visit);
+
+private:
+  struct Network;
+  const GraphCutInput& Input;
+  std::unique_ptr<Network> Net;
+};
+
+/// One-shot: GraphCutSolver(input).solve(p).
+FEATURELINESFILTERS_EXPORT GraphCutResult solveGraphCut(
+  const GraphCutInput& input, const GraphCutParameters& p);
+
+/// count values evenly spaced from first to last, both included.
+FEATURELINESFILTERS_EXPORT std::vector<double> linearSweep(
+  double first, double last, std::size_t count);
+
+/// The paper's ROC sweeps: 200 biases in [-2, 1]; 200 theta_true in [0, pi].
+FEATURELINESFILTERS_EXPORT std::vector<double> paperBiasSweep();
+FEATURELINESFILTERS_EXPORT std::vector<double> paperThetaTrueSweep();
+
+} // namespace fl
+
+#endif

@@ -1,0 +1,656 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flTangentPlaneAngle.h"
+
+#include "flParallel.h"
+
+#include <vtkSMPThreadLocal.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace fl
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+constexpr double ToDegrees = 180.0 / Pi;
+/// The first scale a candidate belongs to is stored in a byte.
+constexpr std::size_t MaximumScales = 255;
+
+/// Uniform grid over the barycentres of the triangles with a non-zero area,
+/// in compressed rows (cell offsets + ids in cell order), built once. Cells
+/// of one x-row are contiguous, so a box query reads one run per (y, z).
+class BarycentreGrid
+{
+public:
+  BarycentreGrid(const TriangleGeometry& geometry, double cellSize)
+  {
+    const std::size_t n = geometry.barycentres.size();
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 hi = -lo;
+    std::size_t indexed = 0;
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      if (geometry.areas[t] > 0.0)
+      {
+        lo = lo.cwiseMin(geometry.barycentres[t]);
+        hi = hi.cwiseMax(geometry.barycentres[t]);
+        ++indexed;
+      }
+    }
+    if (indexed == 0)
+    {
+      lo = hi = Vec3::Zero();
+    }
+    this->Origin = lo;
+    this->chooseDimensions(hi - lo, cellSize, indexed);
+    this->fill(geometry);
+  }
+
+  /// Calls visit(t) for every indexed triangle t whose barycentre lies
+  /// within radius of centre.
+  template <typename Visit>
+  void forEachWithin(const Vec3& centre, double radius, Visit&& visit) const
+  {
+    std::array<int, 3> lo, hi;
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = this->cellCoordinate(centre[k] - radius, k);
+      hi[k] = this->cellCoordinate(centre[k] + radius, k);
+    }
+    const double radius2 = radius * radius;
+    for (int z = lo[2]; z <= hi[2]; ++z)
+    {
+      for (int y = lo[1]; y <= hi[1]; ++y)
+      {
+        const std::size_t row = (static_cast<std::size_t>(z) * this->Dims[1] + y) * this->Dims[0];
+        const std::int32_t first = this->Start[row + lo[0]];
+        const std::int32_t last = this->Start[row + hi[0] + 1];
+        for (std::int32_t i = first; i < last; ++i)
+        {
+          if ((this->Points[i] - centre).squaredNorm() <= radius2)
+          {
+            visit(this->Ids[i]);
+          }
+        }
+      }
+    }
+  }
+
+private:
+  /// Cells of about cellSize, but never many more cells than triangles, so
+  /// that a tiny radius on a large mesh cannot blow up the memory.
+  void chooseDimensions(const Vec3& size, double cellSize, std::size_t indexed)
+  {
+    const double maxCells = std::max<double>(4096.0, 2.0 * static_cast<double>(indexed));
+    double h = cellSize > 0.0 ? cellSize : std::max(size.maxCoeff(), 1.0);
+    for (;;)
+    {
+      double cells = 1.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Dims[k] = std::max(1, static_cast<int>(std::ceil(size[k] / h)));
+        cells *= this->Dims[k];
+      }
+      if (cells <= maxCells)
+      {
+        break;
+      }
+      h *= std::cbrt(cells / maxCells) * 1.01;
+    }
+    this->InverseCellSize = 1.0 / h;
+  }
+
+  void fill(const TriangleGeometry& geometry)
+  {
+    const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+    const std::size_t n = geometry.barycentres.size();
+    std::vector<std::size_t> cellOf(n, cells);
+    this->Start.assign(cells + 1, 0);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      if (geometry.areas[t] > 0.0)
+      {
+        cellOf[t] = this->cellIndex(geometry.barycentres[t]);
+        ++this->Start[cellOf[t] + 1];
+      }
+    }
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      this->Start[c + 1] += this->Start[c];
+    }
+    this->Ids.resize(this->Start[cells]);
+    this->Points.resize(this->Start[cells]);
+    std::vector<std::int32_t> next(this->Start.begin(), this->Start.end() - 1);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      if (cellOf[t] < cells)
+      {
+        const std::int32_t slot = next[cellOf[t]]++;
+        this->Ids[slot] = static_cast<std::int32_t>(t);
+        this->Points[slot] = geometry.barycentres[t];
+      }
+    }
+  }
+
+  int cellCoordinate(double x, int k) const
+  {
+    const double c = std::floor((x - this->Origin[k]) * this->InverseCellSize);
+    return static_cast<int>(std::min<double>(std::max(c, 0.0), this->Dims[k] - 1));
+  }
+
+  std::size_t cellIndex(const Vec3& p) const
+  {
+    return (static_cast<std::size_t>(this->cellCoordinate(p[2], 2)) * this->Dims[1] +
+             this->cellCoordinate(p[1], 1)) *
+      this->Dims[0] +
+      this->cellCoordinate(p[0], 0);
+  }
+
+  Vec3 Origin = Vec3::Zero();
+  double InverseCellSize = 1.0;
+  std::array<int, 3> Dims = { 1, 1, 1 };
+  std::vector<std::int32_t> Start;
+  std::vector<std::int32_t> Ids;
+  std::vector<Vec3> Points;
+};
+
+/// A triangle inside the largest sphere of an edge.
+struct Candidate
+{
+  double distance; ///< signed distance of its barycentre to the separating plane
+  double priority; ///< |distance|: candidates are visited in increasing priority
+  std::int32_t triangle;
+  std::uint8_t firstScale; ///< smallest scale whose sphere contains all three vertices
+
+  bool operator<(const Candidate& o) const
+  {
+    // The id breaks ties so that the order, hence the result, is unique.
+    return priority != o.priority ? priority < o.priority : triangle < o.triangle;
+  }
+};
+
+/// A growing region: the area-weighted sum of its normals and its unit mean.
+struct Region
+{
+  Vec3 sum = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();
+
+  void seed(const Vec3& n, double area)
+  {
+    this->sum = area * n;
+    this->normal = n;
+  }
+  void add(const Vec3& n, double area)
+  {
+    this->sum += area * n;
+    this->normalize();
+  }
+  void normalize()
+  {
+    const double length = this->sum.norm();
+    if (length > 0.0)
+    {
+      this->normal = this->sum / length;
+    }
+  }
+};
+
+/// Per-thread buffers, reused by every edge the thread processes.
+struct Scratch
+{
+  std::vector<Candidate> candidates;
+  std::array<std::vector<std::int32_t>, 2> rejected;
+  std::vector<double> radii2;
+  std::uint64_t visited = 0;
+  std::uint64_t degenerate = 0;
+};
+
+/// The estimator for one mesh and one parameter set; estimate() is called
+/// concurrently for different edges and only reads the members.
+class Estimator
+{
+public:
+  Estimator(const TriangleMesh& mesh, const MeshEdges& edges, const TriangleGeometry& geometry,
+    const TangentPlaneAngleParameters& parameters)
+    : Mesh(mesh)
+    , Edges(edges)
+    , Geometry(geometry)
+    , Normals(consistentlyOrientedNormals(edges, geometry))
+    , Radii(scaleRadii(parameters, scaleReferenceLength(mesh, edges, parameters.reference)))
+    , CosAcceptance(std::cos(parameters.acceptanceAngle / ToDegrees))
+    , MinimumRadiusFactor(parameters.minimumRadiusFactor)
+    , Retest(parameters.retestRejected)
+    , Grid(geometry, gridCellSize(mesh, edges, this->Radii))
+  {
+  }
+
+  std::size_t numberOfScales() const { return this->Radii.size(); }
+
+  /// Writes the angle (degrees) of edge e at every scale into out.
+  void estimate(std::size_t e, Scratch& scratch, double* out) const
+  {
+    const std::size_t nScales = this->Radii.size();
+    if (this->Edges.types[e] != InteriorEdge)
+    {
+      std::fill(out, out + nScales, 180.0);
+      return;
+    }
+    const std::array<std::int32_t, 2> seeds = { this->Edges.triangle(e, 0),
+      this->Edges.triangle(e, 1) };
+    const Vec3& a = this->Mesh.points[this->Edges.vertices[e][0]];
+    const Vec3& b = this->Mesh.points[this->Edges.vertices[e][1]];
+    const Vec3 midpoint = 0.5 * (a + b);
+    // Seed normals: the first as made consistent over the mesh, the second
+    // flipped to agree with it across e (they agree on any orientable mesh;
+    // orientedNormal also settles the pair on a non-orientable one).
+    const Vec3& n0 = this->Normals[seeds[0]];
+    const bool flipped0 = n0.dot(this->Geometry.normals[seeds[0]]) < 0.0;
+    const Vec3 oriented1 = orientedNormal(this->Edges, this->Geometry, e, 1);
+    const Vec3 n1 = flipped0 ? Vec3(-oriented1) : oriented1;
+    Vec3 planeNormal;
+    if (!this->separatingPlane(b - a, midpoint, seeds, n0, n1, planeNormal))
+    {
+      ++scratch.degenerate;
+      const double dihedral = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0
+        ? 0.0
+        : angleBetween(n0, n1) * ToDegrees;
+      std::fill(out, out + nScales, dihedral);
+      return;
+    }
+    this->collectCandidates(e, midpoint, planeNormal, seeds, scratch);
+    for (std::size_t s = 0; s < nScales; ++s)
+    {
+      out[s] = this->growRegions(s, seeds, n0, n1, scratch);
+    }
+  }
+
+private:
+  static double gridCellSize(
+    const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& radii)
+  {
+    // Half the largest radius keeps the query box close to the sphere; the
+    // mean edge length keeps cells from being emptier than one triangle.
+    const double meanEdge = scaleReferenceLength(mesh, edges, ScaleReference::MeanEdgeLength);
+    return std::max(0.5 * radii.back(), meanEdge);
+  }
+
+  /// The plane through the edge that bisects its two triangles, oriented so
+  /// that seed 0 lies on the >= 0 (right) side. False when it does not put
+  /// the seeds strictly on opposite sides (degenerate pair).
+  bool separatingPlane(const Vec3& direction, const Vec3& midpoint,
+    const std::array<std::int32_t, 2>& seeds, const Vec3& n0, const Vec3& n1, Vec3& normal) const
+  {
+    if (n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0)
+    {
+      return false;
+    }
+    normal = direction.cross(n0 + n1);
+    const double length = normal.norm();
+    if (!(length > 0.0))
+    {
+      return false;
+    }
+    normal /= length;
+    const double d0 = normal.dot(this->Geometry.barycentres[seeds[0]] - midpoint);
+    const double d1 = normal.dot(this->Geometry.barycentres[seeds[1]] - midpoint);
+    if (d0 < 0.0)
+    {
+      normal = -normal;
+    }
+    return d0 * d1 < 0.0;
+  }
+
+  /// Fills scratch.candidates with the triangles inside the largest sphere
+  /// of edge e, sorted by distance to the separating plane, and
+  /// scratch.radii2 with the squared radius of each scale at e.
+  void collectCandidates(std::size_t e, const Vec3& midpoint, const Vec3& planeNormal,
+    const std::array<std::int32_t, 2>& seeds, Scratch& scratch) const
+  {
+    const double floorRadius = this->MinimumRadiusFactor * this->shortestSeedEdge(e);
+    scratch.radii2.resize(this->Radii.size());
+    for (std::size_t s = 0; s < this->Radii.size(); ++s)
+    {
+      const double r = std::max(this->Radii[s], floorRadius);
+      scratch.radii2[s] = r * r;
+    }
+    const double largest2 = scratch.radii2.back();
+    scratch.candidates.clear();
+    // A triangle with its three vertices in the sphere has its barycentre
+    // there too, so the barycentre query misses no candidate.
+    this->Grid.forEachWithin(midpoint, std::sqrt(largest2),
+      [&](std::int32_t t)
+      {
+        if (t == seeds[0] || t == seeds[1])
+        {
+          return;
+        }
+        const Triangle& tri = this->Mesh.triangles[t];
+        double far2 = 0.0;
+        for (std::int32_t v : tri)
+        {
+          far2 = std::max(far2, (this->Mesh.points[v] - midpoint).squaredNorm());
+        }
+        if (far2 > largest2)
+        {
+          return;
+        }
+        std::uint8_t first = 0;
+        while (scratch.radii2[first] < far2)
+        {
+          ++first;
+        }
+        const double distance = planeNormal.dot(this->Geometry.barycentres[t] - midpoint);
+        scratch.candidates.push_back({ distance, std::abs(distance), t, first });
+      });
+    std::sort(scratch.candidates.begin(), scratch.candidates.end());
+  }
+
+  /// Region growing at scale s over the sorted candidates; returns the angle
+  /// between the two final region normals in degrees.
+  double growRegions(std::size_t s, const std::array<std::int32_t, 2>& seeds, const Vec3& n0,
+    const Vec3& n1, Scratch& scratch) const
+  {
+    std::array<Region, 2> regions;
+    regions[0].seed(n0, this->Geometry.areas[seeds[0]]);
+    regions[1].seed(n1, this->Geometry.areas[seeds[1]]);
+    scratch.rejected[0].clear();
+    scratch.rejected[1].clear();
+    std::uint64_t visited = 0;
+    for (const Candidate& c : scratch.candidates)
+    {
+      if (c.firstScale > s)
+      {
+        continue;
+      }
+      ++visited;
+      const int side = c.distance >= 0.0 ? 0 : 1;
+      const Vec3& n = this->Normals[c.triangle];
+      if (n.dot(regions[side].normal) > this->CosAcceptance)
+      {
+        regions[side].add(n, this->Geometry.areas[c.triangle]);
+      }
+      else
+      {
+        scratch.rejected[side].push_back(c.triangle);
+      }
+    }
+    if (this->Retest)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        // Against the normal the growing ended with, so that the re-test
+        // does not depend on the order of the rejected triangles.
+        const Vec3 final = regions[side].normal;
+        for (std::int32_t t : scratch.rejected[side])
+        {
+          ++visited;
+          if (this->Normals[t].dot(final) > this->CosAcceptance)
+          {
+            regions[side].sum += this->Geometry.areas[t] * this->Normals[t];
+          }
+        }
+        regions[side].normalize();
+      }
+    }
+    scratch.visited += visited;
+    return angleBetween(regions[0].normal, regions[1].normal) * ToDegrees;
+  }
+
+  double shortestSeedEdge(std::size_t e) const
+  {
+    const Vec3& a = this->Mesh.points[this->Edges.vertices[e][0]];
+    const Vec3& b = this->Mesh.points[this->Edges.vertices[e][1]];
+    double shortest = (b - a).norm();
+    for (int k = 0; k < 2; ++k)
+    {
+      const Vec3& o = this->Mesh.points[this->Edges.opposite(e, k)];
+      shortest = std::min({ shortest, (o - a).norm(), (o - b).norm() });
+    }
+    return shortest;
+  }
+
+  const TriangleMesh& Mesh;
+  const MeshEdges& Edges;
+  const TriangleGeometry& Geometry;
+  const std::vector<Vec3> Normals;
+  const std::vector<double> Radii;
+  const double CosAcceptance;
+  const double MinimumRadiusFactor;
+  const bool Retest;
+  const BarycentreGrid Grid;
+};
+
+void checkInputs(const TriangleMesh& mesh, const MeshEdges& edges, const TriangleGeometry& geometry)
+{
+  const std::size_t nTriangles = mesh.triangles.size();
+  if (geometry.normals.size() != nTriangles || geometry.areas.size() != nTriangles ||
+    geometry.barycentres.size() != nTriangles)
+  {
+    throw std::invalid_argument("tangent-plane angle: the triangle geometry is not the mesh's");
+  }
+  if (edges.triangleEdges.size() != nTriangles || edges.triangleOffsets.size() != edges.size() + 1 ||
+    edges.types.size() != edges.size())
+  {
+    throw std::invalid_argument(
+      "tangent-plane angle: the edges are not those of the triangle mesh (edge lines have no triangles)");
+  }
+}
+} // namespace
+
+double scaleReferenceLength(const TriangleMesh& mesh, const MeshEdges& edges, ScaleReference reference)
+{
+  switch (reference)
+  {
+    case ScaleReference::SmallestSide:
+      return mesh.boundingBox().smallestDimension();
+    case ScaleReference::Diagonal:
+      return mesh.boundingBox().diagonal();
+    case ScaleReference::MeanEdgeLength:
+    {
+      if (edges.size() == 0)
+      {
+        return 0.0;
+      }
+      double sum = 0.0;
+      for (const auto& v : edges.vertices)
+      {
+        sum += (mesh.points[v[1]] - mesh.points[v[0]]).norm();
+      }
+      return sum / static_cast<double>(edges.size());
+    }
+  }
+  return 0.0;
+}
+
+std::vector<double> scaleRadii(const TangentPlaneAngleParameters& parameters, double referenceLength)
+{
+  const double unit =
+    parameters.reference == ScaleReference::MeanEdgeLength ? referenceLength : referenceLength / 100.0;
+  std::vector<double> radii;
+  radii.reserve(parameters.scales.size());
+  for (double s : parameters.scales)
+  {
+    radii.push_back(s * unit);
+  }
+  return radii;
+}
+
+const char* scaleReferenceName(ScaleReference reference)
+{
+  switch (reference)
+  {
+    case ScaleReference::SmallestSide:
+      return "smallest";
+    case ScaleReference::Diagonal:
+      return "diagonal";
+    case ScaleReference::MeanEdgeLength:
+      return "mean-edge";
+  }
+  return "unknown";
+}
+
+bool parseScaleReference(const std::string& name, ScaleReference& out)
+{
+  for (ScaleReference r :
+    { ScaleReference::SmallestSide, ScaleReference::Diagonal, ScaleReference::MeanEdgeLength })
+  {
+    if (name == scaleReferenceName(r))
+    {
+      out = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string scaleLabel(ScaleReference reference, double scale)
+{
+  std::ostringstream label;
+  label << scale << (reference == ScaleReference::MeanEdgeLength ? "x" : "%");
+  return label.str();
+}
+
+std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& parameters)
+{
+  const std::vector<double>& scales = parameters.scales;
+  if (scales.empty())
+  {
+    return "no scales given";
+  }
+  if (scales.size() > MaximumScales)
+  {
+    return "at most " + std::to_string(MaximumScales) + " scales are supported";
+  }
+  for (std::size_t s = 0; s < scales.size(); ++s)
+  {
+    if (!(std::isfinite(scales[s]) && scales[s] > 0.0))
+    {
+      std::ostringstream msg;
+      msg << "scale " << s + 1 << " (" << scales[s] << ") is not a positive number";
+      return msg.str();
+    }
+    if (s > 0 && !(scales[s] > scales[s - 1]))
+    {
+      return "the scales must be strictly increasing";
+    }
+  }
+  if (!(parameters.acceptanceAngle > 0.0 && parameters.acceptanceAngle < 180.0))
+  {
+    std::ostringstream msg;
+    msg << "the acceptance angle (" << parameters.acceptanceAngle
+        << ") must lie in (0, 180) degrees";
+    return msg.str();
+  }
+  if (!(std::isfinite(parameters.minimumRadiusFactor) && parameters.minimumRadiusFactor >= 0.0))
+  {
+    return "the minimum radius factor must be a non-negative number";
+  }
+  switch (parameters.reference)
+  {
+    case ScaleReference::SmallestSide:
+    case ScaleReference::Diagonal:
+    case ScaleReference::MeanEdgeLength:
+      return {};
+  }
+  return "unknown scale reference";
+}
+
+std::vector<Vec3> consistentlyOrientedNormals(const MeshEdges& edges, const TriangleGeometry& geometry)
+{
+  const std::size_t n = geometry.normals.size();
+  std::vector<std::int8_t> sign(n, 0); // 0: not reached yet
+  std::vector<std::int32_t> stack;
+  for (std::size_t root = 0; root < n; ++root)
+  {
+    if (sign[root] != 0)
+    {
+      continue;
+    }
+    sign[root] = 1;
+    stack.push_back(static_cast<std::int32_t>(root));
+    while (!stack.empty())
+    {
+      const std::int32_t t = stack.back();
+      stack.pop_back();
+      for (std::int32_t e : edges.triangleEdges[t])
+      {
+        if (edges.types[e] != InteriorEdge)
+        {
+          continue; // orientation does not propagate through non-manifold edges
+        }
+        const std::int32_t first = edges.triangleOffsets[e];
+        const int k = edges.incidentTriangles[first] == t ? 0 : 1;
+        const std::int32_t other = edges.incidentTriangles[first + 1 - k];
+        if (sign[other] != 0)
+        {
+          continue;
+        }
+        // Consistent neighbours run along their shared edge in opposite directions.
+        const bool consistent = edges.forward[first] != edges.forward[first + 1];
+        sign[other] = static_cast<std::int8_t>(consistent ? sign[t] : -sign[t]);
+        stack.push_back(other);
+      }
+    }
+  }
+  std::vector<Vec3> normals(n);
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    normals[t] = sign[t] > 0 ? geometry.normals[t] : Vec3(-geometry.normals[t]);
+  }
+  return normals;
+}
+
+TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const TangentPlaneAngleParameters& parameters,
+  const std::function<void(double)>& progress)
+{
+  const std::string problem = checkTangentPlaneAngleParameters(parameters);
+  if (!problem.empty())
+  {
+    throw std::invalid_argument("tangent-plane angle: " + problem);
+  }
+  checkInputs(mesh, edges, geometry);
+  const Estimator estimator(mesh, edges, geometry, parameters);
+  TangentPlaneAngles result;
+  result.numberOfScales = estimator.numberOfScales();
+  const std::size_t nEdges = edges.size();
+  result.degrees.resize(nEdges * result.numberOfScales);
+
+  vtkSMPThreadLocal<Scratch> scratch;
+  // Progress may only be reported from this thread: edges go in blocks, each
+  // block in parallel, with a report between blocks. Without a callback one
+  // block avoids the barriers.
+  const std::size_t blockSize = progress ? std::max<std::size_t>(1, (nEdges + 99) / 100) : nEdges;
+  for (std::size_t begin = 0; begin < nEdges; begin += blockSize)
+  {
+    const std::size_t end = std::min(nEdges, begin + blockSize);
+    parallelFor(begin, end,
+      [&](std::size_t first, std::size_t last)
+      {
+        Scratch& local = scratch.Local();
+        for (std::size_t e = first; e < last; ++e)
+        {
+          estimator.estimate(e, local, &result.degrees[e * result.numberOfScales]);
+        }
+      });
+    if (progress)
+    {
+      progress(static_cast<double>(end) / static_cast<double>(nEdges));
+    }
+  }
+  // Integer sums: the same totals whatever the threads did.
+  for (const Scratch& local : scratch)
+  {
+    result.candidatesVisited += local.visited;
+    result.degenerateEdges += local.degenerate;
+  }
+  return result;
+}
+
+} // namespace fl

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's estimator of the angle between the two tangent planes of an
+// edge (section 3; the points it leaves open are settled in NOTES.md and in
+// docs/tangent-plane-angle.md): robust region growing in a sphere around
+// the edge, at several radii at once.
+#ifndef flTangentPlaneAngle_h
+#define flTangentPlaneAngle_h
+
+#include "flMeshEdges.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fl
+{
+
+/// What the scales of the estimator are relative to.
+enum class ScaleReference
+{
+  SmallestSide,  ///< smallest bounding-box side (the paper's "min BB"); scales in %
+  Diagonal,      ///< bounding-box diagonal; scales in %
+  MeanEdgeLength ///< mean edge length; scales are multiples of it
+};
+
+struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
+{
+  /// Sphere radii: % of the reference; for MeanEdgeLength, multiples of the
+  /// mean edge length. Positive and strictly increasing.
+  std::vector<double> scales = { 4, 7, 10, 13, 16, 19, 22, 25, 28 };
+  ScaleReference reference = ScaleReference::SmallestSide;
+  /// A candidate joins a region when the angle between its normal and the
+  /// region's normal is below this (degrees, in (0, 180)).
+  double acceptanceAngle = 23.0;
+  /// The radius at an edge is never below factor * the shortest edge of its
+  /// two incident triangles (0 disables this floor).
+  double minimumRadiusFactor = 2.0;
+  /// Test every rejected candidate once more against the final region normal.
+  bool retestRejected = true;
+};
+
+/// Length in mesh units that the scales refer to (smallest bbox side, bbox
+/// diagonal, or mean edge length). 0 for a flat mesh with SmallestSide: every
+/// radius then falls back to the minimum radius.
+FEATURELINESFILTERS_EXPORT double scaleReferenceLength(
+  const TriangleMesh& mesh, const MeshEdges& edges, ScaleReference reference);
+
+/// Nominal radius of each scale in mesh units, before the per-edge minimum.
+FEATURELINESFILTERS_EXPORT std::vector<double> scaleRadii(
+  const TangentPlaneAngleParameters& parameters, double referenceLength);
+
+/// "smallest", "diagonal" or "mean-edge" (the CLI's and the field data's names).
+FEATURELINESFILTERS_EXPORT const char* scaleReferenceName(ScaleReference reference);
+
+/// Inverse of scaleReferenceName; false for an unknown name.
+FEATURELINESFILTERS_EXPORT bool parseScaleReference(const std::string& name, ScaleReference& out);
+
+/// Name of a scale for array components: "4%" for the bounding-box
+/// references, "4x" (times the mean edge length) for MeanEdgeLength.
+FEATURELINESFILTERS_EXPORT std::string scaleLabel(ScaleReference reference, double scale);
+
+struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
+{
+  std::size_t numberOfScales = 0;
+  /// Edge-major: degrees[e * numberOfScales + s]; 180 on border (and
+  /// non-manifold) edges.
+  std::vector<double> degrees;
+  /// Total candidate triangles tested, re-tests included (for the benchmark).
+  std::uint64_t candidatesVisited = 0;
+  /// Interior edges where two regions cannot be set up: an incident triangle
+  /// of zero area, or a pair folded so flat onto each other that the
+  /// bisecting plane does not put them on opposite sides. They get their
+  /// dihedral angle at every scale.
+  std::uint64_t degenerateEdges = 0;
+
+  double at(std::size_t e, std::size_t s) const { return degrees[e * numberOfScales + s]; }
+};
+
+/// Runs the estimator on every edge at every scale, in parallel over edges
+/// (fl::parallelFor); the result does not depend on the number of threads.
+/// progress, when given, is called from the calling thread only, with the
+/// fraction of edges done. Throws std::invalid_argument when the parameters
+/// are invalid (see checkTangentPlaneAngleParameters) or when edges and
+/// geometry do not belong to mesh.
+FEATURELINESFILTERS_EXPORT TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh,
+  const MeshEdges& edges, const TriangleGeometry& geometry,
+  const TangentPlaneAngleParameters& parameters, const std::function<void(double)>& progress = {});
+
+/// Empty when valid, else why not (no scales, non-positive or unsorted
+/// scales, acceptance angle outside (0, 180), negative minimum radius factor,
+/// unknown reference).
+FEATURELINESFILTERS_EXPORT std::string checkTangentPlaneAngleParameters(
+  const TangentPlaneAngleParameters& parameters);
+
+/// Triangle normals flipped where needed so that neighbours across every
+/// manifold edge agree (orientation propagated from the smallest triangle id
+/// of each edge-connected component, whose own orientation is kept). The
+/// unchanged normals on a consistently oriented mesh; on a non-orientable
+/// one the first orientation reached wins.
+FEATURELINESFILTERS_EXPORT std::vector<Vec3> consistentlyOrientedNormals(
+  const MeshEdges& edges, const TriangleGeometry& geometry);
+
+} // namespace fl
+
+#endif

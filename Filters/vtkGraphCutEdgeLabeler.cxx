@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGraphCutEdgeLabeler.h"
+
+#include <vtkCellData.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkGraphCutEdgeLabeler);
+
+namespace
+{
+constexpr double DegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+bool hasSurface(vtkPolyData* input)
+{
+  return input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0;
+}
+} // namespace
+
+vtkGraphCutEdgeLabeler::vtkGraphCutEdgeLabeler()
+{
+  const auto svm = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::SVM);
+  this->SVMMu = svm.mu;
+  this->SVMBeta = svm.beta;
+  this->SVMLambda = svm.lambda;
+  this->SVMSigma = svm.sigma;
+  this->Bias = svm.bias;
+  const auto dihedral = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::Dihedral);
+  this->DihedralMu = dihedral.mu;
+  this->DihedralBeta = dihedral.beta;
+  this->DihedralLambda = dihedral.lambda;
+  this->DihedralSigma = dihedral.sigma;
+  this->ThetaTrue = dihedral.thetaTrue * DegreesPerRadian;
+  this->OrderedPairs = dihedral.orderedPairs;
+  this->FixBorderEdges = dihedral.fixBorderEdges;
+}
+
+void vtkGraphCutEdgeLabeler::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DataTerm: " << (this->DataTerm == SVM_DATA_TERM ? "SVM" : "Dihedral") << "\n";
+  os << indent << "SVMMu: " << this->SVMMu << "\n";
+  os << indent << "SVMBeta: " << this->SVMBeta << "\n";
+  os << indent << "SVMLambda: " << this->SVMLambda << "\n";
+  os << indent << "SVMSigma: " << this->SVMSigma << "\n";
+  os << indent << "Bias: " << this->Bias << "\n";
+  os << indent << "DihedralMu: " << this->DihedralMu << "\n";
+  os << indent << "DihedralBeta: " << this->DihedralBeta << "\n";
+  os << indent << "DihedralLambda: " << this->DihedralLambda << "\n";
+  os << indent << "DihedralSigma: " << this->DihedralSigma << "\n";
+  os << indent << "ThetaTrue: " << this->ThetaTrue << "\n";
+  os << indent << "OrderedPairs: " << this->OrderedPairs << "\n";
+  os << indent << "FixBorderEdges: " << this->FixBorderEdges << "\n";
+}
+
+fl::GraphCutParameters vtkGraphCutEdgeLabeler::GetGraphCutParameters() const
+{
+  fl::GraphCutParameters p;
+  if (this->DataTerm == SVM_DATA_TERM)
+  {
+    p.dataTerm = fl::GraphCutDataTerm::SVM;
+    p.mu = this->SVMMu;
+    p.beta = this->SVMBeta;
+    p.lambda = this->SVMLambda;
+    p.sigma = this->SVMSigma;
+    p.bias = this->Bias;
+  }
+  else
+  {
+    p.dataTerm = fl::GraphCutDataTerm::Dihedral;
+    p.mu = this->DihedralMu;
+    p.beta = this->DihedralBeta;
+    p.lambda = this->DihedralLambda;
+    p.sigma = this->DihedralSigma;
+    p.thetaTrue = this->ThetaTrue / DegreesPerRadian;
+  }
+  p.orderedPairs = this->OrderedPairs;
+  p.fixBorderEdges = this->FixBorderEdges;
+  return p;
+}
+
+const char* vtkGraphCutEdgeLabeler::GetMethodName() const
+{
+  return this->DataTerm == SVM_DATA_TERM ? "svm-graphcut" : "dihedral-graphcut";
+}
+
+bool vtkGraphCutEdgeLabeler::BuildInput(
+  vtkPolyData* input, vtkPolyData* output, fl::GraphCutInput& graphInput)
+{
+  const bool svm = this->DataTerm == SVM_DATA_TERM;
+  // Specific messages before the generic ones of ReadInput.
+  if (input != nullptr && !hasSurface(input) && input->GetNumberOfLines() > 0 &&
+    input->GetCellData()->GetArray("DihedralAngle") == nullptr)
+  {
+    vtkErrorMacro(<< "the input edge lines have no 'DihedralAngle' cell array: connect the "
+                     "filter to a triangle mesh or to the output of another Feature Lines filter");
+    return false;
+  }
+  if (svm && input != nullptr && hasSurface(input))
+  {
+    vtkErrorMacro(<< "the SVM data term needs edge lines with an 'SVMDecision' cell array (the "
+                     "output of the SVM Edge Classifier), not a triangle mesh; or choose the "
+                     "dihedral data term");
+    return false;
+  }
+  std::vector<double> decision;
+  if (svm && input != nullptr && !GetEdgeArray(input, "SVMDecision", decision))
+  {
+    vtkErrorMacro(<< "the SVM data term needs a one-component cell array 'SVMDecision' with one "
+                     "value per edge (the output of the SVM Edge Classifier)");
+    return false;
+  }
+  vtkEdgeLinesInput data;
+  if (!this->PrepareOutput(input, output, false, data))
+  {
+    return false;
+  }
+  this->UpdateProgress(0.1);
+  if (!data.HasMesh)
+  {
+    // Edge lines: only the points are needed, for the turning angles.
+    data.Mesh.points.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      input->GetPoint(i, data.Mesh.points[i].data());
+    }
+  }
+  graphInput =
+    fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  return true;
+}
+
+void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCutInput& graphInput,
+  const fl::GraphCutParameters& p, const fl::GraphCutResult& result)
+{
+  const bool svm = p.dataTerm == fl::GraphCutDataTerm::SVM;
+  if (svm)
+  {
+    AddEdgeArray(output, "FeatureScore", graphInput.svmDecision);
+  }
+  else
+  {
+    std::vector<double> degrees(graphInput.dihedralAngles);
+    for (double& angle : degrees)
+    {
+      angle *= DegreesPerRadian;
+    }
+    AddEdgeArray(output, "FeatureScore", degrees);
+  }
+  AddEdgeArray(output, "FeatureEdge", result.labels);
+  output->GetCellData()->SetActiveScalars("FeatureEdge");
+  AddParameter(output, "Method", std::string(this->GetMethodName()));
+  AddParameter(output, "DataTerm", std::string(fl::dataTermName(p.dataTerm)));
+  AddParameter(output, "GraphCutEnergy", result.energy);
+  AddParameter(output, "Mu", p.mu);
+  AddParameter(output, "Beta", p.beta);
+  AddParameter(output, "Lambda", p.lambda);
+  AddParameter(output, "Sigma", p.sigma);
+  if (svm)
+  {
+    AddParameter(output, "Bias", p.bias);
+  }
+  else
+  {
+    AddParameter(output, "ThetaTrue", p.thetaTrue * DegreesPerRadian);
+  }
+  AddParameter(output, "OrderedPairs", p.orderedPairs ? 1.0 : 0.0);
+  AddParameter(output, "FixBorderEdges", p.fixBorderEdges ? 1.0 : 0.0);
+}
+
+int vtkGraphCutEdgeLabeler::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = nullptr;
+  vtkPolyData* output = nullptr;
+  GetPolyData(inputVector, outputVector, input, output);
+  const fl::GraphCutParameters p = this->GetGraphCutParameters();
+  // ThetaTrue is in degrees here: say so rather than quote radians.
+  const bool badTheta = p.dataTerm == fl::GraphCutDataTerm::Dihedral &&
+    !(this->ThetaTrue >= 0.0 && this->ThetaTrue <= 180.0);
+  const std::string invalid = badTheta
+    ? "ThetaTrue must lie in [0, 180] degrees (got " + std::to_string(this->ThetaTrue) + ")"
+    : fl::checkGraphCutParameters(p);
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< "invalid " << fl::dataTermName(p.dataTerm)
+                  << " graph-cut parameters: " << invalid);
+    return 0;
+  }
+  fl::GraphCutInput graphInput;
+  if (!this->BuildInput(input, output, graphInput))
+  {
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(0.3);
+  const fl::GraphCutResult result = fl::solveGraphCut(graphInput, p);
+  if (!result.error.empty())
+  {
+    output->Initialize();
+    vtkErrorMacro(<< "graph cut: " << result.error);
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  this->WriteResults(output, graphInput, p, result);
+  this->UpdateProgress(1.0);
+  return 1;
+}

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTangentPlaneAngle
+ * @brief   The paper's robust angle between the two tangent planes of every edge.
+ *
+ * Input: a triangle mesh (edge lines are refused: the estimator needs the
+ * triangles). Output: edge lines (docs/edge-lines-schema.md) with a cell
+ * array `TangentPlaneAngle` of one component per scale, in degrees (180 on
+ * border and non-manifold edges). Component s is named after scale s:
+ * "4%" for the bounding-box references, "4x" for multiples of the mean edge
+ * length (fl::scaleLabel). The field data records the parameters:
+ * TangentPlaneAngleScales, TangentPlaneAngleRadii (nominal radii in mesh
+ * units, before the per-edge minimum), TangentPlaneAngleScaleReference
+ * ("smallest", "diagonal", "mean-edge"), TangentPlaneAngleReferenceLength,
+ * TangentPlaneAngleAcceptanceAngle, TangentPlaneAngleMinimumRadiusFactor
+ * and TangentPlaneAngleRetestRejected.
+ *
+ * The method (fl::estimateTangentPlaneAngles) and its choices are described
+ * in docs/tangent-plane-angle.md.
+ */
+#ifndef vtkTangentPlaneAngle_h
+#define vtkTangentPlaneAngle_h
+
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <cstdint>
+#include <vector>
+
+class FEATURELINESFILTERS_EXPORT vtkTangentPlaneAngle : public vtkEdgeLinesAlgorithm
+{
+public:
+  static vtkTangentPlaneAngle* New();
+  vtkTypeMacro(vtkTangentPlaneAngle, vtkEdgeLinesAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of ScaleReference.
+  enum
+  {
+    SMALLEST_SIDE = 0,
+    DIAGONAL = 1,
+    MEAN_EDGE_LENGTH = 2
+  };
+
+  ///@{
+  /// Scales, strictly increasing: % of the reference length, or multiples of
+  /// the mean edge length. Default the paper's 4, 7, ..., 28 (%). ParaView
+  /// drives them with RemoveAllScales + AddScale.
+  void AddScale(double scale);
+  void RemoveAllScales();
+  void SetNumberOfScales(int n);
+  int GetNumberOfScales() const { return static_cast<int>(this->Scales.size()); }
+  void SetScale(int i, double scale);
+  double GetScale(int i) const;
+  void SetScales(const std::vector<double>& scales);
+  const std::vector<double>& GetScales() const { return this->Scales; }
+  ///@}
+
+  ///@{
+  /// What the scales are relative to: the smallest bounding-box side
+  /// (default, as in the paper), the bounding-box diagonal, or the mean edge
+  /// length. Checked when the filter runs.
+  vtkSetMacro(ScaleReference, int);
+  vtkGetMacro(ScaleReference, int);
+  void SetScaleReferenceToSmallestSide() { this->SetScaleReference(SMALLEST_SIDE); }
+  void SetScaleReferenceToDiagonal() { this->SetScaleReference(DIAGONAL); }
+  void SetScaleReferenceToMeanEdgeLength() { this->SetScaleReference(MEAN_EDGE_LENGTH); }
+  ///@}
+
+  ///@{
+  /// A triangle joins a region when its normal is within this angle
+  /// (degrees, in (0, 180)) of the region's normal. Default 23, the paper's.
+  vtkSetMacro(AcceptanceAngle, double);
+  vtkGetMacro(AcceptanceAngle, double);
+  ///@}
+
+  ///@{
+  /// The radius at an edge is at least this factor times the shortest edge
+  /// of its two triangles (0: no minimum). Default 2.
+  vtkSetMacro(MinimumRadiusFactor, double);
+  vtkGetMacro(MinimumRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// Test rejected triangles once more against the final region normal.
+  /// Default on, as in the paper.
+  vtkSetMacro(RetestRejected, vtkTypeBool);
+  vtkGetMacro(RetestRejected, vtkTypeBool);
+  vtkBooleanMacro(RetestRejected, vtkTypeBool);
+  ///@}
+
+  /// Candidate triangles tested in the last run (for benchmarks).
+  std::uint64_t GetCandidatesVisited() const { return this->CandidatesVisited; }
+
+protected:
+  vtkTangentPlaneAngle();
+  ~vtkTangentPlaneAngle() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<double> Scales;
+  int ScaleReference = SMALLEST_SIDE;
+  double AcceptanceAngle = 23.0;
+  double MinimumRadiusFactor = 2.0;
+  vtkTypeBool RetestRejected = 1;
+  std::uint64_t CandidatesVisited = 0;
+
+private:
+  vtkTangentPlaneAngle(const vtkTangentPlaneAngle&) = delete;
+  void operator=(const vtkTangentPlaneAngle&) = delete;
+};
+
+#endif

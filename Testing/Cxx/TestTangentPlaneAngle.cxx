@@ -1,0 +1,616 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flMeshEdges.h"
+#include "flParallel.h"
+#include "flTangentPlaneAngle.h"
+#include "flTestMeshes.h"
+#include "flTestMeshesTPA.h"
+#include "vtkTangentPlaneAngle.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+using namespace fl;
+
+namespace
+{
+constexpr double ToDegrees = 180.0 / 3.14159265358979323846;
+
+/// A prepared mesh with everything the estimator needs.
+struct Prepared
+{
+  TriangleMesh mesh;
+  MeshEdges edges;
+  TriangleGeometry geometry;
+  std::vector<double> dihedral;
+
+  explicit Prepared(TriangleMesh m)
+    : mesh(std::move(m))
+  {
+    const MeshDiagnostics d = prepareMesh(mesh);
+    EXPECT_TRUE(d.error.empty()) << d.error;
+    edges = buildMeshEdges(mesh);
+    geometry = computeTriangleGeometry(mesh);
+    dihedral = computeDihedralAngles(edges, geometry);
+  }
+
+  TangentPlaneAngles estimate(const TangentPlaneAngleParameters& p) const
+  {
+    return estimateTangentPlaneAngles(mesh, edges, geometry, p);
+  }
+
+  std::vector<double> radii(const TangentPlaneAngleParameters& p) const
+  {
+    return scaleRadii(p, scaleReferenceLength(mesh, edges, p.reference));
+  }
+
+  Vec3 midpoint(std::size_t e) const
+  {
+    return 0.5 * (mesh.points[edges.vertices[e][0]] + mesh.points[edges.vertices[e][1]]);
+  }
+
+  /// True when both endpoints lie on the line {x = x0, z = z0} (parallel to y).
+  bool onLineAlongY(std::size_t e, double x0, double z0) const
+  {
+    for (std::int32_t v : edges.vertices[e])
+    {
+      const Vec3& p = mesh.points[v];
+      if (std::hypot(p.x() - x0, p.z() - z0) > 1e-12)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
+/// Statistics of |error| over a set of edges.
+struct ErrorStats
+{
+  std::vector<double> errors;
+  void add(double error) { errors.push_back(std::abs(error)); }
+  std::size_t count() const { return errors.size(); }
+  double mean() const
+  {
+    double sum = 0.0;
+    for (double e : errors)
+    {
+      sum += e;
+    }
+    return errors.empty() ? 0.0 : sum / static_cast<double>(errors.size());
+  }
+  double max() const { return errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end()); }
+  /// Fraction of the errors at most limit.
+  double within(double limit) const
+  {
+    const auto n = std::count_if(errors.begin(), errors.end(), [&](double e) { return e <= limit; });
+    return errors.empty() ? 1.0 : static_cast<double>(n) / static_cast<double>(errors.size());
+  }
+};
+
+TangentPlaneAngleParameters diagonalReference()
+{
+  // The strips are thin in z: their smallest side would give tiny radii.
+  TangentPlaneAngleParameters p;
+  p.reference = ScaleReference::Diagonal;
+  return p;
+}
+
+/// The scales checked as "the larger scales": 25 and 28 % of the diagonal.
+const std::vector<std::size_t> LargerScales = { 7, 8 };
+
+/// Errors of the estimate at scale s on the crease edges of a noisy strip
+/// (found on its clean twin: noise moves points off the crease), split into
+/// all of them and those whose sphere stays inside the strip.
+struct CreaseErrors
+{
+  ErrorStats all, inner;
+};
+
+CreaseErrors creaseErrors(const Prepared& clean, const TangentPlaneAngles& tpa, std::size_t s,
+  double radius, double x0, double z0, double truth)
+{
+  CreaseErrors result;
+  for (std::size_t e = 0; e < clean.edges.size(); ++e)
+  {
+    if (clean.edges.types[e] != InteriorEdge || !clean.onLineAlongY(e, x0, z0))
+    {
+      continue;
+    }
+    const double y = clean.midpoint(e).y();
+    result.all.add(tpa.at(e, s) - truth);
+    if (y > radius && y < 2.0 - radius)
+    {
+      result.inner.add(tpa.at(e, s) - truth);
+    }
+  }
+  return result;
+}
+
+/// Two triangles sharing the edge (0,0,0)-(0,1,0), consistently oriented,
+/// the second one's far vertex at angle phi (radians) from the first's in
+/// the plane y = 0.5; their dihedral angle is pi - phi.
+TriangleMesh hinge(double phi, double r0 = 1.0, double r1 = 1.0)
+{
+  TriangleMesh mesh;
+  mesh.points = { Vec3(0, 0, 0), Vec3(0, 1, 0), Vec3(r0, 0.5, 0),
+    Vec3(r1 * std::cos(phi), 0.5, r1 * std::sin(phi)) };
+  mesh.triangles = { { 0, 1, 2 }, { 1, 0, 3 } };
+  return mesh;
+}
+} // namespace
+
+TEST(TangentPlaneAngle, PlaneIsZeroEverywhere)
+{
+  // Tilted so that SmallestSide is not 0, with every 3rd triangle reversed:
+  // a wrong treatment of orientation would show up as angles near 180.
+  for (int flipEvery : { 0, 3 })
+  {
+    const Prepared plane(test::tiltedPlane(12, flipEvery));
+    TangentPlaneAngleParameters p;
+    ASSERT_GT(scaleReferenceLength(plane.mesh, plane.edges, p.reference), 0.1);
+    const TangentPlaneAngles tpa = plane.estimate(p);
+    ASSERT_EQ(tpa.numberOfScales, p.scales.size());
+    ASSERT_EQ(tpa.degrees.size(), plane.edges.size() * p.scales.size());
+    EXPECT_EQ(tpa.degenerateEdges, 0u);
+    EXPECT_GT(tpa.candidatesVisited, 0u);
+    std::size_t borders = 0;
+    for (std::size_t e = 0; e < plane.edges.size(); ++e)
+    {
+      borders += plane.edges.types[e] == BorderEdge;
+      for (std::size_t s = 0; s < tpa.numberOfScales; ++s)
+      {
+        if (plane.edges.types[e] == InteriorEdge)
+        {
+          ASSERT_NEAR(tpa.at(e, s), 0.0, 1e-6) << "edge " << e << " scale " << s;
+        }
+        else
+        {
+          ASSERT_EQ(tpa.at(e, s), 180.0) << "border edge " << e;
+        }
+      }
+    }
+    EXPECT_EQ(borders, 4u * 12u);
+  }
+}
+
+TEST(TangentPlaneAngle, NoisyCreaseAtKnownAngles)
+{
+  const TangentPlaneAngleParameters p = diagonalReference();
+  for (double turn : { 20.0, 45.0, 90.0, 135.0 })
+  {
+    SCOPED_TRACE("crease of " + std::to_string(turn) + " degrees");
+    const Prepared clean(test::foldedStrip(10, { 0.0 }, { turn }));
+    const Prepared noisy(test::withNoise(test::foldedStrip(10, { 0.0 }, { turn })));
+    ASSERT_EQ(clean.edges.vertices, noisy.edges.vertices);
+    const TangentPlaneAngles exact = clean.estimate(p);
+    const TangentPlaneAngles tpa = noisy.estimate(p);
+    EXPECT_EQ(tpa.degenerateEdges, 0u);
+    const std::vector<double> radii = noisy.radii(p);
+
+    ErrorStats dihedral, dihedralFar, far;
+    for (std::size_t e = 0; e < clean.edges.size(); ++e)
+    {
+      if (clean.edges.types[e] != InteriorEdge)
+      {
+        continue;
+      }
+      if (clean.onLineAlongY(e, 0.0, 0.0))
+      {
+        ASSERT_NEAR(clean.dihedral[e], turn, 1e-9);
+        dihedral.add(noisy.dihedral[e] - turn);
+        for (std::size_t s = 0; s < p.scales.size(); ++s)
+        {
+          ASSERT_NEAR(exact.at(e, s), turn, 1e-6) << "noise-free, scale " << s;
+        }
+      }
+      // Edges whose largest sphere does not reach the crease nor the ends.
+      const Vec3 m = clean.midpoint(e);
+      const double r = radii.back();
+      if (test::distanceToLine(m, Vec3::Zero(), Vec3::UnitY()) > r + 0.1 && m.y() > r &&
+        m.y() < 2.0 - r)
+      {
+        far.add(tpa.at(e, p.scales.size() - 1));
+        dihedralFar.add(noisy.dihedral[e]);
+      }
+    }
+    ASSERT_EQ(dihedral.count(), 20u);
+    // The plain dihedral angle is far off ...
+    EXPECT_GT(dihedral.mean(), 5.0);
+    EXPECT_GT(dihedral.max(), 15.0);
+    for (std::size_t s : LargerScales)
+    {
+      SCOPED_TRACE("scale " + std::to_string(p.scales[s]) + " %");
+      const CreaseErrors errors = creaseErrors(clean, tpa, s, radii[s], 0.0, 0.0, turn);
+      // ... the estimate at crease edges is within 3 degrees ...
+      EXPECT_LE(errors.all.max(), 3.0);
+      EXPECT_LT(errors.all.mean(), 1.5);
+      EXPECT_LT(errors.all.mean(), dihedral.mean() / 4.0);
+      EXPECT_GE(errors.inner.count(), 4u);
+      EXPECT_LE(errors.inner.max(), 3.0);
+    }
+    // ... and it stays small away from the crease.
+    ASSERT_GE(far.count(), 10u);
+    EXPECT_LT(far.mean(), 2.5);
+    EXPECT_LT(far.max(), 7.0);
+    EXPECT_LT(far.mean(), dihedralFar.mean() / 3.0);
+  }
+}
+
+TEST(TangentPlaneAngle, SecondCreaseInsideTheSphereStopsTheGrowth)
+{
+  // A step: crease of 45 degrees at u = 0, a second one of -45 degrees at
+  // u = 0.3, so that the far side is parallel to the near one again. The
+  // band between them is 3 triangles wide, well inside the larger spheres;
+  // growing into the far side would pull the band's normal back towards the
+  // near side's and shrink the angle.
+  const std::vector<double> creases = { 0.0, 0.3 }, turns = { 45.0, -45.0 };
+  const Prepared clean(test::foldedStrip(10, creases, turns));
+  const Prepared noisy(test::withNoise(test::foldedStrip(10, creases, turns)));
+  TangentPlaneAngleParameters p = diagonalReference();
+  const std::vector<double> radii = noisy.radii(p);
+  ASSERT_GT(radii[LargerScales.front()], 2.0 * creases[1]);
+
+  const TangentPlaneAngles exact = clean.estimate(p);
+  const CreaseErrors exactErrors = creaseErrors(clean, exact, 8, radii[8], 0.0, 0.0, turns[0]);
+  ASSERT_EQ(exactErrors.all.count(), 20u);
+  EXPECT_LT(exactErrors.all.max(), 1e-6);
+
+  const TangentPlaneAngles tpa = noisy.estimate(p);
+  for (std::size_t s : LargerScales)
+  {
+    const CreaseErrors errors = creaseErrors(clean, tpa, s, radii[s], 0.0, 0.0, turns[0]);
+    EXPECT_LE(errors.all.max(), 3.0) << "scale " << p.scales[s];
+    EXPECT_LT(errors.all.mean(), 1.5) << "scale " << p.scales[s];
+  }
+
+  // Control: an acceptance angle wider than the second crease lets the
+  // growth cross it, and the first crease looks much flatter than it is.
+  p.acceptanceAngle = 60.0;
+  const TangentPlaneAngles crossing = clean.estimate(p);
+  const CreaseErrors crossed = creaseErrors(clean, crossing, 8, radii[8], 0.0, 0.0, turns[0]);
+  EXPECT_GT(crossed.all.mean(), 10.0);
+}
+
+TEST(TangentPlaneAngle, BoxIs90OnItsEdgesAtEveryScale)
+{
+  // The paper's reference (smallest side = 1) and defaults, with a
+  // consistently oriented box and with some triangles reversed.
+  for (int flipEvery : { 0, 5 })
+  {
+    TriangleMesh box = test::box(8);
+    for (std::size_t t = 0; flipEvery > 0 && t < box.triangles.size(); t += flipEvery)
+    {
+      std::swap(box.triangles[t][1], box.triangles[t][2]);
+    }
+    const Prepared mesh(box);
+    const TangentPlaneAngleParameters p;
+    EXPECT_DOUBLE_EQ(scaleReferenceLength(mesh.mesh, mesh.edges, p.reference), 1.0);
+    const TangentPlaneAngles tpa = mesh.estimate(p);
+    std::size_t boxEdges = 0;
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+    {
+      const bool onBoxEdge = mesh.dihedral[e] > 45.0;
+      boxEdges += onBoxEdge;
+      for (std::size_t s = 0; s < tpa.numberOfScales; ++s)
+      {
+        ASSERT_NEAR(tpa.at(e, s), onBoxEdge ? 90.0 : 0.0, 1e-9)
+          << "edge " << e << " scale " << s << " flip " << flipEvery;
+      }
+    }
+    EXPECT_EQ(boxEdges, 12u * 8u);
+  }
+}
+
+TEST(TangentPlaneAngle, ReversedTrianglesGiveTheSameAngles)
+{
+  // Candidates are compared with their orientation made consistent over the
+  // mesh: reversing triangles must not change a single number (without it,
+  // reversed candidates would be rejected as 180-degree outliers).
+  TriangleMesh mesh = test::withNoise(test::foldedStrip(10, { 0.0 }, { 45.0 }));
+  const Prepared straight(mesh);
+  for (std::size_t t = 1; t < mesh.triangles.size(); t += 3)
+  {
+    std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+  }
+  const Prepared reversed(mesh);
+  const TangentPlaneAngleParameters p = diagonalReference();
+  const TangentPlaneAngles a = straight.estimate(p);
+  const TangentPlaneAngles b = reversed.estimate(p);
+  EXPECT_EQ(a.degrees, b.degrees);
+  EXPECT_EQ(a.candidatesVisited, b.candidatesVisited);
+}
+
+TEST(TangentPlaneAngle, BorderAndNonManifoldEdgesAre180)
+{
+  TriangleMesh mesh = test::irregularPlane(6);
+  // A fin on an interior edge makes it non-manifold.
+  const Prepared flat(mesh);
+  std::size_t interior = 0;
+  while (flat.edges.types[interior] != InteriorEdge)
+  {
+    ++interior;
+  }
+  const auto ends = flat.edges.vertices[interior];
+  mesh.points.push_back(0.5 * (mesh.points[ends[0]] + mesh.points[ends[1]]) + Vec3(0, 0, 0.3));
+  mesh.triangles.push_back({ ends[0], ends[1], static_cast<std::int32_t>(mesh.points.size() - 1) });
+  const Prepared fin(mesh);
+  const TangentPlaneAngles tpa = fin.estimate(TangentPlaneAngleParameters());
+  std::size_t nonManifold = 0, borders = 0;
+  for (std::size_t e = 0; e < fin.edges.size(); ++e)
+  {
+    if (fin.edges.types[e] == InteriorEdge)
+    {
+      continue;
+    }
+    nonManifold += fin.edges.types[e] == NonManifoldEdge;
+    borders += fin.edges.types[e] == BorderEdge;
+    for (std::size_t s = 0; s < tpa.numberOfScales; ++s)
+    {
+      EXPECT_EQ(tpa.at(e, s), 180.0);
+    }
+  }
+  EXPECT_EQ(nonManifold, 1u);
+  EXPECT_EQ(borders, 4u * 6u + 2u);
+}
+
+TEST(TangentPlaneAngle, SameResultWithOneAndTwoThreads)
+{
+  const Prepared noisy(test::withNoise(test::foldedStrip(10, { 0.0 }, { 45.0 })));
+  const TangentPlaneAngleParameters p = diagonalReference();
+  initializeParallel(1);
+  const TangentPlaneAngles one = noisy.estimate(p);
+  initializeParallel(2);
+  const TangentPlaneAngles two = noisy.estimate(p);
+  // With a progress callback the edges go in blocks: still the same numbers,
+  // and every report comes from this thread, in increasing order, up to 1.
+  std::vector<double> reports;
+  bool otherThread = false;
+  const std::thread::id caller = std::this_thread::get_id();
+  const TangentPlaneAngles blocks = estimateTangentPlaneAngles(noisy.mesh, noisy.edges,
+    noisy.geometry, p,
+    [&](double f)
+    {
+      otherThread = otherThread || std::this_thread::get_id() != caller;
+      reports.push_back(f);
+    });
+  EXPECT_EQ(one.degrees, two.degrees);
+  EXPECT_EQ(one.degrees, blocks.degrees);
+  EXPECT_EQ(one.candidatesVisited, two.candidatesVisited);
+  EXPECT_EQ(one.candidatesVisited, blocks.candidatesVisited);
+  EXPECT_FALSE(otherThread);
+  ASSERT_GE(reports.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
+  EXPECT_EQ(reports.back(), 1.0);
+}
+
+TEST(TangentPlaneAngle, BisectingPlaneSeparatesTheSeeds)
+{
+  // Hinges from nearly flat to nearly folded shut, with unequal triangles:
+  // the plane through the edge with normal e x (n1 + n2) always puts the two
+  // triangles on opposite sides, and with no other triangle in the sphere
+  // the estimate is the dihedral angle.
+  for (double dihedral = 1.0; dihedral < 179.95; dihedral += 7.3)
+  {
+    for (double r1 : { 0.2, 1.0, 3.0 })
+    {
+      const Prepared pair(hinge((180.0 - dihedral) / ToDegrees, 1.0, r1));
+      const std::int32_t e = pair.edges.find(0, 1);
+      ASSERT_NEAR(pair.dihedral[e], dihedral, 1e-9);
+      const TangentPlaneAngles tpa = pair.estimate(TangentPlaneAngleParameters());
+      EXPECT_EQ(tpa.degenerateEdges, 0u) << dihedral;
+      for (std::size_t s = 0; s < tpa.numberOfScales; ++s)
+      {
+        EXPECT_NEAR(tpa.at(e, s), dihedral, 1e-9);
+      }
+    }
+  }
+  // Folded completely shut, the far vertices on one ray: n1 + n2 = 0 and no
+  // plane through the edge separates them; the dihedral angle is kept.
+  TriangleMesh shut = hinge(0.0, 1.0, 2.0);
+  const Prepared folded(shut);
+  const TangentPlaneAngles tpa = folded.estimate(TangentPlaneAngleParameters());
+  EXPECT_EQ(tpa.degenerateEdges, 1u);
+  EXPECT_NEAR(tpa.at(folded.edges.find(0, 1), 0), 180.0, 1e-9);
+}
+
+TEST(TangentPlaneAngle, MinimumRadiusAndRetest)
+{
+  const Prepared noisy(test::withNoise(test::foldedStrip(10, { 0.0 }, { 45.0 })));
+  TangentPlaneAngleParameters p = diagonalReference();
+  p.scales = { 0.001, 0.002 };
+  // No floor and a sphere smaller than any triangle: only the seeds remain.
+  p.minimumRadiusFactor = 0.0;
+  const TangentPlaneAngles seedsOnly = noisy.estimate(p);
+  EXPECT_EQ(seedsOnly.candidatesVisited, 0u);
+  for (std::size_t e = 0; e < noisy.edges.size(); ++e)
+  {
+    ASSERT_NEAR(seedsOnly.at(e, 0), noisy.dihedral[e], 1e-9);
+  }
+  // With the floor both tiny scales become the same neighbourhood, which
+  // is larger than the seeds.
+  p.minimumRadiusFactor = 2.0;
+  const TangentPlaneAngles floored = noisy.estimate(p);
+  EXPECT_GT(floored.candidatesVisited, 0u);
+  std::size_t changed = 0;
+  for (std::size_t e = 0; e < noisy.edges.size(); ++e)
+  {
+    ASSERT_EQ(floored.at(e, 0), floored.at(e, 1));
+    changed += std::abs(floored.at(e, 0) - noisy.dihedral[e]) > 1e-6;
+  }
+  EXPECT_GT(changed, noisy.edges.size() / 2);
+
+  // The re-test visits the rejected triangles again and changes some angles.
+  p = diagonalReference();
+  const TangentPlaneAngles retest = noisy.estimate(p);
+  p.retestRejected = false;
+  const TangentPlaneAngles once = noisy.estimate(p);
+  EXPECT_GT(retest.candidatesVisited, once.candidatesVisited);
+  EXPECT_NE(retest.degrees, once.degrees);
+}
+
+TEST(TangentPlaneAngle, ReferencesLabelsAndOrientation)
+{
+  const Prepared box(test::box(4, 1.0, 2.0, 3.0));
+  EXPECT_DOUBLE_EQ(scaleReferenceLength(box.mesh, box.edges, ScaleReference::SmallestSide), 1.0);
+  EXPECT_DOUBLE_EQ(
+    scaleReferenceLength(box.mesh, box.edges, ScaleReference::Diagonal), std::sqrt(14.0));
+  double sum = 0.0;
+  for (const auto& v : box.edges.vertices)
+  {
+    sum += (box.mesh.points[v[1]] - box.mesh.points[v[0]]).norm();
+  }
+  EXPECT_NEAR(scaleReferenceLength(box.mesh, box.edges, ScaleReference::MeanEdgeLength),
+    sum / box.edges.size(), 1e-12);
+
+  TangentPlaneAngleParameters p;
+  p.scales = { 4, 10 };
+  EXPECT_EQ(scaleRadii(p, 2.0), (std::vector<double>{ 0.08, 0.2 }));
+  p.reference = ScaleReference::MeanEdgeLength;
+  EXPECT_EQ(scaleRadii(p, 2.0), (std::vector<double>{ 8.0, 20.0 }));
+  EXPECT_EQ(scaleLabel(ScaleReference::SmallestSide, 4), "4%");
+  EXPECT_EQ(scaleLabel(ScaleReference::Diagonal, 2.5), "2.5%");
+  EXPECT_EQ(scaleLabel(ScaleReference::MeanEdgeLength, 3), "3x");
+  for (ScaleReference r :
+    { ScaleReference::SmallestSide, ScaleReference::Diagonal, ScaleReference::MeanEdgeLength })
+  {
+    ScaleReference parsed = ScaleReference::SmallestSide;
+    EXPECT_TRUE(parseScaleReference(scaleReferenceName(r), parsed));
+    EXPECT_EQ(parsed, r);
+  }
+  ScaleReference unused;
+  EXPECT_FALSE(parseScaleReference("largest", unused));
+
+  // Reversed triangles are flipped back; the first triangle keeps its own.
+  const Prepared plane(test::tiltedPlane(5, 4));
+  const Prepared straight(test::tiltedPlane(5, 0));
+  const std::vector<Vec3> normals = consistentlyOrientedNormals(plane.edges, plane.geometry);
+  for (std::size_t t = 0; t < normals.size(); ++t)
+  {
+    // tiltedPlane reversed triangle 0, so every normal comes out reversed.
+    EXPECT_NEAR((normals[t] + straight.geometry.normals[t]).norm(), 0.0, 1e-12) << t;
+  }
+}
+
+TEST(TangentPlaneAngle, ParameterChecks)
+{
+  EXPECT_EQ(checkTangentPlaneAngleParameters(TangentPlaneAngleParameters()), "");
+  auto problem = [](auto change)
+  {
+    TangentPlaneAngleParameters p;
+    change(p);
+    return checkTangentPlaneAngleParameters(p);
+  };
+  EXPECT_NE(problem([](auto& p) { p.scales.clear(); }).find("no scales"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.scales = { 4, -1 }; }).find("scale 2"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.scales = { 0 }; }).find("positive"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.scales = { 7, 4 }; }).find("increasing"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.scales = { 4, 4 }; }).find("increasing"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.scales = { NAN }; }).find("positive"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.acceptanceAngle = 0; }).find("acceptance"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.acceptanceAngle = 180; }).find("acceptance"), std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.minimumRadiusFactor = -1; }).find("minimum radius"),
+    std::string::npos);
+  EXPECT_NE(problem([](auto& p) { p.reference = static_cast<ScaleReference>(7); }).find("reference"),
+    std::string::npos);
+
+  const Prepared box(test::box(2));
+  TangentPlaneAngleParameters bad;
+  bad.scales.clear();
+  EXPECT_THROW(box.estimate(bad), std::invalid_argument);
+  // Edges that are not the mesh's (edge lines have no triangle incidences).
+  const MeshEdges lines = buildEdgesFromSegments(box.mesh.points.size(), { { 0, 1 } }, { 0 });
+  EXPECT_THROW(estimateTangentPlaneAngles(box.mesh, lines, box.geometry, {}), std::invalid_argument);
+}
+
+TEST(TangentPlaneAngle, FilterWritesOneComponentPerScale)
+{
+  const TriangleMesh box = test::box(6);
+  vtkNew<vtkTangentPlaneAngle> filter;
+  filter->SetInputData(test::toPolyData(box));
+  ASSERT_EQ(test::updateAndCaptureError(filter), "");
+  vtkPolyData* out = filter->GetOutput();
+  const Prepared mesh(box);
+  ASSERT_EQ(out->GetNumberOfLines(), static_cast<vtkIdType>(mesh.edges.size()));
+  vtkDataArray* angles = out->GetCellData()->GetArray("TangentPlaneAngle");
+  ASSERT_NE(angles, nullptr);
+  ASSERT_EQ(angles->GetNumberOfComponents(), 9);
+  EXPECT_STREQ(angles->GetComponentName(0), "4%");
+  EXPECT_STREQ(angles->GetComponentName(8), "28%");
+  const TangentPlaneAngles direct = mesh.estimate(TangentPlaneAngleParameters());
+  for (vtkIdType e = 0; e < angles->GetNumberOfTuples(); ++e)
+  {
+    for (int s = 0; s < 9; ++s)
+    {
+      ASSERT_EQ(angles->GetComponent(e, s), direct.at(e, s));
+    }
+  }
+  EXPECT_EQ(filter->GetCandidatesVisited(), direct.candidatesVisited);
+  EXPECT_NE(out->GetCellData()->GetArray("DihedralAngle"), nullptr);
+  vtkFieldData* fd = out->GetFieldData();
+  ASSERT_NE(fd->GetArray("TangentPlaneAngleScales"), nullptr);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleScales")->GetNumberOfTuples(), 9);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleRadii")->GetComponent(8, 0), 0.28);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleReferenceLength")->GetComponent(0, 0), 1.0);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleAcceptanceAngle")->GetComponent(0, 0), 23.0);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleMinimumRadiusFactor")->GetComponent(0, 0), 2.0);
+  EXPECT_EQ(fd->GetArray("TangentPlaneAngleRetestRejected")->GetComponent(0, 0), 1.0);
+  auto* reference =
+    vtkStringArray::SafeDownCast(fd->GetAbstractArray("TangentPlaneAngleScaleReference"));
+  ASSERT_NE(reference, nullptr);
+  EXPECT_EQ(reference->GetValue(0), "smallest");
+
+  // The ParaView way of setting the scales, and another reference.
+  filter->RemoveAllScales();
+  filter->AddScale(2.0);
+  filter->AddScale(3.5);
+  filter->SetScaleReferenceToMeanEdgeLength();
+  ASSERT_EQ(test::updateAndCaptureError(filter), "");
+  angles = filter->GetOutput()->GetCellData()->GetArray("TangentPlaneAngle");
+  ASSERT_EQ(angles->GetNumberOfComponents(), 2);
+  EXPECT_STREQ(angles->GetComponentName(1), "3.5x");
+}
+
+TEST(TangentPlaneAngle, FilterRejectsBadParametersAndEdgeLines)
+{
+  auto errorWith = [](auto configure)
+  {
+    vtkNew<vtkTangentPlaneAngle> filter;
+    filter->SetInputData(test::toPolyData(test::box(2)));
+    configure(filter.GetPointer());
+    const std::string error = test::updateAndCaptureError(filter);
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0) << error;
+    return error;
+  };
+  EXPECT_NE(errorWith([](vtkTangentPlaneAngle* f) { f->RemoveAllScales(); }).find("no scales"),
+    std::string::npos);
+  EXPECT_NE(errorWith([](vtkTangentPlaneAngle* f) { f->SetScale(0, 50.0); }).find("increasing"),
+    std::string::npos);
+  EXPECT_NE(errorWith([](vtkTangentPlaneAngle* f) { f->SetAcceptanceAngle(200.0); })
+              .find("acceptance angle"),
+    std::string::npos);
+  EXPECT_NE(errorWith([](vtkTangentPlaneAngle* f) { f->SetMinimumRadiusFactor(-2.0); })
+              .find("minimum radius"),
+    std::string::npos);
+  EXPECT_NE(
+    errorWith([](vtkTangentPlaneAngle* f) { f->SetScaleReference(3); }).find("ScaleReference"),
+    std::string::npos);
+
+  // Edge lines (the output of a Feature Lines filter) are refused.
+  vtkNew<vtkTangentPlaneAngle> first;
+  first->SetInputData(test::toPolyData(test::box(2)));
+  first->Update();
+  vtkNew<vtkTangentPlaneAngle> second;
+  second->SetInputConnection(first->GetOutputPort());
+  EXPECT_NE(test::updateAndCaptureError(second).find("triangle mesh"), std::string::npos);
+}
