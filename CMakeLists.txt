@@ -29,6 +29,13 @@ add_library(FeatureLines::libsvm ALIAS FeatureLines_libsvm)
 
 option(FEATURELINES_BUILD_TESTING "Build the tests" ON)
 
+# Install layout (docs/building.md): the plugin and the module library in
+# FEATURELINES_INSTALL_PLUGIN_DIR, the headers in include/FeatureLines, the
+# CMake package (find_package(FeatureLines)) in lib/cmake/FeatureLines.
+set(FEATURELINES_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
+set(FEATURELINES_INSTALL_INCLUDE_DIR "${CMAKE_INSTALL_INCLUDEDIR}/FeatureLines")
+set(FEATURELINES_INSTALL_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/FeatureLines")
+
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS plugins
@@ -45,6 +52,7 @@ set(FEATURELINES_PLUGIN_DIR
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
 
 add_subdirectory(CLI)
+add_subdirectory(CMake)
 
 if (FEATURELINES_BUILD_TESTING)
   enable_testing()

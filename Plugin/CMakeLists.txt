@@ -2,5 +2,11 @@ paraview_add_plugin(FeatureLines
   VERSION "${PROJECT_VERSION}"
   MODULES FeatureLines::Filters
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  # Install the module as a CMake package (CMake/CMakeLists.txt): exported
+  # targets FeatureLines::Filters, headers in include/FeatureLines.
+  MODULE_ARGS
+    INSTALL_EXPORT FeatureLinesTargets
+    HEADERS_DESTINATION "${FEATURELINES_INSTALL_INCLUDE_DIR}"
+    CMAKE_DESTINATION "${FEATURELINES_INSTALL_CMAKE_DIR}"
   SERVER_MANAGER_XML
     FeatureLines.xml)

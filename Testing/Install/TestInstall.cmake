@@ -1,0 +1,126 @@
+# CTest Install.Package: `cmake --install` the build tree into a fresh
+# prefix, check what it holds, run the installed CLI, then configure, build
+# and run the example project Examples/ against the INSTALLED package (its
+# CMAKE_PREFIX_PATH names the prefix only; the build tree has no
+# FeatureLinesConfig.cmake), and check the example's numbers against the
+# installed CLI's.
+#
+# cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DMESH= -DTRUTH= -DGENERATOR=
+#       [-DMAKE_PROGRAM=] -DMIN_F1= -P TestInstall.cmake
+foreach (var BUILD_DIR SOURCE_DIR WORK_DIR MESH TRUTH GENERATOR MIN_F1)
+  if (NOT DEFINED ${var})
+    message(FATAL_ERROR "TestInstall: ${var} is not set")
+  endif ()
+endforeach ()
+
+set(prefix "${WORK_DIR}/prefix")
+set(example_build "${WORK_DIR}/example-build")
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function (run_checked what)
+  execute_process(COMMAND ${ARGN}
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT result EQUAL 0)
+    message(FATAL_ERROR "TestInstall: ${what} failed (${result}):\n${out}\n${err}")
+  endif ()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction ()
+
+# 1. Install.
+run_checked("cmake --install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+
+set(plugin_dir "${prefix}/lib/paraview-5.11/plugins/FeatureLines")
+set(expected
+  "${prefix}/bin/featurelines"
+  "${plugin_dir}/FeatureLines.so"
+  "${plugin_dir}/libFeatureLinesFilters.so"
+  "${prefix}/include/FeatureLines/FeatureLinesFiltersModule.h"
+  "${prefix}/include/FeatureLines/vtkTangentPlaneAngle.h"
+  "${prefix}/include/FeatureLines/vtkEdgeLinesAlgorithm.h"
+  "${prefix}/include/FeatureLines/flMeshEdges.h"
+  "${prefix}/lib/cmake/FeatureLines/FeatureLinesConfig.cmake"
+  "${prefix}/lib/cmake/FeatureLines/FeatureLinesConfigVersion.cmake"
+  "${prefix}/lib/cmake/FeatureLines/FeatureLines-targets.cmake")
+if (EXISTS "${SOURCE_DIR}/Data/featurelines-default.model")
+  list(APPEND expected "${prefix}/share/featurelines/featurelines-default.model")
+endif ()
+foreach (file IN LISTS expected)
+  if (NOT EXISTS "${file}")
+    message(FATAL_ERROR "TestInstall: not installed: ${file}")
+  endif ()
+endforeach ()
+# The installed package must not point back into the build tree.
+file(GLOB cmake_files "${prefix}/lib/cmake/FeatureLines/*.cmake")
+foreach (file IN LISTS cmake_files)
+  file(READ "${file}" text)
+  string(FIND "${text}" "${BUILD_DIR}" at)
+  if (NOT at EQUAL -1)
+    message(FATAL_ERROR "TestInstall: ${file} names the build tree ${BUILD_DIR}")
+  endif ()
+endforeach ()
+
+# 2. The installed CLI runs from the prefix (its RPATH finds the module).
+run_checked("installed featurelines detect" "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+  "${prefix}/bin/featurelines" detect "${MESH}" -o "${WORK_DIR}/cli.vtp" --method threshold)
+set(cli_output "${run_output}")
+# "MESH: N edges, M feature edges -> OUT"
+if (NOT cli_output MATCHES ": ([0-9]+) edges, ([0-9]+) feature edges")
+  message(FATAL_ERROR "TestInstall: no counts in the CLI output:\n${cli_output}")
+endif ()
+set(cli_edges "${CMAKE_MATCH_1}")
+set(cli_detected "${CMAKE_MATCH_2}")
+
+# 3. The example project against the installed package only.
+set(configure_args -S "${SOURCE_DIR}/Examples" -B "${example_build}" -G "${GENERATOR}"
+  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+if (MAKE_PROGRAM)
+  list(APPEND configure_args "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
+endif ()
+run_checked("configure Examples" "${CMAKE_COMMAND}" ${configure_args})
+file(STRINGS "${example_build}/CMakeCache.txt" found_dir REGEX "^FeatureLines_DIR:")
+if (NOT found_dir STREQUAL "FeatureLines_DIR:PATH=${prefix}/lib/cmake/FeatureLines")
+  message(FATAL_ERROR "TestInstall: Examples found the package elsewhere: ${found_dir}")
+endif ()
+run_checked("build Examples" "${CMAKE_COMMAND}" --build "${example_build}" -j 2)
+
+set(example "${example_build}/Pipeline/FeatureLinesPipeline")
+# The example links the installed library, not the build tree's.
+run_checked("ldd" ldd "${example}")
+if (NOT run_output MATCHES "libFeatureLinesFilters.so => ${plugin_dir}/libFeatureLinesFilters.so")
+  message(FATAL_ERROR "TestInstall: the example does not load the installed module:\n${run_output}")
+endif ()
+
+run_checked("FeatureLinesPipeline" "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+  "${example}" "${MESH}" "${WORK_DIR}/pipeline.vtp" --truth "${TRUTH}")
+set(example_output "${run_output}")
+message(STATUS "FeatureLinesPipeline output:\n${example_output}")
+if (NOT EXISTS "${WORK_DIR}/pipeline.vtp")
+  message(FATAL_ERROR "TestInstall: the example wrote no result")
+endif ()
+
+# 4. Its numbers: the same mesh as the CLI, the same threshold baseline, and
+#    a graph cut that finds the part's feature lines.
+if (NOT example_output MATCHES "(^|\n)edges ([0-9]+)")
+  message(FATAL_ERROR "TestInstall: no edge count in the example output")
+endif ()
+if (NOT CMAKE_MATCH_2 EQUAL cli_edges)
+  message(FATAL_ERROR "TestInstall: example edges ${CMAKE_MATCH_2} != CLI edges ${cli_edges}")
+endif ()
+if (NOT example_output MATCHES "feature-edges threshold ([0-9]+)")
+  message(FATAL_ERROR "TestInstall: no threshold count in the example output")
+endif ()
+if (NOT CMAKE_MATCH_1 EQUAL cli_detected)
+  message(FATAL_ERROR "TestInstall: example threshold ${CMAKE_MATCH_1} != CLI threshold ${cli_detected}")
+endif ()
+if (NOT example_output MATCHES "stage tangent-plane-angle [0-9.]+ -1")
+  message(FATAL_ERROR "TestInstall: the tangent-plane-angle stage did not run")
+endif ()
+if (NOT example_output MATCHES "f1 graph-cut ([0-9.]+)")
+  message(FATAL_ERROR "TestInstall: no graph-cut F1 in the example output")
+endif ()
+if (CMAKE_MATCH_1 LESS MIN_F1)
+  message(FATAL_ERROR "TestInstall: graph-cut F1 ${CMAKE_MATCH_1} < ${MIN_F1}")
+endif ()
+message(STATUS "TestInstall: passed (prefix ${prefix})")
