@@ -176,21 +176,17 @@ std::string checkGraphCutParameters(const GraphCutParameters& p)
   }
   if (p.sigma <= 0.0)
   {
-    return describe(
-      "sigma", p.sigma, "> 0", "it divides the dihedral-angle difference in alpha");
+    return describe("sigma", p.sigma, "> 0", "it divides the dihedral-angle difference in alpha");
   }
   if (p.thetaTrue < 0.0 || p.thetaTrue > Pi)
   {
     return describe("theta_true", p.thetaTrue, "in [0, pi] radians",
       "it is the dihedral angle at which both labels cost the same");
   }
-  // With the checks above alpha lies in (0, 1] and the pair energies of
-  // -mu * c * Eh are E00 = -mu c beta, E11 = -mu c alpha, E01 = E10 = 0.
-  const double c = pairCount(p);
-  if (!isSubmodular(-p.mu * c * p.beta, 0.0, 0.0, -p.mu * c))
-  {
-    return "the pairwise term is not submodular";
-  }
+  // With these values alpha > 0, and every pair energy of -mu * c * Eh,
+  // E00 = -mu c beta, E11 = -mu c alpha, E01 = E10 = 0, is submodular:
+  // E00 + E11 = -mu c (beta + alpha) <= 0. The network construction checks
+  // each pair again with the alpha it computed.
   return {};
 }
 
@@ -219,12 +215,13 @@ std::string checkGraphCutInput(const GraphCutInput& input, GraphCutDataTerm term
   if (input.dihedralAngles.size() != n)
   {
     return "dihedral angles: " + std::to_string(input.dihedralAngles.size()) + " values for " +
-      std::to_string(n) + " edges";
+           std::to_string(n) + " edges";
   }
   if (term == GraphCutDataTerm::SVM && input.svmDecision.size() != n)
   {
     return "the SVM data term needs one decision value per edge (" +
-      std::to_string(input.svmDecision.size()) + " values for " + std::to_string(n) + " edges)";
+           std::to_string(input.svmDecision.size()) + " values for " + std::to_string(n) +
+           " edges)";
   }
   const EdgeAdjacency& adj = input.adjacency;
   if (adj.turningAngle.size() != adj.pairs.size())
@@ -252,8 +249,8 @@ std::string checkGraphCutInput(const GraphCutInput& input, GraphCutDataTerm term
       {
         const auto& pair = adj.pairs[k];
         bad += pair[0] < 0 || pair[1] < 0 || static_cast<std::size_t>(pair[0]) >= n ||
-          static_cast<std::size_t>(pair[1]) >= n || pair[0] == pair[1] ||
-          !std::isfinite(adj.turningAngle[k]);
+               static_cast<std::size_t>(pair[1]) >= n || pair[0] == pair[1] ||
+               !std::isfinite(adj.turningAngle[k]);
       }
       badPairs += bad;
     });
@@ -268,7 +265,7 @@ std::string checkGraphCutInput(const GraphCutInput& input, GraphCutDataTerm term
   if (badPairs > 0)
   {
     return std::to_string(badPairs.load()) +
-      " adjacent pairs name an edge out of range, the same edge twice, or a NaN turning angle";
+           " adjacent pairs name an edge out of range, the same edge twice, or a NaN turning angle";
   }
   return {};
 }
@@ -311,8 +308,7 @@ double energyOf(const GraphCutInput& input, const GraphCutParameters& p,
       return labels[e] ? u.label1 : u.label0;
     });
   const auto& pairs = input.adjacency.pairs;
-  const double pairwise = blockedSum(pairs.size(),
-    [&](std::size_t k)
+  const double pairwise = blockedSum(pairs.size(), [&](std::size_t k)
     { return pairEnergy(p, labels[pairs[k][0]], labels[pairs[k][1]], alphaOf(k)); });
   return data - p.mu * pairCount(p) * pairwise;
 }
@@ -369,7 +365,7 @@ struct GraphCutSolver::Network
   bool matches(const GraphCutParameters& p) const
   {
     return Built && Mu == p.mu && Beta == p.beta && OrderedPairs == p.orderedPairs &&
-      FixBorderEdges == p.fixBorderEdges;
+           FixBorderEdges == p.fixBorderEdges;
   }
 
   std::uint32_t sourceVertex() const { return static_cast<std::uint32_t>(Nodes); }
@@ -462,7 +458,7 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
     }
   }
   if (arcs >= std::numeric_limits<std::uint32_t>::max() ||
-    n + 2 >= std::numeric_limits<std::uint32_t>::max())
+      n + 2 >= std::numeric_limits<std::uint32_t>::max())
   {
     return "the flow network would have more than 2^32 arcs (" + std::to_string(arcs) + ")";
   }
@@ -493,6 +489,14 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   {
     const std::int32_t a = NodeOfEdge[pairs[k][0]], b = NodeOfEdge[pairs[k][1]];
     const double e11 = -p.mu * c * Alpha[k];
+    if (!isSubmodular(e00, 0.0, 0.0, e11))
+    {
+      std::ostringstream text;
+      text << "the energy is not submodular: pair " << k << " has E00 + E11 = " << e00 + e11
+           << " > E01 + E10 = 0 (mu " << p.mu << ", beta " << p.beta << ", alpha " << Alpha[k]
+           << ")";
+      return text.str();
+    }
     if (a >= 0 && b >= 0)
     {
       const std::uint32_t ab = fill[a]++, ba = fill[b]++;
@@ -579,30 +583,38 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
   const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
   const std::vector<std::uint32_t>& start = net.rowStart();
   const std::uint32_t sourceRow = start[net.Nodes];
+  // exp(|d|) must stay far from overflow, for every edge (fixed ones too:
+  // their Ed(1) enters the energy).
   std::atomic<std::size_t> overflows{ 0 };
   const double unaryConstant = blockedSum(Input.size(),
     [&](std::size_t e)
     {
-      const UnaryEnergy u =
-        dataEnergy(p, Input.dihedralAngles[e], svm ? Input.svmDecision[e] : 0.0);
+      const double d = svm ? Input.svmDecision[e] : 0.0;
+      if (svm && !(std::abs(d + p.bias) <= MaxAbsDecision))
+      {
+        ++overflows;
+        return 0.0;
+      }
+      const UnaryEnergy u = dataEnergy(p, Input.dihedralAngles[e], d);
       const std::int32_t v = net.NodeOfEdge[e];
       if (v < 0)
       {
         return u.label1;
       }
       const double a = u.label1 - u.label0 + net.PairUnary[v];
-      if (!std::isfinite(a))
-      {
-        ++overflows;
-      }
       net.Capacity[sourceRow + v] = std::max(a, 0.0);
       net.Capacity[start[v]] = std::max(-a, 0.0);
-      return u.label0 + std::min(a, 0.0);
+      // Ed(0) + min(a, 0), written without the cancellation of
+      // Ed(0) + Ed(1) - Ed(0) when a < 0.
+      return a < 0.0 ? u.label1 + net.PairUnary[v] : u.label0;
     });
   if (overflows > 0)
   {
-    result.error = std::to_string(overflows.load()) +
-      " edges have an SVM decision value + bias too large for exp (|d| must stay below 700)";
+    std::ostringstream text;
+    text << overflows.load() << " edges have an SVM decision value + bias too large for the "
+         << "energy (|d + bias| must not exceed " << MaxAbsDecision
+         << ", exp(d) overflows near 709)";
+    result.error = text.str();
     return result;
   }
   result.timings.terminals = secondsSince(clock);

@@ -47,15 +47,20 @@ FEATURELINESFILTERS_EXPORT const char* dataTermName(GraphCutDataTerm term);
 /// docs/graph-cut.md for how this value was chosen.
 constexpr double DefaultThetaTrueDegrees = 65.0;
 
+/// Largest |d(e) + bias| the SVM term accepts: exp(500) ~ 1e217 keeps every
+/// data term, and their sum over millions of edges, finite. Real decision
+/// values are a few units; larger ones mean a broken model or input.
+constexpr double MaxAbsDecision = 500.0;
+
 struct FEATURELINESFILTERS_EXPORT GraphCutParameters
 {
   GraphCutDataTerm dataTerm = GraphCutDataTerm::Dihedral;
-  double mu = 2.0;       ///< weight of the pairwise term, >= 0
-  double beta = 1e-3;    ///< Eh(0, 0), >= 0
-  double lambda = 15.0;  ///< alignment tolerance of alpha, >= 0
-  double sigma = 10.0;   ///< similarity tolerance of alpha, > 0
+  double mu = 2.0;      ///< weight of the pairwise term, >= 0
+  double beta = 1e-3;   ///< Eh(0, 0), >= 0
+  double lambda = 15.0; ///< alignment tolerance of alpha, >= 0
+  double sigma = 10.0;  ///< similarity tolerance of alpha, > 0
   double thetaTrue = DefaultThetaTrueDegrees * 3.14159265358979323846 / 180.0; ///< radians, [0, pi]
-  double bias = 0.0;     ///< added to every SVM decision value (SVM term only)
+  double bias = 0.0; ///< added to every SVM decision value (SVM term only)
   /// Count each unordered pair of adjacent edges twice, as the paper's sum
   /// over ordered pairs does (equivalent to doubling mu). Default true.
   bool orderedPairs = true;
@@ -142,9 +147,9 @@ struct FEATURELINESFILTERS_EXPORT GraphCutResult
   /// the cut sees it. Equal to energy up to rounding (a consistency check).
   double flowEnergy = 0.0;
   double maxFlow = 0.0;
-  std::size_t freeEdges = 0;   ///< variables of the cut
-  std::size_t fixedEdges = 0;  ///< border and non-manifold edges fixed to 1
-  std::size_t graphArcs = 0;   ///< arcs of the flow network, reverse arcs included
+  std::size_t freeEdges = 0;  ///< variables of the cut
+  std::size_t fixedEdges = 0; ///< border and non-manifold edges fixed to 1
+  std::size_t graphArcs = 0;  ///< arcs of the flow network, reverse arcs included
   GraphCutTimings timings;
 };
 

@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -33,8 +34,8 @@ constexpr double Pi = 3.14159265358979323846;
 
 /// Equation 1 written out independently of the library (1 - cos T directly,
 /// every term spelled out), to check the library's energy.
-double referenceEnergy(const GraphCutInput& in, const GraphCutParameters& p,
-  const std::vector<std::uint8_t>& x)
+double referenceEnergy(
+  const GraphCutInput& in, const GraphCutParameters& p, const std::vector<std::uint8_t>& x)
 {
   double energy = 0.0;
   for (std::size_t e = 0; e < in.size(); ++e)
@@ -63,7 +64,8 @@ double referenceEnergy(const GraphCutInput& in, const GraphCutParameters& p,
       energy -= p.mu * c * p.beta;
       continue;
     }
-    const double alpha = std::exp(-p.lambda *
+    const double alpha = std::exp(
+      -p.lambda *
       (std::abs(std::cos(in.dihedralAngles[a]) - std::cos(in.dihedralAngles[b])) / p.sigma + 1.0 -
         std::cos(in.adjacency.turningAngle[k])));
     energy -= p.mu * c * alpha;
@@ -113,9 +115,9 @@ double bruteForceMinimum(const GraphCutInput& in, const GraphCutParameters& p)
       if (x[a] == x[b])
       {
         sum -= p.mu * c *
-          (x[a] ? alignmentWeight(p.lambda, p.sigma, in.dihedralAngles[a], in.dihedralAngles[b],
-                    in.adjacency.turningAngle[k])
-                : p.beta);
+               (x[a] ? alignmentWeight(p.lambda, p.sigma, in.dihedralAngles[a],
+                         in.dihedralAngles[b], in.adjacency.turningAngle[k])
+                     : p.beta);
       }
     }
     return sum;
@@ -178,11 +180,38 @@ void expectExact(const GraphCutInput& in, const GraphCutParameters& p, const std
 }
 
 /// Edges the single-label flips of which would lower the energy (none at a
-/// global minimum).
+/// global minimum). The change of a flip is computed from the terms that
+/// involve the edge, checked against the full energy on a few edges.
 std::size_t improvingFlips(
   const GraphCutInput& in, const GraphCutParameters& p, std::vector<std::uint8_t> labels)
 {
+  std::vector<std::vector<std::size_t>> pairsOf(in.size());
+  for (std::size_t k = 0; k < in.adjacency.pairs.size(); ++k)
+  {
+    pairsOf[in.adjacency.pairs[k][0]].push_back(k);
+    pairsOf[in.adjacency.pairs[k][1]].push_back(k);
+  }
+  const double c = p.orderedPairs ? 2.0 : 1.0;
+  auto local = [&](std::size_t e)
+  {
+    const UnaryEnergy u =
+      dataEnergy(p, in.dihedralAngles[e], in.svmDecision.empty() ? 0.0 : in.svmDecision[e]);
+    double sum = labels[e] ? u.label1 : u.label0;
+    for (std::size_t k : pairsOf[e])
+    {
+      const auto [a, b] = in.adjacency.pairs[k];
+      if (labels[a] == labels[b])
+      {
+        sum -= p.mu * c *
+               (labels[a] ? alignmentWeight(p.lambda, p.sigma, in.dihedralAngles[a],
+                              in.dihedralAngles[b], in.adjacency.turningAngle[k])
+                          : p.beta);
+      }
+    }
+    return sum;
+  };
   const double energy = graphCutEnergy(in, p, labels);
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(energy));
   std::size_t improving = 0;
   for (std::size_t e = 0; e < in.size(); ++e)
   {
@@ -190,8 +219,14 @@ std::size_t improvingFlips(
     {
       continue;
     }
+    const double before = local(e);
     labels[e] ^= 1;
-    improving += graphCutEnergy(in, p, labels) < energy - 1e-9 * std::abs(energy);
+    const double change = local(e) - before;
+    if (e % 97 == 0)
+    {
+      EXPECT_NEAR(graphCutEnergy(in, p, labels) - energy, change, tolerance);
+    }
+    improving += change < -tolerance;
     labels[e] ^= 1;
   }
   return improving;
@@ -239,7 +274,8 @@ GraphCutInput creaseInput(const test::NoisyCrease& crease, std::vector<double> d
   return makeGraphCutInput(crease.mesh, crease.edges, crease.dihedralDegrees, std::move(decision));
 }
 
-std::vector<std::uint8_t> signOf(const std::vector<double>& d, const std::vector<std::uint8_t>& types)
+std::vector<std::uint8_t> signOf(
+  const std::vector<double>& d, const std::vector<std::uint8_t>& types)
 {
   std::vector<std::uint8_t> labels(d.size());
   for (std::size_t e = 0; e < d.size(); ++e)
@@ -369,8 +405,8 @@ TEST(GraphCut, FlowEnergyEqualsDefinitionOnMeshes)
         // No single flip improves a global minimum, nor does thresholding.
         EXPECT_EQ(improvingFlips(in, p, r.labels), 0u) << dataTermName(term);
         const auto local = term == GraphCutDataTerm::SVM
-          ? signOf(decision, crease.edges.types)
-          : thresholdEdges(crease.dihedralDegrees, crease.edges.types, 65.0);
+                             ? signOf(decision, crease.edges.types)
+                             : thresholdEdges(crease.dihedralDegrees, crease.edges.types, 65.0);
         EXPECT_LE(r.energy, graphCutEnergy(in, p, local));
         EXPECT_EQ(r.fixedEdges, fixBorder ? 4u * 24u : 0u);
         EXPECT_EQ(r.freeEdges + r.fixedEdges, in.size());
@@ -482,13 +518,35 @@ TEST(GraphCut, InputChecks)
   in.svmDecision[3] = 800.0; // exp overflows
   EXPECT_NE(solveGraphCut(in, svm).error.find("too large"), std::string::npos);
   in.svmDecision[3] = 0.5;
+  // The bound holds for d + bias, on interior and fixed border edges alike.
+  for (const std::uint8_t type : { InteriorEdge, BorderEdge })
+  {
+    const std::size_t e = static_cast<std::size_t>(
+      std::find(in.types.begin(), in.types.end(), type) - in.types.begin());
+    ASSERT_LT(e, in.size());
+    for (const double sign : { 1.0, -1.0 })
+    {
+      auto p = svm;
+      in.svmDecision[e] = sign * (MaxAbsDecision - 1.0);
+      const GraphCutResult ok = solveGraphCut(in, p);
+      EXPECT_EQ(ok.error, "");
+      EXPECT_TRUE(std::isfinite(ok.energy));
+      EXPECT_EQ(ok.labels[e], sign > 0.0 ? 1 : (type == BorderEdge ? 1 : 0));
+      p.bias = 2.0 * sign;
+      const std::string error = solveGraphCut(in, p).error;
+      EXPECT_NE(
+        error.find("1 edges have an SVM decision value + bias too large"), std::string::npos)
+        << error;
+    }
+    in.svmDecision[e] = 0.5;
+  }
   in.dihedralAngles[2] = std::numeric_limits<double>::infinity();
-  EXPECT_NE(checkGraphCutInput(in, GraphCutDataTerm::Dihedral).find("dihedral angle"),
-    std::string::npos);
+  EXPECT_NE(
+    checkGraphCutInput(in, GraphCutDataTerm::Dihedral).find("dihedral angle"), std::string::npos);
   in.dihedralAngles[2] = 0.0;
   in.adjacency.pairs[0][1] = static_cast<std::int32_t>(in.size());
-  EXPECT_NE(checkGraphCutInput(in, GraphCutDataTerm::Dihedral).find("out of range"),
-    std::string::npos);
+  EXPECT_NE(
+    checkGraphCutInput(in, GraphCutDataTerm::Dihedral).find("out of range"), std::string::npos);
 }
 
 TEST(GraphCut, SweepsReuseTheNetwork)
@@ -546,8 +604,9 @@ TEST(GraphCut, SweepsReuseTheNetwork)
     "");
   EXPECT_EQ(visits, 5u);
   // A bad value stops the sweep with the check's message.
-  EXPECT_NE(solver.sweepThetaTrue(dihedral, { 1.0, 4.0, 1.0 },
-              [&](std::size_t, double, const GraphCutResult&) {})
+  EXPECT_NE(solver
+              .sweepThetaTrue(
+                dihedral, { 1.0, 4.0, 1.0 }, [&](std::size_t, double, const GraphCutResult&) {})
               .find("theta_true"),
     std::string::npos);
 
@@ -582,7 +641,8 @@ TEST(GraphCut, DihedralTermFillsGapsAndDropsIsolatedFalsePositives)
     CreaseCounts matched;
     for (double angle = 180.0; angle >= 0.0; angle -= 0.5)
     {
-      matched = countCrease(crease, thresholdEdges(crease.dihedralDegrees, crease.edges.types, angle));
+      matched =
+        countCrease(crease, thresholdEdges(crease.dihedralDegrees, crease.edges.types, angle));
       if (matched.gaps <= c.gaps)
       {
         break;
@@ -694,8 +754,8 @@ TEST(GraphCutEdgeLabeler, DihedralTermOnMeshAndEdgeLines)
   vtkPolyData* out = filter->GetOutput();
   ASSERT_EQ(out->GetNumberOfCells(), static_cast<vtkIdType>(crease.edges.size()));
   EXPECT_EQ(cellLabels(out), expected.labels);
-  EXPECT_NE(vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("FeatureEdge")),
-    nullptr);
+  EXPECT_NE(
+    vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("FeatureEdge")), nullptr);
   std::vector<double> score;
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureScore", score));
   for (std::size_t e = 0; e < score.size(); ++e)
