@@ -2,6 +2,7 @@
 set(algorithm_sources
   flBoxTree.cxx
   flCurvature.cxx
+  flEdgeFeatures.cxx
   flGraphCut.cxx
   flGroundTruth.cxx
   flMeshEdges.cxx
@@ -9,6 +10,7 @@ set(algorithm_sources
   flNoise.cxx
   flParallel.cxx
   flROC.cxx
+  flSaliency.cxx
   flSvmModel.cxx
   flSvmTraining.cxx
   flTangentPlaneAngle.cxx
@@ -18,6 +20,7 @@ set(algorithm_headers
   flBatchedFor.h
   flBoxTree.h
   flCurvature.h
+  flEdgeFeatures.h
   flGraphCut.h
   flGroundTruth.h
   flMeshEdges.h
@@ -25,6 +28,7 @@ set(algorithm_headers
   flNoise.h
   flParallel.h
   flROC.h
+  flSaliency.h
   flSvmModel.h
   flSvmTraining.h
   flTangentPlaneAngle.h
@@ -36,6 +40,7 @@ set(classes
   vtkDihedralAngleThreshold
   vtkDihedralHysteresis
   vtkEdgeClassificationROC
+  vtkEdgeFeatureVector
   vtkEdgeGroundTruth
   vtkEdgeLinesAlgorithm
   vtkFeatureLinesIO

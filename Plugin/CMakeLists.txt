@@ -9,4 +9,5 @@ paraview_add_plugin(FeatureLines
     HEADERS_DESTINATION "${FEATURELINES_INSTALL_INCLUDE_DIR}"
     CMAKE_DESTINATION "${FEATURELINES_INSTALL_CMAKE_DIR}"
   SERVER_MANAGER_XML
-    FeatureLines.xml)
+    FeatureLines.xml
+    EdgeFeatureVector.xml)

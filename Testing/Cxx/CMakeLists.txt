@@ -7,6 +7,7 @@ set(test_sources
   TestROC.cxx
   TestMeshEdges.cxx
   TestCurvature.cxx
+  TestEdgeFeatures.cxx
   TestTangentPlaneAngle.cxx
   TestSvm.cxx
   TestGraphCut.cxx

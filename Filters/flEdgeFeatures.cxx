@@ -1,0 +1,501 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flEdgeFeatures.h"
+
+#include "flBatchedFor.h"
+#include "flParallel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace fl
+{
+
+namespace
+{
+constexpr double ToRadians = 3.14159265358979323846 / 180.0;
+
+/// Measures of the curvature group, in vector order within one scale.
+const char* const CurvatureMeasures[] = { "kmin", "kmax", "kgauss", "kmean", "kmax_minus_kmin" };
+constexpr std::size_t NumberOfCurvatureMeasures = 5;
+constexpr std::size_t NumberOfFirstFeatures = 4;
+
+std::string scaleTag(double scale, ScaleReference reference)
+{
+  char buffer[64];
+  const double rounded = std::round(scale);
+  if (rounded == scale && scale >= 0.0 && scale < 100.0)
+  {
+    std::snprintf(buffer, sizeof buffer, "%02d", static_cast<int>(rounded));
+  }
+  else
+  {
+    std::snprintf(buffer, sizeof buffer, "%g", scale);
+    for (char* c = buffer; *c; ++c)
+    {
+      if (*c == '.')
+      {
+        *c = 'p';
+      }
+    }
+  }
+  std::string tag = buffer;
+  switch (reference)
+  {
+    case ScaleReference::SmallestSide:
+      break;
+    case ScaleReference::Diagonal:
+      tag += "_diag";
+      break;
+    case ScaleReference::MeanEdgeLength:
+      tag += "_edge";
+      break;
+  }
+  return tag;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// cos of an angle in degrees, exact at the conventional 0 and 180.
+double cosDegrees(double degrees)
+{
+  if (degrees == 180.0)
+  {
+    return -1.0;
+  }
+  if (degrees == 0.0)
+  {
+    return 1.0;
+  }
+  return std::cos(degrees * ToRadians);
+}
+} // namespace
+
+const char* edgeFeatureGroupName(EdgeFeatureGroup group)
+{
+  switch (group)
+  {
+    case EdgeFeatureGroup::FirstFour:
+      return "first four";
+    case EdgeFeatureGroup::TangentPlane:
+      return "tangent plane";
+    case EdgeFeatureGroup::Curvature:
+      return "curvature";
+    case EdgeFeatureGroup::Saliency:
+      return "saliency";
+  }
+  return "unknown";
+}
+
+std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p)
+{
+  std::string problem = checkTangentPlaneAngleParameters(p.tangentPlane);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (p.curvatureScales.empty())
+  {
+    return "no curvature scale";
+  }
+  for (std::size_t i = 0; i < p.curvatureScales.size(); ++i)
+  {
+    const double s = p.curvatureScales[i];
+    if (!(s > 0.0) || !std::isfinite(s))
+    {
+      std::ostringstream msg;
+      msg << "curvature scale " << i + 1 << " must be a finite number > 0, got " << s;
+      return msg.str();
+    }
+    if (i > 0 && !(s > p.curvatureScales[i - 1]))
+    {
+      return "the curvature scales must be strictly increasing";
+    }
+  }
+  problem = checkCurvatureParameters(p.curvature);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  return checkSaliencyParameters(p.saliency);
+}
+
+std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameters)
+{
+  std::vector<std::string> names = { "cos_dihedral", "cos_opposite_vertex_normals",
+    "min_cos_dihedral_at_vertices", "normal_variation" };
+  const ScaleReference reference = parameters.tangentPlane.reference;
+  for (double s : parameters.tangentPlane.scales)
+  {
+    names.push_back("cos_tpa_" + scaleTag(s, reference));
+  }
+  const std::string curvatureSuffix =
+    parameters.curvature.sign == CurvatureSign::Absolute ? "_abs" : "";
+  for (double s : parameters.curvatureScales)
+  {
+    for (const char* measure : CurvatureMeasures)
+    {
+      names.push_back(std::string(measure) + "_" + scaleTag(s, reference) + curvatureSuffix);
+    }
+  }
+  const std::string saliencySuffix =
+    parameters.saliencyCurvature == SaliencyCurvature::Mean ? "_mean" : "";
+  for (double s : parameters.curvatureScales)
+  {
+    names.push_back("saliency_" + scaleTag(s, reference) + curvatureSuffix + saliencySuffix);
+  }
+  return names;
+}
+
+std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& parameters)
+{
+  std::vector<EdgeFeatureGroup> groups(NumberOfFirstFeatures, EdgeFeatureGroup::FirstFour);
+  groups.insert(
+    groups.end(), parameters.tangentPlane.scales.size(), EdgeFeatureGroup::TangentPlane);
+  groups.insert(groups.end(), NumberOfCurvatureMeasures * parameters.curvatureScales.size(),
+    EdgeFeatureGroup::Curvature);
+  groups.insert(groups.end(), parameters.curvatureScales.size(), EdgeFeatureGroup::Saliency);
+  return groups;
+}
+
+std::vector<Vec3> areaWeightedVertexNormals(const TriangleMesh& mesh, const MeshEdges& edges,
+  const std::vector<Vec3>& triangleNormals, const std::vector<double>& areas)
+{
+  const std::size_t n = mesh.points.size();
+  std::vector<Vec3> normals(n, Vec3::Zero());
+  parallelFor(0, n,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        // Every triangle at v has exactly two edges at v: each one is added
+        // twice, which the normalisation removes.
+        Vec3 sum = Vec3::Zero();
+        for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
+        {
+          const std::int32_t e = edges.vertexEdges[k];
+          for (int j = 0; j < edges.triangleCount(e); ++j)
+          {
+            const std::int32_t t = edges.triangle(e, j);
+            sum += areas[t] * triangleNormals[t];
+          }
+        }
+        const double length = sum.norm();
+        normals[v] = length > 0.0 ? Vec3(sum / length) : Vec3::Zero();
+      }
+    });
+  return normals;
+}
+
+std::vector<double> normalVariation(const TriangleMesh& mesh, const MeshEdges& edges,
+  const std::vector<Vec3>& triangleNormals, const std::vector<double>& areas,
+  const std::vector<Vec3>& vertexNormals)
+{
+  const std::size_t n = mesh.points.size();
+  std::vector<double> variation(n, 1.0);
+  parallelFor(0, n,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        const bool vanished = vertexNormals[v].squaredNorm() == 0.0;
+        double lowest = 1.0;
+        for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
+        {
+          const std::int32_t e = edges.vertexEdges[k];
+          for (int j = 0; j < edges.triangleCount(e); ++j)
+          {
+            const std::int32_t t = edges.triangle(e, j);
+            if (areas[t] > 0.0)
+            {
+              lowest = vanished ? -1.0 : std::min(lowest, vertexNormals[v].dot(triangleNormals[t]));
+            }
+          }
+        }
+        variation[v] = std::max(-1.0, std::min(1.0, lowest));
+      }
+    });
+  return variation;
+}
+
+EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
+  const std::function<void(double)>& progress)
+{
+  const std::string problem = checkEdgeFeatureParameters(parameters);
+  if (!problem.empty())
+  {
+    throw std::invalid_argument(problem);
+  }
+  if (edges.vertexOffsets.size() != mesh.points.size() + 1 ||
+      edges.triangleEdges.size() != mesh.triangles.size() ||
+      geometry.normals.size() != mesh.triangles.size() ||
+      geometry.areas.size() != mesh.triangles.size())
+  {
+    throw std::invalid_argument("edges and triangle geometry do not belong to the mesh");
+  }
+  auto report = [&](double fraction)
+  {
+    if (progress)
+    {
+      progress(fraction);
+    }
+  };
+
+  EdgeFeatures out;
+  out.names = edgeFeatureNames(parameters);
+  out.numberOfFeatures = out.names.size();
+  const std::size_t nf = out.numberOfFeatures;
+  const std::size_t ne = edges.size();
+  const std::size_t nScalesTpa = parameters.tangentPlane.scales.size();
+  const std::size_t nScalesCurv = parameters.curvatureScales.size();
+  const std::size_t tpaOffset = NumberOfFirstFeatures;
+  const std::size_t curvatureOffset = tpaOffset + nScalesTpa;
+  const std::size_t saliencyOffset = curvatureOffset + NumberOfCurvatureMeasures * nScalesCurv;
+  out.values.assign(ne * nf, 0.0);
+
+  // --- The first four.
+  auto start = std::chrono::steady_clock::now();
+  out.dihedralAngles = computeDihedralAngles(edges, geometry);
+  std::vector<double> cosDihedral(ne);
+  for (std::size_t e = 0; e < ne; ++e)
+  {
+    cosDihedral[e] = cosDegrees(out.dihedralAngles[e]);
+  }
+  const std::vector<Vec3> orientedNormals = consistentlyOrientedNormals(edges, geometry);
+  const std::vector<Vec3> vertexNormals =
+    areaWeightedVertexNormals(mesh, edges, orientedNormals, geometry.areas);
+  const std::vector<double> variation =
+    normalVariation(mesh, edges, orientedNormals, geometry.areas, vertexNormals);
+  const std::size_t np = mesh.points.size();
+  std::vector<double> minCos(np, 1.0);
+  parallelFor(0, np,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        double lowest = 1.0;
+        for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
+        {
+          lowest = std::min(lowest, cosDihedral[edges.vertexEdges[k]]);
+        }
+        minCos[v] = lowest;
+      }
+    });
+  parallelFor(0, ne,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        double* row = &out.values[e * nf];
+        const std::int32_t a = edges.vertices[e][0];
+        const std::int32_t b = edges.vertices[e][1];
+        row[0] = cosDihedral[e];
+        double opposite = -1.0;
+        if (edges.types[e] == InteriorEdge)
+        {
+          const Vec3& n0 = vertexNormals[edges.opposite(e, 0)];
+          const Vec3& n1 = vertexNormals[edges.opposite(e, 1)];
+          opposite = (n0.squaredNorm() > 0.0 && n1.squaredNorm() > 0.0)
+                       ? std::max(-1.0, std::min(1.0, n0.dot(n1)))
+                       : 0.0;
+        }
+        row[1] = opposite;
+        row[2] = 0.5 * (minCos[a] + minCos[b]);
+        row[3] = 0.5 * (variation[a] + variation[b]);
+      }
+    });
+  out.timings.firstFour = secondsSince(start);
+  report(0.02);
+
+  // --- Tangent-plane angles.
+  start = std::chrono::steady_clock::now();
+  out.tangentPlaneAngles = estimateTangentPlaneAngles(mesh, edges, geometry,
+    parameters.tangentPlane, [&](double fraction) { report(0.02 + 0.68 * fraction); });
+  parallelFor(0, ne,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        for (std::size_t s = 0; s < nScalesTpa; ++s)
+        {
+          out.values[e * nf + tpaOffset + s] = cosDegrees(out.tangentPlaneAngles.at(e, s));
+        }
+      }
+    });
+  out.timings.tangentPlane = secondsSince(start);
+  report(0.7);
+
+  // --- Curvatures and saliency, per vertex once per scale.
+  out.referenceLength = scaleReferenceLength(mesh, edges, parameters.tangentPlane.reference);
+  {
+    TangentPlaneAngleParameters scales = parameters.tangentPlane;
+    scales.scales = parameters.curvatureScales;
+    out.curvatureRadii = scaleRadii(scales, out.referenceLength);
+  }
+  start = std::chrono::steady_clock::now();
+  const NormalCycle cycle(mesh, edges, geometry);
+  out.timings.curvature += secondsSince(start);
+  std::vector<double> perVertex(np * NumberOfCurvatureMeasures);
+  std::vector<double> measure(np);
+  const double step = 0.3 / static_cast<double>(nScalesCurv);
+  for (std::size_t s = 0; s < nScalesCurv; ++s)
+  {
+    const double base = 0.7 + step * static_cast<double>(s);
+    start = std::chrono::steady_clock::now();
+    const VertexCurvatures k = computeVertexCurvatures(
+      mesh, cycle, out.curvatureRadii[s], parameters.curvature, report, base, base + 0.6 * step);
+    parallelFor(0, np,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t v = begin; v < end; ++v)
+        {
+          const double kmin = k.kmin[v], kmax = k.kmax[v];
+          double* m = &perVertex[v * NumberOfCurvatureMeasures];
+          m[0] = kmin;
+          m[1] = kmax;
+          m[2] = kmin * kmax;
+          m[3] = 0.5 * (kmin + kmax);
+          m[4] = kmax - kmin;
+          measure[v] = parameters.saliencyCurvature == SaliencyCurvature::Mean
+                         ? m[3]
+                         : std::max(std::abs(kmin), std::abs(kmax));
+        }
+      });
+    out.timings.curvature += secondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    const std::vector<double> saliency = computeSaliency(
+      mesh, measure, k.radius, parameters.saliency, report, base + 0.6 * step, base + step);
+    out.timings.saliency += secondsSince(start);
+
+    start = std::chrono::steady_clock::now();
+    parallelFor(0, ne,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t e = begin; e < end; ++e)
+        {
+          const std::int32_t a = edges.vertices[e][0];
+          const std::int32_t b = edges.vertices[e][1];
+          double* row = &out.values[e * nf];
+          for (std::size_t c = 0; c < NumberOfCurvatureMeasures; ++c)
+          {
+            row[curvatureOffset + s * NumberOfCurvatureMeasures + c] =
+              0.5 * (perVertex[a * NumberOfCurvatureMeasures + c] +
+                      perVertex[b * NumberOfCurvatureMeasures + c]);
+          }
+          row[saliencyOffset + s] = 0.5 * (saliency[a] + saliency[b]);
+        }
+      });
+    out.timings.assembly += secondsSince(start);
+  }
+  report(1.0);
+  return out;
+}
+
+std::vector<double> fScores(const std::vector<double>& samples, std::size_t featureCount,
+  const std::vector<std::uint8_t>& labels)
+{
+  const std::size_t rows = labels.size();
+  std::vector<double> scores(featureCount, std::numeric_limits<double>::quiet_NaN());
+  if (featureCount == 0 || samples.size() != rows * featureCount)
+  {
+    return scores;
+  }
+  std::size_t positives = 0;
+  for (std::uint8_t l : labels)
+  {
+    positives += l != 0;
+  }
+  const std::size_t negatives = rows - positives;
+  if (positives < 2 || negatives < 2)
+  {
+    return scores;
+  }
+  for (std::size_t i = 0; i < featureCount; ++i)
+  {
+    // Two passes (means, then squared deviations) for accuracy.
+    double sumPositive = 0.0, sumNegative = 0.0;
+    for (std::size_t r = 0; r < rows; ++r)
+    {
+      (labels[r] ? sumPositive : sumNegative) += samples[r * featureCount + i];
+    }
+    const double meanPositive = sumPositive / static_cast<double>(positives);
+    const double meanNegative = sumNegative / static_cast<double>(negatives);
+    const double mean = (sumPositive + sumNegative) / static_cast<double>(rows);
+    double squaresPositive = 0.0, squaresNegative = 0.0;
+    for (std::size_t r = 0; r < rows; ++r)
+    {
+      const double x = samples[r * featureCount + i];
+      if (labels[r])
+      {
+        squaresPositive += (x - meanPositive) * (x - meanPositive);
+      }
+      else
+      {
+        squaresNegative += (x - meanNegative) * (x - meanNegative);
+      }
+    }
+    const double numerator =
+      (meanPositive - mean) * (meanPositive - mean) + (meanNegative - mean) * (meanNegative - mean);
+    const double denominator = squaresPositive / static_cast<double>(positives - 1) +
+                               squaresNegative / static_cast<double>(negatives - 1);
+    if (denominator > 0.0)
+    {
+      scores[i] = numerator / denominator;
+    }
+    else
+    {
+      scores[i] = numerator > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+    }
+  }
+  return scores;
+}
+
+SummaryStatistics summarize(const std::vector<double>& values)
+{
+  SummaryStatistics stats;
+  double sum = 0.0;
+  for (double v : values)
+  {
+    if (!std::isfinite(v))
+    {
+      continue;
+    }
+    if (stats.count == 0)
+    {
+      stats.minimum = stats.maximum = v;
+    }
+    stats.minimum = std::min(stats.minimum, v);
+    stats.maximum = std::max(stats.maximum, v);
+    sum += v;
+    ++stats.count;
+  }
+  if (stats.count == 0)
+  {
+    return stats;
+  }
+  stats.mean = sum / static_cast<double>(stats.count);
+  if (stats.count > 1)
+  {
+    double squares = 0.0;
+    for (double v : values)
+    {
+      if (std::isfinite(v))
+      {
+        squares += (v - stats.mean) * (v - stats.mean);
+      }
+    }
+    stats.sdev = std::sqrt(squares / static_cast<double>(stats.count - 1));
+  }
+  return stats;
+}
+
+} // namespace fl

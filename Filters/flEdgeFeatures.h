@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's 43-dimensional edge feature vector (section 4, NOTES.md
+// section 4) and the F-score ranking of features (Chen and Lin 2006).
+// Definitions and the choices where the paper is silent: docs/features.md.
+#ifndef flEdgeFeatures_h
+#define flEdgeFeatures_h
+
+#include "flCurvature.h"
+#include "flSaliency.h"
+#include "flTangentPlaneAngle.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fl
+{
+
+/// Version of the feature definitions below. A model records the names and
+/// this version of the features it was trained on (fl::SvmModel) and refuses
+/// others: bump it whenever the value of a feature changes for the same
+/// name (a formula, a default parameter, a border convention).
+constexpr int EdgeFeatureVersion = 1;
+
+/// The four groups of the vector, in the order they appear in it.
+enum class EdgeFeatureGroup
+{
+  FirstFour,    ///< cos dihedral, opposite vertex normals, min cos dihedral, normal variation
+  TangentPlane, ///< cos of the tangent-plane angle, one per scale
+  Curvature,    ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
+  Saliency      ///< centre-surround measure, one per curvature scale
+};
+
+/// "first four", "tangent plane", "curvature", "saliency".
+FEATURELINESFILTERS_EXPORT const char* edgeFeatureGroupName(EdgeFeatureGroup group);
+
+/// What the saliency measure is computed on.
+enum class SaliencyCurvature
+{
+  /// max(|Kmin|, |Kmax|) (the authors' earlier code): orientation-free.
+  MaxAbsolute,
+  /// (Kmin + Kmax) / 2, the mean curvature of Lee, Varshney and Jacobs 2005.
+  Mean
+};
+
+struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
+{
+  /// The tangent-plane-angle estimator: its scales (default 4, 7, ..., 28 %),
+  /// the reference length of every scale (also used by the curvature
+  /// scales), the acceptance angle, the minimum radius and the re-test.
+  TangentPlaneAngleParameters tangentPlane;
+  /// Ball radii of the curvature and saliency features, in the units of
+  /// tangentPlane.reference (default 1, 5, 9, 13, 17 % of the smallest side).
+  std::vector<double> curvatureScales = { 1, 5, 9, 13, 17 };
+  CurvatureParameters curvature;
+  SaliencyParameters saliency;
+  SaliencyCurvature saliencyCurvature = SaliencyCurvature::MaxAbsolute;
+};
+
+/// Empty when valid, else why not.
+FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p);
+
+/// The feature names, in vector order. With the default parameters, the 43
+/// names of version EdgeFeatureVersion:
+///   cos_dihedral, cos_opposite_vertex_normals, min_cos_dihedral_at_vertices,
+///   normal_variation, cos_tpa_04, cos_tpa_07, ..., cos_tpa_28, then for each
+///   curvature scale RR in 01, 05, 09, 13, 17: kmin_RR, kmax_RR, kgauss_RR
+///   (Kmin Kmax), kmean_RR ((Kmin + Kmax) / 2), kmax_minus_kmin_RR, and last
+///   saliency_01, ..., saliency_17.
+/// A scale is written with two digits when it is a whole number below 100,
+/// otherwise as %g with '.' -> 'p'; "_diag" or "_edge" follows it when the
+/// reference is the diagonal or the mean edge length, and "_abs" follows the
+/// curvature names with absolute curvatures, "_mean" the saliency names
+/// with SaliencyCurvature::Mean. Names thus change with the scales, their
+/// reference and the variant of a measure, and a model refuses such
+/// features; the finer parameters (acceptance angle, minimum radii, ...) are
+/// recorded in the field data of vtkEdgeFeatureVector's output.
+FEATURELINESFILTERS_EXPORT std::vector<std::string> edgeFeatureNames(
+  const EdgeFeatureParameters& parameters = {});
+
+/// Group of every feature, in vector order.
+FEATURELINESFILTERS_EXPORT std::vector<EdgeFeatureGroup> edgeFeatureGroups(
+  const EdgeFeatureParameters& parameters = {});
+
+/// Wall time of each group (seconds), for the benchmark.
+struct FEATURELINESFILTERS_EXPORT EdgeFeatureTimings
+{
+  double firstFour = 0.0;
+  double tangentPlane = 0.0;
+  double curvature = 0.0; ///< normal-cycle tree and the per-vertex tensors
+  double saliency = 0.0;
+  double assembly = 0.0; ///< per-edge means of the per-vertex values
+};
+
+struct FEATURELINESFILTERS_EXPORT EdgeFeatures
+{
+  std::vector<std::string> names;
+  std::size_t numberOfFeatures = 0;
+  /// Edge-major: values[e * numberOfFeatures + i], raw (unscaled).
+  std::vector<double> values;
+  /// Unsigned dihedral angle of every edge, degrees (180 on borders).
+  std::vector<double> dihedralAngles;
+  /// The estimator's angles in degrees, as fl::estimateTangentPlaneAngles.
+  TangentPlaneAngles tangentPlaneAngles;
+  /// Length the scales refer to, and the nominal curvature ball radii.
+  double referenceLength = 0.0;
+  std::vector<double> curvatureRadii;
+  EdgeFeatureTimings timings;
+
+  double at(std::size_t e, std::size_t i) const { return values[e * numberOfFeatures + i]; }
+};
+
+/// Computes every feature of every edge. Per-vertex quantities (vertex
+/// normals, normal variation, curvature tensors and saliency at each
+/// curvature scale) are computed once for all vertices and averaged over the
+/// two endpoints of each edge; everything runs in parallel with
+/// fl::parallelFor and does not depend on the number of threads. progress,
+/// when given, is called on the calling thread with the fraction done.
+/// Throws std::invalid_argument when the parameters are invalid or edges and
+/// geometry do not belong to mesh.
+FEATURELINESFILTERS_EXPORT EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh,
+  const MeshEdges& edges, const TriangleGeometry& geometry,
+  const EdgeFeatureParameters& parameters = {}, const std::function<void(double)>& progress = {});
+
+/// Area-weighted vertex normals (unit; zero at a vertex whose weighted sum
+/// vanishes or that has no triangle) from the given triangle normals.
+FEATURELINESFILTERS_EXPORT std::vector<Vec3> areaWeightedVertexNormals(const TriangleMesh& mesh,
+  const MeshEdges& edges, const std::vector<Vec3>& triangleNormals,
+  const std::vector<double>& areas);
+
+/// Normal variation of Lee and Lee 2002 at every vertex: min over the
+/// triangles f around v (of non-zero area) of n_v . n_f; 1 at vertices with
+/// no such triangle, -1 where n_v vanishes although triangles have area.
+FEATURELINESFILTERS_EXPORT std::vector<double> normalVariation(const TriangleMesh& mesh,
+  const MeshEdges& edges, const std::vector<Vec3>& triangleNormals,
+  const std::vector<double>& areas, const std::vector<Vec3>& vertexNormals);
+
+// ---------------------------------------------------------------------------
+// Feature ranking.
+
+/// F-score of Chen and Lin (2006) of every column of samples (row-major,
+/// featureCount columns), labels 0/1 per row:
+///   F = ((m+ - m)^2 + (m- - m)^2) / (s+^2 + s-^2)
+/// with m, m+, m- the means over all, positive and negative rows and s+^2,
+/// s-^2 the sample variances (divided by n+ - 1, n- - 1) of each class.
+/// A column with a zero denominator scores 0 when its numerator is 0 too
+/// (constant feature) and +infinity otherwise (the classes are separated
+/// by constant values). NaN for every column when a class has fewer than
+/// two rows.
+FEATURELINESFILTERS_EXPORT std::vector<double> fScores(const std::vector<double>& samples,
+  std::size_t featureCount, const std::vector<std::uint8_t>& labels);
+
+/// Min, max, mean and sample standard deviation (divided by n - 1) of the
+/// finite values of a set (the statistics of the paper's Table 1).
+struct FEATURELINESFILTERS_EXPORT SummaryStatistics
+{
+  std::size_t count = 0; ///< finite values used
+  double minimum = 0.0;
+  double maximum = 0.0;
+  double mean = 0.0;
+  double sdev = 0.0; ///< 0 for a single value
+};
+
+FEATURELINESFILTERS_EXPORT SummaryStatistics summarize(const std::vector<double>& values);
+
+} // namespace fl
+
+#endif

@@ -1,0 +1,257 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkEdgeFeatureVector.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <exception>
+#include <string>
+
+vtkStandardNewMacro(vtkEdgeFeatureVector);
+
+namespace
+{
+void addVectorParameter(vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  for (double v : values)
+  {
+    array->InsertNextValue(v);
+  }
+  output->GetFieldData()->AddArray(array);
+}
+
+void printScales(ostream& os, vtkIndent indent, const char* name, const std::vector<double>& s)
+{
+  os << indent << name << ":";
+  for (double v : s)
+  {
+    os << " " << v;
+  }
+  os << "\n";
+}
+} // namespace
+
+vtkEdgeFeatureVector::vtkEdgeFeatureVector()
+{
+  const fl::EdgeFeatureParameters defaults;
+  this->TangentPlaneScales = defaults.tangentPlane.scales;
+  this->CurvatureScales = defaults.curvatureScales;
+  this->AcceptanceAngle = defaults.tangentPlane.acceptanceAngle;
+  this->TangentPlaneMinimumRadiusFactor = defaults.tangentPlane.minimumRadiusFactor;
+  this->RetestRejected = defaults.tangentPlane.retestRejected ? 1 : 0;
+  this->CurvatureMinimumRadiusFactor = defaults.curvature.minimumRadiusFactor;
+  this->AbsoluteCurvatures = defaults.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
+  this->SaliencyScaleFactor = defaults.saliency.scaleFactor;
+}
+
+void vtkEdgeFeatureVector::AddTangentPlaneScale(double scale)
+{
+  this->TangentPlaneScales.push_back(scale);
+  this->Modified();
+}
+
+void vtkEdgeFeatureVector::RemoveAllTangentPlaneScales()
+{
+  if (!this->TangentPlaneScales.empty())
+  {
+    this->TangentPlaneScales.clear();
+    this->Modified();
+  }
+}
+
+void vtkEdgeFeatureVector::SetTangentPlaneScales(const std::vector<double>& scales)
+{
+  if (scales != this->TangentPlaneScales)
+  {
+    this->TangentPlaneScales = scales;
+    this->Modified();
+  }
+}
+
+void vtkEdgeFeatureVector::AddCurvatureScale(double scale)
+{
+  this->CurvatureScales.push_back(scale);
+  this->Modified();
+}
+
+void vtkEdgeFeatureVector::RemoveAllCurvatureScales()
+{
+  if (!this->CurvatureScales.empty())
+  {
+    this->CurvatureScales.clear();
+    this->Modified();
+  }
+}
+
+void vtkEdgeFeatureVector::SetCurvatureScales(const std::vector<double>& scales)
+{
+  if (scales != this->CurvatureScales)
+  {
+    this->CurvatureScales = scales;
+    this->Modified();
+  }
+}
+
+void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  printScales(os, indent, "TangentPlaneScales", this->TangentPlaneScales);
+  printScales(os, indent, "CurvatureScales", this->CurvatureScales);
+  os << indent << "ScaleReference: " << this->ScaleReference << "\n";
+  os << indent << "AcceptanceAngle: " << this->AcceptanceAngle << "\n";
+  os << indent << "TangentPlaneMinimumRadiusFactor: " << this->TangentPlaneMinimumRadiusFactor
+     << "\n";
+  os << indent << "RetestRejected: " << this->RetestRejected << "\n";
+  os << indent << "CurvatureMinimumRadiusFactor: " << this->CurvatureMinimumRadiusFactor << "\n";
+  os << indent << "AbsoluteCurvatures: " << this->AbsoluteCurvatures << "\n";
+  os << indent << "SaliencyScaleFactor: " << this->SaliencyScaleFactor << "\n";
+  os << indent << "SaliencyCurvature: " << this->SaliencyCurvature << "\n";
+}
+
+bool vtkEdgeFeatureVector::GetParameters(
+  fl::EdgeFeatureParameters& parameters, std::string& error) const
+{
+  parameters = fl::EdgeFeatureParameters();
+  switch (this->ScaleReference)
+  {
+    case SMALLEST_SIDE:
+      parameters.tangentPlane.reference = fl::ScaleReference::SmallestSide;
+      break;
+    case DIAGONAL:
+      parameters.tangentPlane.reference = fl::ScaleReference::Diagonal;
+      break;
+    case MEAN_EDGE_LENGTH:
+      parameters.tangentPlane.reference = fl::ScaleReference::MeanEdgeLength;
+      break;
+    default:
+      error = "ScaleReference " + std::to_string(this->ScaleReference) +
+              " is not 0 (smallest side), 1 (diagonal) or 2 (mean edge length)";
+      return false;
+  }
+  switch (this->SaliencyCurvature)
+  {
+    case SALIENCY_MAX_ABSOLUTE:
+      parameters.saliencyCurvature = fl::SaliencyCurvature::MaxAbsolute;
+      break;
+    case SALIENCY_MEAN:
+      parameters.saliencyCurvature = fl::SaliencyCurvature::Mean;
+      break;
+    default:
+      error = "SaliencyCurvature " + std::to_string(this->SaliencyCurvature) +
+              " is not 0 (max(|Kmin|, |Kmax|)) or 1 (mean curvature)";
+      return false;
+  }
+  parameters.tangentPlane.scales = this->TangentPlaneScales;
+  parameters.tangentPlane.acceptanceAngle = this->AcceptanceAngle;
+  parameters.tangentPlane.minimumRadiusFactor = this->TangentPlaneMinimumRadiusFactor;
+  parameters.tangentPlane.retestRejected = this->RetestRejected != 0;
+  parameters.curvatureScales = this->CurvatureScales;
+  parameters.curvature.minimumRadiusFactor = this->CurvatureMinimumRadiusFactor;
+  parameters.curvature.sign =
+    this->AbsoluteCurvatures ? fl::CurvatureSign::Absolute : fl::CurvatureSign::Signed;
+  parameters.saliency.scaleFactor = this->SaliencyScaleFactor;
+  error = fl::checkEdgeFeatureParameters(parameters);
+  return error.empty();
+}
+
+int vtkEdgeFeatureVector::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = nullptr;
+  vtkPolyData* output = nullptr;
+  GetPolyData(inputVector, outputVector, input, output);
+
+  fl::EdgeFeatureParameters parameters;
+  std::string error;
+  if (!this->GetParameters(parameters, error))
+  {
+    vtkErrorMacro(<< "invalid parameters: " << error);
+    return 0;
+  }
+  vtkEdgeLinesInput data;
+  if (!this->PrepareOutput(input, output, true, data))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+  if (!(fl::scaleReferenceLength(data.Mesh, data.Edges, parameters.tangentPlane.reference) > 0.0))
+  {
+    vtkWarningMacro(<< "the scale reference length is 0 (a flat mesh has no smallest side): every "
+                       "radius falls back to its minimum; use the diagonal or mean edge length "
+                       "reference");
+  }
+  fl::EdgeFeatures features;
+  try
+  {
+    features = fl::computeEdgeFeatures(data.Mesh, data.Edges, data.Geometry, parameters,
+      [this](double fraction) { this->UpdateProgress(0.05 + 0.9 * fraction); });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  this->Timings = features.timings;
+
+  const auto nf = static_cast<int>(features.numberOfFeatures);
+  const auto ne = static_cast<vtkIdType>(data.Edges.size());
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("EdgeFeatures");
+  values->SetNumberOfComponents(nf);
+  values->SetNumberOfTuples(ne);
+  std::copy(features.values.begin(), features.values.end(), values->GetPointer(0));
+  for (int i = 0; i < nf; ++i)
+  {
+    values->SetComponentName(i, features.names[i].c_str());
+  }
+  output->GetCellData()->AddArray(values);
+
+  const fl::TangentPlaneAngles& tpa = features.tangentPlaneAngles;
+  vtkNew<vtkDoubleArray> angles;
+  angles->SetName("TangentPlaneAngle");
+  angles->SetNumberOfComponents(static_cast<int>(tpa.numberOfScales));
+  angles->SetNumberOfTuples(ne);
+  std::copy(tpa.degrees.begin(), tpa.degrees.end(), angles->GetPointer(0));
+  for (std::size_t s = 0; s < tpa.numberOfScales; ++s)
+  {
+    angles->SetComponentName(static_cast<vtkIdType>(s),
+      fl::scaleLabel(parameters.tangentPlane.reference, parameters.tangentPlane.scales[s]).c_str());
+  }
+  output->GetCellData()->AddArray(angles);
+  output->GetCellData()->SetActiveScalars("DihedralAngle");
+
+  vtkNew<vtkIntArray> version;
+  version->SetName("EdgeFeaturesVersion");
+  version->InsertNextValue(fl::EdgeFeatureVersion);
+  output->GetFieldData()->AddArray(version);
+  addVectorParameter(output, "EdgeFeaturesTangentPlaneScales", parameters.tangentPlane.scales);
+  addVectorParameter(output, "EdgeFeaturesCurvatureScales", parameters.curvatureScales);
+  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", features.curvatureRadii);
+  AddParameter(output, "EdgeFeaturesScaleReference",
+    std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
+  AddParameter(output, "EdgeFeaturesReferenceLength", features.referenceLength);
+  AddParameter(output, "EdgeFeaturesAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
+  AddParameter(output, "EdgeFeaturesTangentPlaneMinimumRadiusFactor",
+    parameters.tangentPlane.minimumRadiusFactor);
+  AddParameter(
+    output, "EdgeFeaturesRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
+  AddParameter(
+    output, "EdgeFeaturesCurvatureMinimumRadiusFactor", parameters.curvature.minimumRadiusFactor);
+  AddParameter(output, "EdgeFeaturesAbsoluteCurvatures",
+    parameters.curvature.sign == fl::CurvatureSign::Absolute ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesSaliencyScaleFactor", parameters.saliency.scaleFactor);
+  AddParameter(output, "EdgeFeaturesSaliencyCurvature",
+    std::string(
+      parameters.saliencyCurvature == fl::SaliencyCurvature::Mean ? "mean" : "max-absolute"));
+  this->UpdateProgress(1.0);
+  return 1;
+}

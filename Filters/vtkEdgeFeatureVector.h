@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkEdgeFeatureVector
+ * @brief   The paper's 43-dimensional feature vector of every edge (section 4).
+ *
+ * Input: a triangle mesh (edge lines are refused: the features need the
+ * triangles). Output: edge lines (docs/edge-lines-schema.md) with
+ * - `EdgeFeatures`: one component per feature, named after it
+ *   (fl::edgeFeatureNames: cos_dihedral, ..., saliency_17), raw values;
+ * - `TangentPlaneAngle`: the estimator's angles in degrees, one component
+ *   per scale (named like vtkTangentPlaneAngle's);
+ * - `DihedralAngle` and `EdgeType` as every FeatureLines filter.
+ * Field data: `EdgeFeaturesVersion` (fl::EdgeFeatureVersion, checked by the
+ * SVM stages), and the parameters: EdgeFeaturesTangentPlaneScales,
+ * EdgeFeaturesCurvatureScales, EdgeFeaturesCurvatureRadii,
+ * EdgeFeaturesScaleReference, EdgeFeaturesReferenceLength,
+ * EdgeFeaturesAcceptanceAngle, EdgeFeaturesTangentPlaneMinimumRadiusFactor,
+ * EdgeFeaturesRetestRejected, EdgeFeaturesCurvatureMinimumRadiusFactor,
+ * EdgeFeaturesAbsoluteCurvatures, EdgeFeaturesSaliencyScaleFactor,
+ * EdgeFeaturesSaliencyCurvature.
+ *
+ * Definitions and choices: docs/features.md.
+ */
+#ifndef vtkEdgeFeatureVector_h
+#define vtkEdgeFeatureVector_h
+
+#include "flEdgeFeatures.h"
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <vector>
+
+class FEATURELINESFILTERS_EXPORT vtkEdgeFeatureVector : public vtkEdgeLinesAlgorithm
+{
+public:
+  static vtkEdgeFeatureVector* New();
+  vtkTypeMacro(vtkEdgeFeatureVector, vtkEdgeLinesAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of ScaleReference (as vtkTangentPlaneAngle's).
+  enum
+  {
+    SMALLEST_SIDE = 0,
+    DIAGONAL = 1,
+    MEAN_EDGE_LENGTH = 2
+  };
+
+  /// Values of SaliencyCurvature.
+  enum
+  {
+    SALIENCY_MAX_ABSOLUTE = 0,
+    SALIENCY_MEAN = 1
+  };
+
+  ///@{
+  /// Scales of the tangent-plane angle (default 4, 7, ..., 28), strictly
+  /// increasing, in % of the reference length (multiples of the mean edge
+  /// length for MEAN_EDGE_LENGTH). ParaView drives them with
+  /// RemoveAllTangentPlaneScales + AddTangentPlaneScale.
+  void AddTangentPlaneScale(double scale);
+  void RemoveAllTangentPlaneScales();
+  void SetTangentPlaneScales(const std::vector<double>& scales);
+  const std::vector<double>& GetTangentPlaneScales() const { return this->TangentPlaneScales; }
+  int GetNumberOfTangentPlaneScales() const
+  {
+    return static_cast<int>(this->TangentPlaneScales.size());
+  }
+  ///@}
+
+  ///@{
+  /// Ball radii of the curvature and saliency features (default 1, 5, 9,
+  /// 13, 17), same units as the tangent-plane scales.
+  void AddCurvatureScale(double scale);
+  void RemoveAllCurvatureScales();
+  void SetCurvatureScales(const std::vector<double>& scales);
+  const std::vector<double>& GetCurvatureScales() const { return this->CurvatureScales; }
+  int GetNumberOfCurvatureScales() const { return static_cast<int>(this->CurvatureScales.size()); }
+  ///@}
+
+  ///@{
+  /// Reference length of every scale: smallest bounding-box side (default,
+  /// the paper's), diagonal, or mean edge length.
+  vtkSetMacro(ScaleReference, int);
+  vtkGetMacro(ScaleReference, int);
+  ///@}
+
+  ///@{
+  /// Region-growing acceptance angle of the tangent-plane estimator, degrees
+  /// (default 23, the paper's).
+  vtkSetMacro(AcceptanceAngle, double);
+  vtkGetMacro(AcceptanceAngle, double);
+  ///@}
+
+  ///@{
+  /// The tangent-plane radius at an edge is at least this factor times the
+  /// shortest edge of its two triangles (default 2).
+  vtkSetMacro(TangentPlaneMinimumRadiusFactor, double);
+  vtkGetMacro(TangentPlaneMinimumRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// Re-test rejected triangles against the final region normal (default on).
+  vtkSetMacro(RetestRejected, vtkTypeBool);
+  vtkGetMacro(RetestRejected, vtkTypeBool);
+  vtkBooleanMacro(RetestRejected, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The curvature ball at a vertex is at least this factor times its
+  /// longest edge (default 3, see fl::CurvatureParameters).
+  vtkSetMacro(CurvatureMinimumRadiusFactor, double);
+  vtkGetMacro(CurvatureMinimumRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// Unsigned curvatures |Kmin| <= |Kmax| instead of signed ones (default
+  /// off: signed, which needs a consistently oriented mesh).
+  vtkSetMacro(AbsoluteCurvatures, vtkTypeBool);
+  vtkGetMacro(AbsoluteCurvatures, vtkTypeBool);
+  vtkBooleanMacro(AbsoluteCurvatures, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Gaussian scale of the saliency as a fraction of the curvature ball
+  /// radius (default 0.5).
+  vtkSetMacro(SaliencyScaleFactor, double);
+  vtkGetMacro(SaliencyScaleFactor, double);
+  ///@}
+
+  ///@{
+  /// Curvature the saliency is computed on: max(|Kmin|, |Kmax|) (default)
+  /// or the mean curvature.
+  vtkSetMacro(SaliencyCurvature, int);
+  vtkGetMacro(SaliencyCurvature, int);
+  ///@}
+
+  /// Wall time of each group in the last run.
+  const fl::EdgeFeatureTimings& GetTimings() const { return this->Timings; }
+
+  /// The fl parameters these settings stand for; false with a message when
+  /// an enumerated setting is out of range (the numbers are checked by
+  /// fl::checkEdgeFeatureParameters).
+  bool GetParameters(fl::EdgeFeatureParameters& parameters, std::string& error) const;
+
+protected:
+  vtkEdgeFeatureVector();
+  ~vtkEdgeFeatureVector() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<double> TangentPlaneScales;
+  std::vector<double> CurvatureScales;
+  int ScaleReference = SMALLEST_SIDE;
+  double AcceptanceAngle = 23.0;
+  double TangentPlaneMinimumRadiusFactor = 2.0;
+  vtkTypeBool RetestRejected = 1;
+  double CurvatureMinimumRadiusFactor = 3.0;
+  vtkTypeBool AbsoluteCurvatures = 0;
+  double SaliencyScaleFactor = 0.5;
+  int SaliencyCurvature = SALIENCY_MAX_ABSOLUTE;
+  fl::EdgeFeatureTimings Timings;
+
+private:
+  vtkEdgeFeatureVector(const vtkEdgeFeatureVector&) = delete;
+  void operator=(const vtkEdgeFeatureVector&) = delete;
+};
+
+#endif

@@ -1,0 +1,105 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="EdgeFeatureVector" class="vtkEdgeFeatureVector"
+      label="Edge Feature Vector">
+      <Documentation
+        short_help="The paper's 43 features of every edge, for the SVM edge classifier."
+        long_help="Computes the feature vector of every mesh edge (paper section 4): cos dihedral, cos of the opposite vertex normals, minimum cos dihedral at the endpoints, normal variation, the cos of the tangent-plane angle at 9 scales, 5 normal-cycle curvature measures and the saliency at 5 ball radii.">
+        Writes the edge lines of the input mesh with EdgeFeatures (43 named components in
+        the fixed order of the feature definition, raw values: the scaling belongs to the
+        SVM model), TangentPlaneAngle (degrees, one component per scale) and
+        DihedralAngle. Border edges have cos = -1. Field data EdgeFeaturesVersion records
+        the version of the definitions; the SVM stages check it. Definitions and choices:
+        docs/features.md.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle mesh (polygons are triangulated).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TangentPlaneScales" label="Tangent Plane Scales"
+        command="AddTangentPlaneScale" clean_command="RemoveAllTangentPlaneScales"
+        repeat_command="1" number_of_elements_per_command="1" use_index="0"
+        number_of_elements="9" default_values="4 7 10 13 16 19 22 25 28">
+        <Documentation>Sphere radii of the tangent-plane angle, strictly increasing, in %
+          of the scale reference (multiples of the mean edge length for that
+          reference). The paper's: 4, 7, ..., 28.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CurvatureScales" label="Curvature Scales"
+        command="AddCurvatureScale" clean_command="RemoveAllCurvatureScales"
+        repeat_command="1" number_of_elements_per_command="1" use_index="0"
+        number_of_elements="5" default_values="1 5 9 13 17">
+        <Documentation>Ball radii of the curvature and saliency features, same units. The
+          paper's: 1, 5, 9, 13, 17.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ScaleReference" label="Scale Reference" command="SetScaleReference"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Smallest bounding-box side"/>
+          <Entry value="1" text="Bounding-box diagonal"/>
+          <Entry value="2" text="Mean edge length"/>
+        </EnumerationDomain>
+        <Documentation>What the scales are relative to. The paper's is the smallest side,
+          which collapses on thin parts.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AcceptanceAngle" label="Acceptance Angle"
+        command="SetAcceptanceAngle" number_of_elements="1" default_values="23"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="90"/>
+        <Documentation>A triangle joins a tangent-plane region when its normal is within this
+          angle (degrees) of the region's normal. The paper's: 23.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TangentPlaneMinimumRadiusFactor"
+        label="Tangent Plane Minimum Radius Factor" command="SetTangentPlaneMinimumRadiusFactor"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The tangent-plane sphere is at least this factor times the shortest
+          edge of the edge's two triangles (0: no minimum).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RetestRejected" label="Retest Rejected" command="SetRetestRejected"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Test rejected triangles once more against the final region
+          normals.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CurvatureMinimumRadiusFactor"
+        label="Curvature Minimum Radius Factor" command="SetCurvatureMinimumRadiusFactor"
+        number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>The curvature ball at a vertex is at least this factor times its
+          longest edge (0: no minimum).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AbsoluteCurvatures" label="Absolute Curvatures"
+        command="SetAbsoluteCurvatures" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Unsigned curvatures (|Kmin| &lt;= |Kmax|, as the authors' earlier
+          code) instead of signed ones. The feature names get an _abs suffix.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SaliencyScaleFactor" label="Saliency Scale Factor"
+        command="SetSaliencyScaleFactor" number_of_elements="1" default_values="0.5"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="4"/>
+        <Documentation>Gaussian scale of the saliency as a fraction of the curvature ball
+          radius.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SaliencyCurvature" label="Saliency Curvature"
+        command="SetSaliencyCurvature" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="max(|Kmin|, |Kmax|)"/>
+          <Entry value="1" text="Mean curvature"/>
+        </EnumerationDomain>
+        <Documentation>The curvature the centre-surround saliency is computed on.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Feature Lines"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Time and peak memory of the 43-dimensional edge feature vector, by group.
+// Usage: BenchmarkEdgeFeatures MESH [threads=2]
+//   MESH: an .off file, or box:N (closed box, N subdivisions per side:
+//   box:33 has 19,602 edges, box:289 about 1M triangles), or
+//   noisybox:N (the same with the paper's 0.5 % Gaussian vertex noise).
+#include "flEdgeFeatures.h"
+#include "flMeshIO.h"
+#include "flNoise.h"
+#include "flParallel.h"
+#include "flTestMeshes.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <sys/resource.h>
+
+namespace
+{
+double megabytes(long kilobytes)
+{
+  return kilobytes / 1024.0;
+}
+
+long peakKilobytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool loadMesh(const std::string& spec, fl::TriangleMesh& mesh)
+{
+  const bool noisy = spec.rfind("noisybox:", 0) == 0;
+  if (spec.rfind("box:", 0) == 0 || noisy)
+  {
+    mesh = fl::test::box(std::atoi(spec.c_str() + spec.find(':') + 1), 3.0, 2.0, 1.0);
+    if (noisy)
+    {
+      fl::NoiseParameters noise;
+      noise.sigmaPercent = 0.5;
+      noise.seed = 1;
+      mesh.points = fl::addGaussianNoise(mesh.points, noise);
+    }
+    return true;
+  }
+  fl::PolygonSoup soup;
+  std::string error;
+  if (!fl::readOFF(spec, soup, error))
+  {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return false;
+  }
+  mesh.points = soup.points;
+  for (std::size_t k = 0; k + 1 < soup.offsets.size(); ++k)
+  {
+    for (std::int64_t i = soup.offsets[k] + 1; i + 1 < soup.offsets[k + 1]; ++i)
+    {
+      mesh.triangles.push_back({ static_cast<std::int32_t>(soup.indices[soup.offsets[k]]),
+        static_cast<std::int32_t>(soup.indices[i]),
+        static_cast<std::int32_t>(soup.indices[i + 1]) });
+    }
+  }
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2]\n");
+    return 2;
+  }
+  const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
+  fl::initializeParallel(threads);
+  fl::TriangleMesh mesh;
+  if (!loadMesh(argv[1], mesh))
+  {
+    return 1;
+  }
+  const fl::MeshDiagnostics diagnostics = fl::prepareMesh(mesh);
+  if (!diagnostics.error.empty())
+  {
+    std::fprintf(stderr, "%s\n", diagnostics.error.c_str());
+    return 1;
+  }
+  const fl::MeshEdges edges = fl::buildMeshEdges(mesh);
+  const fl::TriangleGeometry geometry = fl::computeTriangleGeometry(mesh);
+  const long before = peakKilobytes();
+
+  const auto start = std::chrono::steady_clock::now();
+  const fl::EdgeFeatures features = fl::computeEdgeFeatures(mesh, edges, geometry);
+  const double total = secondsSince(start);
+  const long peak = peakKilobytes();
+
+  const fl::EdgeFeatureTimings& t = features.timings;
+  std::printf("mesh: %s, %zu points, %zu triangles, %zu edges\n", argv[1], mesh.points.size(),
+    mesh.triangles.size(), edges.size());
+  std::printf("threads: %d\n", fl::parallelThreads());
+  std::printf("first four (dihedral, opposite normals, min cos, NV): %8.3f s\n", t.firstFour);
+  std::printf("tangent-plane angle, 9 scales:                        %8.3f s (%llu candidates)\n",
+    t.tangentPlane, static_cast<unsigned long long>(features.tangentPlaneAngles.candidatesVisited));
+  std::printf("curvature tensors, 5 radii:                           %8.3f s\n", t.curvature);
+  std::printf("saliency, 5 radii:                                    %8.3f s\n", t.saliency);
+  std::printf("per-edge means:                                       %8.3f s\n", t.assembly);
+  std::printf("total:                                                %8.3f s\n", total);
+  std::printf("peak RSS: %.1f MB (before the features %.1f MB; the feature matrix alone %.1f MB)\n",
+    megabytes(peak), megabytes(before),
+    static_cast<double>(features.values.size() * sizeof(double)) / (1024.0 * 1024.0));
+  return 0;
+}

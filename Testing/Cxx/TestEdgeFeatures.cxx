@@ -1,0 +1,606 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The 43-dimensional edge feature vector (flEdgeFeatures, vtkEdgeFeatureVector),
+// the saliency measure (flSaliency) and the F-score ranking.
+#include "flEdgeFeatures.h"
+#include "flParallel.h"
+#include "flTestMeshes.h"
+#include "flTestMeshesFeatures.h"
+#include "flTestMeshesTPA.h"
+#include "vtkEdgeFeatureVector.h"
+#include "vtkSVMEdgeClassifier.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+using namespace fl;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+struct Prepared
+{
+  TriangleMesh mesh;
+  MeshEdges edges;
+  TriangleGeometry geometry;
+
+  explicit Prepared(TriangleMesh m)
+    : mesh(std::move(m))
+  {
+    const MeshDiagnostics d = prepareMesh(mesh);
+    EXPECT_TRUE(d.error.empty()) << d.error;
+    edges = buildMeshEdges(mesh);
+    geometry = computeTriangleGeometry(mesh);
+  }
+
+  EdgeFeatures features(const EdgeFeatureParameters& p = {}) const
+  {
+    return computeEdgeFeatures(mesh, edges, geometry, p);
+  }
+
+  const Vec3& point(std::size_t e, int k) const { return mesh.points[edges.vertices[e][k]]; }
+};
+
+/// Index of a feature by name (fails the test when absent).
+std::size_t column(const EdgeFeatures& f, const std::string& name)
+{
+  const auto it = std::find(f.names.begin(), f.names.end(), name);
+  EXPECT_NE(it, f.names.end()) << name;
+  return static_cast<std::size_t>(it - f.names.begin());
+}
+
+/// Octahedron with vertices (+-a, 0, 0), (0, +-b, 0), (0, 0, +-c), outward.
+TriangleMesh octahedron(double a, double b, double c)
+{
+  TriangleMesh mesh;
+  mesh.points = { { a, 0, 0 }, { -a, 0, 0 }, { 0, b, 0 }, { 0, -b, 0 }, { 0, 0, c }, { 0, 0, -c } };
+  for (int sx = 0; sx < 2; ++sx)
+  {
+    for (int sy = 0; sy < 2; ++sy)
+    {
+      for (int sz = 0; sz < 2; ++sz)
+      {
+        Triangle t = { sx, 2 + sy, 4 + sz };
+        // Outward when the octant has an even number of negative signs.
+        if ((sx + sy + sz) % 2 == 1)
+        {
+          std::swap(t[1], t[2]);
+        }
+        mesh.triangles.push_back(t);
+      }
+    }
+  }
+  return mesh;
+}
+
+const char* const DocumentedNames[] = { "cos_dihedral", "cos_opposite_vertex_normals",
+  "min_cos_dihedral_at_vertices", "normal_variation", "cos_tpa_04", "cos_tpa_07", "cos_tpa_10",
+  "cos_tpa_13", "cos_tpa_16", "cos_tpa_19", "cos_tpa_22", "cos_tpa_25", "cos_tpa_28", "kmin_01",
+  "kmax_01", "kgauss_01", "kmean_01", "kmax_minus_kmin_01", "kmin_05", "kmax_05", "kgauss_05",
+  "kmean_05", "kmax_minus_kmin_05", "kmin_09", "kmax_09", "kgauss_09", "kmean_09",
+  "kmax_minus_kmin_09", "kmin_13", "kmax_13", "kgauss_13", "kmean_13", "kmax_minus_kmin_13",
+  "kmin_17", "kmax_17", "kgauss_17", "kmean_17", "kmax_minus_kmin_17", "saliency_01", "saliency_05",
+  "saliency_09", "saliency_13", "saliency_17" };
+} // namespace
+
+TEST(EdgeFeatures, FortyThreeDocumentedNamesInAStableOrder)
+{
+  const std::vector<std::string> names = edgeFeatureNames();
+  ASSERT_EQ(names.size(), 43u);
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    EXPECT_EQ(names[i], DocumentedNames[i]) << "feature " << i;
+  }
+  EXPECT_EQ(EdgeFeatureVersion, 1);
+  const std::vector<EdgeFeatureGroup> groups = edgeFeatureGroups();
+  ASSERT_EQ(groups.size(), 43u);
+  EXPECT_EQ(std::count(groups.begin(), groups.end(), EdgeFeatureGroup::FirstFour), 4);
+  EXPECT_EQ(std::count(groups.begin(), groups.end(), EdgeFeatureGroup::TangentPlane), 9);
+  EXPECT_EQ(std::count(groups.begin(), groups.end(), EdgeFeatureGroup::Curvature), 25);
+  EXPECT_EQ(std::count(groups.begin(), groups.end(), EdgeFeatureGroup::Saliency), 5);
+  EXPECT_EQ(groups[3], EdgeFeatureGroup::FirstFour);
+  EXPECT_EQ(groups[12], EdgeFeatureGroup::TangentPlane);
+  EXPECT_EQ(groups[37], EdgeFeatureGroup::Curvature);
+  EXPECT_EQ(groups[38], EdgeFeatureGroup::Saliency);
+
+  // Names follow the parameters that change values.
+  EdgeFeatureParameters p;
+  p.tangentPlane.scales = { 2.5, 30 };
+  p.tangentPlane.reference = ScaleReference::Diagonal;
+  p.curvatureScales = { 3 };
+  p.curvature.sign = CurvatureSign::Absolute;
+  p.saliencyCurvature = SaliencyCurvature::Mean;
+  const std::vector<std::string> other = edgeFeatureNames(p);
+  ASSERT_EQ(other.size(), 4u + 2u + 5u + 1u);
+  EXPECT_EQ(other[4], "cos_tpa_2p5_diag");
+  EXPECT_EQ(other[5], "cos_tpa_30_diag");
+  EXPECT_EQ(other[6], "kmin_03_diag_abs");
+  EXPECT_EQ(other[10], "kmax_minus_kmin_03_diag_abs");
+  EXPECT_EQ(other[11], "saliency_03_diag_abs_mean");
+}
+
+TEST(EdgeFeatures, InvalidParametersAreRefused)
+{
+  const Prepared p(test::box(2));
+  EdgeFeatureParameters bad;
+  bad.curvatureScales = { 5, 1 };
+  EXPECT_NE(checkEdgeFeatureParameters(bad), "");
+  EXPECT_THROW(p.features(bad), std::invalid_argument);
+  bad = {};
+  bad.curvatureScales.clear();
+  EXPECT_NE(checkEdgeFeatureParameters(bad), "");
+  bad = {};
+  bad.tangentPlane.acceptanceAngle = 200;
+  EXPECT_NE(checkEdgeFeatureParameters(bad), "");
+  bad = {};
+  bad.saliency.scaleFactor = 0;
+  EXPECT_NE(checkEdgeFeatureParameters(bad), "");
+  EXPECT_EQ(checkEdgeFeatureParameters({}), "");
+  // Geometry of another mesh.
+  const Prepared q(test::box(3));
+  EXPECT_THROW(computeEdgeFeatures(p.mesh, p.edges, q.geometry), std::invalid_argument);
+}
+
+TEST(EdgeFeatures, OctahedronFirstFourByHand)
+{
+  // Faces x/a + y/b + z/c = 1 (per octant): normals (sx/a, sy/b, sz/c) / L,
+  // equal areas. Two faces across an x-y edge differ in the z sign, etc.
+  const double a = 1.0, b = 1.5, c = 2.0;
+  const Prepared p(octahedron(a, b, c));
+  ASSERT_EQ(p.edges.size(), 12u);
+  const double L2 = 1 / (a * a) + 1 / (b * b) + 1 / (c * c);
+  const double L = std::sqrt(L2);
+  const double cosXY = (1 / (a * a) + 1 / (b * b) - 1 / (c * c)) / L2;
+  const double cosXZ = (1 / (a * a) + 1 / (c * c) - 1 / (b * b)) / L2;
+  const double cosYZ = (1 / (b * b) + 1 / (c * c) - 1 / (a * a)) / L2;
+  // Vertex normals are the axes by symmetry; normal variation n_v . n_f.
+  const double nv[3] = { 1 / a / L, 1 / b / L, 1 / c / L };
+  // Minimum cos dihedral at the vertices of each axis.
+  const double minCos[3] = { std::min(cosXY, cosXZ), std::min(cosXY, cosYZ),
+    std::min(cosXZ, cosYZ) };
+  const EdgeFeatures f = p.features();
+  ASSERT_EQ(f.numberOfFeatures, 43u);
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    const int axis0 = p.edges.vertices[e][0] / 2, axis1 = p.edges.vertices[e][1] / 2;
+    ASSERT_NE(axis0, axis1);
+    const int other = 3 - axis0 - axis1; // the axis of the opposite vertices
+    const double cosDihedral = other == 2 ? cosXY : other == 1 ? cosXZ : cosYZ;
+    EXPECT_NEAR(f.at(e, 0), cosDihedral, 1e-12) << "edge " << e;
+    // The opposite vertices are +-other: opposite normals.
+    EXPECT_NEAR(f.at(e, 1), -1.0, 1e-12);
+    EXPECT_NEAR(f.at(e, 2), 0.5 * (minCos[axis0] + minCos[axis1]), 1e-12);
+    EXPECT_NEAR(f.at(e, 3), 0.5 * (nv[axis0] + nv[axis1]), 1e-12);
+  }
+  // Vertex normals and normal variation directly.
+  const std::vector<Vec3> vn =
+    areaWeightedVertexNormals(p.mesh, p.edges, p.geometry.normals, p.geometry.areas);
+  EXPECT_NEAR((vn[4] - Vec3(0, 0, 1)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((vn[3] - Vec3(0, -1, 0)).norm(), 0.0, 1e-12);
+  const std::vector<double> variation =
+    normalVariation(p.mesh, p.edges, p.geometry.normals, p.geometry.areas, vn);
+  EXPECT_NEAR(variation[0], nv[0], 1e-12);
+  EXPECT_NEAR(variation[5], nv[2], 1e-12);
+}
+
+TEST(EdgeFeatures, CreaseByHandAndBordersAreMinusOne)
+{
+  const double crease = 40.0;
+  const Prepared p(test::creasedPlane(24, crease));
+  const EdgeFeatures f = p.features();
+  const double cosCrease = std::cos(crease * Pi / 180.0);
+  // Side of a vertex: -1 flat half, 0 on the crease (x == 0 exactly), +1 tilted half.
+  auto side = [&](std::int32_t v)
+  {
+    const double x = p.mesh.points[v].x();
+    return x == 0.0 ? 0 : (x < 0.0 ? -1 : 1);
+  };
+  std::vector<char> touchesBorder(p.mesh.points.size(), 0);
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    if (p.edges.types[e] != InteriorEdge)
+    {
+      touchesBorder[p.edges.vertices[e][0]] = touchesBorder[p.edges.vertices[e][1]] = 1;
+    }
+  }
+  int creaseEdges = 0, borders = 0, nearCrease = 0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    const std::int32_t v0 = p.edges.vertices[e][0], v1 = p.edges.vertices[e][1];
+    if (p.edges.types[e] == BorderEdge)
+    {
+      ++borders;
+      EXPECT_EQ(f.at(e, 0), -1.0);
+      EXPECT_EQ(f.at(e, 1), -1.0);
+      EXPECT_EQ(f.at(e, 2), -1.0); // both endpoints are on a border edge
+      for (std::size_t s = 4; s < 13; ++s)
+      {
+        EXPECT_EQ(f.at(e, s), -1.0) << f.names[s];
+      }
+      continue;
+    }
+    // cos_tpa_XX is the cos of the TangentPlaneAngle column.
+    for (std::size_t s = 0; s < 9; ++s)
+    {
+      EXPECT_NEAR(f.at(e, 4 + s), std::cos(f.tangentPlaneAngles.at(e, s) * Pi / 180.0), 1e-12);
+    }
+    if (touchesBorder[v0] || touchesBorder[v1])
+    {
+      continue;
+    }
+    const int s0 = side(v0), s1 = side(v1);
+    if (s0 == 0 && s1 == 0)
+    {
+      ++creaseEdges;
+      EXPECT_NEAR(f.at(e, 0), cosCrease, 1e-9);
+      // Opposite vertices lie one on each half: their normals are the halves'.
+      EXPECT_NEAR(f.at(e, 1), cosCrease, 1e-9);
+      EXPECT_NEAR(f.at(e, 2), cosCrease, 1e-9);
+      // n_v lies between the two half normals: the smaller dot is at most cos(crease / 2).
+      EXPECT_LE(f.at(e, 3), std::cos(0.5 * crease * Pi / 180.0) + 1e-12);
+      EXPECT_GT(f.at(e, 3), cosCrease);
+      // The tangent-plane angle sees the crease at every scale (clean mesh).
+      for (std::size_t s = 4; s < 13; ++s)
+      {
+        EXPECT_NEAR(f.at(e, s), cosCrease, 0.02) << f.names[s];
+      }
+    }
+    else if ((s0 == 0) != (s1 == 0))
+    {
+      ++nearCrease;
+      EXPECT_NEAR(f.at(e, 0), 1.0, 1e-9);
+      EXPECT_NEAR(f.at(e, 2), 0.5 * (1.0 + cosCrease), 1e-9);
+    }
+    else if (s0 == s1)
+    {
+      // Both endpoints off the crease: flat neighbourhood of each endpoint.
+      EXPECT_NEAR(f.at(e, 0), 1.0, 1e-9);
+      EXPECT_NEAR(f.at(e, 2), 1.0, 1e-9);
+      EXPECT_NEAR(f.at(e, 3), 1.0, 1e-9);
+    }
+  }
+  EXPECT_GT(creaseEdges, 10);
+  EXPECT_GT(nearCrease, 20);
+  EXPECT_GT(borders, 50);
+}
+
+TEST(EdgeFeatures, NormalVariationNextToARightAngle)
+{
+  // Box: every edge on a box crease has both endpoints on creases, where
+  // n_v is between (or, at corners, among) perpendicular face normals.
+  const Prepared p(test::box(6));
+  const EdgeFeatures f = p.features();
+  const std::vector<double> dihedral = computeDihedralAngles(p.edges, p.geometry);
+  int creases = 0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    if (dihedral[e] > 89.0)
+    {
+      ++creases;
+      EXPECT_NEAR(f.at(e, 0), 0.0, 1e-12);
+      EXPECT_LE(f.at(e, 3), std::cos(Pi / 4) + 1e-12);
+    }
+  }
+  EXPECT_EQ(creases, 12 * 6);
+}
+
+TEST(EdgeFeatures, PlaneIsFlatEverywhere)
+{
+  const Prepared p(test::tiltedPlane(20));
+  const EdgeFeatures f = p.features();
+  int interior = 0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    for (std::size_t i = 13; i < 43; ++i)
+    {
+      ASSERT_NEAR(f.at(e, i), 0.0, 1e-9) << f.names[i] << " edge " << e;
+    }
+    if (p.edges.types[e] != InteriorEdge)
+    {
+      continue;
+    }
+    ++interior;
+    EXPECT_NEAR(f.at(e, 0), 1.0, 1e-12);
+    EXPECT_NEAR(f.at(e, 1), 1.0, 1e-12);
+    EXPECT_NEAR(f.at(e, 3), 1.0, 1e-12);
+  }
+  EXPECT_GT(interior, 500);
+}
+
+TEST(EdgeFeatures, SphereCurvaturesAreOneOverRAndSaliencyVanishes)
+{
+  const double R = 2.0;
+  const Prepared p(test::icoSphere(R, 4));
+  const EdgeFeatures f = p.features();
+  ASSERT_NEAR(f.referenceLength, 2 * R, 1e-9);
+  ASSERT_EQ(f.curvatureRadii.size(), 5u);
+  EXPECT_NEAR(f.curvatureRadii[4], 0.17 * 2 * R, 1e-12);
+  double worst = 0.0, worstSaliency = 0.0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    for (std::size_t s = 0; s < 5; ++s)
+    {
+      const std::size_t k = 13 + 5 * s;
+      worst = std::max({ worst, std::abs(f.at(e, k) * R - 1), std::abs(f.at(e, k + 1) * R - 1),
+        std::abs(f.at(e, k + 2) * R * R - 1) / 2, std::abs(f.at(e, k + 3) * R - 1),
+        std::abs(f.at(e, k + 4) * R) });
+      worstSaliency = std::max(worstSaliency, f.at(e, 38 + s) * R);
+      ASSERT_GE(f.at(e, 38 + s), 0.0);
+    }
+  }
+  EXPECT_LT(worst, 0.03);
+  // The curvature is constant up to the estimator's few-percent ripple.
+  EXPECT_LT(worstSaliency, 0.01);
+  // Oriented inward, signed curvatures change sign; absolute ones do not.
+  TriangleMesh inward = p.mesh;
+  for (Triangle& t : inward.triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+  const Prepared q(inward);
+  const EdgeFeatures g = q.features();
+  EXPECT_NEAR(g.at(0, column(g, "kmax_09")), -f.at(0, column(f, "kmin_09")), 1e-12);
+  EdgeFeatureParameters absolute;
+  absolute.curvature.sign = CurvatureSign::Absolute;
+  const EdgeFeatures h = q.features(absolute);
+  EXPECT_NEAR(h.at(0, column(h, "kmean_09_abs")), f.at(0, column(f, "kmean_09")), 1e-12);
+}
+
+TEST(EdgeFeatures, CylinderCurvaturesAreOneOverRAndZero)
+{
+  const double R = 1.5, height = 6.0;
+  const Prepared p(test::cylinder(R, height, 96, 80)); // edges ~ 0.1
+  EdgeFeatureParameters parameters;
+  parameters.tangentPlane.scales = { 4 }; // not under test here
+  const EdgeFeatures f = p.features(parameters);
+  ASSERT_EQ(f.numberOfFeatures, 4u + 1u + 25u + 5u);
+  ASSERT_NEAR(f.referenceLength, 2 * R, 1e-3);
+  const std::size_t curvature = 5, saliency = 30;
+  int checked = 0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    const double z0 = std::min(p.point(e, 0).z(), p.point(e, 1).z());
+    const double z1 = std::max(p.point(e, 0).z(), p.point(e, 1).z());
+    for (std::size_t s = 0; s < 5; ++s)
+    {
+      // Only edges whose curvature balls (at least 3 x the longest edge),
+      // and the saliency's surround of twice that, stay off the open ends.
+      const double ball = std::max(f.curvatureRadii[s], 0.35);
+      if (z0 < 3 * ball || z1 > height - 3 * ball)
+      {
+        continue;
+      }
+      ++checked;
+      const std::size_t k = curvature + 5 * s;
+      EXPECT_NEAR(f.at(e, k) * R, 0.0, 0.03) << f.names[k];
+      EXPECT_NEAR(f.at(e, k + 1) * R, 1.0, 0.03) << f.names[k + 1];
+      EXPECT_NEAR(f.at(e, k + 2) * R * R, 0.0, 0.03) << f.names[k + 2];
+      EXPECT_NEAR(f.at(e, k + 3) * R, 0.5, 0.03) << f.names[k + 3];
+      EXPECT_NEAR(f.at(e, k + 4) * R, 1.0, 0.06) << f.names[k + 4];
+      EXPECT_LT(f.at(e, saliency + s) * R, 0.01) << f.names[saliency + s];
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(EdgeFeatures, SaliencyIsPositiveNextToACreaseAndZeroFarFromIt)
+{
+  const Prepared p(test::creasedPlane(80, 60.0, 0.3));
+  EdgeFeatureParameters parameters;
+  parameters.tangentPlane.scales = { 4 }; // not under test here
+  const EdgeFeatures f = p.features(parameters);
+  const std::size_t s01 = column(f, "saliency_01");
+  double longest = 0.0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    longest = std::max(longest, (p.point(e, 1) - p.point(e, 0)).norm());
+  }
+  // Curvature is zero beyond one ball from the crease (the y axis), and the
+  // saliency's surround reaches two balls: zero beyond three.
+  const double ball = std::max(f.curvatureRadii[0], 3.0 * longest);
+  const Vec3 axis(0, 1, 0);
+  double nearMin = std::numeric_limits<double>::infinity(), farMax = 0.0;
+  int near = 0, far = 0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    const double y = std::min(p.point(e, 0).y(), p.point(e, 1).y());
+    if (y < 0.5 || y > 1.5)
+    {
+      continue; // away from the borders across the crease
+    }
+    const double d = std::min(test::distanceToLine(p.point(e, 0), Vec3::Zero(), axis),
+      test::distanceToLine(p.point(e, 1), Vec3::Zero(), axis));
+    if (p.point(e, 0).x() == 0.0 && p.point(e, 1).x() == 0.0)
+    {
+      ++near;
+      nearMin = std::min(nearMin, f.at(e, s01));
+    }
+    else if (d > 3.0 * ball + 1e-9)
+    {
+      ++far;
+      farMax = std::max(farMax, f.at(e, s01));
+    }
+  }
+  ASSERT_GT(near, 10);
+  ASSERT_GT(far, 100);
+  EXPECT_GT(nearMin, 0.1);
+  EXPECT_LT(farMax, 1e-12);
+}
+
+TEST(EdgeFeatures, OneAndTwoThreadsGiveTheSameNumbers)
+{
+  const Prepared p(test::withNoise(test::creasedPlane(60, 45.0), 0.5, 5));
+  initializeParallel(1);
+  const EdgeFeatures one = p.features();
+  initializeParallel(2);
+  const EdgeFeatures two = p.features();
+  ASSERT_EQ(one.values.size(), two.values.size());
+  std::size_t differences = 0;
+  for (std::size_t i = 0; i < one.values.size(); ++i)
+  {
+    differences += one.values[i] != two.values[i];
+  }
+  EXPECT_EQ(differences, 0u);
+  // Noise makes every group vary (no constant column on a noisy mesh).
+  for (std::size_t i = 0; i < one.numberOfFeatures; ++i)
+  {
+    double lo = one.at(0, i), hi = lo;
+    for (std::size_t e = 0; e < p.edges.size(); ++e)
+    {
+      lo = std::min(lo, one.at(e, i));
+      hi = std::max(hi, one.at(e, i));
+    }
+    EXPECT_GT(hi - lo, 1e-6) << one.names[i];
+  }
+}
+
+TEST(Saliency, GaussianMeanByHand)
+{
+  // Points at distances 0, 1, 3 from the centre with values 2, 5, 100; s = 1:
+  // the cut at 2s drops the third, weights 1 and exp(-1/2).
+  const std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 3, 0 } };
+  const std::vector<double> values = { 2, 5, 100 };
+  const GaussianMean g(points, values);
+  const double w = std::exp(-0.5);
+  EXPECT_NEAR(g.mean(Vec3::Zero(), 1.0), (2 + 5 * w) / (1 + w), 1e-14);
+  // s = 2: all three within 4, weights 1, exp(-1/8), exp(-9/8).
+  const double w1 = std::exp(-1.0 / 8), w3 = std::exp(-9.0 / 8);
+  EXPECT_NEAR(g.mean(Vec3::Zero(), 2.0), (2 + 5 * w1 + 100 * w3) / (1 + w1 + w3), 1e-12);
+  double centre = 0, surround = 0;
+  g.centreAndSurround(Vec3::Zero(), 1.0, centre, surround);
+  EXPECT_NEAR(centre, g.mean(Vec3::Zero(), 1.0), 1e-14);
+  EXPECT_NEAR(surround, g.mean(Vec3::Zero(), 2.0), 1e-12);
+  // Excluded points take no part.
+  const GaussianMean h(points, values, { 1, 0, 1 });
+  EXPECT_NEAR(h.mean(Vec3::Zero(), 2.0), (2 + 100 * w3) / (1 + w3), 1e-12);
+  EXPECT_EQ(h.mean(Vec3(50, 0, 0), 1.0), 0.0);
+}
+
+TEST(FScore, HandComputedSample)
+{
+  // Column 0: positives 1 2 3, negatives 0 0 1 3. Means 2, 1, 10/7;
+  // numerator (4/7)^2 + (3/7)^2 = 25/49; variances 2/2 = 1 and 6/3 = 2.
+  // Column 1 constant; column 2 separates the classes with constant values.
+  const std::vector<std::uint8_t> labels = { 1, 1, 1, 0, 0, 0, 0 };
+  const std::vector<double> samples = { 1, 7, 5, 2, 7, 5, 3, 7, 5, 0, 7, 1, 0, 7, 1, 1, 7, 1, 3, 7,
+    1 };
+  const std::vector<double> f = fScores(samples, 3, labels);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_NEAR(f[0], 25.0 / 147.0, 1e-15);
+  EXPECT_EQ(f[1], 0.0);
+  EXPECT_TRUE(std::isinf(f[2]));
+  // One positive only: undefined.
+  const std::vector<double> g = fScores({ 1, 2, 3, 4 }, 1, std::vector<std::uint8_t>{ 1, 0, 0, 0 });
+  EXPECT_TRUE(std::isnan(g[0]));
+  // Table 1 statistics: sample standard deviation, non-finite values ignored.
+  const SummaryStatistics s = summarize({ 1, 2, std::numeric_limits<double>::quiet_NaN(), 3, 4 });
+  EXPECT_EQ(s.count, 4u);
+  EXPECT_EQ(s.minimum, 1.0);
+  EXPECT_EQ(s.maximum, 4.0);
+  EXPECT_DOUBLE_EQ(s.mean, 2.5);
+  EXPECT_NEAR(s.sdev, std::sqrt(5.0 / 3.0), 1e-15);
+}
+
+TEST(FScore, DihedralRanksAboveCurvatureOnACleanCrease)
+{
+  const Prepared p(test::creasedPlane(30, 50.0));
+  const EdgeFeatures f = p.features();
+  std::vector<std::uint8_t> labels(p.edges.size());
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    labels[e] = p.point(e, 0).x() == 0.0 && p.point(e, 1).x() == 0.0;
+  }
+  const std::vector<double> scores = fScores(f.values, f.numberOfFeatures, labels);
+  EXPECT_GT(scores[0], 1.0);
+  EXPECT_GT(scores[0], scores[column(f, "kmax_17")]);
+}
+
+TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
+{
+  const TriangleMesh mesh = test::withNoise(test::creasedPlane(16, 30.0), 0.5, 2);
+  vtkNew<vtkEdgeFeatureVector> filter;
+  filter->SetInputData(test::toPolyData(mesh));
+  ASSERT_EQ(test::updateAndCaptureError(filter), "");
+  vtkPolyData* out = filter->GetOutput();
+  vtkDataArray* features = out->GetCellData()->GetArray("EdgeFeatures");
+  ASSERT_NE(features, nullptr);
+  ASSERT_EQ(features->GetNumberOfComponents(), 43);
+  for (int i = 0; i < 43; ++i)
+  {
+    EXPECT_STREQ(features->GetComponentName(i), DocumentedNames[i]);
+  }
+  vtkDataArray* tpa = out->GetCellData()->GetArray("TangentPlaneAngle");
+  ASSERT_NE(tpa, nullptr);
+  ASSERT_EQ(tpa->GetNumberOfComponents(), 9);
+  EXPECT_STREQ(tpa->GetComponentName(0), "4%");
+  vtkDataArray* dihedral = out->GetCellData()->GetArray("DihedralAngle");
+  ASSERT_NE(dihedral, nullptr);
+  EXPECT_EQ(
+    out->GetFieldData()->GetArray("EdgeFeaturesVersion")->GetComponent(0, 0), EdgeFeatureVersion);
+
+  // Same numbers as the algorithm on the same mesh, edge for edge.
+  const Prepared p(mesh);
+  const EdgeFeatures f = p.features();
+  ASSERT_EQ(features->GetNumberOfTuples(), static_cast<vtkIdType>(p.edges.size()));
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    for (int i = 0; i < 43; ++i)
+    {
+      ASSERT_EQ(features->GetComponent(static_cast<vtkIdType>(e), i), f.at(e, i));
+    }
+    ASSERT_EQ(tpa->GetComponent(static_cast<vtkIdType>(e), 3), f.tangentPlaneAngles.at(e, 3));
+    ASSERT_NEAR(
+      std::cos(dihedral->GetTuple1(static_cast<vtkIdType>(e)) * Pi / 180), f.at(e, 0), 1e-12);
+  }
+
+  // What the SVM stages read back.
+  std::vector<double> values;
+  std::vector<std::string> names;
+  int version = 0;
+  std::string error;
+  ASSERT_TRUE(vtkSVMEdgeClassifier::ReadEdgeFeatures(out, values, names, version, error)) << error;
+  EXPECT_EQ(names, edgeFeatureNames());
+  EXPECT_EQ(version, EdgeFeatureVersion);
+  EXPECT_EQ(values, f.values);
+}
+
+TEST(EdgeFeatureVector, BadInputAndParameters)
+{
+  vtkNew<vtkEdgeFeatureVector> filter;
+  filter->SetInputData(test::toPolyData(test::box(3)));
+  filter->SetScaleReference(7);
+  EXPECT_NE(test::updateAndCaptureError(filter).find("ScaleReference"), std::string::npos);
+  filter->SetScaleReference(vtkEdgeFeatureVector::SMALLEST_SIDE);
+  filter->SetSaliencyCurvature(3);
+  EXPECT_NE(test::updateAndCaptureError(filter).find("SaliencyCurvature"), std::string::npos);
+  filter->SetSaliencyCurvature(vtkEdgeFeatureVector::SALIENCY_MEAN);
+  filter->RemoveAllCurvatureScales();
+  EXPECT_NE(test::updateAndCaptureError(filter).find("curvature scale"), std::string::npos);
+  filter->AddCurvatureScale(2);
+  filter->AddCurvatureScale(8);
+  ASSERT_EQ(test::updateAndCaptureError(filter), "");
+  vtkDataArray* features = filter->GetOutput()->GetCellData()->GetArray("EdgeFeatures");
+  ASSERT_NE(features, nullptr);
+  EXPECT_EQ(features->GetNumberOfComponents(), 4 + 9 + 10 + 2);
+  EXPECT_STREQ(features->GetComponentName(4 + 9 + 10 + 1), "saliency_08_mean");
+
+  // Edge lines (no triangles) are refused.
+  vtkNew<vtkEdgeFeatureVector> again;
+  again->SetInputData(filter->GetOutput());
+  EXPECT_NE(test::updateAndCaptureError(again), "");
+  // An empty mesh too.
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkEdgeFeatureVector> none;
+  none->SetInputData(empty);
+  EXPECT_NE(test::updateAndCaptureError(none), "");
+}
