@@ -153,6 +153,13 @@ def part_torus():
     _sync()
 
 
+def part_box():
+    """Plain box 60x40x30: its 12 B-rep edges are 90-degree creases (the
+    known-count reference of the tests), faces planar."""
+    occ.addBox(0, 0, 0, 60, 40, 30)
+    _sync()
+
+
 def part_cylinder():
     """Plain cylinder R=15, H=50: two circular 90-degree creases."""
     occ.addCylinder(0, 0, 0, 0, 0, 50, 15)
@@ -419,6 +426,7 @@ def part_bracket():
 PARTS = {
     "sphere": part_sphere,
     "torus": part_torus,
+    "box": part_box,
     "cylinder": part_cylinder,
     "cone": part_cone,
     "cut_cone": part_cut_cone,

@@ -25,8 +25,10 @@ See docs/dataset.md.
 import argparse
 import math
 import os
+import resource
 import sys
 import time
+import zlib
 
 import numpy as np
 
@@ -623,11 +625,66 @@ def write_edges(path, name, part, variant, opts, h, zscale, m):
     with open(path, "w", newline="\n") as f:
         f.write("\n".join(lines) + "\n")
         f.write("".join("%d %d\n" % (i, j) for i, j in FE.tolist()))
+    return lines, FE
 
 
+# --------------------------------------------------------------------------
+# noisy copies (the paper's protocol)
+# --------------------------------------------------------------------------
+NOISE_PCT = (0.1, 0.25, 0.5)
+
+
+def noise_name(name, pct):
+    return "%s_noise%g" % (name, pct)
+
+
+def noise_seed(name, pct):
+    """Seed of the noisy copy of mesh `name` at `pct` %: CRC-32 of the
+    ASCII string "NAME/noisePCT" (PCT printed with %g), so that a mesh gets
+    the same noise whatever subset of the data set is generated."""
+    return zlib.crc32(("%s/noise%g" % (name, pct)).encode("ascii"))
+
+
+def normalize_points(V):
+    """Bounding-box centre to 0, largest bounding-box side to 1 (as
+    fl::addGaussianNoise with normalize = true)."""
+    lo, hi = V.min(axis=0), V.max(axis=0)
+    largest = float((hi - lo).max())
+    return (V - 0.5 * (lo + hi)) / largest
+
+
+def add_noise(V, pct, seed):
+    """Normalised copy of V plus Gaussian noise of standard deviation
+    pct % of the largest side (= pct / 100 after normalisation) on every
+    coordinate; numpy's PCG64 generator seeded with `seed`, draws in
+    vertex order x, y, z."""
+    rng = np.random.Generator(np.random.PCG64(seed))
+    return normalize_points(V) + rng.standard_normal(V.shape) * (pct / 100.0)
+
+
+def write_noisy_edges(path, name, source, pct, seed, header, FE):
+    lines = [
+        "# FeatureLines ground truth: feature edges of %s.off" % name,
+        "# noisy copy of %s.off: normalised (bounding-box centre at 0, "
+        "largest side 1), then Gaussian noise on every coordinate" % source,
+        "# noise_sigma_pct: %g (of the largest bounding-box side)" % pct,
+        "# noise_seed: %d (numpy PCG64, draws in vertex order x y z)" % seed,
+        "# vertex ids and triangles are those of %s.off; the ground truth "
+        "is that of the clean original" % source,
+    ] + header[1:]
+    with open(path, "w", newline="\n") as f:
+        f.write("\n".join(lines) + "\n")
+        f.write("".join("%d %d\n" % (i, j) for i, j in FE.tolist()))
+
+
+# --------------------------------------------------------------------------
+# one job: a part meshed with one variant, and its noisy copies
+# --------------------------------------------------------------------------
 def make_mesh(job):
-    """Worker: build, mesh, label and write one mesh. Returns a summary."""
-    name, part, variant, out, check = job
+    """Worker: build, mesh, label and write one mesh and its noisy copies.
+    Returns one summary row per file written."""
+    name, part, variant, out = job["name"], job["part"], job["variant"], \
+        job["out"]
     t0 = time.time()
     gmsh.initialize(readConfigFiles=False)
     try:
@@ -635,17 +692,28 @@ def make_mesh(job):
         vol, opts, h, zscale, volume = calibrated_mesh(part, variant)
         m = extract(vol, zscale, volume)
         write_off(os.path.join(out, name + ".off"), m["V"], m["F"])
-        write_edges(os.path.join(out, name + ".edges"), name, part, variant,
-                    opts, h, zscale, m)
-        res = self_check(m, planar_surfaces()) if check else None
+        header, FE = write_edges(os.path.join(out, name + ".edges"), name,
+                                 part, variant, opts, h, zscale, m)
+        res = self_check(m, planar_surfaces()) if job["check"] else None
     finally:
         gmsh.finalize()
-    return dict(name=name, part=part, variant=variant, vertices=len(m["V"]),
+    base = dict(part=part, variant=variant, vertices=len(m["V"]),
                 triangles=len(m["F"]), edges=len(m["E"]),
-                feature_edges=int(m["feature"].sum()), check=res,
-                seconds=time.time() - t0,
-                mixed=m["curve_counts"]["mixed"],
-                near=m["near_threshold"])
+                feature_edges=int(m["feature"].sum()), source=name,
+                mixed=m["curve_counts"]["mixed"], near=m["near_threshold"])
+    rows = [dict(base, name=name, noise=0.0, seed=0, check=res,
+                 seconds=time.time() - t0)]
+    for pct in job["noise"]:
+        t1 = time.time()
+        nn = noise_name(name, pct)
+        seed = noise_seed(name, pct)
+        write_off(os.path.join(out, nn + ".off"),
+                  add_noise(m["V"], pct, seed), m["F"])
+        write_noisy_edges(os.path.join(out, nn + ".edges"), nn, name, pct,
+                          seed, header, FE)
+        rows.append(dict(base, name=nn, noise=pct, seed=seed, check=None,
+                         seconds=time.time() - t1))
+    return rows
 
 
 def run(jobs, njobs):
@@ -656,7 +724,228 @@ def run(jobs, njobs):
             results = pool.map(make_mesh, jobs, chunksize=1)
     else:
         results = [make_mesh(j) for j in jobs]
-    return results
+    return [r for rows in results for r in rows]
+
+
+MANIFEST_COLUMNS = ["name", "part", "variant", "noise_pct", "seed",
+                    "source", "vertices", "triangles", "edges",
+                    "feature_edges"]
+
+
+def write_manifest(path, rows):
+    with open(path, "w", newline="\n") as f:
+        f.write("\t".join(MANIFEST_COLUMNS) + "\n")
+        for r in rows:
+            f.write("%s\t%s\t%s\t%g\t%d\t%s\t%d\t%d\t%d\t%d\n" % (
+                r["name"], r["part"], r["variant"], r["noise"], r["seed"],
+                r["source"], r["vertices"], r["triangles"], r["edges"],
+                r["feature_edges"]))
+
+
+def read_manifest(path):
+    with open(path) as f:
+        head = f.readline().rstrip("\n").split("\t")
+        if head != MANIFEST_COLUMNS:
+            raise MeshError("%s: unexpected header %r" % (path, head))
+        rows = []
+        for line in f:
+            v = line.rstrip("\n").split("\t")
+            if len(v) != len(head):
+                raise MeshError("%s: bad line %r" % (path, line))
+            rows.append(dict(zip(head, v)))
+    return rows
+
+
+# --------------------------------------------------------------------------
+# file check: reads the written files back, independent of the generator
+# --------------------------------------------------------------------------
+def read_off(path):
+    with open(path) as f:
+        tok = f.read().split()
+    if not tok or tok[0] != "OFF":
+        raise MeshError("%s: not an OFF file" % path)
+    nv, nf = int(tok[1]), int(tok[2])
+    k = 4
+    V = np.array(tok[k:k + 3 * nv], dtype=float).reshape(nv, 3)
+    k += 3 * nv
+    rec = np.array(tok[k:], dtype=np.int64)
+    if len(rec) != 4 * nf:
+        raise MeshError("%s: faces are not all triangles" % path)
+    rec = rec.reshape(nf, 4)
+    if np.any(rec[:, 0] != 3):
+        raise MeshError("%s: faces are not all triangles" % path)
+    return V, rec[:, 1:].copy()
+
+
+def read_edges(path):
+    header, pairs = {}, []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("#"):
+                kv = line[1:].split(":", 1)
+                if len(kv) == 2:
+                    header[kv[0].strip()] = kv[1].strip()
+            elif line:
+                a, b = line.split()
+                pairs.append((int(a), int(b)))
+    return header, np.array(pairs, dtype=np.int64).reshape(-1, 2)
+
+
+def n_components(n, a, b):
+    """Number of connected components of the graph on n nodes with the
+    undirected edges (a[k], b[k]): min-label propagation with pointer
+    jumping, numpy only."""
+    lab = np.arange(n)
+    while True:
+        m = np.minimum(lab[a], lab[b])
+        new = lab.copy()
+        np.minimum.at(new, a, m)
+        np.minimum.at(new, b, m)
+        while True:
+            nn = new[new]
+            if np.array_equal(nn, new):
+                break
+            new = nn
+        if np.array_equal(new, lab):
+            return len(np.unique(lab))
+        lab = new
+
+
+def check_files(out, name, source=None, noise=0.0):
+    """Checks NAME.off and NAME.edges in `out`: a closed, edge- and
+    vertex-manifold, consistently and outward oriented, connected triangle
+    surface without duplicate or unused points, repeated or degenerate
+    triangles; the ground truth lists distinct mesh edges (i < j, sorted)
+    and matches its header. A noisy copy has the triangles and the ground
+    truth of its clean source, and its displacement from the normalised
+    source has the announced standard deviation. Returns (problems, info)."""
+    V, F = read_off(os.path.join(out, name + ".off"))
+    header, P = read_edges(os.path.join(out, name + ".edges"))
+    bad = []
+    nv, nf = len(V), len(F)
+    if not np.isfinite(V).all():
+        bad.append("non-finite coordinates")
+    if F.min() < 0 or F.max() >= nv:
+        return ["vertex index out of range"], {}
+    if len(np.unique(F)) != nv:
+        bad.append("%d unused vertices" % (nv - len(np.unique(F))))
+    if len(np.unique(V, axis=0)) != nv:
+        bad.append("duplicate points")
+    diag = float(np.linalg.norm(V.max(0) - V.min(0)))
+    q = np.round((V - V.min(0)) / (1e-9 * diag)).astype(np.int64)
+    if len(np.unique(q, axis=0)) != nv:
+        bad.append("points closer than 1e-9 of the diagonal")
+    if np.any((F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2])
+              | (F[:, 2] == F[:, 0])):
+        bad.append("triangles with a repeated vertex")
+    if len(np.unique(np.sort(F, axis=1), axis=0)) != nf:
+        bad.append("repeated triangles")
+    _, area = tri_normals(V, F)
+    if np.any(area <= 1e-14 * diag * diag):
+        bad.append("%d zero-area triangles"
+                   % int(np.sum(area <= 1e-14 * diag * diag)))
+    E, inc, count = edge_table(F)
+    if np.any(count == 1):
+        bad.append("%d border edges (not closed)" % int(np.sum(count == 1)))
+    if np.any(count > 2):
+        bad.append("%d non-manifold edges" % int(np.sum(count > 2)))
+    # directed half-edges: each once, each with its reverse (oriented)
+    h0 = F.ravel()
+    h1 = F[:, [1, 2, 0]].ravel()
+    key = h0 * nv + h1
+    order = np.argsort(key)
+    ks = key[order]
+    if len(np.unique(ks)) != len(ks):
+        bad.append("inconsistent orientation (a directed edge twice)")
+    rk = h1 * nv + h0
+    pos = np.minimum(np.searchsorted(ks, rk), len(ks) - 1)
+    has_twin = ks[pos] == rk
+    if not has_twin.all():
+        bad.append("%d half-edges without reverse" % int(np.sum(~has_twin)))
+    twin = order[pos]
+    # vertex manifold: around each vertex the triangles form one fan.
+    # Out-half-edge 3t+k (v -> F[t,k+1]) is followed, turning around v, by
+    # the reverse of the half-edge 3t+(k+2)%3 that enters v.
+    hh = np.arange(3 * nf)
+    t, k = hh // 3, hh % 3
+    succ = twin[3 * t + (k + 2) % 3]
+    ok = has_twin[3 * t + (k + 2) % 3]
+    nfans = n_components(3 * nf, hh[ok], succ[ok])
+    if has_twin.all() and nfans != len(np.unique(F)):
+        bad.append("%d non-manifold vertices" % (nfans - len(np.unique(F))))
+    # connected, outward
+    two = inc[:, 1] >= 0
+    ncomp = n_components(nf, inc[two, 0], inc[two, 1])
+    if ncomp != 1:
+        bad.append("%d connected components" % ncomp)
+    vol = signed_volume(V, F)
+    if vol <= 0:
+        bad.append("inward orientation (signed volume %g)" % vol)
+    euler = nv - len(E) + nf
+    # ground truth
+    ekey = E[:, 0] * nv + E[:, 1]
+    if len(P):
+        if np.any(P[:, 0] >= P[:, 1]) or P.min() < 0 or P.max() >= nv:
+            bad.append("ground truth pair not 0 <= i < j < vertices")
+        pk = np.minimum(P[:, 0], P[:, 1]) * nv + np.maximum(P[:, 0], P[:, 1])
+        if np.any(np.diff(pk) <= 0):
+            bad.append("ground truth not sorted or repeated")
+        pos = np.minimum(np.searchsorted(ekey, pk), len(ekey) - 1)
+        if np.any(ekey[pos] != pk):
+            bad.append("%d ground-truth pairs are not mesh edges"
+                       % int(np.sum(ekey[pos] != pk)))
+    for field, value in (("vertices", nv), ("triangles", nf),
+                         ("edges", len(E)), ("feature_edges", len(P))):
+        if header.get(field) != str(value):
+            bad.append("header %s %r != %d" % (field, header.get(field),
+                                               value))
+    info = dict(vertices=nv, triangles=nf, edges=len(E),
+                feature_edges=len(P), euler=euler, volume=vol)
+    if source:
+        V0, F0 = read_off(os.path.join(out, source + ".off"))
+        _, P0 = read_edges(os.path.join(out, source + ".edges"))
+        if F0.shape != F.shape or np.any(F0 != F):
+            bad.append("triangles differ from %s" % source)
+        if P0.shape != P.shape or np.any(P0 != P):
+            bad.append("ground truth differs from %s" % source)
+        if F0.shape == F.shape:
+            d = V - normalize_points(V0)
+            rms = float(np.sqrt(np.mean(d * d)))
+            info["noise_rms_pct"] = 100.0 * rms
+            if abs(100.0 * rms - noise) > 0.05 * noise:
+                bad.append("noise rms %.4g %% != %g %%" % (100 * rms, noise))
+            largest = float((V.max(0) - V.min(0)).max())
+            if abs(largest - 1.0) > 10.0 * noise / 100.0:
+                bad.append("largest side %.4g, not normalised" % largest)
+    return bad, info
+
+
+def check_dir(out, rows):
+    """File check of every mesh of `rows` (manifest rows); prints one line
+    per mesh and returns the number of failing meshes."""
+    print("name\tvertices\tedges\tfeature_edges\teuler\tnoise_rms_pct\tcheck")
+    nbad = 0
+    for r in rows:
+        noise = float(r["noise_pct"])
+        src = r["source"] if noise > 0 else None
+        try:
+            bad, info = check_files(out, r["name"], src, noise)
+        except (MeshError, OSError, ValueError) as e:
+            bad, info = [str(e)], {}
+        nbad += bool(bad)
+        print("%s\t%s\t%s\t%s\t%s\t%s\t%s" % (
+            r["name"], info.get("vertices", "-"), info.get("edges", "-"),
+            info.get("feature_edges", "-"), info.get("euler", "-"),
+            ("%.4f" % info["noise_rms_pct"]) if "noise_rms_pct" in info
+            else "-", "; ".join(bad) if bad else "ok"))
+    print("file check: %d of %d meshes ok" % (len(rows) - nbad, len(rows)))
+    return nbad
+
+
+def dir_size(out, rows):
+    return sum(os.path.getsize(os.path.join(out, r["name"] + ext))
+               for r in rows for ext in (".off", ".edges"))
 
 
 def main(argv=None):
@@ -666,6 +955,10 @@ def main(argv=None):
     ap.add_argument("--parts", help="comma-separated part names (default all)")
     ap.add_argument("--variants", help="comma-separated variants (default "
                     + ",".join(DATASET_VARIANTS) + ")")
+    ap.add_argument("--noise", default=",".join("%g" % p for p in NOISE_PCT),
+                    help="comma-separated noise levels in %% of the largest "
+                    "side for the noisy copies of --out, or 'none' "
+                    "(default %(default)s)")
     ap.add_argument("--default-data", "--data-dir", dest="default_data",
                     metavar="DIR", help="regenerate the default meshes of "
                     "Data/ (" + ", ".join(n for n, _, _ in DEFAULT_DATA)
@@ -673,8 +966,13 @@ def main(argv=None):
     ap.add_argument("--list", action="store_true",
                     help="list parts and variants and exit")
     ap.add_argument("--check", action="store_true",
-                    help="self-check every mesh (discrete dihedral angles "
-                    "against the ground truth) and print a summary")
+                    help="after generating, self-check every clean mesh "
+                    "(discrete dihedral angles against the B-rep ground "
+                    "truth) and check every file written (closed, manifold, "
+                    "oriented, ground-truth edges are mesh edges); exit 1 on "
+                    "any failure")
+    ap.add_argument("--check-only", metavar="DIR",
+                    help="only check the files listed in DIR/manifest.tsv")
     ap.add_argument("--jobs", type=int, default=1,
                     help="parallel processes (output is identical)")
     a = ap.parse_args(argv)
@@ -686,14 +984,19 @@ def main(argv=None):
         print("variants:")
         for v, s in VARIANTS.items():
             print("  %-8s %s" % (v, s))
+        print("noise levels (%%): %s" % ", ".join("%g" % p for p in NOISE_PCT))
         print("default data (--default-data): "
               + ", ".join("%s=%s/%s" % d for d in DEFAULT_DATA))
         return 0
 
+    if a.check_only:
+        rows = read_manifest(os.path.join(a.check_only, "manifest.tsv"))
+        return 1 if check_dir(a.check_only, rows) else 0
+
     if a.default_data:
         out = a.default_data
-        jobs = [(n, p, v, out, a.check) for n, p, v in DEFAULT_DATA]
-        manifest = None
+        jobs = [dict(name=n, part=p, variant=v, out=out, check=a.check,
+                     noise=[]) for n, p, v in DEFAULT_DATA]
     elif a.out:
         out = a.out
         parts = a.parts.split(",") if a.parts else list(dataset_parts.PARTS)
@@ -704,39 +1007,51 @@ def main(argv=None):
         for v in variants:
             if v not in VARIANTS:
                 ap.error("unknown variant %r (see --list)" % v)
-        jobs = [("%s_%s" % (p, v), p, v, out, a.check)
+        try:
+            noise = [] if a.noise == "none" else \
+                [float(x) for x in a.noise.split(",")]
+        except ValueError:
+            ap.error("--noise: comma-separated numbers or 'none'")
+        if any(not (x > 0) for x in noise):
+            ap.error("--noise levels must be positive")
+        jobs = [dict(name="%s_%s" % (p, v), part=p, variant=v, out=out,
+                     check=a.check, noise=noise)
                 for p in parts for v in variants]
-        manifest = os.path.join(out, "manifest.tsv")
     else:
-        ap.error("give --out DIR, --default-data DIR or --list")
+        ap.error("give --out DIR, --default-data DIR, --check-only DIR or "
+                 "--list")
     os.makedirs(out, exist_ok=True)
 
     t0 = time.time()
-    results = run(jobs, max(1, a.jobs))
-    if manifest:
-        with open(manifest, "w", newline="\n") as f:
-            f.write("name\tpart\tvariant\tvertices\ttriangles\tedges"
-                    "\tfeature_edges\n")
-            for r in results:
-                f.write("%(name)s\t%(part)s\t%(variant)s\t%(vertices)d\t"
-                        "%(triangles)d\t%(edges)d\t%(feature_edges)d\n" % r)
+    rows = run(jobs, max(1, a.jobs))
+    elapsed = time.time() - t0
+    cpu = sum(resource.getrusage(w).ru_utime + resource.getrusage(w).ru_stime
+              for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
+    write_manifest(os.path.join(out, "manifest.tsv"), rows)
     print("name\tvertices\ttriangles\tedges\tfeature_edges\tmixed_curves"
           "\tnear_threshold\tseconds")
-    for r in results:
+    for r in rows:
         print("%(name)s\t%(vertices)d\t%(triangles)d\t%(edges)d\t"
               "%(feature_edges)d\t%(mixed)d\t%(near)d\t%(seconds).1f" % r)
-    print("total: %d meshes, %d edges, %d feature edges, %.1f s" % (
-        len(results), sum(r["edges"] for r in results),
-        sum(r["feature_edges"] for r in results), time.time() - t0))
+    clean = [r for r in rows if r["noise"] == 0]
+    print("total: %d meshes (%d clean, %d parts), %d edges, %d feature "
+          "edges, %.1f MB, %.1f s (%.1f s CPU)" % (
+              len(rows), len(clean), len(set(r["part"] for r in rows)),
+              sum(r["edges"] for r in rows),
+              sum(r["feature_edges"] for r in rows),
+              dir_size(out, rows) / 1e6, elapsed, cpu))
     if a.check:
         print()
         print(CHECK_HEADER)
         bad = 0
-        for r in results:
+        for r in clean:
             print(check_line(r["name"], r["edges"], r["check"]))
             bad += not r["check"]["ok"]
-        print("self-check: %d of %d meshes ok" % (len(results) - bad,
-                                                 len(results)))
+        print("self-check: %d of %d clean meshes ok" % (len(clean) - bad,
+                                                       len(clean)))
+        print()
+        mrows = read_manifest(os.path.join(out, "manifest.tsv"))
+        bad += check_dir(out, mrows)
         return 1 if bad else 0
     return 0
 

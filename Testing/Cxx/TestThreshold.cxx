@@ -64,7 +64,8 @@ EdgeSet linesOf(vtkPolyData* lines, const std::map<std::array<double, 3>, vtkIdT
   return set;
 }
 
-void expectSameAsVtkFeatureEdges(vtkPolyData* mesh, const std::string& what)
+/// Returns the number of vtkFeatureEdges edges (0 is right on a smooth mesh).
+std::size_t expectSameAsVtkFeatureEdges(vtkPolyData* mesh, const std::string& what)
 {
   vtkNew<vtkFeatureEdges> reference;
   reference->SetInputData(mesh);
@@ -83,14 +84,14 @@ void expectSameAsVtkFeatureEdges(vtkPolyData* mesh, const std::string& what)
   const auto index = pointIndex(mesh);
   const EdgeSet expected = linesOf(reference->GetOutput(), index);
   const EdgeSet actual = linesOf(threshold->GetOutput(), index, "FeatureEdge");
-  EXPECT_GT(expected.size(), 0u) << what;
   EXPECT_EQ(actual, expected) << what << ": " << actual.size() << " vs " << expected.size();
+  return expected.size();
 }
 } // namespace
 
 TEST(Threshold, ReproducesVtkFeatureEdgesOnDataMeshes)
 {
-  std::size_t meshes = 0;
+  std::size_t meshes = 0, withFeatures = 0;
   for (const auto& entry : std::filesystem::directory_iterator(FEATURELINES_DATA_DIR))
   {
     if (entry.path().extension() != ".off")
@@ -100,10 +101,11 @@ TEST(Threshold, ReproducesVtkFeatureEdgesOnDataMeshes)
     std::string error;
     auto mesh = vtkFeatureLinesIO::ReadMesh(entry.path().string(), error);
     ASSERT_TRUE(mesh) << error;
-    expectSameAsVtkFeatureEdges(mesh, entry.path().filename().string());
+    withFeatures += expectSameAsVtkFeatureEdges(mesh, entry.path().filename().string()) > 0;
     ++meshes;
   }
   EXPECT_GE(meshes, 3u) << "Data/ should hold the example meshes";
+  EXPECT_GE(withFeatures, 3u) << "Data/ should hold meshes with creases";
 }
 
 TEST(Threshold, ReproducesVtkFeatureEdgesOnVtkSources)
@@ -114,7 +116,7 @@ TEST(Threshold, ReproducesVtkFeatureEdgesOnVtkSources)
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputConnection(cylinder->GetOutputPort());
   triangles->Update();
-  expectSameAsVtkFeatureEdges(triangles->GetOutput(), "cylinder");
+  EXPECT_GT(expectSameAsVtkFeatureEdges(triangles->GetOutput(), "cylinder"), 0u);
 
   // An open hemisphere: border edges and smooth edges, no crease.
   vtkNew<vtkSphereSource> sphere;
@@ -122,7 +124,7 @@ TEST(Threshold, ReproducesVtkFeatureEdgesOnVtkSources)
   sphere->SetPhiResolution(10);
   sphere->SetEndPhi(90);
   sphere->Update();
-  expectSameAsVtkFeatureEdges(sphere->GetOutput(), "hemisphere");
+  EXPECT_GT(expectSameAsVtkFeatureEdges(sphere->GetOutput(), "hemisphere"), 0u);
 }
 
 TEST(Threshold, ThresholdFilterArraysAndParameters)
