@@ -1,6 +1,7 @@
 add_executable(featurelines
   featurelines.cxx
-  flCommandLine.cxx)
+  flCommandLine.cxx
+  flCommandTrain.cxx)
 target_link_libraries(featurelines PRIVATE
   FeatureLines::Filters
   VTK::CommonCore

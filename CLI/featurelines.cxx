@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // featurelines: the command-line tool (see docs/cli.md).
 #include "flCommandLine.h"
+#include "flCommandTrain.h"
 
 #include "flParallel.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeClassificationROC.h"
+#include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkMeshNoise.h"
+#include "vtkSVMEdgeClassifier.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -39,6 +42,7 @@ commands:
   detect    IN -o OUT.vtp   write the feature edges of a mesh
   evaluate  IN --truth T    score a method against a ground truth (.edges)
   noise     IN -o OUT       add the paper's Gaussian vertex noise
+  train     --out MODEL MESH...  train the SVM edge classifier (docs/svm.md)
 
 Meshes: .vtp .vtk .stl .ply .obj .off. Run 'featurelines COMMAND --help'.
 )";
@@ -46,12 +50,14 @@ Meshes: .vtp .vtk .stl .ply .obj .off. Run 'featurelines COMMAND --help'.
 const char* const MethodOptionsHelp = R"(methods (--method NAME):
   threshold    dihedral angle >= --angle DEG (default 30), like vtkFeatureEdges
   hysteresis   seeds at >= --high DEG (default 40), grown along >= --low DEG (default 20)
+  svm          the paper's SVM on the 43 edge features: d(e) > --bias B (default 0),
+               model --model FILE (default: the shipped featurelines-default.model)
 border and non-manifold edges are always feature edges.
 )";
 
 // Options every method-running command accepts.
 const std::set<std::string> MethodValueOptions = { "--method", "--angle", "--high", "--low",
-  "--threads" };
+  "--threads", "--model", "--bias" };
 
 std::string defaultMethod()
 {
@@ -76,9 +82,33 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
     f->SetLowAngle(args.number("--low", f->GetLowAngle()));
     filter = f;
   }
+  else if (method == "svm")
+  {
+    auto f = vtkSmartPointer<vtkSVMEdgeClassifier>::New();
+    if (args.has("--model"))
+    {
+      f->SetModelFileName(args.text("--model", "").c_str());
+    }
+    f->SetBias(args.number("--bias", f->GetBias()));
+    if (mesh->GetCellData()->GetArray("EdgeFeatures") == nullptr)
+    {
+      // The features first (edge lines that have them already are used as they are).
+      auto features = vtkSmartPointer<vtkEdgeFeatureVector>::New();
+      features->SetInputData(mesh);
+      runAlgorithm(features, "features");
+      auto lines = vtkSmartPointer<vtkPolyData>::New();
+      lines->ShallowCopy(features->GetOutput());
+      f->SetInputData(lines);
+      runAlgorithm(f, method);
+      auto result = vtkSmartPointer<vtkPolyData>::New();
+      result->ShallowCopy(f->GetOutput());
+      return result;
+    }
+    filter = f;
+  }
   else
   {
-    throw UsageError("unknown method '" + method + "' (threshold, hysteresis)");
+    throw UsageError("unknown method '" + method + "' (threshold, hysteresis, svm)");
   }
   filter->SetInputData(mesh);
   runAlgorithm(filter, method);
@@ -246,6 +276,7 @@ int main(int argc, char* argv[])
     { "detect", detect },
     { "evaluate", evaluate },
     { "noise", noise },
+    { "train", fl::cli::trainCommand },
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
   {

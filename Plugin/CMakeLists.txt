@@ -10,4 +10,5 @@ paraview_add_plugin(FeatureLines
     CMAKE_DESTINATION "${FEATURELINES_INSTALL_CMAKE_DIR}"
   SERVER_MANAGER_XML
     FeatureLines.xml
-    EdgeFeatureVector.xml)
+    EdgeFeatureVector.xml
+    SVM.xml)

@@ -7,6 +7,8 @@ target_compile_definitions(BenchmarkEdges PRIVATE
   FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
   FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+add_executable(BenchmarkSvm BenchmarkSvm.cxx)
+target_link_libraries(BenchmarkSvm PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)
 add_executable(BenchmarkEdgeFeatures BenchmarkEdgeFeatures.cxx ../Cxx/flTestMeshes.cxx)
 target_include_directories(BenchmarkEdgeFeatures PRIVATE ../Cxx)
 target_link_libraries(BenchmarkEdgeFeatures PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)

@@ -1,15 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Timings of the SVM classifier (run by scripts/bench_svm.sh, figures in
-// docs/svm.md): prediction time against the number of support vectors, and
-// training on a synthetic set of the default model's size.
+// Timings of the SVM classifier (figures and commands in docs/benchmarks.md):
+// prediction time against the number of support vectors, training on a
+// synthetic set of the default model's size, and prediction with a real
+// model file.
 //
-//   FeatureLinesBenchSvm predict [EDGES]          decisions on EDGES edges (20000)
-//   FeatureLinesBenchSvm train [MESHES [EDGES]]   train on MESHES synthetic meshes
-//                                                 of EDGES edges (18, 20000), then
-//                                                 time prediction on 20000 edges
+//   BenchmarkSvm predict [EDGES]          random models of 500..6000 SVs on
+//                                         EDGES synthetic edges (20000)
+//   BenchmarkSvm train [MESHES [EDGES]]   train on MESHES synthetic meshes of
+//                                         EDGES edges (18, 20000), then time
+//                                         prediction on 20000 edges
+//   BenchmarkSvm model MODEL [LINES.vtp]  prediction with MODEL on the
+//                                         EdgeFeatures of LINES.vtp (default:
+//                                         20000 rows drawn in the model's
+//                                         training range), 1 and 2 threads
 #include "flParallel.h"
 #include "flSvmModel.h"
 #include "flSvmTraining.h"
+#include "vtkFeatureLinesIO.h"
+#include "vtkSVMEdgeClassifier.h"
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -65,9 +76,9 @@ SyntheticMesh syntheticMesh(std::size_t edges, unsigned seed)
     const double kind = u(random);
     const bool feature = kind < 0.025;
     const bool fillet = !feature && kind < 0.10;
-    const double theta = feature ? (10.0 + 90.0 * u(random) * u(random)) * M_PI / 180.0
-      : fillet                   ? (1.0 + 7.0 * u(random)) * M_PI / 180.0
-                                 : 0.02 * std::abs(g(random));
+    const double theta = feature  ? (10.0 + 90.0 * u(random) * u(random)) * M_PI / 180.0
+                         : fillet ? (1.0 + 7.0 * u(random)) * M_PI / 180.0
+                                  : 0.02 * std::abs(g(random));
     const double curvature = fillet ? 2.0 + 3.0 * u(random) : 0.3 * u(random);
     double f[Features];
     const double observed = theta + noise * g(random);
@@ -84,8 +95,8 @@ SyntheticMesh syntheticMesh(std::size_t edges, unsigned seed)
     for (int s = 0; s < 5; ++s) // curvatures at 5 radii
     {
       const double radius = 0.01 + 0.04 * s;
-      const double kmax = curvature + (feature ? theta / (radius * 10.0) : 0.0) +
-        noise * g(random) / radius * 0.1;
+      const double kmax =
+        curvature + (feature ? theta / (radius * 10.0) : 0.0) + noise * g(random) / radius * 0.1;
       const double kmin = 0.1 * curvature * g(random);
       f[13 + 5 * s] = kmin;
       f[14 + 5 * s] = kmax;
@@ -169,14 +180,15 @@ int train(std::size_t meshes, std::size_t edges)
   for (std::size_t m = 0; m < meshes; ++m)
   {
     const SyntheticMesh mesh = syntheticMesh(edges, static_cast<unsigned>(m + 1));
-    if (!addMeshSamples(set, mesh.features, mesh.labels, static_cast<std::int32_t>(m), params, error))
+    if (!addMeshSamples(
+          set, mesh.features, mesh.labels, static_cast<std::int32_t>(m), params, error))
     {
       std::fprintf(stderr, "%s\n", error.c_str());
       return 1;
     }
   }
-  std::printf("samples: %zu from %zu meshes of %zu edges (%zu feature edges), %.2f s\n",
-    set.size(), meshes, edges, set.positives(), seconds(start));
+  std::printf("samples: %zu from %zu meshes of %zu edges (%zu feature edges), %.2f s\n", set.size(),
+    meshes, edges, set.positives(), seconds(start));
   SvmTrainingResult result;
   int lastPercent = -1;
   const bool ok = fl::trainSvm(set, names(), 1, params, result, error,
@@ -220,6 +232,55 @@ int train(std::size_t meshes, std::size_t edges)
   std::printf("accuracy on an unseen synthetic mesh: %.4f\n", double(correct) / d.size());
   return 0;
 }
+int modelTiming(const std::string& path, const std::string& linesFile)
+{
+  SvmModel model;
+  std::string error;
+  const Clock::time_point loadStart = Clock::now();
+  if (!SvmModel::load(path, model, error))
+  {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return 1;
+  }
+  const double loadSeconds = seconds(loadStart);
+  const std::size_t n = model.featureCount();
+  std::vector<double> features;
+  std::string source;
+  if (!linesFile.empty())
+  {
+    vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(linesFile, error);
+    std::vector<std::string> featureNames;
+    int version = 0;
+    if (!lines ||
+        !vtkSVMEdgeClassifier::ReadEdgeFeatures(lines, features, featureNames, version, error) ||
+        !model.checkFeatures(featureNames, version, error))
+    {
+      std::fprintf(stderr, "%s: %s\n", linesFile.c_str(), error.c_str());
+      return 1;
+    }
+    source = linesFile;
+  }
+  else
+  {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const FeatureScaling& s = model.scaling();
+    for (std::size_t r = 0; r < 20000; ++r)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        features.push_back(s.minimum[i] + (s.maximum[i] - s.minimum[i]) * u(random));
+      }
+    }
+    source = "20000 rows drawn uniformly in the training range";
+  }
+  std::printf("model %s: %zu features, %zu support vectors (loaded in %.3f s)\n", path.c_str(), n,
+    model.supportVectorCount(), loadSeconds);
+  std::printf("prediction on %zu edges (%s), best of 3: %.3f s (1 thread), %.3f s (2 threads)\n",
+    features.size() / n, source.c_str(), predictSeconds(model, features, 1),
+    predictSeconds(model, features, 2));
+  return 0;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -234,6 +295,11 @@ int main(int argc, char* argv[])
     return train(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 18,
       argc > 3 ? std::strtoul(argv[3], nullptr, 10) : 20000);
   }
-  std::fprintf(stderr, "usage: FeatureLinesBenchSvm predict [EDGES] | train [MESHES [EDGES]]\n");
+  if (mode == "model" && argc > 2)
+  {
+    return modelTiming(argv[2], argc > 3 ? argv[3] : "");
+  }
+  std::fprintf(stderr,
+    "usage: BenchmarkSvm predict [EDGES] | train [MESHES [EDGES]] | model MODEL [LINES.vtp]\n");
   return 2;
 }

@@ -1,0 +1,526 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flCommandTrain.h"
+
+#include "flCommandLine.h"
+#include "flEdgeFeatures.h"
+#include "flParallel.h"
+#include "flSvmTraining.h"
+#include "vtkEdgeFeatureVector.h"
+#include "vtkEdgeGroundTruth.h"
+#include "vtkEdgeLinesAlgorithm.h"
+#include "vtkSVMEdgeClassifier.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+namespace fl::cli
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+const char* const TrainUsage = R"(usage: featurelines train --out MODEL MESH... [options]
+
+Trains the SVM edge classifier (docs/svm.md) and writes its model file.
+Each MESH needs its ground truth beside it (NAME.edges for NAME.off), or is
+a list file (.txt or .list) with one training mesh a line:
+  MESH [TRUTH [GROUP]]     '#' starts a comment, '-' = the default truth,
+                           relative paths are relative to the list file
+A MESH that already has an EdgeFeatures cell array (the edge lines of
+'featurelines features' or of --cache) is used as it is; otherwise its
+features are computed with the default parameters.
+
+options:
+  --out MODEL               the model file to write (required)
+  --folds K                 cross-validation folds of the grid search (5)
+  --group-folds             folds of whole groups (meshes, or the list's GROUP)
+  --samples-per-mesh N      at most N samples per mesh, class ratio kept (5000)
+  --search-samples N        grid-search subsample of the training set (8000, 0 = all)
+  --training-samples N      final-model subsample (20000, 0 = all)
+  --max-support-vectors N   retrain on fewer samples above N SVs (3000, 0 = none)
+  --feature-weight W        class weight of feature edges, normal edges 1 (9)
+  --log2c MIN:MAX:STEP      grid of log2 C (-1:11:2)
+  --log2g MIN:MAX:STEP      grid of log2 gamma (-11:1:2)
+  --auc-tolerance T         near-best points compete on model size (0.002)
+  --seed N                  seed of subsampling and folds (1)
+  --cache DIR               keep each mesh's features in DIR and reuse them
+  --grid-csv FILE           write the grid search (AUC, SVs per point) as CSV
+  --threads N               worker threads (0 or absent: all cores)
+)";
+
+struct TrainingItem
+{
+  std::string mesh;
+  std::string truth;
+  std::string group;
+};
+
+bool hasListExtension(const std::string& path)
+{
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".txt" || ext == ".list";
+}
+
+std::string besideTruth(const std::string& mesh)
+{
+  return fs::path(mesh).replace_extension(".edges").string();
+}
+
+void requireFile(const std::string& path, const std::string& what)
+{
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+  {
+    throw UsageError(what + " '" + path + "' does not exist");
+  }
+}
+
+void readList(const std::string& listFile, std::vector<TrainingItem>& items)
+{
+  std::ifstream in(listFile);
+  if (!in)
+  {
+    throw UsageError("cannot read the list file '" + listFile + "'");
+  }
+  const fs::path base = fs::path(listFile).parent_path();
+  auto resolve = [&](const std::string& p)
+  { return fs::path(p).is_absolute() ? p : (base / p).lexically_normal().string(); };
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos)
+    {
+      line.erase(hash);
+    }
+    std::istringstream tokens(line);
+    std::vector<std::string> t;
+    for (std::string s; tokens >> s;)
+    {
+      t.push_back(s);
+    }
+    if (t.empty())
+    {
+      continue;
+    }
+    if (t.size() > 3)
+    {
+      throw UsageError(listFile + ": line " + std::to_string(number) +
+                       ": expected 'MESH [TRUTH [GROUP]]', got " + std::to_string(t.size()) +
+                       " fields");
+    }
+    TrainingItem item;
+    item.mesh = resolve(t[0]);
+    item.truth = t.size() > 1 && t[1] != "-" ? resolve(t[1]) : besideTruth(item.mesh);
+    item.group = t.size() > 2 ? t[2] : item.mesh;
+    items.push_back(item);
+  }
+}
+
+std::array<double, 3> gridOption(const Arguments& args, const char* name, std::array<double, 3> v)
+{
+  if (!args.has(name))
+  {
+    return v;
+  }
+  const std::string text = args.text(name, "");
+  std::array<double, 3> out{};
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::size_t colon = k < 2 ? text.find(':', start) : text.size();
+    if (colon == std::string::npos)
+    {
+      throw UsageError(std::string("option ") + name + " needs MIN:MAX:STEP, got '" + text + "'");
+    }
+    const std::string part = text.substr(start, colon - start);
+    char* end = nullptr;
+    out[k] = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0')
+    {
+      throw UsageError(std::string("option ") + name + " needs MIN:MAX:STEP, got '" + text + "'");
+    }
+    start = colon + 1;
+  }
+  if (gridValues(out).empty())
+  {
+    throw UsageError(std::string("option ") + name + ": needs STEP > 0 and MAX >= MIN");
+  }
+  return out;
+}
+
+std::size_t countOption(const Arguments& args, const char* name, std::size_t fallback)
+{
+  const long long v = args.integer(name, static_cast<long long>(fallback));
+  if (v < 0 || v > 100000000LL)
+  {
+    throw UsageError(std::string("option ") + name + " must lie in [0, 100000000]");
+  }
+  return static_cast<std::size_t>(v);
+}
+
+/// Updates an algorithm with its progress mapped to a callback; its first
+/// error is thrown as UsageError prefixed with what, warnings are printed.
+void updateQuietly(
+  vtkAlgorithm* algorithm, const std::string& what, const std::function<void(double)>& progress)
+{
+  struct State
+  {
+    const std::function<void(double)>* Progress;
+    std::string Error;
+  } state{ &progress, {} };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&state);
+  onProgress->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* s = static_cast<State*>(client);
+      if (*s->Progress)
+      {
+        (*s->Progress)(*static_cast<double*>(data));
+      }
+    });
+  vtkNew<vtkCallbackCommand> onMessage;
+  onMessage->SetClientData(&state);
+  onMessage->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* s = static_cast<State*>(client);
+      std::string text = data ? static_cast<const char*>(data) : "unknown error";
+      const std::size_t colon = text.find("): ");
+      if (colon != std::string::npos)
+      {
+        text = text.substr(colon + 3);
+      }
+      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+      {
+        text.pop_back();
+      }
+      if (event == vtkCommand::ErrorEvent)
+      {
+        if (s->Error.empty())
+        {
+          s->Error = text;
+        }
+      }
+      else
+      {
+        std::fprintf(stderr, "\nfeaturelines: warning: %s\n", text.c_str());
+      }
+    });
+  algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  algorithm->AddObserver(vtkCommand::ErrorEvent, onMessage);
+  algorithm->AddObserver(vtkCommand::WarningEvent, onMessage);
+  algorithm->Update();
+  algorithm->RemoveObserver(onProgress);
+  algorithm->RemoveObserver(onMessage);
+  if (!state.Error.empty())
+  {
+    throw UsageError(what + ": " + state.Error);
+  }
+}
+
+/// Cache file of a mesh's features: its name, and a hash of its absolute
+/// path, size, modification time and the feature version.
+std::string cacheFile(const std::string& cacheDir, const std::string& mesh)
+{
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(mesh, ec);
+  const auto size = fs::file_size(mesh, ec);
+  const auto time = fs::last_write_time(mesh, ec).time_since_epoch().count();
+  std::ostringstream key;
+  key << absolute.string() << '\n'
+      << size << '\n'
+      << time << '\n'
+      << fl::EdgeFeatureVersion << '\n'
+      << fl::edgeFeatureNames().size();
+  std::uint64_t h = 1469598103934665603ULL; // FNV-1a
+  for (unsigned char c : key.str())
+  {
+    h = (h ^ c) * 1099511628211ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return (fs::path(cacheDir) / (fs::path(mesh).stem().string() + "." + hex + ".features.vtp"))
+    .string();
+}
+
+bool hasFeatures(vtkPolyData* data)
+{
+  return data->GetCellData()->GetArray("EdgeFeatures") != nullptr;
+}
+
+/// The edge lines with EdgeFeatures of one training mesh.
+vtkSmartPointer<vtkPolyData> featureLines(const TrainingItem& item, const std::string& cacheDir,
+  const std::function<void(double)>& progress, bool& cached)
+{
+  cached = false;
+  std::string cachePath;
+  if (!cacheDir.empty())
+  {
+    cachePath = cacheFile(cacheDir, item.mesh);
+    std::error_code ec;
+    if (fs::is_regular_file(cachePath, ec))
+    {
+      vtkSmartPointer<vtkPolyData> lines = readMesh(cachePath);
+      if (hasFeatures(lines))
+      {
+        cached = true;
+        return lines;
+      }
+    }
+  }
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(item.mesh);
+  if (hasFeatures(mesh))
+  {
+    return mesh;
+  }
+  vtkNew<vtkEdgeFeatureVector> features;
+  features->SetInputData(mesh);
+  updateQuietly(features, item.mesh + ": features", progress);
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  lines->ShallowCopy(features->GetOutput());
+  if (!cachePath.empty())
+  {
+    writePolyData(lines, cachePath);
+  }
+  return lines;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void writeGridCsv(const std::string& path, const SvmTrainingResult& result)
+{
+  std::ofstream out(path);
+  if (!out)
+  {
+    throw UsageError("cannot write '" + path + "'");
+  }
+  out.precision(10);
+  out << "log2c,log2gamma,auc,support_vectors,seconds,chosen\n";
+  for (std::size_t i = 0; i < result.grid.size(); ++i)
+  {
+    const SvmGridPoint& p = result.grid[i];
+    out << p.log2C << ',' << p.log2Gamma << ',' << p.auc << ',' << p.supportVectors << ','
+        << p.seconds << ',' << (i == result.chosen ? 1 : 0) << '\n';
+  }
+}
+} // namespace
+
+int trainCommand(const std::vector<std::string>& argv)
+{
+  const Arguments args(argv,
+    { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
+      "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
+      "--seed", "--cache", "--grid-csv", "--threads" },
+    { "--group-folds" });
+  if (args.help())
+  {
+    std::fputs(TrainUsage, stdout);
+    return 0;
+  }
+  const std::string out = args.text("--out", args.text("-o", ""));
+  if (out.empty())
+  {
+    throw UsageError("missing --out MODEL");
+  }
+  if (args.positional().empty())
+  {
+    throw UsageError("no training mesh given (see --help)");
+  }
+  SvmTrainingParameters params;
+  const long long folds = args.integer("--folds", params.folds);
+  if (folds < 2 || folds > 100)
+  {
+    throw UsageError("--folds must lie in [2, 100]");
+  }
+  params.folds = static_cast<int>(folds);
+  params.groupFolds = args.has("--group-folds");
+  params.samplesPerMesh = countOption(args, "--samples-per-mesh", params.samplesPerMesh);
+  params.searchSamples = countOption(args, "--search-samples", params.searchSamples);
+  params.trainingSamples = countOption(args, "--training-samples", params.trainingSamples);
+  params.maxSupportVectors = countOption(args, "--max-support-vectors", params.maxSupportVectors);
+  params.featureWeight = args.number("--feature-weight", params.featureWeight);
+  if (!(params.featureWeight > 0.0 && params.featureWeight < 1e6))
+  {
+    throw UsageError("--feature-weight must lie in (0, 1e6)");
+  }
+  params.log2C = gridOption(args, "--log2c", params.log2C);
+  params.log2Gamma = gridOption(args, "--log2g", params.log2Gamma);
+  params.aucTolerance = args.number("--auc-tolerance", params.aucTolerance);
+  if (!(params.aucTolerance >= 0.0 && params.aucTolerance <= 1.0))
+  {
+    throw UsageError("--auc-tolerance must lie in [0, 1]");
+  }
+  const long long seed = args.integer("--seed", params.seed);
+  if (seed < 0 || seed > 4294967295LL)
+  {
+    throw UsageError("--seed must lie in [0, 4294967295]");
+  }
+  params.seed = static_cast<std::uint32_t>(seed);
+  setThreads(args);
+  params.threads = fl::parallelThreads();
+  const std::string cacheDir = args.text("--cache", "");
+  if (!cacheDir.empty())
+  {
+    std::error_code ec;
+    fs::create_directories(cacheDir, ec);
+    if (!fs::is_directory(cacheDir, ec))
+    {
+      throw UsageError("cannot create the cache directory '" + cacheDir + "'");
+    }
+  }
+
+  std::vector<TrainingItem> items;
+  for (const std::string& p : args.positional())
+  {
+    if (hasListExtension(p))
+    {
+      readList(p, items);
+    }
+    else
+    {
+      items.push_back({ p, besideTruth(p), p });
+    }
+  }
+  if (items.empty())
+  {
+    throw UsageError("the list files name no training mesh");
+  }
+  for (const TrainingItem& item : items)
+  {
+    requireFile(item.mesh, "training mesh");
+    requireFile(item.truth, "ground truth of '" + item.mesh + "':");
+  }
+
+  // Features and ground truth of every mesh, into the sample set.
+  const auto start = std::chrono::steady_clock::now();
+  SvmSampleSet set;
+  std::vector<std::string> names;
+  int version = 0;
+  std::map<std::string, std::int32_t> groups;
+  std::size_t positiveEdges = 0, cachedMeshes = 0;
+  {
+    ProgressBar bar("features of " + std::to_string(items.size()) + " meshes");
+    for (std::size_t m = 0; m < items.size(); ++m)
+    {
+      const TrainingItem& item = items[m];
+      const double n = static_cast<double>(items.size());
+      bool cached = false;
+      vtkSmartPointer<vtkPolyData> lines = featureLines(
+        item, cacheDir, [&](double f) { bar.update((m + 0.95 * f) / n); }, cached);
+      cachedMeshes += cached;
+      vtkNew<vtkEdgeGroundTruth> truth;
+      truth->SetInputData(lines);
+      truth->SetFileName(item.truth.c_str());
+      updateQuietly(truth, item.mesh + ": ground truth", {});
+      std::vector<double> values, truthValues;
+      std::vector<std::string> meshNames;
+      int meshVersion = 0;
+      std::string error;
+      if (!vtkSVMEdgeClassifier::ReadEdgeFeatures(
+            truth->GetOutput(), values, meshNames, meshVersion, error))
+      {
+        throw UsageError(item.mesh + ": " + error);
+      }
+      if (m == 0)
+      {
+        names = meshNames;
+        version = meshVersion;
+        set.featureCount = names.size();
+      }
+      else if (meshNames != names || meshVersion != version)
+      {
+        throw UsageError(item.mesh + ": its features (names or version " +
+                         std::to_string(meshVersion) + ") differ from those of " + items[0].mesh);
+      }
+      vtkEdgeLinesAlgorithm::GetEdgeArray(truth->GetOutput(), "GroundTruth", truthValues);
+      std::vector<std::uint8_t> labels(truthValues.size());
+      for (std::size_t e = 0; e < labels.size(); ++e)
+      {
+        labels[e] = truthValues[e] != 0.0;
+        positiveEdges += labels[e];
+      }
+      const auto group =
+        groups.emplace(item.group, static_cast<std::int32_t>(groups.size())).first->second;
+      if (!addMeshSamples(set, values, labels, group, params, error))
+      {
+        throw UsageError(item.mesh + ": " + error);
+      }
+      bar.update((m + 1.0) / n);
+    }
+    bar.finish();
+  }
+  const double featureSeconds = secondsSince(start);
+  std::printf("training set    %zu meshes (%zu groups), %zu edges (%zu feature edges)%s\n",
+    set.meshes, groups.size(), set.edgesSeen, positiveEdges,
+    cacheDir.empty() ? "" : (", " + std::to_string(cachedMeshes) + " from the cache").c_str());
+  std::printf("samples         %zu (%zu feature), %zu duplicates and %zu non-finite removed, "
+              "%zu beyond %zu per mesh\n",
+    set.size(), set.positives(), set.duplicatesRemoved, set.nonFiniteRemoved, set.subsampledAway,
+    params.samplesPerMesh);
+  std::fflush(stdout);
+
+  SvmTrainingResult result;
+  std::string error;
+  bool trained = false;
+  {
+    ProgressBar bar("training");
+    trained = trainSvm(set, names, version, params, result, error,
+      [&](double fraction, const std::string&) { bar.update(fraction); });
+    if (trained)
+    {
+      bar.finish();
+    }
+  }
+  if (!trained)
+  {
+    throw UsageError(error);
+  }
+  if (!result.model.save(out, error))
+  {
+    throw UsageError(error);
+  }
+  if (args.has("--grid-csv"))
+  {
+    writeGridCsv(args.text("--grid-csv", ""), result);
+  }
+  const SvmTrainingSummary& s = result.model.summary();
+  std::printf("grid search     %zu points x %d folds on %zu samples, %.1f s\n", result.grid.size(),
+    params.folds, s.searchSamples, result.searchSeconds);
+  std::printf("  %7s %10s %9s %9s\n", "log2 C", "log2 gamma", "CV AUC", "SVs");
+  for (std::size_t i = 0; i < result.grid.size(); ++i)
+  {
+    const SvmGridPoint& p = result.grid[i];
+    std::printf("  %7g %10g %9.6f %9.1f%s\n", p.log2C, p.log2Gamma, p.auc, p.supportVectors,
+      i == result.chosen ? "  <- chosen" : "");
+  }
+  std::printf("model           C = %g, gamma = %g, %zu support vectors from %zu samples "
+              "(%d training run(s), %.1f s)\n",
+    s.C, s.gamma, result.model.supportVectorCount(), s.finalSamples, result.finalAttempts,
+    result.finalSeconds);
+  std::printf("CV AUC          %.6f\n", s.crossValidatedAuc);
+  std::printf(
+    "time            %.1f s features, %.1f s total\n", featureSeconds, secondsSince(start));
+  std::printf("model file      %s\n", out.c_str());
+  return 0;
+}
+
+} // namespace fl::cli

@@ -1,0 +1,152 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SVMEdgeClassifier" class="vtkSVMEdgeClassifier"
+      label="SVM Edge Classifier">
+      <Documentation
+        short_help="Feature edges by the paper's SVM: signed decision value d(e) of every edge."
+        long_help="Classifies every edge with an RBF support vector machine trained on labelled CAD meshes (paper section 4). Input: the edge lines of the Edge Feature Vector filter. Output: SVMDecision (d(e), positive = feature edge), FeatureScore = d(e) and FeatureEdge = d(e) > Bias.">
+        Input: edge lines with the EdgeFeatures cell array and its EdgeFeaturesVersion field
+        data (the output of Edge Feature Vector). The model must have been trained on the
+        same features (names, order and version); otherwise the filter says which feature
+        differs. Output: the edge lines with SVMDecision (the signed decision value d(e),
+        positive for a feature edge), FeatureScore (= d(e), for the ROC filter and the
+        graph cut) and FeatureEdge (1 where d(e) > Bias; border and non-manifold edges are
+        feature edges as well). With no model file the shipped default model is used
+        (docs/svm.md).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Edge lines with EdgeFeatures (Edge Feature Vector).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ModelFileName" label="Model File" command="SetModelFileName"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="model" file_description="FeatureLines SVM model"/>
+        </Hints>
+        <Documentation>The model file written by featurelines train or the SVM Trainer.
+          Empty: the shipped default model (featurelines-default.model, or the file named by
+          the FEATURELINES_MODEL environment variable).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Bias" label="Bias" command="SetBias"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-2" max="1"/>
+        <Documentation>Edges with d(e) above Bias are feature edges. 0 is the SVM's own
+          decision; lower values find more edges (the paper sweeps [-2, 1]).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BordersAreFeatures" label="Borders Are Features"
+        command="SetBordersAreFeatures" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Border and non-manifold edges are feature edges whatever d(e).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Feature Lines"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SVMTrainer" class="vtkSVMTrainer" label="SVM Trainer">
+      <Documentation
+        short_help="Trains the SVM edge classifier on labelled meshes and writes its model file."
+        long_help="RBF C-SVC trained with libsvm on the EdgeFeatures of one or more meshes with GroundTruth; (C, gamma) by grid search with k-fold cross-validation maximising the ROC AUC of the decision values. Output: the grid search as a table.">
+        Inputs: one or more edge lines with EdgeFeatures (Edge Feature Vector) and GroundTruth
+        (Edge Ground Truth), one per training mesh. Duplicated samples are removed, at most
+        Samples Per Mesh samples are kept per mesh with the class ratio unchanged, feature
+        edges weigh Feature Weight times normal edges. The model (scaling, feature list,
+        training parameters, cross-validated AUC and libsvm's model) is written to Output
+        File. Output: one table row per grid point with its cross-validated AUC and the
+        number of support vectors; Chosen marks the model's point. Training takes minutes
+        on large sets.
+      </Documentation>
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs"
+        multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Edge lines with EdgeFeatures and GroundTruth, one per mesh.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="OutputFileName" label="Output File" command="SetOutputFileName"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="model" file_description="FeatureLines SVM model"/>
+          <AcceptAnyFile/>
+        </Hints>
+        <Documentation>Where the model file is written.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Folds" label="Folds" command="SetFolds" number_of_elements="1"
+        default_values="5">
+        <IntRangeDomain name="range" min="2" max="20"/>
+        <Documentation>Cross-validation folds of the grid search.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GroupFolds" label="Folds Of Whole Meshes" command="SetGroupFolds"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Folds made of whole inputs instead of random samples: the AUC then
+          measures generalisation to unseen meshes.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SamplesPerMesh" label="Samples Per Mesh"
+        command="SetSamplesPerMesh" number_of_elements="1" default_values="5000">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>At most this many samples per mesh, class ratio kept (0 = all).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SearchSamples" label="Grid Search Samples"
+        command="SetSearchSamples" number_of_elements="1" default_values="8000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Stratified subsample of the training set for the grid search (0 = all).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TrainingSamples" label="Final Training Samples"
+        command="SetTrainingSamples" number_of_elements="1" default_values="20000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Stratified subsample the final model is trained on (0 = all).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxSupportVectors" label="Max Support Vectors"
+        command="SetMaxSupportVectors" number_of_elements="1" default_values="3000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Support vector budget of the final model, which bounds the prediction
+          time (0 = none).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureWeight" label="Feature Weight"
+        command="SetFeatureWeight" number_of_elements="1" default_values="9">
+        <DoubleRangeDomain name="range" min="0.01" max="1000"/>
+        <Documentation>Class weight of feature edges; normal edges weigh 1 (the paper: 9).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Log2CRange" label="log2 C Grid" command="SetLog2CRange"
+        number_of_elements="3" default_values="-1 11 2" panel_visibility="advanced">
+        <Documentation>Grid of log2 C: min, max, step.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Log2GammaRange" label="log2 Gamma Grid"
+        command="SetLog2GammaRange" number_of_elements="3" default_values="-11 1 2"
+        panel_visibility="advanced">
+        <Documentation>Grid of log2 gamma: min, max, step.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AucTolerance" label="AUC Tolerance" command="SetAucTolerance"
+        number_of_elements="1" default_values="0.002" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Grid points within this AUC of the best compete on model size.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
+        default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2147483647"/>
+        <Documentation>Seed of the random choices (subsampling, folds).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Feature Lines"/>
+        <View type="SpreadSheetView"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
