@@ -1,5 +1,6 @@
 add_executable(featurelines
   featurelines.cxx
+  flCommandFscore.cxx
   flCommandLine.cxx
   flCommandTrain.cxx)
 target_link_libraries(featurelines PRIVATE

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // featurelines: the command-line tool (see docs/cli.md).
+#include "flCommandFscore.h"
 #include "flCommandLine.h"
 #include "flCommandTrain.h"
 
@@ -41,6 +42,7 @@ Feature lines (creases, sharp edges) of CAD triangle meshes.
 commands:
   detect    IN -o OUT.vtp   write the feature edges of a mesh
   evaluate  IN --truth T    score a method against a ground truth (.edges)
+  fscore    MESH...         rank the 43 edge features by F-score (docs/features.md)
   noise     IN -o OUT       add the paper's Gaussian vertex noise
   train     --out MODEL MESH...  train the SVM edge classifier (docs/svm.md)
 
@@ -275,6 +277,7 @@ int main(int argc, char* argv[])
   const std::map<std::string, Command> commands = {
     { "detect", detect },
     { "evaluate", evaluate },
+    { "fscore", fl::cli::fscoreCommand },
     { "noise", noise },
     { "train", fl::cli::trainCommand },
   };

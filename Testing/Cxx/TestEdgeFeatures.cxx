@@ -2,11 +2,13 @@
 // The 43-dimensional edge feature vector (flEdgeFeatures, vtkEdgeFeatureVector),
 // the saliency measure (flSaliency) and the F-score ranking.
 #include "flEdgeFeatures.h"
+#include "flGroundTruth.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
 #include "flTestMeshesTPA.h"
 #include "vtkEdgeFeatureVector.h"
+#include "vtkFeatureLinesIO.h"
 #include "vtkSVMEdgeClassifier.h"
 
 #include <vtkCellData.h>
@@ -19,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -603,4 +606,54 @@ TEST(EdgeFeatureVector, BadInputAndParameters)
   vtkNew<vtkEdgeFeatureVector> none;
   none->SetInputData(empty);
   EXPECT_NE(test::updateAndCaptureError(none), "");
+}
+
+TEST(FScoreCli, RanksFeaturesOfLabelledMeshes)
+{
+  // cos_dihedral does not depend on the mesh's scale: the CLI's F-score of
+  // it on the normalised mesh is the one computed here on the file.
+  const std::string mesh = test::dataFile("fandisk.off");
+  std::string error, warning;
+  vtkSmartPointer<vtkPolyData> data = vtkFeatureLinesIO::ReadMesh(mesh, error);
+  ASSERT_NE(data, nullptr) << error;
+  TriangleMesh triangles;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(data, triangles, error, warning));
+  const Prepared p(triangles);
+  std::vector<std::uint8_t> labels;
+  ASSERT_TRUE(readGroundTruth(test::dataFile("fandisk.edges"), p.edges, labels, error)) << error;
+  EdgeFeatureParameters parameters;
+  parameters.tangentPlane.scales = { 4 };
+  const EdgeFeatures f = p.features(parameters);
+  const double expected = fScores(f.values, f.numberOfFeatures, labels)[0];
+
+  std::string output;
+  ASSERT_EQ(test::runCli("fscore " + mesh + " " + test::dataFile("sphere.off") + " --csv " +
+                           test::tempFile("fscore.csv"),
+              output),
+    0)
+    << output;
+  EXPECT_NE(output.find("left out, fewer than two feature edges"), std::string::npos) << output;
+  EXPECT_NE(output.find("tangent plane"), std::string::npos);
+  std::ifstream csv(test::tempFile("fscore.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "feature,group,clean");
+  int rows = 0;
+  while (std::getline(csv, line))
+  {
+    ++rows;
+    if (line.rfind("cos_dihedral,", 0) == 0)
+    {
+      const double printed = std::stod(line.substr(line.rfind(',') + 1));
+      EXPECT_NEAR(printed, expected, 1e-8 * expected) << line;
+    }
+  }
+  EXPECT_EQ(rows, 43);
+
+  // Bad input: a mesh without ground truth, a --truth count that does not fit.
+  EXPECT_NE(test::runCli("fscore " + test::tempFile("missing.off"), output), 0);
+  EXPECT_NE(output.find("featurelines: error:"), std::string::npos) << output;
+  EXPECT_NE(test::runCli("fscore " + mesh + " --truth a.edges --truth b.edges", output), 0);
+  EXPECT_NE(output.find("one --truth per mesh"), std::string::npos) << output;
+  EXPECT_NE(test::runCli("fscore " + mesh + " --noise -1", output), 0);
 }
