@@ -108,7 +108,8 @@ private:
 
   void fill(const TriangleGeometry& geometry)
   {
-    const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+    const std::size_t cells =
+      static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
     const std::size_t n = geometry.barycentres.size();
     std::vector<std::size_t> cellOf(n, cells);
     this->Start.assign(cells + 1, 0);
@@ -148,8 +149,8 @@ private:
   {
     return (static_cast<std::size_t>(this->cellCoordinate(p[2], 2)) * this->Dims[1] +
              this->cellCoordinate(p[1], 1)) *
-      this->Dims[0] +
-      this->cellCoordinate(p[0], 0);
+             this->Dims[0] +
+           this->cellCoordinate(p[0], 0);
   }
 
   Vec3 Origin = Vec3::Zero();
@@ -160,12 +161,13 @@ private:
   std::vector<Vec3> Points;
 };
 
-/// A triangle inside the largest sphere of an edge.
+/// A triangle inside the largest sphere of an edge, as collected (small, so
+/// that sorting moves little memory).
 struct Candidate
 {
-  double distance; ///< signed distance of its barycentre to the separating plane
-  double priority; ///< |distance|: candidates are visited in increasing priority
+  double priority; ///< |distance of its barycentre to the separating plane|
   std::int32_t triangle;
+  std::uint8_t side;       ///< 0: right (signed distance >= 0), 1: left
   std::uint8_t firstScale; ///< smallest scale whose sphere contains all three vertices
 
   bool operator<(const Candidate& o) const
@@ -175,29 +177,45 @@ struct Candidate
   }
 };
 
+/// A sorted candidate with what the region growing reads, gathered once per
+/// edge so that the growing at every scale streams through memory.
+struct Visit
+{
+  Vec3 normal;
+  double area;
+  std::uint8_t side;
+  std::uint8_t firstScale;
+};
+
 /// A growing region: the area-weighted sum of its normals and its unit mean.
+/// The region normal is sum / |sum|; the acceptance test compares with the
+/// sum directly, without normalising it after every addition (a square root
+/// and a division on the critical path of the growing).
 struct Region
 {
   Vec3 sum = Vec3::Zero();
-  Vec3 normal = Vec3::Zero();
 
-  void seed(const Vec3& n, double area)
-  {
-    this->sum = area * n;
-    this->normal = n;
-  }
-  void add(const Vec3& n, double area)
-  {
-    this->sum += area * n;
-    this->normalize();
-  }
-  void normalize()
+  void seed(const Vec3& n, double area) { this->sum = area * n; }
+  void add(const Vec3& n, double area) { this->sum += area * n; }
+  Vec3 normal() const
   {
     const double length = this->sum.norm();
-    if (length > 0.0)
-    {
-      this->normal = this->sum / length;
-    }
+    return length > 0.0 ? Vec3(this->sum / length) : Vec3::Zero();
+  }
+};
+
+/// The acceptance test: angle(n, sum) < acceptance angle, for a unit n,
+/// written n.sum > cos * |sum| and squared to avoid the square root.
+struct Acceptance
+{
+  double cos;
+  double cos2;
+
+  bool operator()(const Vec3& n, const Vec3& sum) const
+  {
+    const double d = n.dot(sum);
+    const double limit2 = this->cos2 * sum.squaredNorm();
+    return this->cos >= 0.0 ? d > 0.0 && d * d > limit2 : d >= 0.0 || d * d < limit2;
   }
 };
 
@@ -205,7 +223,8 @@ struct Region
 struct Scratch
 {
   std::vector<Candidate> candidates;
-  std::array<std::vector<std::int32_t>, 2> rejected;
+  std::vector<Visit> visits;                         ///< the candidates in visiting order
+  std::array<std::vector<std::int32_t>, 2> rejected; ///< indices into visits
   std::vector<double> radii2;
   std::uint64_t visited = 0;
   std::uint64_t degenerate = 0;
@@ -224,6 +243,7 @@ public:
     , Normals(consistentlyOrientedNormals(edges, geometry))
     , Radii(scaleRadii(parameters, scaleReferenceLength(mesh, edges, parameters.reference)))
     , CosAcceptance(std::cos(parameters.acceptanceAngle / ToDegrees))
+    , Accepts{ CosAcceptance, CosAcceptance * CosAcceptance }
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
     , Grid(geometry, gridCellSize(mesh, edges, this->Radii))
@@ -257,9 +277,8 @@ public:
     if (!this->separatingPlane(b - a, midpoint, seeds, n0, n1, planeNormal))
     {
       ++scratch.degenerate;
-      const double dihedral = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0
-        ? 0.0
-        : angleBetween(n0, n1) * ToDegrees;
+      const double dihedral =
+        n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0 ? 0.0 : angleBetween(n0, n1) * ToDegrees;
       std::fill(out, out + nScales, dihedral);
       return;
     }
@@ -346,9 +365,17 @@ private:
           ++first;
         }
         const double distance = planeNormal.dot(this->Geometry.barycentres[t] - midpoint);
-        scratch.candidates.push_back({ distance, std::abs(distance), t, first });
+        scratch.candidates.push_back(
+          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1), first });
       });
     std::sort(scratch.candidates.begin(), scratch.candidates.end());
+    scratch.visits.resize(scratch.candidates.size());
+    for (std::size_t i = 0; i < scratch.candidates.size(); ++i)
+    {
+      const Candidate& c = scratch.candidates[i];
+      scratch.visits[i] = { this->Normals[c.triangle], this->Geometry.areas[c.triangle], c.side,
+        c.firstScale };
+    }
   }
 
   /// Region growing at scale s over the sorted candidates; returns the angle
@@ -362,22 +389,23 @@ private:
     scratch.rejected[0].clear();
     scratch.rejected[1].clear();
     std::uint64_t visited = 0;
-    for (const Candidate& c : scratch.candidates)
+    const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
+    for (std::int32_t i = 0; i < nVisits; ++i)
     {
+      const Visit& c = scratch.visits[i];
       if (c.firstScale > s)
       {
         continue;
       }
       ++visited;
-      const int side = c.distance >= 0.0 ? 0 : 1;
-      const Vec3& n = this->Normals[c.triangle];
-      if (n.dot(regions[side].normal) > this->CosAcceptance)
+      Region& region = regions[c.side];
+      if (this->Accepts(c.normal, region.sum))
       {
-        regions[side].add(n, this->Geometry.areas[c.triangle]);
+        region.add(c.normal, c.area);
       }
       else
       {
-        scratch.rejected[side].push_back(c.triangle);
+        scratch.rejected[c.side].push_back(i);
       }
     }
     if (this->Retest)
@@ -386,20 +414,20 @@ private:
       {
         // Against the normal the growing ended with, so that the re-test
         // does not depend on the order of the rejected triangles.
-        const Vec3 final = regions[side].normal;
-        for (std::int32_t t : scratch.rejected[side])
+        const Vec3 final = regions[side].normal();
+        for (std::int32_t i : scratch.rejected[side])
         {
           ++visited;
-          if (this->Normals[t].dot(final) > this->CosAcceptance)
+          const Visit& c = scratch.visits[i];
+          if (c.normal.dot(final) > this->CosAcceptance)
           {
-            regions[side].sum += this->Geometry.areas[t] * this->Normals[t];
+            regions[side].add(c.normal, c.area);
           }
         }
-        regions[side].normalize();
       }
     }
     scratch.visited += visited;
-    return angleBetween(regions[0].normal, regions[1].normal) * ToDegrees;
+    return angleBetween(regions[0].normal(), regions[1].normal()) * ToDegrees;
   }
 
   double shortestSeedEdge(std::size_t e) const
@@ -421,6 +449,7 @@ private:
   const std::vector<Vec3> Normals;
   const std::vector<double> Radii;
   const double CosAcceptance;
+  const Acceptance Accepts;
   const double MinimumRadiusFactor;
   const bool Retest;
   const BarycentreGrid Grid;
@@ -430,20 +459,21 @@ void checkInputs(const TriangleMesh& mesh, const MeshEdges& edges, const Triangl
 {
   const std::size_t nTriangles = mesh.triangles.size();
   if (geometry.normals.size() != nTriangles || geometry.areas.size() != nTriangles ||
-    geometry.barycentres.size() != nTriangles)
+      geometry.barycentres.size() != nTriangles)
   {
     throw std::invalid_argument("tangent-plane angle: the triangle geometry is not the mesh's");
   }
-  if (edges.triangleEdges.size() != nTriangles || edges.triangleOffsets.size() != edges.size() + 1 ||
-    edges.types.size() != edges.size())
+  if (edges.triangleEdges.size() != nTriangles ||
+      edges.triangleOffsets.size() != edges.size() + 1 || edges.types.size() != edges.size())
   {
-    throw std::invalid_argument(
-      "tangent-plane angle: the edges are not those of the triangle mesh (edge lines have no triangles)");
+    throw std::invalid_argument("tangent-plane angle: the edges are not those of the triangle mesh "
+                                "(edge lines have no triangles)");
   }
 }
 } // namespace
 
-double scaleReferenceLength(const TriangleMesh& mesh, const MeshEdges& edges, ScaleReference reference)
+double scaleReferenceLength(
+  const TriangleMesh& mesh, const MeshEdges& edges, ScaleReference reference)
 {
   switch (reference)
   {
@@ -468,10 +498,12 @@ double scaleReferenceLength(const TriangleMesh& mesh, const MeshEdges& edges, Sc
   return 0.0;
 }
 
-std::vector<double> scaleRadii(const TangentPlaneAngleParameters& parameters, double referenceLength)
+std::vector<double> scaleRadii(
+  const TangentPlaneAngleParameters& parameters, double referenceLength)
 {
-  const double unit =
-    parameters.reference == ScaleReference::MeanEdgeLength ? referenceLength : referenceLength / 100.0;
+  const double unit = parameters.reference == ScaleReference::MeanEdgeLength
+                        ? referenceLength
+                        : referenceLength / 100.0;
   std::vector<double> radii;
   radii.reserve(parameters.scales.size());
   for (double s : parameters.scales)
@@ -561,7 +593,8 @@ std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& 
   return "unknown scale reference";
 }
 
-std::vector<Vec3> consistentlyOrientedNormals(const MeshEdges& edges, const TriangleGeometry& geometry)
+std::vector<Vec3> consistentlyOrientedNormals(
+  const MeshEdges& edges, const TriangleGeometry& geometry)
 {
   const std::size_t n = geometry.normals.size();
   std::vector<std::int8_t> sign(n, 0); // 0: not reached yet
@@ -606,9 +639,14 @@ std::vector<Vec3> consistentlyOrientedNormals(const MeshEdges& edges, const Tria
   return normals;
 }
 
-TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh, const MeshEdges& edges,
-  const TriangleGeometry& geometry, const TangentPlaneAngleParameters& parameters,
-  const std::function<void(double)>& progress)
+namespace
+{
+/// Runs the estimator on n edges, edge edgeAt(i) for i in [0, n), into
+/// degrees[i * numberOfScales ...].
+template <typename EdgeAt>
+TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const TangentPlaneAngleParameters& parameters, std::size_t n,
+  EdgeAt&& edgeAt, const std::function<void(double)>& progress)
 {
   const std::string problem = checkTangentPlaneAngleParameters(parameters);
   if (!problem.empty())
@@ -619,29 +657,28 @@ TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh, const Me
   const Estimator estimator(mesh, edges, geometry, parameters);
   TangentPlaneAngles result;
   result.numberOfScales = estimator.numberOfScales();
-  const std::size_t nEdges = edges.size();
-  result.degrees.resize(nEdges * result.numberOfScales);
+  result.degrees.resize(n * result.numberOfScales);
 
   vtkSMPThreadLocal<Scratch> scratch;
   // Progress may only be reported from this thread: edges go in blocks, each
   // block in parallel, with a report between blocks. Without a callback one
   // block avoids the barriers.
-  const std::size_t blockSize = progress ? std::max<std::size_t>(1, (nEdges + 99) / 100) : nEdges;
-  for (std::size_t begin = 0; begin < nEdges; begin += blockSize)
+  const std::size_t blockSize = progress ? std::max<std::size_t>(1, (n + 99) / 100) : n;
+  for (std::size_t begin = 0; begin < n; begin += blockSize)
   {
-    const std::size_t end = std::min(nEdges, begin + blockSize);
+    const std::size_t end = std::min(n, begin + blockSize);
     parallelFor(begin, end,
       [&](std::size_t first, std::size_t last)
       {
         Scratch& local = scratch.Local();
-        for (std::size_t e = first; e < last; ++e)
+        for (std::size_t i = first; i < last; ++i)
         {
-          estimator.estimate(e, local, &result.degrees[e * result.numberOfScales]);
+          estimator.estimate(edgeAt(i), local, &result.degrees[i * result.numberOfScales]);
         }
       });
     if (progress)
     {
-      progress(static_cast<double>(end) / static_cast<double>(nEdges));
+      progress(static_cast<double>(end) / static_cast<double>(n));
     }
   }
   // Integer sums: the same totals whatever the threads did.
@@ -651,6 +688,32 @@ TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh, const Me
     result.degenerateEdges += local.degenerate;
   }
   return result;
+}
+} // namespace
+
+TangentPlaneAngles estimateTangentPlaneAngles(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const TangentPlaneAngleParameters& parameters,
+  const std::function<void(double)>& progress)
+{
+  return run(
+    mesh, edges, geometry, parameters, edges.size(), [](std::size_t e) { return e; }, progress);
+}
+
+TangentPlaneAngles estimateTangentPlaneAnglesAt(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const TangentPlaneAngleParameters& parameters,
+  const std::vector<std::int32_t>& edgeIds, const std::function<void(double)>& progress)
+{
+  for (std::int32_t e : edgeIds)
+  {
+    if (e < 0 || static_cast<std::size_t>(e) >= edges.size())
+    {
+      throw std::invalid_argument(
+        "tangent-plane angle: edge id " + std::to_string(e) + " out of range");
+    }
+  }
+  return run(
+    mesh, edges, geometry, parameters, edgeIds.size(),
+    [&](std::size_t i) { return static_cast<std::size_t>(edgeIds[i]); }, progress);
 }
 
 } // namespace fl

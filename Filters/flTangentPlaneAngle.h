@@ -87,6 +87,17 @@ FEATURELINESFILTERS_EXPORT TangentPlaneAngles estimateTangentPlaneAngles(const T
   const MeshEdges& edges, const TriangleGeometry& geometry,
   const TangentPlaneAngleParameters& parameters, const std::function<void(double)>& progress = {});
 
+/// The estimator at the listed edges only, in the listed order:
+/// degrees[i * numberOfScales + s] is edge edgeIds[i] at scale s, the same
+/// number estimateTangentPlaneAngles gives there (the scale reference is
+/// still that of the whole mesh). For samples in benchmarks and for callers
+/// that need a few edges. Throws std::invalid_argument as above and for an
+/// edge id out of range.
+FEATURELINESFILTERS_EXPORT TangentPlaneAngles estimateTangentPlaneAnglesAt(const TriangleMesh& mesh,
+  const MeshEdges& edges, const TriangleGeometry& geometry,
+  const TangentPlaneAngleParameters& parameters, const std::vector<std::int32_t>& edgeIds,
+  const std::function<void(double)>& progress = {});
+
 /// Empty when valid, else why not (no scales, non-positive or unsorted
 /// scales, acceptance angle outside (0, 180), negative minimum radius factor,
 /// unknown reference).

@@ -16,3 +16,10 @@ target_compile_definitions(BenchmarkEdgeFeatures PRIVATE
   FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
   FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+add_executable(BenchmarkTangentPlaneAngle BenchmarkTangentPlaneAngle.cxx ../Cxx/flTestMeshes.cxx)
+target_include_directories(BenchmarkTangentPlaneAngle PRIVATE ../Cxx)
+target_link_libraries(BenchmarkTangentPlaneAngle PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(BenchmarkTangentPlaneAngle PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")

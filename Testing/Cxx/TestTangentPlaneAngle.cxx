@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 #include <stdexcept>
 #include <thread>
 
@@ -89,11 +90,15 @@ struct ErrorStats
     }
     return errors.empty() ? 0.0 : sum / static_cast<double>(errors.size());
   }
-  double max() const { return errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end()); }
+  double max() const
+  {
+    return errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end());
+  }
   /// Fraction of the errors at most limit.
   double within(double limit) const
   {
-    const auto n = std::count_if(errors.begin(), errors.end(), [&](double e) { return e <= limit; });
+    const auto n =
+      std::count_if(errors.begin(), errors.end(), [&](double e) { return e <= limit; });
     return errors.empty() ? 1.0 : static_cast<double>(n) / static_cast<double>(errors.size());
   }
 };
@@ -147,6 +152,94 @@ TriangleMesh hinge(double phi, double r0 = 1.0, double r1 = 1.0)
     Vec3(r1 * std::cos(phi), 0.5, r1 * std::sin(phi)) };
   mesh.triangles = { { 0, 1, 2 }, { 1, 0, 3 } };
   return mesh;
+}
+
+/// The method of section 3 (with NOTES.md) written as plainly as possible:
+/// for each scale its own brute-force sphere query (all three vertices
+/// inside), a std::priority_queue on |barycentre distance to the separating
+/// plane|, the region normal normalised after each addition, the re-test
+/// against the final normal. The estimator must give the same numbers with
+/// its grid, its single query per edge and its squared acceptance test.
+double literalEstimate(const Prepared& p, const std::vector<Vec3>& normals, std::size_t e,
+  double radius, const TangentPlaneAngleParameters& parameters)
+{
+  const std::int32_t t0 = p.edges.triangle(e, 0), t1 = p.edges.triangle(e, 1);
+  const Vec3& a = p.mesh.points[p.edges.vertices[e][0]];
+  const Vec3& b = p.mesh.points[p.edges.vertices[e][1]];
+  const Vec3 m = 0.5 * (a + b);
+  double shortest = (b - a).norm();
+  for (int k = 0; k < 2; ++k)
+  {
+    const Vec3& o = p.mesh.points[p.edges.opposite(e, k)];
+    shortest = std::min({ shortest, (o - a).norm(), (o - b).norm() });
+  }
+  radius = std::max(radius, parameters.minimumRadiusFactor * shortest);
+  const Vec3 n0 = normals[t0], n1 = normals[t1];
+  Vec3 plane = (b - a).cross(n0 + n1).normalized();
+  if (plane.dot(p.geometry.barycentres[t0] - m) < 0.0)
+  {
+    plane = -plane; // seed 0 on the >= 0 side
+  }
+  using Entry = std::pair<double, std::int32_t>; // (priority, triangle)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (std::size_t t = 0; t < p.mesh.triangles.size(); ++t)
+  {
+    bool inside = static_cast<std::int32_t>(t) != t0 && static_cast<std::int32_t>(t) != t1;
+    for (std::int32_t v : p.mesh.triangles[t])
+    {
+      inside = inside && (p.mesh.points[v] - m).norm() <= radius;
+    }
+    if (inside)
+    {
+      queue.push(
+        { std::abs(plane.dot(p.geometry.barycentres[t] - m)), static_cast<std::int32_t>(t) });
+    }
+  }
+  const double cosLimit = std::cos(parameters.acceptanceAngle / ToDegrees);
+  Vec3 sum[2] = { p.geometry.areas[t0] * n0, p.geometry.areas[t1] * n1 };
+  Vec3 normal[2] = { n0, n1 };
+  std::vector<std::int32_t> rejected[2];
+  for (; !queue.empty(); queue.pop())
+  {
+    const std::int32_t t = queue.top().second;
+    const int side = plane.dot(p.geometry.barycentres[t] - m) >= 0.0 ? 0 : 1;
+    if (normals[t].dot(normal[side]) > cosLimit)
+    {
+      sum[side] += p.geometry.areas[t] * normals[t];
+      normal[side] = sum[side].normalized();
+    }
+    else
+    {
+      rejected[side].push_back(t);
+    }
+  }
+  for (int side = 0; side < 2 && parameters.retestRejected; ++side)
+  {
+    for (std::int32_t t : rejected[side])
+    {
+      if (normals[t].dot(normal[side]) > cosLimit)
+      {
+        sum[side] += p.geometry.areas[t] * normals[t];
+      }
+    }
+    normal[side] = sum[side].normalized();
+  }
+  return angleBetween(normal[0], normal[1]) * ToDegrees;
+}
+
+/// A triangle of area k * w centred at c, in the plane z = 0 turned by tilt
+/// degrees about the y axis (through c), wound like the hand-built hinge's
+/// first triangle (normal -z before the turn).
+void addPatch(TriangleMesh& mesh, const Vec3& c, double k, double w, double tilt)
+{
+  const Eigen::Matrix3d turn =
+    Eigen::AngleAxisd(tilt / ToDegrees, Vec3::UnitY()).toRotationMatrix();
+  const auto first = static_cast<std::int32_t>(mesh.points.size());
+  for (const Vec3& offset : { Vec3(-w / 3, -k, 0), Vec3(-w / 3, k, 0), Vec3(2 * w / 3, 0, 0) })
+  {
+    mesh.points.push_back(c + turn * offset);
+  }
+  mesh.triangles.push_back({ first, first + 1, first + 2 });
 }
 } // namespace
 
@@ -218,7 +311,7 @@ TEST(TangentPlaneAngle, NoisyCreaseAtKnownAngles)
       const Vec3 m = clean.midpoint(e);
       const double r = radii.back();
       if (test::distanceToLine(m, Vec3::Zero(), Vec3::UnitY()) > r + 0.1 && m.y() > r &&
-        m.y() < 2.0 - r)
+          m.y() < 2.0 - r)
       {
         far.add(tpa.at(e, p.scales.size() - 1));
         dihedralFar.add(noisy.dihedral[e]);
@@ -280,6 +373,128 @@ TEST(TangentPlaneAngle, SecondCreaseInsideTheSphereStopsTheGrowth)
   const TangentPlaneAngles crossing = clean.estimate(p);
   const CreaseErrors crossed = creaseErrors(clean, crossing, 8, radii[8], 0.0, 0.0, turns[0]);
   EXPECT_GT(crossed.all.mean(), 10.0);
+}
+
+TEST(TangentPlaneAngle, MatchesTheLiteralMethod)
+{
+  // Noisy meshes with creases, every edge, every scale, with the per-edge
+  // minimum radius active at the smallest scales, with and without re-test,
+  // and with the default and a wide acceptance angle.
+  const Prepared step(test::withNoise(test::foldedStrip(8, { -0.25, 0.25 }, { 60.0, -30.0 })));
+  TriangleMesh boxMesh = test::withNoise(test::box(6, 1.0, 0.8, 0.6));
+  const Prepared box(boxMesh);
+  for (const Prepared* p : { &step, &box })
+  {
+    const std::vector<Vec3> normals = consistentlyOrientedNormals(p->edges, p->geometry);
+    for (int variant = 0; variant < 3; ++variant)
+    {
+      TangentPlaneAngleParameters parameters;
+      parameters.scales = { 2, 6, 12, 20, 30 };
+      parameters.retestRejected = variant != 1;
+      parameters.acceptanceAngle = variant == 2 ? 40.0 : 23.0;
+      const TangentPlaneAngles tpa = p->estimate(parameters);
+      const std::vector<double> radii = p->radii(parameters);
+      std::size_t floored = 0, differentFromDihedral = 0;
+      for (std::size_t e = 0; e < p->edges.size(); ++e)
+      {
+        if (p->edges.types[e] != InteriorEdge)
+        {
+          continue;
+        }
+        for (std::size_t s = 0; s < radii.size(); ++s)
+        {
+          const double expected = literalEstimate(*p, normals, e, radii[s], parameters);
+          ASSERT_NEAR(tpa.at(e, s), expected, 1e-9) << "edge " << e << " scale " << s;
+          differentFromDihedral += std::abs(expected - p->dihedral[e]) > 1.0;
+        }
+        const Vec3 d =
+          p->mesh.points[p->edges.vertices[e][1]] - p->mesh.points[p->edges.vertices[e][0]];
+        floored += 2.0 * d.norm() > radii[0];
+      }
+      // The comparison covered both regimes and non-trivial neighbourhoods.
+      EXPECT_GT(floored, 10u);
+      EXPECT_GT(differentFromDihedral, p->edges.size());
+    }
+  }
+}
+
+TEST(TangentPlaneAngle, HandBuiltNeighbourhood)
+{
+  // A hinge of 50 degrees about the y axis and three loose triangles on the
+  // flat side (z = 0 before their tilt), none connected to anything:
+  //   Q1 centred at x = 0.3, tilted -15 degrees, area 0.02 (twice the seed's)
+  //   Q2 centred at x = 0.6, tilted +20 degrees, area 0.005
+  //   P  barycentre at x = 0.63 inside the unit sphere but one vertex at
+  //      distance 1.14, untilted, area 0.035.
+  // At radius 1: Q1 is nearest to the separating plane and joins (15 < 23);
+  // the area-weighted normal turns to -10 degrees, so Q2 (now 30 degrees
+  // away) is rejected, also at the re-test; P is not a candidate. Visiting
+  // Q2 first, or an unweighted mean (-7.5), or counting P by its barycentre,
+  // or only connected triangles would all give other numbers.
+  // At radius 1.3: P is in, visited after Q2, and joins.
+  TriangleMesh mesh;
+  const double dihedral = 50.0, phi = (180.0 - dihedral) / ToDegrees;
+  mesh.points = { Vec3(0, -0.1, 0), Vec3(0, 0.1, 0), Vec3(0.1, 0, 0),
+    0.1 * Vec3(std::cos(phi), 0, std::sin(phi)) };
+  mesh.triangles = { { 0, 1, 2 }, { 1, 0, 3 } };
+  addPatch(mesh, Vec3(0.3, 0, 0), 0.1, 0.2, -15.0);
+  addPatch(mesh, Vec3(0.6, 0.3, 0), 0.05, 0.1, 20.0);
+  const auto first = static_cast<std::int32_t>(mesh.points.size());
+  mesh.points.insert(
+    mesh.points.end(), { Vec3(0.4, -0.35, 0), Vec3(0.4, -0.25, 0), Vec3(1.1, -0.3, 0) });
+  mesh.triangles.push_back({ first, first + 1, first + 2 });
+  const Prepared p(mesh);
+  ASSERT_NEAR(p.geometry.areas[0], 0.01, 1e-15);
+  ASSERT_NEAR(p.geometry.areas[2], 0.02, 1e-15);
+  ASSERT_NEAR(p.geometry.areas[3], 0.005, 1e-15);
+  ASSERT_NEAR(p.geometry.areas[4], 0.035, 1e-15);
+  ASSERT_NEAR((mesh.points[first + 2] - Vec3::Zero()).norm(), 1.14, 0.01);
+
+  TangentPlaneAngleParameters parameters;
+  parameters.reference = ScaleReference::Diagonal;
+  parameters.minimumRadiusFactor = 0.0;
+  const double diagonal = scaleReferenceLength(p.mesh, p.edges, parameters.reference);
+  parameters.scales = { 100.0 / diagonal, 130.0 / diagonal };
+  const std::int32_t e = p.edges.find(0, 1);
+  ASSERT_GE(e, 0);
+
+  // The expected normals, from the construction.
+  const Vec3 n0 = p.geometry.normals[0];
+  const Vec3 n1 = orientedNormal(p.edges, p.geometry, e, 1);
+  ASSERT_NEAR(n0.z(), -1.0, 1e-15);
+  const Vec3 q1 = p.geometry.normals[2], q2 = p.geometry.normals[3];
+  ASSERT_NEAR(angleBetween(n0, q1) * ToDegrees, 15.0, 1e-9);
+  ASSERT_NEAR(angleBetween(n0, q2) * ToDegrees, 20.0, 1e-9);
+  const Vec3 right1 = (0.01 * n0 + 0.02 * q1).normalized();
+  const Vec3 right2 = (0.01 * n0 + 0.02 * q1 + 0.035 * n0).normalized();
+  // The decisions the construction relies on, with their margins.
+  ASSERT_NEAR(angleBetween(n0, right1) * ToDegrees, 10.0, 0.05);
+  ASSERT_GT(angleBetween(q2, right1) * ToDegrees, 29.0);
+  ASSERT_LT(angleBetween(n0, right1) * ToDegrees, 23.0);
+  ASSERT_GT(angleBetween(q2, right2) * ToDegrees, 24.0);
+
+  for (bool retest : { true, false })
+  {
+    parameters.retestRejected = retest;
+    const TangentPlaneAngles tpa = p.estimate(parameters);
+    EXPECT_NEAR(tpa.at(e, 0), angleBetween(right1, n1) * ToDegrees, 1e-9);
+    EXPECT_NEAR(tpa.at(e, 1), angleBetween(right2, n1) * ToDegrees, 1e-9);
+    // Q1, Q2 at radius 1; Q1, Q2, P at 1.3; plus Q2 re-tested at both. The
+    // loose triangles' own edges are borders.
+    std::uint64_t visits = 0;
+    for (std::size_t other = 0; other < p.edges.size(); ++other)
+    {
+      if (p.edges.types[other] == InteriorEdge && other != static_cast<std::size_t>(e))
+      {
+        ++visits;
+      }
+    }
+    ASSERT_EQ(visits, 0u);
+    EXPECT_EQ(tpa.candidatesVisited, retest ? 7u : 5u);
+  }
+  // 50 degrees exactly without the loose triangles' influence: the dihedral.
+  EXPECT_NEAR(p.dihedral[e], dihedral, 1e-9);
+  EXPECT_GT(std::abs(angleBetween(right1, n1) * ToDegrees - dihedral), 5.0);
 }
 
 TEST(TangentPlaneAngle, BoxIs90OnItsEdgesAtEveryScale)
@@ -377,13 +592,13 @@ TEST(TangentPlaneAngle, SameResultWithOneAndTwoThreads)
   std::vector<double> reports;
   bool otherThread = false;
   const std::thread::id caller = std::this_thread::get_id();
-  const TangentPlaneAngles blocks = estimateTangentPlaneAngles(noisy.mesh, noisy.edges,
-    noisy.geometry, p,
-    [&](double f)
-    {
-      otherThread = otherThread || std::this_thread::get_id() != caller;
-      reports.push_back(f);
-    });
+  const TangentPlaneAngles blocks =
+    estimateTangentPlaneAngles(noisy.mesh, noisy.edges, noisy.geometry, p,
+      [&](double f)
+      {
+        otherThread = otherThread || std::this_thread::get_id() != caller;
+        reports.push_back(f);
+      });
   EXPECT_EQ(one.degrees, two.degrees);
   EXPECT_EQ(one.degrees, blocks.degrees);
   EXPECT_EQ(one.candidatesVisited, two.candidatesVisited);
@@ -518,10 +733,12 @@ TEST(TangentPlaneAngle, ParameterChecks)
   EXPECT_NE(problem([](auto& p) { p.scales = { 4, 4 }; }).find("increasing"), std::string::npos);
   EXPECT_NE(problem([](auto& p) { p.scales = { NAN }; }).find("positive"), std::string::npos);
   EXPECT_NE(problem([](auto& p) { p.acceptanceAngle = 0; }).find("acceptance"), std::string::npos);
-  EXPECT_NE(problem([](auto& p) { p.acceptanceAngle = 180; }).find("acceptance"), std::string::npos);
-  EXPECT_NE(problem([](auto& p) { p.minimumRadiusFactor = -1; }).find("minimum radius"),
-    std::string::npos);
-  EXPECT_NE(problem([](auto& p) { p.reference = static_cast<ScaleReference>(7); }).find("reference"),
+  EXPECT_NE(
+    problem([](auto& p) { p.acceptanceAngle = 180; }).find("acceptance"), std::string::npos);
+  EXPECT_NE(
+    problem([](auto& p) { p.minimumRadiusFactor = -1; }).find("minimum radius"), std::string::npos);
+  EXPECT_NE(
+    problem([](auto& p) { p.reference = static_cast<ScaleReference>(7); }).find("reference"),
     std::string::npos);
 
   const Prepared box(test::box(2));
@@ -530,7 +747,8 @@ TEST(TangentPlaneAngle, ParameterChecks)
   EXPECT_THROW(box.estimate(bad), std::invalid_argument);
   // Edges that are not the mesh's (edge lines have no triangle incidences).
   const MeshEdges lines = buildEdgesFromSegments(box.mesh.points.size(), { { 0, 1 } }, { 0 });
-  EXPECT_THROW(estimateTangentPlaneAngles(box.mesh, lines, box.geometry, {}), std::invalid_argument);
+  EXPECT_THROW(
+    estimateTangentPlaneAngles(box.mesh, lines, box.geometry, {}), std::invalid_argument);
 }
 
 TEST(TangentPlaneAngle, FilterWritesOneComponentPerScale)
