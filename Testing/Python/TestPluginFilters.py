@@ -82,5 +82,35 @@ back = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[vtp]))
 check(back.GetNumberOfCells() == out.GetNumberOfCells(), "CLI .vtp reads back in ParaView")
 check(np.array_equal(back.CellData["FeatureEdge"], feature), "CLI and filter agree edge for edge")
 
+# Edge Feature Vector (Plugin/EdgeFeatureVector.xml): 43 named components,
+# checked against the DihedralAngle and TangentPlaneAngle arrays here.
+efv = EdgeFeatureVector(Input=reader)
+efv_data = servermanager.Fetch(efv)
+efv_array = efv_data.GetCellData().GetArray("EdgeFeatures")
+check(efv_array is not None and efv_array.GetNumberOfComponents() == 43,
+      "Edge Feature Vector writes 43 EdgeFeatures components")
+efv_names = [efv_array.GetComponentName(i) for i in range(efv_array.GetNumberOfComponents())]
+check(efv_names[:4] == ["cos_dihedral", "cos_opposite_vertex_normals",
+                        "min_cos_dihedral_at_vertices", "normal_variation"]
+      and efv_names[4] == "cos_tpa_04" and efv_names[13] == "kmin_01"
+      and efv_names[37] == "kmax_minus_kmin_17" and efv_names[42] == "saliency_17",
+      "EdgeFeatures components are named in the documented order")
+from vtkmodules.util.numpy_support import vtk_to_numpy  # dsa reshapes 9 components to 3x3
+efv_values = vtk_to_numpy(efv_array)
+efv_dihedral = vtk_to_numpy(efv_data.GetCellData().GetArray("DihedralAngle"))
+efv_tpa = vtk_to_numpy(efv_data.GetCellData().GetArray("TangentPlaneAngle"))
+check(efv_tpa.shape == (efv_data.GetNumberOfCells(), 9), "TangentPlaneAngle has 9 scales")
+check(np.allclose(efv_values[:, 0], np.cos(np.radians(efv_dihedral)), atol=1e-9),
+      "cos_dihedral == cos(DihedralAngle)")
+check(np.allclose(efv_values[:, 4:13], np.cos(np.radians(efv_tpa)), atol=1e-9),
+      "cos_tpa_XX == cos(TangentPlaneAngle)")
+check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
+      "EdgeFeaturesVersion is 1")
+efv.CurvatureScales = [2, 8]
+efv_small = servermanager.Fetch(efv).GetCellData().GetArray("EdgeFeatures")
+check(efv_small.GetNumberOfComponents() == 4 + 9 + 10 + 2
+      and efv_small.GetComponentName(4 + 9 + 10 + 1) == "saliency_08",
+      "Curvature Scales [2, 8] give 25 components ending with saliency_08")
+
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)
