@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // featurelines: the command-line tool (see docs/cli.md).
+#include "flCommandFeatures.h"
 #include "flCommandFscore.h"
 #include "flCommandLine.h"
 #include "flCommandTrain.h"
@@ -11,6 +12,7 @@
 #include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkMeshNoise.h"
 #include "vtkSVMEdgeClassifier.h"
@@ -42,6 +44,7 @@ Feature lines (creases, sharp edges) of CAD triangle meshes.
 commands:
   detect    IN -o OUT.vtp   write the feature edges of a mesh
   evaluate  IN --truth T    score a method against a ground truth (.edges)
+  features  IN -o OUT.vtp   every edge with its per-edge arrays (DihedralAngle, TangentPlaneAngle)
   fscore    MESH...         rank the 43 edge features by F-score (docs/features.md)
   noise     IN -o OUT       add the paper's Gaussian vertex noise
   train     --out MODEL MESH...  train the SVM edge classifier (docs/svm.md)
@@ -54,16 +57,59 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
   hysteresis   seeds at >= --high DEG (default 40), grown along >= --low DEG (default 20)
   svm          the paper's SVM on the 43 edge features: d(e) > --bias B (default 0),
                model --model FILE (default: the shipped featurelines-default.model)
+  dihedral-graphcut  graph cut of the paper's energy with the dihedral data term
+               ("dih+G"): --theta-true DEG (default 65) and --mu, --beta, --lambda,
+               --sigma (default 2, 1e-3, 15, 10)
+  svm-graphcut the svm method's d(e), then the graph cut with the SVM data term
+               ("SVM+G"): --bias B added to d(e), --model FILE, and --mu, --beta,
+               --lambda, --sigma (default 0.1, 0, 15, 10)
 border and non-manifold edges are always feature edges.
 )";
 
 // Options every method-running command accepts.
 const std::set<std::string> MethodValueOptions = { "--method", "--angle", "--high", "--low",
-  "--threads", "--model", "--bias" };
+  "--threads", "--theta-true", "--mu", "--beta", "--lambda", "--sigma", "--corner-angle", "--model",
+  "--bias" };
 
 std::string defaultMethod()
 {
-  return "hysteresis";
+  // One default for the CLI and the Feature Lines filter.
+  return vtkFeatureLines::GetMethodName(vtkFeatureLines::DefaultMethod());
+}
+
+/// The graph-cut methods run through vtkFeatureLines, the one-shot filter, so
+/// that its output is the CLI's by construction.
+vtkSmartPointer<vtkPolyData> runFeatureLines(
+  vtkPolyData* mesh, const Arguments& args, const std::string& method)
+{
+  vtkNew<vtkFeatureLines> f;
+  f->SetMethod(vtkFeatureLines::GetMethodFromName(method));
+  f->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  if (args.has("--model"))
+  {
+    f->SetModelFileName(args.text("--model", "").c_str());
+  }
+  f->SetBias(args.number("--bias", f->GetBias()));
+  f->SetThetaTrue(args.number("--theta-true", f->GetThetaTrue()));
+  if (method == "svm-graphcut")
+  {
+    f->SetSVMMu(args.number("--mu", f->GetSVMMu()));
+    f->SetSVMBeta(args.number("--beta", f->GetSVMBeta()));
+    f->SetSVMLambda(args.number("--lambda", f->GetSVMLambda()));
+    f->SetSVMSigma(args.number("--sigma", f->GetSVMSigma()));
+  }
+  else
+  {
+    f->SetDihedralMu(args.number("--mu", f->GetDihedralMu()));
+    f->SetDihedralBeta(args.number("--beta", f->GetDihedralBeta()));
+    f->SetDihedralLambda(args.number("--lambda", f->GetDihedralLambda()));
+    f->SetDihedralSigma(args.number("--sigma", f->GetDihedralSigma()));
+  }
+  f->SetInputData(mesh);
+  runAlgorithm(f, method);
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(f->GetOutput());
+  return result;
 }
 
 /// Runs the chosen method on a mesh and returns every edge with its arrays.
@@ -108,9 +154,14 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
     }
     filter = f;
   }
+  else if (method == "dihedral-graphcut" || method == "svm-graphcut")
+  {
+    return runFeatureLines(mesh, args, method);
+  }
   else
   {
-    throw UsageError("unknown method '" + method + "' (threshold, hysteresis, svm)");
+    throw UsageError("unknown method '" + method +
+                     "' (threshold, hysteresis, svm, dihedral-graphcut, svm-graphcut)");
   }
   filter->SetInputData(mesh);
   runAlgorithm(filter, method);
@@ -123,14 +174,18 @@ int detect(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
   values.insert({ "-o", "--output" });
-  const Arguments args(argv, values, { "--all-edges" });
+  const Arguments args(argv, values, { "--all-edges", "--polylines" });
   if (args.help())
   {
-    std::printf("usage: featurelines detect IN -o OUT.vtp [--method NAME] [--all-edges]\n"
-                "                           [method options] [--threads N]\n\n"
-                "Writes the feature edges of mesh IN as edge lines (docs/edge-lines-schema.md):\n"
-                "the mesh's points and one line per feature edge (every edge with --all-edges)\n"
-                "with DihedralAngle, EdgeType, FeatureScore and FeatureEdge cell arrays.\n\n%s",
+    std::printf(
+      "usage: featurelines detect IN -o OUT.vtp [--method NAME] [--all-edges | --polylines]\n"
+      "                           [method options] [--threads N]\n\n"
+      "Writes the feature edges of mesh IN as edge lines (docs/edge-lines-schema.md):\n"
+      "the mesh's points and one line per feature edge (every edge with --all-edges)\n"
+      "with DihedralAngle, EdgeType, FeatureScore and FeatureEdge cell arrays.\n"
+      "--polylines writes the feature lines as polylines instead: chains of feature\n"
+      "edges split at ends, junctions and corners (turning angle > --corner-angle DEG,\n"
+      "default 60), with FeatureLineId and FeatureLineLength.\n\n%s",
       MethodOptionsHelp);
     return 0;
   }
@@ -142,8 +197,22 @@ int detect(const std::vector<std::string>& argv)
   }
   setThreads(args);
   vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
+  if (args.has("--all-edges") && args.has("--polylines"))
+  {
+    throw UsageError("--all-edges and --polylines exclude each other");
+  }
   vtkSmartPointer<vtkPolyData> result =
     args.has("--all-edges") ? edges : vtkEdgeLinesAlgorithm::ExtractFeatureEdges(edges);
+  if (args.has("--polylines"))
+  {
+    result = vtkSmartPointer<vtkPolyData>::New();
+    std::string error;
+    if (!vtkFeatureLines::MakePolylines(
+          edges, args.number("--corner-angle", fl::DefaultCornerAngleDegrees), result, error))
+    {
+      throw UsageError(error);
+    }
+  }
   writePolyData(result, out);
   std::vector<double> labels;
   vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", labels);
@@ -277,6 +346,7 @@ int main(int argc, char* argv[])
   const std::map<std::string, Command> commands = {
     { "detect", detect },
     { "evaluate", evaluate },
+    { "features", fl::cli::featuresCommand },
     { "fscore", fl::cli::fscoreCommand },
     { "noise", noise },
     { "train", fl::cli::trainCommand },

@@ -3,6 +3,7 @@ set(algorithm_sources
   flBoxTree.cxx
   flCurvature.cxx
   flEdgeFeatures.cxx
+  flFeatureLineChains.cxx
   flGraphCut.cxx
   flGroundTruth.cxx
   flMeshEdges.cxx
@@ -21,6 +22,7 @@ set(algorithm_headers
   flBoxTree.h
   flCurvature.h
   flEdgeFeatures.h
+  flFeatureLineChains.h
   flGraphCut.h
   flGroundTruth.h
   flMeshEdges.h
@@ -43,6 +45,7 @@ set(classes
   vtkEdgeFeatureVector
   vtkEdgeGroundTruth
   vtkEdgeLinesAlgorithm
+  vtkFeatureLines
   vtkFeatureLinesIO
   vtkGraphCutEdgeLabeler
   vtkMeshNoise

@@ -10,5 +10,6 @@ paraview_add_plugin(FeatureLines
     CMAKE_DESTINATION "${FEATURELINES_INSTALL_CMAKE_DIR}"
   SERVER_MANAGER_XML
     FeatureLines.xml
+    GraphCutEdgeLabeler.xml
     EdgeFeatureVector.xml
     SVM.xml)

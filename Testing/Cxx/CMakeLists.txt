@@ -10,6 +10,7 @@ set(test_sources
   TestEdgeFeatures.cxx
   TestTangentPlaneAngle.cxx
   TestSvm.cxx
+  TestFeatureLines.cxx
   TestGraphCut.cxx
   TestThreshold.cxx
   flTestMeshes.cxx
@@ -26,6 +27,7 @@ target_link_libraries(FeatureLinesTests PRIVATE
   VTK::FiltersCore
   VTK::FiltersSources
   VTK::FiltersGeneral
+  VTK::IOXML
   GTest::gtest_main)
 target_compile_definitions(FeatureLinesTests PRIVATE
   FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkFeatureLines
+ * @brief   The one-shot filter: feature lines of a triangle mesh.
+ *
+ * Runs a whole detection method on a triangle mesh, the same pipeline as
+ * `featurelines detect --method NAME` (docs/cli.md) with the same options:
+ * - THRESHOLD: dihedral angle >= FeatureAngle (vtkDihedralAngleThreshold);
+ * - HYSTERESIS: HighAngle / LowAngle (vtkDihedralHysteresis);
+ * - SVM: the 43 edge features (vtkEdgeFeatureVector, tangent-plane angles
+ *   included), then the SVM decision d(e) > Bias (vtkSVMEdgeClassifier)
+ *   with ModelFileName (empty: the shipped default model);
+ * - DIHEDRAL_GRAPHCUT: graph cut with the dihedral data term, ThetaTrue and
+ *   the Dihedral* parameters (vtkGraphCutEdgeLabeler, the paper's "dih+G");
+ * - SVM_GRAPHCUT: the SVM chain, then the graph cut with the SVM data term,
+ *   Bias and the SVM* parameters ("SVM+G").
+ *
+ * Output (OutputMode):
+ * - FEATURE_EDGES (default): the feature edges as 2-point lines with every
+ *   array of the method (docs/edge-lines-schema.md);
+ * - ALL_EDGES: every edge with every array;
+ * - POLYLINES: the feature lines as polylines (fl::chainFeatureLines): chains
+ *   of feature edges through vertices where exactly two of them meet, split
+ *   at ends, junctions (three or more) and corners (turning angle above
+ *   CornerAngle). Cell data: `FeatureLineId` (0, 1, ...), `FeatureLineLength`
+ *   (sum of its edge lengths), `FeatureLineEdges` (number of edges) and
+ *   `FeatureLineClosed` (1 for a cycle without end, corner or junction,
+ *   drawn with its first point repeated at the end).
+ * Points are always the input's points, unchanged; field data records the
+ * method's parameters as its stages write them.
+ */
+#ifndef vtkFeatureLines_h
+#define vtkFeatureLines_h
+
+#include "FeatureLinesFiltersModule.h"
+
+#include "flFeatureLineChains.h"
+
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkAlgorithm;
+
+class FEATURELINESFILTERS_EXPORT vtkFeatureLines : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFeatureLines* New();
+  vtkTypeMacro(vtkFeatureLines, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Methods
+  {
+    THRESHOLD = 0,
+    HYSTERESIS = 1,
+    SVM = 2,
+    DIHEDRAL_GRAPHCUT = 3,
+    SVM_GRAPHCUT = 4
+  };
+
+  enum OutputModes
+  {
+    FEATURE_EDGES = 0,
+    ALL_EDGES = 1,
+    POLYLINES = 2
+  };
+
+  ///@{
+  /// Detection method, default DefaultMethod() (the CLI's default too).
+  vtkSetClampMacro(Method, int, THRESHOLD, SVM_GRAPHCUT);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  /// CLI name of a method ("threshold", "hysteresis", "svm",
+  /// "dihedral-graphcut", "svm-graphcut"); nullptr when out of range.
+  static const char* GetMethodName(int method);
+  /// Method of a CLI name, or -1.
+  static int GetMethodFromName(const std::string& name);
+  /// The default method of this filter and of `featurelines detect`.
+  static int DefaultMethod();
+
+  ///@{
+  /// What the output holds, default FEATURE_EDGES.
+  vtkSetClampMacro(OutputMode, int, FEATURE_EDGES, POLYLINES);
+  vtkGetMacro(OutputMode, int);
+  ///@}
+
+  ///@{
+  /// THRESHOLD: feature edges have a dihedral angle >= FeatureAngle degrees.
+  vtkSetMacro(FeatureAngle, double);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// HYSTERESIS: seeds at >= HighAngle, grown along >= LowAngle (degrees).
+  vtkSetMacro(HighAngle, double);
+  vtkGetMacro(HighAngle, double);
+  vtkSetMacro(LowAngle, double);
+  vtkGetMacro(LowAngle, double);
+  ///@}
+
+  ///@{
+  /// SVM and SVM_GRAPHCUT: the model file, empty (default) for the shipped
+  /// default model.
+  vtkSetStringMacro(ModelFileName);
+  vtkGetStringMacro(ModelFileName);
+  ///@}
+
+  ///@{
+  /// SVM: d(e) > Bias is a feature edge. SVM_GRAPHCUT: added to every d(e)
+  /// in the data term. Default 0.
+  vtkSetMacro(Bias, double);
+  vtkGetMacro(Bias, double);
+  ///@}
+
+  ///@{
+  /// Graph-cut parameters, one set per data term, defaulting to the paper's
+  /// (see vtkGraphCutEdgeLabeler): SVM mu 0.1, beta 0, lambda 15, sigma 10;
+  /// dihedral mu 2, beta 1e-3, lambda 15, sigma 10, ThetaTrue in degrees.
+  vtkSetMacro(SVMMu, double);
+  vtkGetMacro(SVMMu, double);
+  vtkSetMacro(SVMBeta, double);
+  vtkGetMacro(SVMBeta, double);
+  vtkSetMacro(SVMLambda, double);
+  vtkGetMacro(SVMLambda, double);
+  vtkSetMacro(SVMSigma, double);
+  vtkGetMacro(SVMSigma, double);
+  vtkSetMacro(DihedralMu, double);
+  vtkGetMacro(DihedralMu, double);
+  vtkSetMacro(DihedralBeta, double);
+  vtkGetMacro(DihedralBeta, double);
+  vtkSetMacro(DihedralLambda, double);
+  vtkGetMacro(DihedralLambda, double);
+  vtkSetMacro(DihedralSigma, double);
+  vtkGetMacro(DihedralSigma, double);
+  vtkSetMacro(ThetaTrue, double);
+  vtkGetMacro(ThetaTrue, double);
+  ///@}
+
+  ///@{
+  /// POLYLINES: a chain is split where it turns by more than CornerAngle
+  /// degrees, [0, 180] (default fl::DefaultCornerAngleDegrees; 180 never).
+  vtkSetMacro(CornerAngle, double);
+  vtkGetMacro(CornerAngle, double);
+  ///@}
+
+  /// Turns edge lines with `FeatureEdge` into feature-line polylines (the
+  /// POLYLINES output); false with error on bad input.
+  static bool MakePolylines(
+    vtkPolyData* edgeLines, double cornerAngleDegrees, vtkPolyData* output, std::string& error);
+
+protected:
+  vtkFeatureLines();
+  ~vtkFeatureLines() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Method;
+  int OutputMode = FEATURE_EDGES;
+  double FeatureAngle, HighAngle, LowAngle;
+  char* ModelFileName = nullptr;
+  double Bias = 0.0;
+  double SVMMu, SVMBeta, SVMLambda, SVMSigma;
+  double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
+  double CornerAngle;
+
+private:
+  vtkFeatureLines(const vtkFeatureLines&) = delete;
+  void operator=(const vtkFeatureLines&) = delete;
+
+  /// Every edge with the method's arrays, or nullptr after vtkErrorMacro.
+  vtkSmartPointer<vtkPolyData> RunMethod(vtkPolyData* mesh);
+  /// Runs one stage on input; its errors become this filter's, its
+  /// progress a part [from, to] of this filter's.
+  vtkSmartPointer<vtkPolyData> RunStage(
+    vtkAlgorithm* stage, vtkPolyData* input, const char* name, double from, double to);
+};
+
+#endif

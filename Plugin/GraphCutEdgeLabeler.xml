@@ -1,0 +1,296 @@
+<ServerManagerConfiguration>
+  <!-- Graph Cut Edge Labeler (paper section 5) and the one-shot Feature Lines filter. -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="GraphCutEdgeLabeler" class="vtkGraphCutEdgeLabeler"
+      label="Graph Cut Edge Labeler">
+      <Documentation
+        short_help="Globally consistent feature edges: the exact minimum of the paper's energy by graph cut."
+        long_help="The paper's section 5: feature edges minimising equation (1), a data term per edge (SVM decision value or dihedral angle) and a reward for adjacent edges with equal labels, solved exactly by an s-t minimum cut (Boykov-Kolmogorov).">
+        Labels every edge by the exact minimum of equation (1) of the paper: the data term of
+        the SVM decision value (equation 2, needs the SVMDecision array of the SVM Edge
+        Classifier) or of the dihedral angle (equation 5), minus mu times the pairwise term
+        over pairs of edges sharing a vertex (equations 3 and 4), largest for aligned feature
+        edges with similar dihedral angles. Writes FeatureEdge (the graph-cut label),
+        FeatureScore (the data term's score: SVM decision value or dihedral angle) and the
+        energy of the labelling in the field data (GraphCutEnergy). Each data term has its
+        own parameters, defaulting to the paper's.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Edge lines with SVMDecision (SVM data term), or a triangle mesh or edge lines with DihedralAngle (dihedral data term).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="DataTerm" label="Data Term" command="SetDataTerm"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="SVM decision (SVM+G)"/>
+          <Entry value="1" text="Dihedral angle (dih+G)"/>
+        </EnumerationDomain>
+        <Documentation>SVM: from the SVMDecision cell array (equation 2). Dihedral angle: from the dihedral angle and Theta True (equation 5).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Bias" label="Bias" command="SetBias"
+        number_of_elements="1" default_values="0">
+        <Documentation>Added to every SVM decision value before the data term (the paper sweeps it over [-2, 1] for its ROC curves).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMMu" label="SVM Mu" command="SetSVMMu"
+        number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term (equation 1) with the SVM data term; the paper uses 0.1. Must be >= 0: a negative weight makes the energy non-submodular.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMBeta" label="SVM Beta" command="SetSVMBeta"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges (equation 3) with the SVM data term; the paper uses 0. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMLambda" label="SVM Lambda" command="SetSVMLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda of equation 4 with the SVM data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMSigma" label="SVM Sigma" command="SetSVMSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma of equation 4 with the SVM data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
+        number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term with the dihedral data term; the paper uses 2. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralBeta" label="Dihedral Beta" command="SetDihedralBeta"
+        number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges with the dihedral data term (paper: 1e-3). Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralLambda" label="Dihedral Lambda" command="SetDihedralLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda with the dihedral data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralSigma" label="Dihedral Sigma" command="SetDihedralSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma with the dihedral data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThetaTrue" label="Theta True" command="SetThetaTrue"
+        number_of_elements="1" default_values="65">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angle (degrees) at which both labels of the dihedral data term (equation 5) cost the same.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OrderedPairs" label="Ordered Pairs" command="SetOrderedPairs"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Count each pair of adjacent edges twice, as the paper's sum over ordered pairs does (off halves the pairwise term).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FixBorderEdges" label="Fix Border Edges" command="SetFixBorderEdges"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Border and non-manifold edges are feature edges by definition and keep label 1; off gives them their data term like other edges.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Feature Lines"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="FeatureLines" class="vtkFeatureLines" label="Feature Lines">
+      <Documentation
+        short_help="Feature lines of a triangle mesh in one step."
+        long_help="Runs a whole detection method on a triangle mesh (the same as featurelines detect): dihedral threshold or hysteresis, the SVM on the 43 edge features, or the graph cut with the dihedral or SVM data term. Output: feature edges, all edges, or polylines.">
+        Runs a detection method on a triangle mesh, as featurelines detect --method does:
+        threshold, hysteresis, svm (edge features, tangent-plane angles and the SVM model),
+        dihedral-graphcut (dih+G) or svm-graphcut (SVM+G). The output holds the feature edges
+        (default), every edge with every array, or the feature lines as polylines: chains of
+        feature edges through vertices where exactly two of them meet, split at ends,
+        junctions and corners, with FeatureLineId, FeatureLineLength, FeatureLineEdges and
+        FeatureLineClosed cell arrays.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle mesh.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Method" label="Method" command="SetMethod"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="threshold"/>
+          <Entry value="1" text="hysteresis"/>
+          <Entry value="2" text="svm"/>
+          <Entry value="3" text="dihedral-graphcut"/>
+          <Entry value="4" text="svm-graphcut"/>
+        </EnumerationDomain>
+        <Documentation>Detection method (the CLI's --method).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputMode" label="Output Mode" command="SetOutputMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Feature edges"/>
+          <Entry value="1" text="All edges"/>
+          <Entry value="2" text="Polylines"/>
+        </EnumerationDomain>
+        <Documentation>Feature edges only; every edge with every array; or the feature lines as polylines.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle"
+        number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>threshold: dihedral angle (degrees) at or above which an edge is a feature edge.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HighAngle" label="High Angle" command="SetHighAngle"
+        number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>hysteresis: dihedral angle (degrees) at or above which an edge seeds a feature line.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LowAngle" label="Low Angle" command="SetLowAngle"
+        number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>hysteresis: dihedral angle (degrees) at or above which a feature line grows.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ModelFileName" label="Model File" command="SetModelFileName"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>svm and svm-graphcut: the SVM model file; empty for the shipped default model.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Bias" label="Bias" command="SetBias"
+        number_of_elements="1" default_values="0">
+        <Documentation>svm: d(e) greater than Bias is a feature edge. svm-graphcut: added to every decision value in the data term.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMMu" label="SVM Mu" command="SetSVMMu"
+        number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term (equation 1) with the SVM data term; the paper uses 0.1. Must be >= 0: a negative weight makes the energy non-submodular.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMBeta" label="SVM Beta" command="SetSVMBeta"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges (equation 3) with the SVM data term; the paper uses 0. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMLambda" label="SVM Lambda" command="SetSVMLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda of equation 4 with the SVM data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMSigma" label="SVM Sigma" command="SetSVMSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma of equation 4 with the SVM data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
+        number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term with the dihedral data term; the paper uses 2. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralBeta" label="Dihedral Beta" command="SetDihedralBeta"
+        number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges with the dihedral data term (paper: 1e-3). Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralLambda" label="Dihedral Lambda" command="SetDihedralLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda with the dihedral data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralSigma" label="Dihedral Sigma" command="SetDihedralSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma with the dihedral data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThetaTrue" label="Theta True" command="SetThetaTrue"
+        number_of_elements="1" default_values="65">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angle (degrees) at which both labels of the dihedral data term (equation 5) cost the same.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerAngle" label="Corner Angle" command="SetCornerAngle"
+        number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Polylines: a line is split where it turns by more than this angle (degrees); 180 splits only at ends and junctions.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutputMode" values="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Feature Lines"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
