@@ -5,3 +5,4 @@ set(FEATURELINES_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE PATH
 add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Install)
+add_subdirectory(ParaView)

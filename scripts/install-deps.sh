@@ -19,6 +19,8 @@ PACKAGES=(
   libeigen3-dev libsvm-dev libboost-graph-dev
   # tests
   libgtest-dev libgmock-dev googletest xvfb xauth
+  # rendering under Xvfb (GUI and image tests): Mesa's software OpenGL
+  libgl1-mesa-dri
   # data set generation (gmsh with OpenCASCADE) and plots
   python3-gmsh python3-numpy python3-matplotlib
 )
