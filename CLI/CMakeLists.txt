@@ -1,5 +1,6 @@
 add_executable(featurelines
   featurelines.cxx
+  flCommandFeatures.cxx
   flCommandFscore.cxx
   flCommandLine.cxx
   flCommandTrain.cxx)

@@ -12,4 +12,5 @@ paraview_add_plugin(FeatureLines
     FeatureLines.xml
     GraphCutEdgeLabeler.xml
     EdgeFeatureVector.xml
-    SVM.xml)
+    SVM.xml
+    TangentPlaneAngle.xml)

@@ -112,5 +112,70 @@ check(efv_small.GetNumberOfComponents() == 4 + 9 + 10 + 2
       and efv_small.GetComponentName(4 + 9 + 10 + 1) == "saliency_08",
       "Curvature Scales [2, 8] give 25 components ending with saliency_08")
 
+# Tangent Plane Angle (Plugin/TangentPlaneAngle.xml): on a triangulated Box
+# source the angle is 90 on the box's edges and 0 elsewhere at every scale;
+# on the noisy bracket it separates the ground-truth edges much better than
+# the dihedral angle; the CLI's features command gives the same numbers.
+def cell_array(data, name):
+    """A cell array as an (n, components) numpy array (dsa would make 9
+    components a 3x3 tensor)."""
+    array = data.GetCellData().GetArray(name)
+    return np.array([array.GetTuple(i) for i in range(array.GetNumberOfTuples())])
+
+
+box = Triangulate(Input=Box(XLength=1.0, YLength=0.8, ZLength=0.6))
+tpa_box = TangentPlaneAngle(Input=box)
+check(list(tpa_box.Scales) == [4, 7, 10, 13, 16, 19, 22, 25, 28] and tpa_box.ScaleReference == "Smallest bounding-box side"
+      and abs(tpa_box.AcceptanceAngle - 23.0) < 1e-12, "Tangent Plane Angle defaults are the paper's")
+tb = dsa.WrapDataObject(servermanager.Fetch(tpa_box))
+tb_angle = cell_array(tb, "TangentPlaneAngle")
+tb_array = tb.GetCellData().GetArray("TangentPlaneAngle")
+check(tb_angle.shape[1] == 9 and tb_array.GetComponentName(0) == "4%"
+      and tb_array.GetComponentName(8) == "28%",
+      "TangentPlaneAngle has 9 components named 4%..28%")
+creases = np.asarray(tb.CellData["DihedralAngle"]) > 45.0
+check(int(creases.sum()) == 12 and len(creases) == 18, "the box has %d crease edges" % int(creases.sum()))
+check(np.allclose(tb_angle[creases], 90.0, atol=1e-9) and np.allclose(tb_angle[~creases], 0.0, atol=1e-9),
+      "box: 90 on its edges, 0 elsewhere, at every scale")
+
+noisy_bracket = MeshNoise(Input=reader, Sigma=0.5, Seed=3, Normalize=1)
+tpa_noisy = TangentPlaneAngle(Input=noisy_bracket)
+tn = dsa.WrapDataObject(servermanager.Fetch(tpa_noisy))
+tn_truth = dsa.WrapDataObject(servermanager.Fetch(
+    EdgeGroundTruth(Input=tpa_noisy, GroundTruthFile=truth_file))).CellData["GroundTruth"].astype(bool)
+tn_large = cell_array(tn, "TangentPlaneAngle")[:, 8]
+tn_dihedral = np.asarray(tn.CellData["DihedralAngle"])
+normal_edges = ~tn_truth & (np.asarray(tn.CellData["EdgeType"]) == 0)
+
+
+def separation(score):
+    """Fraction of (feature, normal) edge pairs ordered right (the ROC AUC)."""
+    order = np.argsort(score, kind="mergesort")
+    ranks = np.empty(len(score))
+    ranks[order] = np.arange(1, len(score) + 1)
+    n1 = int(tn_truth.sum())
+    return (ranks[tn_truth].sum() - n1 * (n1 + 1) / 2.0) / (n1 * int((~tn_truth).sum()))
+
+
+auc_tpa, auc_dih = separation(tn_large), separation(tn_dihedral)
+check(auc_tpa > 0.92 and auc_tpa > auc_dih + 0.03,
+      "noisy bracket: AUC of TangentPlaneAngle at 28%% %.4f > dihedral %.4f" % (auc_tpa, auc_dih))
+check(np.median(tn_large[normal_edges]) < 0.5 * np.median(tn_dihedral[normal_edges]),
+      "noisy bracket: median on normal edges %.2f (tangent plane) < half of %.2f (dihedral)"
+      % (np.median(tn_large[normal_edges]), np.median(tn_dihedral[normal_edges])))
+
+tpa_mean = TangentPlaneAngle(Input=reader, Scales=[3, 6], ScaleReference="Mean edge length",
+                             RetestRejected=0)
+tm = dsa.WrapDataObject(servermanager.Fetch(tpa_mean))
+tm_array = tm.GetCellData().GetArray("TangentPlaneAngle")
+check(tm_array.GetNumberOfComponents() == 2 and tm_array.GetComponentName(1) == "6x",
+      "Scales and Scale Reference (mean edge length) reach the filter")
+features_vtp = os.path.join(args.temp, "bracket-features.vtp")
+subprocess.run([args.cli, "features", mesh_file, "-o", features_vtp, "--scales", "3,6",
+                "--reference", "mean-edge", "--no-retest"], check=True, capture_output=True)
+fb = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[features_vtp])))
+check(np.array_equal(cell_array(fb, "TangentPlaneAngle"), cell_array(tm, "TangentPlaneAngle")),
+      "featurelines features and the filter agree edge for edge")
+
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flCommandFeatures.h"
+
+#include "flCommandLine.h"
+#include "flTangentPlaneAngle.h"
+#include "vtkEdgeLinesAlgorithm.h"
+#include "vtkTangentPlaneAngle.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace fl::cli
+{
+namespace
+{
+const char* const FeaturesUsage = R"(usage: featurelines features IN -o OUT.vtp [options]
+
+Writes every edge of mesh IN as edge lines (docs/edge-lines-schema.md) with
+every per-edge array the pipeline computes: EdgeType, DihedralAngle (degrees)
+and TangentPlaneAngle (degrees, one component per scale, named "4%", or "4x"
+for multiples of the mean edge length; 180 on border edges). Method and
+choices: docs/tangent-plane-angle.md.
+
+options:
+  --scales LIST           sphere radii, comma-separated, strictly increasing
+                          (default 4,7,10,13,16,19,22,25,28, the paper's)
+  --reference NAME        what the scales refer to: smallest (smallest
+                          bounding-box side, in %, the paper's, default),
+                          diagonal (bounding-box diagonal, in %), mean-edge
+                          (multiples of the mean edge length)
+  --acceptance DEG        acceptance angle of the region growing (23)
+  --min-radius-factor F   radius at least F x the shortest edge of the edge's
+                          two triangles (2; 0: no minimum)
+  --no-retest             do not test rejected triangles again at the end
+  --threads N             worker threads (0 or absent: all cores)
+)";
+
+/// One computation of the command: a filter from the mesh to edge lines and
+/// the cell arrays it contributes to the output. The output is the first
+/// stage's edge lines with the arrays (and field data) of the others added:
+/// every stage numbers the edges the same way (the schema's order).
+struct Stage
+{
+  std::string label;
+  vtkSmartPointer<vtkEdgeLinesAlgorithm> filter;
+  std::vector<std::string> arrays;
+};
+
+std::vector<double> parseScales(const std::string& text)
+{
+  std::vector<double> scales;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    std::size_t used = 0;
+    double value = 0.0;
+    try
+    {
+      value = std::stod(item, &used);
+    }
+    catch (const std::exception&)
+    {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+    {
+      throw UsageError("--scales: '" + item + "' is not a number (expected e.g. 4,7,10)");
+    }
+    scales.push_back(value);
+  }
+  if (scales.empty())
+  {
+    throw UsageError("--scales needs at least one value");
+  }
+  return scales;
+}
+
+vtkSmartPointer<vtkTangentPlaneAngle> tangentPlaneFilter(const Arguments& args)
+{
+  auto filter = vtkSmartPointer<vtkTangentPlaneAngle>::New();
+  if (args.has("--scales"))
+  {
+    filter->SetScales(parseScales(args.text("--scales", "")));
+  }
+  if (args.has("--reference"))
+  {
+    const std::string name = args.text("--reference", "");
+    fl::ScaleReference reference;
+    if (!fl::parseScaleReference(name, reference))
+    {
+      throw UsageError("unknown --reference '" + name + "' (smallest, diagonal, mean-edge)");
+    }
+    switch (reference)
+    {
+      case fl::ScaleReference::SmallestSide:
+        filter->SetScaleReferenceToSmallestSide();
+        break;
+      case fl::ScaleReference::Diagonal:
+        filter->SetScaleReferenceToDiagonal();
+        break;
+      case fl::ScaleReference::MeanEdgeLength:
+        filter->SetScaleReferenceToMeanEdgeLength();
+        break;
+    }
+  }
+  filter->SetAcceptanceAngle(args.number("--acceptance", filter->GetAcceptanceAngle()));
+  filter->SetMinimumRadiusFactor(
+    args.number("--min-radius-factor", filter->GetMinimumRadiusFactor()));
+  filter->SetRetestRejected(!args.has("--no-retest"));
+  // Checked here so that a bad option is one line, before the mesh is read.
+  fl::TangentPlaneAngleParameters parameters;
+  parameters.scales = filter->GetScales();
+  parameters.acceptanceAngle = filter->GetAcceptanceAngle();
+  parameters.minimumRadiusFactor = filter->GetMinimumRadiusFactor();
+  const std::string problem = fl::checkTangentPlaneAngleParameters(parameters);
+  if (!problem.empty())
+  {
+    throw UsageError(problem);
+  }
+  return filter;
+}
+
+/// The stages, in order. To add a per-edge array, add a stage here.
+std::vector<Stage> makeStages(const Arguments& args)
+{
+  std::vector<Stage> stages;
+  stages.push_back({ "tangent-plane angle", tangentPlaneFilter(args), { "TangentPlaneAngle" } });
+  return stages;
+}
+
+/// Adds the listed cell arrays and all field data of from to into.
+void mergeInto(vtkPolyData* into, vtkPolyData* from, const Stage& stage)
+{
+  if (from->GetNumberOfCells() != into->GetNumberOfCells())
+  {
+    throw UsageError(stage.label + ": the edge lines do not match the first stage's");
+  }
+  for (const std::string& name : stage.arrays)
+  {
+    vtkDataArray* array = from->GetCellData()->GetArray(name.c_str());
+    if (array == nullptr)
+    {
+      throw UsageError(stage.label + " wrote no " + name + " array");
+    }
+    into->GetCellData()->AddArray(array);
+  }
+  vtkFieldData* fields = from->GetFieldData();
+  for (int i = 0; i < fields->GetNumberOfArrays(); ++i)
+  {
+    into->GetFieldData()->AddArray(fields->GetAbstractArray(i));
+  }
+}
+} // namespace
+
+int featuresCommand(const std::vector<std::string>& argv)
+{
+  const Arguments args(argv,
+    { "-o", "--output", "--scales", "--reference", "--acceptance", "--min-radius-factor",
+      "--threads" },
+    { "--no-retest" });
+  if (args.help())
+  {
+    std::fputs(FeaturesUsage, stdout);
+    return 0;
+  }
+  const std::string in = requireOne(args, "input mesh");
+  const std::string out = args.text("-o", args.text("--output", ""));
+  if (out.empty())
+  {
+    throw UsageError("missing -o OUT.vtp");
+  }
+  setThreads(args);
+  std::vector<Stage> stages = makeStages(args); // options checked before reading
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+
+  const auto start = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkPolyData> result;
+  for (Stage& stage : stages)
+  {
+    stage.filter->SetInputData(mesh);
+    runAlgorithm(stage.filter, stage.label);
+    if (!result)
+    {
+      result = vtkSmartPointer<vtkPolyData>::New();
+      result->ShallowCopy(stage.filter->GetOutput());
+      for (const std::string& name : stage.arrays)
+      {
+        if (result->GetCellData()->GetArray(name.c_str()) == nullptr)
+        {
+          throw UsageError(stage.label + " wrote no " + name + " array");
+        }
+      }
+    }
+    else
+    {
+      mergeInto(result, stage.filter->GetOutput(), stage);
+    }
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writePolyData(result, out);
+
+  std::string arrays;
+  for (int i = 0; i < result->GetCellData()->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = result->GetCellData()->GetArray(i);
+    arrays += std::string(i ? ", " : "") + array->GetName();
+    if (array->GetNumberOfComponents() > 1)
+    {
+      arrays += "[" + std::to_string(array->GetNumberOfComponents()) + "]";
+    }
+  }
+  std::printf("%s: %lld edges (%s) in %.2f s -> %s\n", in.c_str(),
+    static_cast<long long>(result->GetNumberOfCells()), arrays.c_str(), seconds, out.c_str());
+  return 0;
+}
+
+} // namespace fl::cli
