@@ -124,11 +124,11 @@
         <DoubleRangeDomain name="range" min="0.01" max="1000"/>
         <Documentation>Class weight of feature edges; normal edges weigh 1 (the paper: 9).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Log2CRange" label="log2 C Grid" command="SetLog2CRange"
+      <DoubleVectorProperty name="Log2CRange" label="Log2 C Range" command="SetLog2CRange"
         number_of_elements="3" default_values="-1 11 2" panel_visibility="advanced">
         <Documentation>Grid of log2 C: min, max, step.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Log2GammaRange" label="log2 Gamma Grid"
+      <DoubleVectorProperty name="Log2GammaRange" label="Log2 Gamma Range"
         command="SetLog2GammaRange" number_of_elements="3" default_values="-11 1 2"
         panel_visibility="advanced">
         <Documentation>Grid of log2 gamma: min, max, step.</Documentation>

@@ -29,6 +29,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <sys/resource.h>
 
 using namespace fl;
 
@@ -138,15 +139,34 @@ SvmModel randomModel(std::size_t supportVectors)
   return SvmModel(names(), 1, scaling, f, SvmTrainingParameters(), SvmTrainingSummary());
 }
 
+/// CPU time (user + system, all threads) of the process so far.
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/// CPU seconds of the fastest run of the last predictSeconds call: on a
+/// loaded machine wall time overstates the cost, CPU time much less.
+double lastCpuSeconds = 0.0;
+
 double predictSeconds(const SvmModel& model, const std::vector<double>& features, int threads)
 {
   fl::initializeParallel(threads);
   double best = 1e9;
   for (int repeat = 0; repeat < 3; ++repeat)
   {
+    const double cpuStart = cpuSeconds();
     const Clock::time_point start = Clock::now();
     const std::vector<double> d = model.decisions(features);
-    best = std::min(best, seconds(start));
+    const double wall = seconds(start);
+    if (wall < best)
+    {
+      best = wall;
+      lastCpuSeconds = cpuSeconds() - cpuStart;
+    }
     if (d.empty())
     {
       std::abort();
@@ -159,12 +179,15 @@ int predict(std::size_t edges)
 {
   const SyntheticMesh mesh = syntheticMesh(edges, 77);
   std::printf("prediction on %zu edges x %zu features (best of 3)\n", edges, Features);
-  std::printf("%8s %12s %12s\n", "SVs", "1 thread s", "2 threads s");
-  for (std::size_t sv : { 500, 1000, 2000, 3000, 4000, 6000 })
+  std::printf("wall seconds, CPU seconds of all threads in brackets\n");
+  std::printf("%8s %18s %18s\n", "SVs", "1 thread", "2 threads");
+  for (std::size_t sv : { 250, 500, 1000, 1500, 2000, 3000, 4000 })
   {
     const SvmModel model = randomModel(sv);
-    std::printf("%8zu %12.3f %12.3f\n", sv, predictSeconds(model, mesh.features, 1),
-      predictSeconds(model, mesh.features, 2));
+    const double one = predictSeconds(model, mesh.features, 1);
+    const double oneCpu = lastCpuSeconds;
+    const double two = predictSeconds(model, mesh.features, 2);
+    std::printf("%8zu %8.3f (%6.3f) %8.3f (%6.3f)\n", sv, one, oneCpu, two, lastCpuSeconds);
   }
   return 0;
 }
@@ -276,9 +299,12 @@ int modelTiming(const std::string& path, const std::string& linesFile)
   }
   std::printf("model %s: %zu features, %zu support vectors (loaded in %.3f s)\n", path.c_str(), n,
     model.supportVectorCount(), loadSeconds);
-  std::printf("prediction on %zu edges (%s), best of 3: %.3f s (1 thread), %.3f s (2 threads)\n",
-    features.size() / n, source.c_str(), predictSeconds(model, features, 1),
-    predictSeconds(model, features, 2));
+  const double one = predictSeconds(model, features, 1);
+  const double oneCpu = lastCpuSeconds;
+  const double two = predictSeconds(model, features, 2);
+  std::printf("prediction on %zu edges (%s), best of 3, wall (CPU of all threads):\n"
+              "  1 thread %.3f s (%.3f s), 2 threads %.3f s (%.3f s)\n",
+    features.size() / n, source.c_str(), one, oneCpu, two, lastCpuSeconds);
   return 0;
 }
 } // namespace

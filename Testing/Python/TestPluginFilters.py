@@ -69,7 +69,7 @@ check(int(on_noisy.CellData["FeatureEdge"].sum()) > n_threshold,
       "noise adds false positives to the threshold (%d > %d)"
       % (int(on_noisy.CellData["FeatureEdge"].sum()), n_threshold))
 
-truth = EdgeGroundTruth(Input=reader, FileName=truth_file)
+truth = EdgeGroundTruth(Input=reader, GroundTruthFile=truth_file)
 gt = dsa.WrapDataObject(servermanager.Fetch(truth)).CellData["GroundTruth"]
 listed = sum(1 for line in open(truth_file) if line.split("#")[0].strip())
 check(int(gt.sum()) == listed, "GroundTruth marks the %d edges of the file" % listed)
@@ -81,6 +81,66 @@ subprocess.run([args.cli, "detect", mesh_file, "-o", vtp, "--all-edges", "--meth
 back = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[vtp])))
 check(back.GetNumberOfCells() == out.GetNumberOfCells(), "CLI .vtp reads back in ParaView")
 check(np.array_equal(back.CellData["FeatureEdge"], feature), "CLI and filter agree edge for edge")
+
+# SVM Trainer and SVM Edge Classifier (Plugin/SVM.xml): train on two Data
+# meshes through paraview.simple, classify the bracket, check the arrays and
+# the AUC of d(e) computed here.
+def auc(score, truth):
+    """ROC AUC with ties counted half (Mann-Whitney)."""
+    order = np.argsort(score, kind="mergesort")
+    ranks = np.empty(len(score))
+    s = score[order]
+    i = 0
+    while i < len(s):
+        j = i
+        while j + 1 < len(s) and s[j + 1] == s[i]:
+            j += 1
+        ranks[order[i:j + 1]] = 0.5 * (i + j) + 1.0
+        i = j + 1
+    pos = truth.astype(bool)
+    n1, n0 = pos.sum(), (~pos).sum()
+    return (ranks[pos].sum() - n1 * (n1 + 1) / 2.0) / (n1 * n0)
+
+
+model_file = os.path.join(args.temp, "pvpython-svm.model")
+if os.path.exists(model_file):
+    os.remove(model_file)
+training = []
+for name in ("chamfer_box", "roof_box"):
+    r = OFFReader(FileName=[os.path.join(args.data, name + ".off")])
+    training.append(EdgeGroundTruth(Input=EdgeFeatureVector(Input=r),
+                                    GroundTruthFile=os.path.join(args.data, name + ".edges")))
+trainer = SVMTrainer(Input=training, OutputFile=model_file, Folds=3,
+                     Log2CRange=[1, 5, 4], Log2GammaRange=[-5, -3, 2])
+grid = servermanager.Fetch(trainer)
+check(os.path.exists(model_file), "SVM Trainer writes the model file")
+check(grid.GetNumberOfRows() == 4, "SVM Trainer's table has one row per grid point (%d)"
+      % grid.GetNumberOfRows())
+cv_auc = grid.GetFieldData().GetArray("CrossValidatedAUC").GetValue(0)
+check(0.9 < cv_auc <= 1.0, "cross-validated AUC of the trained model %.4f" % cv_auc)
+bracket_features = EdgeFeatureVector(Input=reader)
+classifier = SVMEdgeClassifier(Input=bracket_features, ModelFile=model_file, Bias=-0.25)
+svm = dsa.WrapDataObject(servermanager.Fetch(classifier))
+d = np.asarray(svm.CellData["SVMDecision"])
+svm_type = np.asarray(svm.CellData["EdgeType"])
+check(len(d) == out.GetNumberOfCells(), "SVM Edge Classifier: one decision per edge")
+check(np.array_equal(svm.CellData["FeatureScore"], d), "FeatureScore is SVMDecision")
+check(np.array_equal(svm.CellData["FeatureEdge"].astype(bool), (d > -0.25) | (svm_type != 0)),
+      "FeatureEdge == (d(e) > Bias)")
+svm_truth = dsa.WrapDataObject(servermanager.Fetch(
+    EdgeGroundTruth(Input=classifier, GroundTruthFile=truth_file))).CellData["GroundTruth"]
+svm_auc = auc(d, np.asarray(svm_truth))
+check(svm_auc > 0.85, "AUC of d(e) on the unseen bracket (2 training meshes) %.4f" % svm_auc)
+default_model = os.path.join(args.data, "featurelines-default.model")
+if os.path.exists(default_model):
+    default = dsa.WrapDataObject(servermanager.Fetch(
+        SVMEdgeClassifier(Input=bracket_features)))
+    dd = np.asarray(default.CellData["SVMDecision"])
+    used = default.GetFieldData().GetAbstractArray("ModelFile").GetValue(0)
+    check(os.path.samefile(used, default_model),
+          "with no model file the classifier uses the shipped model (%s)" % used)
+    check(auc(dd, np.asarray(svm_truth)) > 0.97, "shipped model on the bracket: AUC %.4f"
+          % auc(dd, np.asarray(svm_truth)))
 
 # Edge Feature Vector (Plugin/EdgeFeatureVector.xml): 43 named components,
 # checked against the DihedralAngle and TangentPlaneAngle arrays here.
