@@ -353,7 +353,10 @@ struct GraphCutSolver::Network
   std::size_t Nodes = 0;
   Graph FlowGraph;
   std::vector<std::uint32_t> Reverse;
-  std::vector<double> Capacity, Residual;
+  std::vector<double> Capacity;
+  /// Residual capacities: the max-flow initialises them, so they are left
+  /// uninitialised here (hundreds of MB on million-edge meshes).
+  std::unique_ptr<double[]> Residual;
   std::vector<double> PairUnary; ///< sum of the pair terms' share of a_v
   double PairConstant = 0.0;
 
@@ -382,14 +385,27 @@ struct GraphCutSolver::Network
 void GraphCutSolver::Network::computeAlpha(const GraphCutInput& input, const GraphCutParameters& p)
 {
   const EdgeAdjacency& adj = input.adjacency;
+  std::vector<double> cosines(input.size());
+  parallelFor(0, input.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t e = first; e < last; ++e)
+      {
+        cosines[e] = std::cos(input.dihedralAngles[e]);
+      }
+    });
   Alpha.resize(adj.pairs.size());
+  const double lambda = p.lambda, sigma = p.sigma;
   parallelFor(0, adj.pairs.size(),
     [&](std::size_t first, std::size_t last)
     {
       for (std::size_t k = first; k < last; ++k)
       {
-        Alpha[k] = alignmentWeight(p.lambda, p.sigma, input.dihedralAngles[adj.pairs[k][0]],
-          input.dihedralAngles[adj.pairs[k][1]], adj.turningAngle[k]);
+        // alignmentWeight with the cosines computed once per edge.
+        const double similarity =
+          std::abs(cosines[adj.pairs[k][0]] - cosines[adj.pairs[k][1]]) / sigma;
+        const double s = std::sin(0.5 * adj.turningAngle[k]);
+        Alpha[k] = std::exp(-lambda * (similarity + 2.0 * s * s));
       }
     });
   HasAlpha = true;
@@ -472,7 +488,7 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   std::vector<std::uint32_t> column(arcs);
   Reverse.resize(arcs);
   Capacity.resize(arcs);
-  Residual.resize(arcs);
+  Residual.reset(new double[arcs]);
   PairUnary.assign(n, 0.0);
   linkTerminals(start, column);
 
@@ -627,7 +643,7 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
     const auto vertexIndex = get(boost::vertex_index, net.FlowGraph);
     result.maxFlow = boost::boykov_kolmogorov_max_flow(net.FlowGraph,
       boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
-      boost::make_iterator_property_map(net.Residual.begin(), arcIndex),
+      boost::make_iterator_property_map(net.Residual.get(), arcIndex),
       ReverseArcMap{ net.targets().data(), net.Reverse.data() },
       boost::make_iterator_property_map(net.Predecessor.begin(), vertexIndex),
       boost::make_iterator_property_map(net.Color.begin(), vertexIndex),

@@ -92,7 +92,7 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
   const bool svm = this->DataTerm == SVM_DATA_TERM;
   // Specific messages before the generic ones of ReadInput.
   if (input != nullptr && !hasSurface(input) && input->GetNumberOfLines() > 0 &&
-    input->GetCellData()->GetArray("DihedralAngle") == nullptr)
+      input->GetCellData()->GetArray("DihedralAngle") == nullptr)
   {
     vtkErrorMacro(<< "the input edge lines have no 'DihedralAngle' cell array: connect the "
                      "filter to a triangle mesh or to the output of another Feature Lines filter");
@@ -142,10 +142,15 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
   }
   else
   {
-    std::vector<double> degrees(graphInput.dihedralAngles);
-    for (double& angle : degrees)
+    // The DihedralAngle array itself (degrees), not a round trip through radians.
+    std::vector<double> degrees;
+    if (!GetEdgeArray(output, "DihedralAngle", degrees))
     {
-      angle *= DegreesPerRadian;
+      degrees = graphInput.dihedralAngles;
+      for (double& angle : degrees)
+      {
+        angle *= DegreesPerRadian;
+      }
     }
     AddEdgeArray(output, "FeatureScore", degrees);
   }
@@ -179,10 +184,10 @@ int vtkGraphCutEdgeLabeler::RequestData(
   const fl::GraphCutParameters p = this->GetGraphCutParameters();
   // ThetaTrue is in degrees here: say so rather than quote radians.
   const bool badTheta = p.dataTerm == fl::GraphCutDataTerm::Dihedral &&
-    !(this->ThetaTrue >= 0.0 && this->ThetaTrue <= 180.0);
-  const std::string invalid = badTheta
-    ? "ThetaTrue must lie in [0, 180] degrees (got " + std::to_string(this->ThetaTrue) + ")"
-    : fl::checkGraphCutParameters(p);
+                        !(this->ThetaTrue >= 0.0 && this->ThetaTrue <= 180.0);
+  const std::string invalid = badTheta ? "ThetaTrue must lie in [0, 180] degrees (got " +
+                                           std::to_string(this->ThetaTrue) + ")"
+                                       : fl::checkGraphCutParameters(p);
   if (!invalid.empty())
   {
     vtkErrorMacro(<< "invalid " << fl::dataTermName(p.dataTerm)

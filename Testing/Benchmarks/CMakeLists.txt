@@ -23,3 +23,11 @@ target_compile_definitions(BenchmarkTangentPlaneAngle PRIVATE
   FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
   FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+add_executable(BenchmarkGraphCut BenchmarkGraphCut.cxx ../Cxx/flTestMeshes.cxx)
+target_include_directories(BenchmarkGraphCut PRIVATE ../Cxx)
+target_link_libraries(BenchmarkGraphCut PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(BenchmarkGraphCut PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+add_dependencies(BenchmarkGraphCut featurelines)

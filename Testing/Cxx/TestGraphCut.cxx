@@ -760,7 +760,7 @@ TEST(GraphCutEdgeLabeler, DihedralTermOnMeshAndEdgeLines)
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureScore", score));
   for (std::size_t e = 0; e < score.size(); ++e)
   {
-    EXPECT_NEAR(score[e], crease.dihedralDegrees[e], 1e-9);
+    EXPECT_EQ(score[e], crease.dihedralDegrees[e]); // the DihedralAngle array itself
   }
   EXPECT_NEAR(fieldValue(out, "GraphCutEnergy"), expected.energy, 1e-9 * std::abs(expected.energy));
   EXPECT_EQ(fieldText(out, "Method"), "dihedral-graphcut");

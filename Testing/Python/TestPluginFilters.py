@@ -237,5 +237,101 @@ fb = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[features
 check(np.array_equal(cell_array(fb, "TangentPlaneAngle"), cell_array(tm, "TangentPlaneAngle")),
       "featurelines features and the filter agree edge for edge")
 
+# Graph Cut Edge Labeler and Feature Lines (Plugin/GraphCutEdgeLabeler.xml):
+# the energy of equation (1) recomputed here from the output arrays equals
+# the GraphCutEnergy field; Feature Lines gives the labeler's labels, its
+# polylines cover the feature edges, and the CLI writes the same polylines.
+labeler = GraphCutEdgeLabeler(Input=reader, DataTerm="Dihedral angle (dih+G)")
+check(labeler.DihedralMu == 2.0 and labeler.DihedralBeta == 1e-3 and labeler.SVMMu == 0.1
+      and labeler.SVMBeta == 0.0 and labeler.DihedralLambda == 15.0 and labeler.SVMSigma == 10.0,
+      "Graph Cut Edge Labeler defaults are the paper's for each data term")
+gcd = servermanager.Fetch(labeler)
+gc = dsa.WrapDataObject(gcd)
+gc_label = np.asarray(gc.CellData["FeatureEdge"]).astype(int)
+gc_theta = np.radians(np.asarray(gc.CellData["DihedralAngle"]))
+gc_type = np.asarray(gc.CellData["EdgeType"])
+check(np.array_equal(gc.CellData["FeatureScore"], gc.CellData["DihedralAngle"]),
+      "dih+G: FeatureScore stays the dihedral angle")
+conn = vtk_to_numpy(gcd.GetLines().GetConnectivityArray()).reshape(-1, 2)
+points = np.asarray(gc.Points)
+incident = {}
+for e, (a, b) in enumerate(conn):
+    incident.setdefault(a, []).append(e)
+    incident.setdefault(b, []).append(e)
+pairs, turning = [], []
+for v, es in incident.items():
+    for i in range(len(es)):
+        for j in range(i + 1, len(es)):
+            a = conn[es[i]][1] if conn[es[i]][0] == v else conn[es[i]][0]
+            b = conn[es[j]][1] if conn[es[j]][0] == v else conn[es[j]][0]
+            u, w = points[a] - points[v], points[b] - points[v]
+            cos_uw = np.dot(u, w) / (np.linalg.norm(u) * np.linalg.norm(w))
+            pairs.append((es[i], es[j]))
+            turning.append(np.pi - np.arccos(np.clip(cos_uw, -1.0, 1.0)))
+pairs, turning = np.array(pairs), np.array(turning)
+theta_true = np.radians(65.0)
+data = np.where(gc_label == 1, (2 * theta_true - gc_theta) ** 2, gc_theta ** 2)
+la, lb = gc_label[pairs[:, 0]], gc_label[pairs[:, 1]]
+alpha = np.exp(-15.0 * (np.abs(np.cos(gc_theta[pairs[:, 0]]) - np.cos(gc_theta[pairs[:, 1]])) / 10.0
+                        + 1.0 - np.cos(turning)))
+eh = np.where(la != lb, 0.0, np.where(la == 0, 1e-3, alpha))
+energy = data.sum() - 2.0 * 2.0 * eh.sum()  # mu = 2, each unordered pair twice
+reported = gcd.GetFieldData().GetArray("GraphCutEnergy").GetValue(0)
+check(abs(energy - reported) < 1e-9 * abs(energy),
+      "dih+G: energy recomputed here %.6f == GraphCutEnergy %.6f (%d pairs)"
+      % (energy, reported, len(pairs)))
+check(np.all(gc_label[gc_type != 0] == 1), "dih+G: border and non-manifold edges are features")
+threshold_65 = ((np.degrees(gc_theta) >= 65.0) | (gc_type != 0)).astype(int)
+data_65 = np.where(threshold_65 == 1, (2 * theta_true - gc_theta) ** 2, gc_theta ** 2)
+ta, tb_ = threshold_65[pairs[:, 0]], threshold_65[pairs[:, 1]]
+eh_65 = np.where(ta != tb_, 0.0, np.where(ta == 0, 1e-3, alpha))
+check(data_65.sum() - 4.0 * eh_65.sum() >= energy - 1e-9 * abs(energy),
+      "dih+G: its energy is not above the threshold's at theta_true")
+
+one_shot = FeatureLines(Input=reader, Method="dihedral-graphcut", OutputMode="All edges")
+check(one_shot.Method == "dihedral-graphcut", "Feature Lines: method by name")
+fl_all = dsa.WrapDataObject(servermanager.Fetch(one_shot))
+check(np.array_equal(np.asarray(fl_all.CellData["FeatureEdge"]), gc_label),
+      "Feature Lines (dihedral-graphcut, all edges) == Graph Cut Edge Labeler")
+one_shot.OutputMode = "Feature edges"
+fl_edges = servermanager.Fetch(one_shot)
+check(fl_edges.GetNumberOfCells() == int(gc_label.sum()),
+      "Feature Lines feature edges: %d lines" % fl_edges.GetNumberOfCells())
+one_shot.OutputMode = "Polylines"
+fl_poly_data = servermanager.Fetch(one_shot)
+fl_poly = dsa.WrapDataObject(fl_poly_data)
+n_lines = fl_poly_data.GetNumberOfCells()
+lengths = np.linalg.norm(points[conn[:, 0]] - points[conn[:, 1]], axis=1)
+check(np.array_equal(np.asarray(fl_poly.CellData["FeatureLineId"]), np.arange(n_lines))
+      and int(np.asarray(fl_poly.CellData["FeatureLineEdges"]).sum()) == int(gc_label.sum()),
+      "polylines: FeatureLineId 0..%d, their edges are the %d feature edges"
+      % (n_lines - 1, int(gc_label.sum())))
+check(abs(np.asarray(fl_poly.CellData["FeatureLineLength"]).sum() - lengths[gc_label == 1].sum())
+      < 1e-9 * lengths.sum(), "polylines: total FeatureLineLength == length of the feature edges")
+poly_vtp = os.path.join(args.temp, "bracket-polylines.vtp")
+subprocess.run([args.cli, "detect", mesh_file, "-o", poly_vtp, "--method", "dihedral-graphcut",
+                "--polylines"], check=True, capture_output=True)
+cli_poly = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[poly_vtp])))
+check(cli_poly.GetNumberOfCells() == n_lines
+      and np.array_equal(cli_poly.CellData["FeatureLineLength"], fl_poly.CellData["FeatureLineLength"]),
+      "featurelines detect --polylines == Feature Lines polylines (%d lines)" % n_lines)
+
+# SVM+G with the model trained above: the one-shot filter equals the chain
+# Edge Feature Vector -> SVM Edge Classifier -> Graph Cut Edge Labeler, and
+# with beta = 0 the cut keeps every edge the SVM itself calls a feature.
+svm_local = SVMEdgeClassifier(Input=bracket_features, ModelFile=model_file)
+svm_chain = GraphCutEdgeLabeler(Input=svm_local)
+sg = dsa.WrapDataObject(servermanager.Fetch(svm_chain))
+sg_label = np.asarray(sg.CellData["FeatureEdge"]).astype(bool)
+local_label = np.asarray(dsa.WrapDataObject(servermanager.Fetch(svm_local)).CellData["FeatureEdge"]).astype(bool)
+check(np.array_equal(sg.CellData["FeatureScore"], sg.CellData["SVMDecision"]),
+      "SVM+G: FeatureScore stays SVMDecision")
+check(np.all(sg_label[local_label]) and int(sg_label.sum()) >= int(local_label.sum()),
+      "SVM+G (beta 0) keeps the SVM's %d feature edges and adds %d"
+      % (int(local_label.sum()), int(sg_label.sum() - local_label.sum())))
+sg_one = FeatureLines(Input=reader, Method="svm-graphcut", ModelFile=model_file, OutputMode="All edges")
+check(np.array_equal(np.asarray(dsa.WrapDataObject(servermanager.Fetch(sg_one)).CellData["FeatureEdge"]).astype(bool),
+                     sg_label), "Feature Lines (svm-graphcut) == the three-filter chain")
+
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)
