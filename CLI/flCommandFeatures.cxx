@@ -3,6 +3,7 @@
 
 #include "flCommandLine.h"
 #include "flTangentPlaneAngle.h"
+#include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkTangentPlaneAngle.h"
 
@@ -24,10 +25,12 @@ namespace
 const char* const FeaturesUsage = R"(usage: featurelines features IN -o OUT.vtp [options]
 
 Writes every edge of mesh IN as edge lines (docs/edge-lines-schema.md) with
-every per-edge array the pipeline computes: EdgeType, DihedralAngle (degrees)
-and TangentPlaneAngle (degrees, one component per scale, named "4%", or "4x"
-for multiples of the mean edge length; 180 on border edges). Method and
-choices: docs/tangent-plane-angle.md.
+every per-edge array the pipeline computes: EdgeType, DihedralAngle (degrees),
+TangentPlaneAngle (degrees, one component per scale, named "4%", or "4x"
+for multiples of the mean edge length; 180 on border edges; method and
+choices: docs/tangent-plane-angle.md) and EdgeFeatures (the paper's 43
+features, named components, raw values: docs/features.md; its curvature
+balls of 1, 5, 9, 13, 17 use the same --reference).
 
 options:
   --scales LIST           sphere radii, comma-separated, strictly increasing
@@ -129,11 +132,27 @@ vtkSmartPointer<vtkTangentPlaneAngle> tangentPlaneFilter(const Arguments& args)
   return filter;
 }
 
+/// The edge feature vector (docs/features.md) with the tangent-plane options
+/// above. It writes TangentPlaneAngle and its field data too, so the
+/// estimator runs once.
+vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
+{
+  const vtkSmartPointer<vtkTangentPlaneAngle> options = tangentPlaneFilter(args);
+  auto filter = vtkSmartPointer<vtkEdgeFeatureVector>::New();
+  filter->SetTangentPlaneScales(options->GetScales());
+  filter->SetScaleReference(options->GetScaleReference()); // same enumeration
+  filter->SetAcceptanceAngle(options->GetAcceptanceAngle());
+  filter->SetTangentPlaneMinimumRadiusFactor(options->GetMinimumRadiusFactor());
+  filter->SetRetestRejected(options->GetRetestRejected());
+  return filter;
+}
+
 /// The stages, in order. To add a per-edge array, add a stage here.
 std::vector<Stage> makeStages(const Arguments& args)
 {
   std::vector<Stage> stages;
-  stages.push_back({ "tangent-plane angle", tangentPlaneFilter(args), { "TangentPlaneAngle" } });
+  stages.push_back(
+    { "features", featureVectorFilter(args), { "TangentPlaneAngle", "EdgeFeatures" } });
   return stages;
 }
 

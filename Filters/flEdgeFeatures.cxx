@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -58,10 +59,23 @@ std::string scaleTag(double scale, ScaleReference reference)
   return tag;
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start)
+/// Wall and process CPU time (all threads) since the last restart.
+struct Stopwatch
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+
+  void restart()
+  {
+    wall = std::chrono::steady_clock::now();
+    cpu = std::clock();
+  }
+  void addTo(double& wallSeconds, double& cpuSeconds) const
+  {
+    wallSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    cpuSeconds += static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
+  }
+};
 
 /// cos of an angle in degrees, exact at the conventional 0 and 180.
 double cosDegrees(double degrees)
@@ -262,7 +276,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
   out.values.assign(ne * nf, 0.0);
 
   // --- The first four.
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch watch;
   out.dihedralAngles = computeDihedralAngles(edges, geometry);
   std::vector<double> cosDihedral(ne);
   for (std::size_t e = 0; e < ne; ++e)
@@ -312,11 +326,11 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         row[3] = 0.5 * (variation[a] + variation[b]);
       }
     });
-  out.timings.firstFour = secondsSince(start);
+  watch.addTo(out.timings.firstFour, out.cpuTimings.firstFour);
   report(0.02);
 
   // --- Tangent-plane angles.
-  start = std::chrono::steady_clock::now();
+  watch.restart();
   out.tangentPlaneAngles = estimateTangentPlaneAngles(mesh, edges, geometry,
     parameters.tangentPlane, [&](double fraction) { report(0.02 + 0.68 * fraction); });
   parallelFor(0, ne,
@@ -330,7 +344,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         }
       }
     });
-  out.timings.tangentPlane = secondsSince(start);
+  watch.addTo(out.timings.tangentPlane, out.cpuTimings.tangentPlane);
   report(0.7);
 
   // --- Curvatures and saliency, per vertex once per scale.
@@ -340,16 +354,16 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
     scales.scales = parameters.curvatureScales;
     out.curvatureRadii = scaleRadii(scales, out.referenceLength);
   }
-  start = std::chrono::steady_clock::now();
+  watch.restart();
   const NormalCycle cycle(mesh, edges, geometry);
-  out.timings.curvature += secondsSince(start);
+  watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
   std::vector<double> perVertex(np * NumberOfCurvatureMeasures);
   std::vector<double> measure(np);
   const double step = 0.3 / static_cast<double>(nScalesCurv);
   for (std::size_t s = 0; s < nScalesCurv; ++s)
   {
     const double base = 0.7 + step * static_cast<double>(s);
-    start = std::chrono::steady_clock::now();
+    watch.restart();
     const VertexCurvatures k = computeVertexCurvatures(
       mesh, cycle, out.curvatureRadii[s], parameters.curvature, report, base, base + 0.6 * step);
     parallelFor(0, np,
@@ -369,14 +383,14 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
                          : std::max(std::abs(kmin), std::abs(kmax));
         }
       });
-    out.timings.curvature += secondsSince(start);
+    watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
 
-    start = std::chrono::steady_clock::now();
+    watch.restart();
     const std::vector<double> saliency = computeSaliency(
       mesh, measure, k.radius, parameters.saliency, report, base + 0.6 * step, base + step);
-    out.timings.saliency += secondsSince(start);
+    watch.addTo(out.timings.saliency, out.cpuTimings.saliency);
 
-    start = std::chrono::steady_clock::now();
+    watch.restart();
     parallelFor(0, ne,
       [&](std::size_t begin, std::size_t end)
       {
@@ -394,7 +408,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
           row[saliencyOffset + s] = 0.5 * (saliency[a] + saliency[b]);
         }
       });
-    out.timings.assembly += secondsSince(start);
+    watch.addTo(out.timings.assembly, out.cpuTimings.assembly);
   }
   report(1.0);
   return out;

@@ -107,6 +107,9 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatures
   double referenceLength = 0.0;
   std::vector<double> curvatureRadii;
   EdgeFeatureTimings timings;
+  /// Process CPU time (all threads) of each group, for benchmarks on a
+  /// shared machine; includes other threads of the process.
+  EdgeFeatureTimings cpuTimings;
 
   double at(std::size_t e, std::size_t i) const { return values[e * numberOfFeatures + i]; }
 };

@@ -228,6 +228,19 @@ int vtkEdgeFeatureVector::RequestData(
   }
   output->GetCellData()->AddArray(angles);
   output->GetCellData()->SetActiveScalars("DihedralAngle");
+  // The same field data as vtkTangentPlaneAngle's, so that this output can
+  // stand in for it.
+  addVectorParameter(output, "TangentPlaneAngleScales", parameters.tangentPlane.scales);
+  addVectorParameter(output, "TangentPlaneAngleRadii",
+    fl::scaleRadii(parameters.tangentPlane, features.referenceLength));
+  AddParameter(output, "TangentPlaneAngleScaleReference",
+    std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
+  AddParameter(output, "TangentPlaneAngleReferenceLength", features.referenceLength);
+  AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
+  AddParameter(
+    output, "TangentPlaneAngleMinimumRadiusFactor", parameters.tangentPlane.minimumRadiusFactor);
+  AddParameter(
+    output, "TangentPlaneAngleRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
 
   vtkNew<vtkIntArray> version;
   version->SetName("EdgeFeaturesVersion");

@@ -17,7 +17,8 @@
  * EdgeFeaturesAcceptanceAngle, EdgeFeaturesTangentPlaneMinimumRadiusFactor,
  * EdgeFeaturesRetestRejected, EdgeFeaturesCurvatureMinimumRadiusFactor,
  * EdgeFeaturesAbsoluteCurvatures, EdgeFeaturesSaliencyScaleFactor,
- * EdgeFeaturesSaliencyCurvature.
+ * EdgeFeaturesSaliencyCurvature; and the TangentPlaneAngle* field data of
+ * vtkTangentPlaneAngle, so that this output can stand in for that one's.
  *
  * Definitions and choices: docs/features.md.
  */

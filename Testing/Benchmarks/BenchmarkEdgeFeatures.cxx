@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Time and peak memory of the 43-dimensional edge feature vector, by group.
-// Usage: BenchmarkEdgeFeatures MESH [threads=2]
+// Usage: BenchmarkEdgeFeatures MESH [threads=2] [all|no-tpa]
 //   MESH: an .off file, or box:N (closed box, N subdivisions per side:
 //   box:33 has 19,602 edges, box:289 about 1M triangles), or
 //   noisybox:N (the same with the paper's 0.5 % Gaussian vertex noise).
+//   no-tpa: the tangent-plane angle at one scale of 0.01 %, i.e. at its
+//   minimum radius (2 x the shortest edge of the two triangles), to measure
+//   the other groups on meshes where the 9 paper scales take too long.
 #include "flEdgeFeatures.h"
 #include "flMeshIO.h"
 #include "flNoise.h"
@@ -75,7 +78,8 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2]\n");
+    std::fprintf(
+      stderr, "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2] [all|no-tpa]\n");
     return 2;
   }
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
@@ -96,21 +100,33 @@ int main(int argc, char* argv[])
   const long before = peakKilobytes();
 
   const auto start = std::chrono::steady_clock::now();
-  const fl::EdgeFeatures features = fl::computeEdgeFeatures(mesh, edges, geometry);
+  fl::EdgeFeatureParameters parameters;
+  const bool noTpa = argc > 3 && std::string(argv[3]) == "no-tpa";
+  if (noTpa)
+  {
+    parameters.tangentPlane.scales = { 0.01 };
+  }
+  const fl::EdgeFeatures features = fl::computeEdgeFeatures(mesh, edges, geometry, parameters);
   const double total = secondsSince(start);
   const long peak = peakKilobytes();
 
   const fl::EdgeFeatureTimings& t = features.timings;
+  const fl::EdgeFeatureTimings& c = features.cpuTimings;
   std::printf("mesh: %s, %zu points, %zu triangles, %zu edges\n", argv[1], mesh.points.size(),
     mesh.triangles.size(), edges.size());
   std::printf("threads: %d\n", fl::parallelThreads());
-  std::printf("first four (dihedral, opposite normals, min cos, NV): %8.3f s\n", t.firstFour);
-  std::printf("tangent-plane angle, 9 scales:                        %8.3f s (%llu candidates)\n",
-    t.tangentPlane, static_cast<unsigned long long>(features.tangentPlaneAngles.candidatesVisited));
-  std::printf("curvature tensors, 5 radii:                           %8.3f s\n", t.curvature);
-  std::printf("saliency, 5 radii:                                    %8.3f s\n", t.saliency);
-  std::printf("per-edge means:                                       %8.3f s\n", t.assembly);
-  std::printf("total:                                                %8.3f s\n", total);
+  std::printf("%-48s %9s %9s\n", "group", "wall (s)", "CPU (s)");
+  std::printf("%-48s %9.3f %9.3f\n", "first four (dihedral, opposite, min cos, NV)", t.firstFour,
+    c.firstFour);
+  std::printf("%-48s %9.3f %9.3f  (%llu candidates)\n",
+    noTpa ? "tangent-plane angle, minimum radius only" : "tangent-plane angle, 9 scales",
+    t.tangentPlane, c.tangentPlane,
+    static_cast<unsigned long long>(features.tangentPlaneAngles.candidatesVisited));
+  std::printf("%-48s %9.3f %9.3f\n", "curvature tensors, 5 radii", t.curvature, c.curvature);
+  std::printf("%-48s %9.3f %9.3f\n", "saliency, 5 radii", t.saliency, c.saliency);
+  std::printf("%-48s %9.3f %9.3f\n", "per-edge means", t.assembly, c.assembly);
+  std::printf("%-48s %9.3f %9.3f\n", "total", total,
+    c.firstFour + c.tangentPlane + c.curvature + c.saliency + c.assembly);
   std::printf("peak RSS: %.1f MB (before the features %.1f MB; the feature matrix alone %.1f MB)\n",
     megabytes(peak), megabytes(before),
     static_cast<double>(features.values.size() * sizeof(double)) / (1024.0 * 1024.0));

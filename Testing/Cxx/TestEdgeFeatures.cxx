@@ -3,6 +3,7 @@
 // the saliency measure (flSaliency) and the F-score ranking.
 #include "flEdgeFeatures.h"
 #include "flGroundTruth.h"
+#include "flMeshIO.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -550,6 +552,15 @@ TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
   ASSERT_NE(dihedral, nullptr);
   EXPECT_EQ(
     out->GetFieldData()->GetArray("EdgeFeaturesVersion")->GetComponent(0, 0), EdgeFeatureVersion);
+  // vtkTangentPlaneAngle's field data too, with the radii of the scales.
+  vtkDataArray* radii = out->GetFieldData()->GetArray("TangentPlaneAngleRadii");
+  vtkDataArray* side = out->GetFieldData()->GetArray("TangentPlaneAngleReferenceLength");
+  ASSERT_NE(radii, nullptr);
+  ASSERT_NE(side, nullptr);
+  ASSERT_EQ(radii->GetNumberOfTuples(), 9);
+  EXPECT_DOUBLE_EQ(radii->GetComponent(8, 0), 0.28 * side->GetComponent(0, 0));
+  EXPECT_DOUBLE_EQ(out->GetFieldData()->GetArray("EdgeFeaturesCurvatureRadii")->GetComponent(4, 0),
+    0.17 * side->GetComponent(0, 0));
 
   // Same numbers as the algorithm on the same mesh, edge for edge.
   const Prepared p(mesh);
@@ -656,4 +667,38 @@ TEST(FScoreCli, RanksFeaturesOfLabelledMeshes)
   EXPECT_NE(test::runCli("fscore " + mesh + " --truth a.edges --truth b.edges", output), 0);
   EXPECT_NE(output.find("one --truth per mesh"), std::string::npos) << output;
   EXPECT_NE(test::runCli("fscore " + mesh + " --noise -1", output), 0);
+}
+
+TEST(FeaturesCli, WritesTheEdgeFeatures)
+{
+  const TriangleMesh mesh = test::withNoise(test::creasedPlane(12, 50.0), 0.5, 4);
+  const std::string in = test::tempFile("features-cli.off");
+  const std::string out = test::tempFile("features-cli.vtp");
+  std::string error;
+  ASSERT_TRUE(writeOFF(in, mesh, error)) << error;
+  std::remove(out.c_str());
+  std::string log;
+  ASSERT_EQ(test::runCli("features " + in + " -o " + out + " --threads 2", log), 0) << log;
+  EXPECT_NE(log.find("EdgeFeatures[43]"), std::string::npos) << log;
+  vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
+  ASSERT_NE(lines, nullptr) << error;
+  std::vector<double> values;
+  std::vector<std::string> names;
+  int version = 0;
+  ASSERT_TRUE(vtkSVMEdgeClassifier::ReadEdgeFeatures(lines, values, names, version, error))
+    << error;
+  EXPECT_EQ(names, edgeFeatureNames());
+  EXPECT_EQ(version, EdgeFeatureVersion);
+  // The same numbers as the algorithm on the mesh read back from the .off.
+  std::string warning;
+  TriangleMesh back;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
+    vtkFeatureLinesIO::ReadMesh(in, error), back, error, warning));
+  const Prepared p(back);
+  const EdgeFeatures f = p.features();
+  ASSERT_EQ(values.size(), f.values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    ASSERT_EQ(values[i], f.values[i]) << f.names[i % 43] << " edge " << i / 43;
+  }
 }
