@@ -3,7 +3,7 @@
 #   cmake -S Examples -B build-examples -DCMAKE_PREFIX_PATH=<install prefix>
 #   cmake --build build-examples
 #
-# Tested by Testing/Install (CTest test Install.Example): install into a
+# Tested by Testing/Install (CTest test Install.Package): install into a
 # temporary prefix, configure, build and run against it.
 cmake_minimum_required(VERSION 3.16)
 project(FeatureLinesExamples LANGUAGES C CXX)

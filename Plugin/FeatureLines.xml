@@ -111,7 +111,8 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Standard deviation, in percent of the largest bounding-box side (0.5 in the paper).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Seed of the random numbers.</Documentation>
       </IntVectorProperty>

@@ -8,10 +8,12 @@ For every mesh (.off, .obj, .vtp, .vtk, .stl, .ply) of --input, sorted by
 name, writes OUT/NAME.vtp (every edge with its arrays, inline binary: see
 docs/edge-lines-schema.md) and adds a row to OUT/summary.csv:
 
-    mesh,edges,feature_edges,seconds,filter,rank
+    mesh,edges,feature_edges,seconds,filter,method,rank
 
-(seconds: the filter's run time, reading excluded; rank: the MPI process that
-did it). Progress goes to stdout, one line per mesh.
+(seconds: the filter's run time, reading excluded; method: the Method of
+Feature Lines, empty for the other filters; rank: the MPI process that did
+it). Feature Lines runs with Output Mode "All edges" unless --set says
+otherwise, so that edges and feature edges are both counted. Progress goes to stdout, one line per mesh.
 
 --filter is the paraview.simple name of a FeatureLines filter (its label
 without spaces). The default, "auto", is the full method (FeatureLines) when
@@ -89,8 +91,16 @@ def run_one(path, filter_name, properties, out_dir):
     """Reads path, runs the filter on it, writes OUT/NAME.vtp; returns a CSV row."""
     reader = make_reader(path)
     algorithm = globals()[filter_name](Input=reader)
+    names = algorithm.ListProperties()
+    if "OutputMode" in names and "OutputMode" not in properties:
+        # Feature Lines: every edge, so that edges and feature edges are counted.
+        algorithm.OutputMode = "All edges"
     for key, value in properties.items():
+        if key not in names:
+            raise SystemExit("featurelines_batch: error: %s has no property %s (has: %s)"
+                             % (filter_name, key, ", ".join(names)))
         setattr(algorithm, key, value)
+    method = str(algorithm.GetPropertyValue("Method")).strip("'\"") if "Method" in names else ""
     reader.SMProxy.UpdateVTKObjects()
     algorithm.SMProxy.UpdateVTKObjects()
     # The VTK objects behind the proxies run here, in this process, whole
@@ -120,7 +130,7 @@ def run_one(path, filter_name, properties, out_dir):
     Delete(reader)
     return {"mesh": os.path.basename(path), "edges": result.GetNumberOfCells(),
             "feature_edges": count_feature_edges(result), "seconds": "%.3f" % seconds,
-            "filter": filter_name}
+            "filter": filter_name, "method": method}
 
 
 def main():
@@ -174,7 +184,7 @@ def main():
                  row["seconds"]), flush=True)
 
     # Each rank writes its rows; rank 0 merges them once all are done.
-    fields = ["mesh", "edges", "feature_edges", "seconds", "filter", "rank"]
+    fields = ["mesh", "edges", "feature_edges", "seconds", "filter", "method", "rank"]
     part = os.path.join(args.output, ".%s.rank%d" % (args.csv, rank))
     with open(part, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields)

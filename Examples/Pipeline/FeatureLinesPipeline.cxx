@@ -3,26 +3,31 @@
 // filters into the paper's method, built against the installed package
 // (find_package(FeatureLines), FeatureLines::Filters). See docs/user-guide.md.
 //
-//   FeatureLinesPipeline IN OUT.vtp [--truth IN.edges] [--threads N]
+//   FeatureLinesPipeline IN OUT.vtp [--truth IN.edges] [--no-svm] [--threads N]
 //
-// Pipeline: read (vtkFeatureLinesIO) -> Tangent Plane Angle -> Graph Cut
-// (dihedral data term, the paper's "dih+G") -> write, with the Dihedral Angle
-// Threshold baseline run beside it. Each stage is one entry of the list made
-// by BuildPipeline: inserting a stage (the 43-feature vector and the SVM
-// classifier, whose decision value then feeds the graph cut's SVM data term)
-// is one more entry there.
+// Pipeline: read (vtkFeatureLinesIO) -> Edge Feature Vector (the 43
+// features, tangent-plane angles included) -> SVM Edge Classifier -> Graph
+// Cut (SVM data term, the paper's "SVM+G") -> write, when an SVM model is
+// found (the shipped default); otherwise (or with --no-svm) read -> Tangent
+// Plane Angle -> Graph Cut (dihedral data term, "dih+G") -> write. The
+// Dihedral Angle Threshold baseline runs beside it. Each stage is one entry
+// of the list made by BuildPipeline: a new stage is one more entry there.
 //
 // Prints one "key value..." line per result (parsed by the install test):
+//   method NAME                     the featurelines CLI method it equals
 //   edges N
 //   stage NAME SECONDS FEATURE_EDGES
 //   feature-edges NAME N            for the final result and the baseline
 //   f1 NAME F1                      with --truth
 #include "flParallel.h"
+#include "flSvmModel.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeClassificationROC.h"
+#include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeGroundTruth.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkGraphCutEdgeLabeler.h"
+#include "vtkSVMEdgeClassifier.h"
 #include "vtkTangentPlaneAngle.h"
 
 #include <vtkCallbackCommand.h>
@@ -33,6 +38,7 @@
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
 
 #include <chrono>
 #include <cstdio>
@@ -63,23 +69,38 @@ struct ErrorCounter
   }
 };
 
-/// The paper's method as a list of stages. Edit here to change it.
-std::vector<Stage> BuildPipeline()
+/// The paper's method as a list of stages. Edit here to change it. With an
+/// SVM model (the shipped default, found as fl::findDefaultSvmModel says):
+/// features -> SVM -> graph cut with the SVM data term ("svm-graphcut", the
+/// paper's SVM+G). Without one: tangent-plane angle -> graph cut with the
+/// dihedral data term ("dihedral-graphcut", dih+G).
+std::vector<Stage> BuildPipeline(bool useSvm, std::string& method)
 {
   std::vector<Stage> stages;
-
-  // 1. The robust tangent-plane angle at the paper's 9 scales (4, 7, ..., 28 %
-  //    of the smallest bounding-box side), acceptance angle 23 degrees.
-  vtkNew<vtkTangentPlaneAngle> tpa;
-  stages.push_back({ "tangent-plane-angle", tpa.Get() });
-
-  // 2. (Next: the 43 features per edge and the SVM decision value d(e); the
-  //    graph cut below then uses SetDataTermToSVM().)
-
-  // 3. Globally consistent labels by graph cut. Without the SVM stage its data
-  //    term is the dihedral angle (paper's dih+G, eq. 5, its parameters).
   vtkNew<vtkGraphCutEdgeLabeler> graphCut;
-  graphCut->SetDataTermToDihedral();
+  if (useSvm)
+  {
+    // 1. The 43 features of every edge (the tangent-plane angles at the
+    //    paper's 9 scales among them).
+    vtkNew<vtkEdgeFeatureVector> features;
+    stages.push_back({ "features", features.Get() });
+    // 2. The SVM's signed decision value d(e) (default model).
+    vtkNew<vtkSVMEdgeClassifier> svm;
+    stages.push_back({ "svm", svm.Get() });
+    // 3. Graph cut with the SVM data term (paper's parameters).
+    graphCut->SetDataTermToSVM();
+    method = "svm-graphcut";
+  }
+  else
+  {
+    // 1. The robust tangent-plane angle at the paper's 9 scales (4, 7, ...,
+    //    28 % of the smallest bounding-box side), acceptance angle 23 degrees.
+    vtkNew<vtkTangentPlaneAngle> tpa;
+    stages.push_back({ "tangent-plane-angle", tpa.Get() });
+    // 2. Graph cut with the dihedral data term (paper's eq. 5 and parameters).
+    graphCut->SetDataTermToDihedral();
+    method = "dihedral-graphcut";
+  }
   stages.push_back({ "graph-cut", graphCut.Get() });
   return stages;
 }
@@ -131,7 +152,7 @@ double F1(vtkPolyData* lines, const std::string& truthFile)
 int Usage()
 {
   std::fprintf(stderr,
-    "usage: FeatureLinesPipeline IN OUT.vtp [--truth IN.edges] [--threads N]\n"
+    "usage: FeatureLinesPipeline IN OUT.vtp [--truth IN.edges] [--no-svm] [--threads N]\n"
     "  IN: .off .obj .vtp .vtk .stl .ply triangle mesh; OUT: every edge with its arrays\n");
   return 1;
 }
@@ -148,12 +169,17 @@ int main(int argc, char* argv[])
   const std::string output = argv[2];
   std::string truthFile;
   int threads = 0;
+  bool noSvm = false;
   for (int i = 3; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if (arg == "--truth" && i + 1 < argc)
     {
       truthFile = argv[++i];
+    }
+    else if (arg == "--no-svm")
+    {
+      noSvm = true;
     }
     else if (arg == "--threads" && i + 1 < argc)
     {
@@ -175,7 +201,12 @@ int main(int argc, char* argv[])
   }
 
   // The pipeline proper.
-  std::vector<Stage> stages = BuildPipeline();
+  std::string modelPath;
+  std::string modelError;
+  const bool useSvm = !noSvm && fl::findDefaultSvmModel(modelPath, modelError);
+  std::string method;
+  std::vector<Stage> stages = BuildPipeline(useSvm, method);
+  std::printf("method %s\n", method.c_str());
   stages.front().Filter->SetInputDataObject(mesh);
   for (std::size_t s = 1; s < stages.size(); ++s)
   {

@@ -100,8 +100,9 @@ if (NOT EXISTS "${WORK_DIR}/pipeline.vtp")
   message(FATAL_ERROR "TestInstall: the example wrote no result")
 endif ()
 
-# 4. Its numbers: the same mesh as the CLI, the same threshold baseline, and
-#    a graph cut that finds the part's feature lines.
+# 4. Its numbers: the same mesh as the CLI, the same threshold baseline, the
+#    same result as the CLI's one-shot method, and a graph cut that finds the
+#    part's feature lines.
 if (NOT example_output MATCHES "(^|\n)edges ([0-9]+)")
   message(FATAL_ERROR "TestInstall: no edge count in the example output")
 endif ()
@@ -114,8 +115,34 @@ endif ()
 if (NOT CMAKE_MATCH_1 EQUAL cli_detected)
   message(FATAL_ERROR "TestInstall: example threshold ${CMAKE_MATCH_1} != CLI threshold ${cli_detected}")
 endif ()
-if (NOT example_output MATCHES "stage tangent-plane-angle [0-9.]+ -1")
-  message(FATAL_ERROR "TestInstall: the tangent-plane-angle stage did not run")
+# The composed pipeline equals the one-shot method of the CLI, edge count
+# for edge count.
+if (NOT example_output MATCHES "(^|\n)method ([a-z-]+)")
+  message(FATAL_ERROR "TestInstall: no method in the example output")
+endif ()
+set(method "${CMAKE_MATCH_2}")
+if (method STREQUAL "dihedral-graphcut")
+  set(stages "tangent-plane-angle" "graph-cut")
+else ()
+  set(stages "features" "svm" "graph-cut")
+endif ()
+foreach (stage IN LISTS stages)
+  if (NOT example_output MATCHES "stage ${stage} [0-9.]+ -?[0-9]+")
+    message(FATAL_ERROR "TestInstall: stage ${stage} of ${method} did not run")
+  endif ()
+endforeach ()
+if (NOT example_output MATCHES "feature-edges graph-cut ([0-9]+)")
+  message(FATAL_ERROR "TestInstall: no graph-cut count in the example output")
+endif ()
+set(example_detected "${CMAKE_MATCH_1}")
+run_checked("installed featurelines detect --method ${method}" "${CMAKE_COMMAND}" -E env
+  --unset=LD_LIBRARY_PATH "${prefix}/bin/featurelines" detect "${MESH}" -o "${WORK_DIR}/cli-${method}.vtp"
+  --method "${method}")
+if (NOT run_output MATCHES ": ([0-9]+) edges, ([0-9]+) feature edges")
+  message(FATAL_ERROR "TestInstall: no counts in the CLI output:\n${run_output}")
+endif ()
+if (NOT CMAKE_MATCH_2 EQUAL example_detected)
+  message(FATAL_ERROR "TestInstall: example ${method} ${example_detected} != CLI ${CMAKE_MATCH_2}")
 endif ()
 if (NOT example_output MATCHES "f1 graph-cut ([0-9.]+)")
   message(FATAL_ERROR "TestInstall: no graph-cut F1 in the example output")

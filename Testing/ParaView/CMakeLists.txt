@@ -18,7 +18,8 @@ set(plugin_dir "$<TARGET_FILE_DIR:FeatureLines>")
 # then compares its view with Baseline/<name>.png. $PARAVIEW_DATA_ROOT in the
 # XML is --data-directory. The plugin is loaded from the build tree.
 set(gui_tests
-  GUIDihedralAngleThreshold)
+  GUIDihedralAngleThreshold
+  GUIFeatureLines)
 foreach (name IN LISTS gui_tests)
   add_test(NAME GUI.${name}
     COMMAND "${PARAVIEW_EXECUTABLE}" --dr

@@ -71,7 +71,7 @@ def read_rows(folder):
 serial_rows = read_rows(serial_out)
 mpi_rows = read_rows(mpi_out)
 check([r["mesh"] for r in serial_rows] == sorted(names), "serial summary has every mesh, sorted")
-key = ("mesh", "edges", "feature_edges", "filter")
+key = ("mesh", "edges", "feature_edges", "filter", "method")
 check([tuple(r[k] for k in key) for r in serial_rows] == [tuple(r[k] for k in key) for r in mpi_rows],
       "serial and MPI summaries agree on mesh, edges, feature edges, filter")
 check({r["rank"] for r in serial_rows} == {"0"}, "serial run is rank 0 only")
@@ -87,7 +87,9 @@ check(total > 0 and all(int(r["feature_edges"]) >= 0 for r in serial_rows),
 
 # The filters the CLI runs too: the same counts, mesh by mesh.
 cli_methods = {"DihedralAngleThreshold": "threshold", "DihedralHysteresis": "hysteresis"}
-method = cli_methods.get(serial_rows[0]["filter"])
+method = cli_methods.get(serial_rows[0]["filter"]) or serial_rows[0]["method"]
+check(serial_rows[0]["filter"] != "FeatureLines" or method,
+      "Feature Lines rows name their method (%s)" % method)
 if method:
     for row in serial_rows:
         out = subprocess.run([args.cli, "detect", os.path.join(inputs, row["mesh"]), "-o",
