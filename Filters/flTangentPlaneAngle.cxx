@@ -223,8 +223,10 @@ struct Acceptance
 struct Scratch
 {
   std::vector<Candidate> candidates;
-  std::vector<Visit> visits;                         ///< the candidates in visiting order
-  std::array<std::vector<std::int32_t>, 2> rejected; ///< indices into visits
+  std::vector<Visit> visits;   ///< the candidates in visiting order
+  std::vector<Region> regions; ///< [2 * scale + side]
+  /// Rejected candidates (indices into visits) of [2 * scale + side].
+  std::vector<std::vector<std::int32_t>> rejected;
   std::vector<double> radii2;
   std::uint64_t visited = 0;
   std::uint64_t degenerate = 0;
@@ -283,10 +285,7 @@ public:
       return;
     }
     this->collectCandidates(e, midpoint, planeNormal, seeds, scratch);
-    for (std::size_t s = 0; s < nScales; ++s)
-    {
-      out[s] = this->growRegions(s, seeds, n0, n1, scratch);
-    }
+    this->growRegions(seeds, n0, n1, scratch, out);
   }
 
 private:
@@ -378,56 +377,68 @@ private:
     }
   }
 
-  /// Region growing at scale s over the sorted candidates; returns the angle
-  /// between the two final region normals in degrees.
-  double growRegions(std::size_t s, const std::array<std::int32_t, 2>& seeds, const Vec3& n0,
-    const Vec3& n1, Scratch& scratch) const
+  /// Region growing at every scale in one pass over the sorted candidates:
+  /// a candidate is offered, in turn, to the regions of every scale whose
+  /// sphere holds it. The scales do not interact (each has its own regions
+  /// and rejected lists), so this is the growing of each scale on its own,
+  /// with the independent scales interleaved. Writes the angle between the
+  /// two final region normals of each scale, in degrees.
+  void growRegions(const std::array<std::int32_t, 2>& seeds, const Vec3& n0, const Vec3& n1,
+    Scratch& scratch, double* out) const
   {
-    std::array<Region, 2> regions;
-    regions[0].seed(n0, this->Geometry.areas[seeds[0]]);
-    regions[1].seed(n1, this->Geometry.areas[seeds[1]]);
-    scratch.rejected[0].clear();
-    scratch.rejected[1].clear();
+    const std::size_t nScales = this->Radii.size();
+    scratch.regions.resize(2 * nScales);
+    scratch.rejected.resize(2 * nScales);
+    for (std::size_t s = 0; s < nScales; ++s)
+    {
+      scratch.regions[2 * s].seed(n0, this->Geometry.areas[seeds[0]]);
+      scratch.regions[2 * s + 1].seed(n1, this->Geometry.areas[seeds[1]]);
+      scratch.rejected[2 * s].clear();
+      scratch.rejected[2 * s + 1].clear();
+    }
     std::uint64_t visited = 0;
     const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
     for (std::int32_t i = 0; i < nVisits; ++i)
     {
       const Visit& c = scratch.visits[i];
-      if (c.firstScale > s)
+      visited += nScales - c.firstScale;
+      for (std::size_t k = 2 * c.firstScale + c.side; k < 2 * nScales; k += 2)
       {
-        continue;
-      }
-      ++visited;
-      Region& region = regions[c.side];
-      if (this->Accepts(c.normal, region.sum))
-      {
-        region.add(c.normal, c.area);
-      }
-      else
-      {
-        scratch.rejected[c.side].push_back(i);
+        Region& region = scratch.regions[k];
+        if (this->Accepts(c.normal, region.sum))
+        {
+          region.add(c.normal, c.area);
+        }
+        else
+        {
+          scratch.rejected[k].push_back(i);
+        }
       }
     }
     if (this->Retest)
     {
-      for (int side = 0; side < 2; ++side)
+      for (std::size_t k = 0; k < 2 * nScales; ++k)
       {
         // Against the normal the growing ended with, so that the re-test
         // does not depend on the order of the rejected triangles.
-        const Vec3 final = regions[side].normal();
-        for (std::int32_t i : scratch.rejected[side])
+        const Vec3 final = scratch.regions[k].normal();
+        for (std::int32_t i : scratch.rejected[k])
         {
-          ++visited;
           const Visit& c = scratch.visits[i];
           if (c.normal.dot(final) > this->CosAcceptance)
           {
-            regions[side].add(c.normal, c.area);
+            scratch.regions[k].add(c.normal, c.area);
           }
         }
+        visited += scratch.rejected[k].size();
       }
     }
     scratch.visited += visited;
-    return angleBetween(regions[0].normal(), regions[1].normal()) * ToDegrees;
+    for (std::size_t s = 0; s < nScales; ++s)
+    {
+      out[s] = angleBetween(scratch.regions[2 * s].normal(), scratch.regions[2 * s + 1].normal()) *
+               ToDegrees;
+    }
   }
 
   double shortestSeedEdge(std::size_t e) const
