@@ -23,9 +23,11 @@ See docs/dataset.md.
 """
 
 import argparse
+import json
 import math
 import os
 import resource
+import subprocess
 import sys
 import time
 import zlib
@@ -60,13 +62,19 @@ VARIANTS = {
     "coarse": dict(algorithm=6, target_edges=4000, curvature=12),
     "fine": dict(algorithm=5, target_edges=16000, curvature=20),
     "cadlike": dict(algorithm=1, target_edges=3000, cadlike=True,
-                    interior_factor=8.0, circle_points=36, curve_points=8),
-    "stretched": dict(algorithm=6, target_edges=5000, curvature=12,
-                      stretch=5.0),
+                    interior_factor=8.0, circle_points=36, curve_points=8,
+                    turn_points=12),
+    "stretched": dict(algorithm=6, target_edges=5000, curvature=0,
+                      stretch=5.0, turn_points=12),
     # only used for the default mesh Data/bracket.off
     "medium": dict(algorithm=6, target_edges=11000, curvature=16),
 }
 DATASET_VARIANTS = ["coarse", "fine", "cadlike", "stretched"]
+# (part, variant) pairs left out of the data set, with the reason
+EXCLUDED = {
+    ("cup", "stretched"): "gmsh 4.8 aborts (uncaught C++ exception) "
+    "meshing the compressed cup at every attempt",
+}
 
 # Data/ (the files the README works with): (file name, part, variant)
 DEFAULT_DATA = [
@@ -132,17 +140,86 @@ def build_model(part, variant):
     vol = dataset_parts.build(part)
     volume = gmsh.model.occ.getMass(3, vol)  # of the real part
     zscale = float(VARIANTS[variant].get("stretch", 1.0))
+    turn = VARIANTS[variant].get("turn_points")
+    bounds = surface_size_bounds(turn, zscale) if turn else {}
     if zscale != 1.0:
+        def topology():
+            return [(t, sorted(abs(int(c)) for c in
+                               gmsh.model.getAdjacencies(2, t)[1]))
+                    for _, t in gmsh.model.getEntities(2)]
+        before = topology()
         gmsh.model.occ.dilate([(3, vol)], 0, 0, 0, 1, 1, 1.0 / zscale)
         gmsh.model.occ.synchronize()
         vol = dataset_parts._volume()
+        if topology() != before:  # the bounds are keyed by surface tag
+            raise MeshError("dilate changed the surface tags")
+    set_size_bounds(bounds)
+    _BOUNDS.clear()
+    _BOUNDS.update(bounds)
     return vol, zscale, volume
 
 
-def build_and_mesh(part, variant, h):
-    """Fresh gmsh model of `part`, meshed (2D) with `variant` at size h."""
+_BOUNDS = {}  # size bounds of the current model (surface tag -> size)
+
+
+def surface_size_bounds(turn_points, zscale):
+    """Mesh-size bound per curved surface of the real part: 2 pi / (n k),
+    k the largest principal curvature found at 9 x 9 parametric points, n
+    = turn_points, so that a mesh edge turns by at most 2 pi / n of the
+    surface normal.  For a stretched variant (meshed compressed by 1/zscale
+    along Z, then stretched back) the bound of a surface whose normal has a
+    Z component somewhere is divided by zscale: the stretch lengthens its
+    edges up to zscale times.  Surfaces whose normals are all horizontal
+    (cylinders, cones... along Z) keep their bound: their curvature
+    directions are horizontal and not stretched.  Planes get no bound."""
+    out = {}
+    g = np.linspace(0.0, 1.0, 9)
+    uu, vv = np.meshgrid(g, g)
+    for _, s in gmsh.model.getEntities(2):
+        b0, b1 = gmsh.model.getParametrizationBounds(2, s)
+        uv = np.c_[b0[0] + uu.ravel() * (b1[0] - b0[0]),
+                   b0[1] + vv.ravel() * (b1[1] - b0[1])].ravel().tolist()
+        kmax, kmin, _, _ = gmsh.model.getPrincipalCurvatures(s, uv)
+        k = float(np.max(np.abs(np.r_[kmax, kmin])))
+        if not (k > 1e-9) or not np.isfinite(k):
+            continue
+        bound = 2.0 * math.pi / (turn_points * k)
+        if zscale != 1.0:
+            n = np.asarray(gmsh.model.getNormal(s, uv)).reshape(-1, 3)
+            if np.max(np.abs(n[:, 2])) > 1e-6:
+                bound /= zscale
+        out[s] = bound
+    return out
+
+
+def set_size_bounds(bounds):
+    """Mesh size callback: min of gmsh's size and the bound of the surface
+    being meshed (curves: of their adjacent surfaces)."""
+    if not bounds:
+        gmsh.model.mesh.removeSizeCallback()
+        return
+    cb = dict(((2, s), b) for s, b in bounds.items())
+    for _, c in gmsh.model.getEntities(1):
+        up = [bounds[int(s)] for s in gmsh.model.getAdjacencies(1, c)[0]
+              if int(s) in bounds]
+        if up:
+            cb[(1, c)] = min(up)
+
+    def size(dim, tag, x, y, z):
+        return cb.get((dim, tag), 1e22)
+    gmsh.model.mesh.setSizeCallback(size)
+
+
+def build_and_mesh(part, variant, h, attempt=0):
+    """Fresh gmsh model of `part`, meshed (2D) with `variant` at size h.
+    A third attempt (after two gmsh crashes) changes the algorithm."""
     vol, zscale, volume = build_model(part, variant)
     opts = mesher_options(variant, h)
+    if attempt >= 2:
+        opts["Mesh.Algorithm"] = {6: 5, 5: 6, 1: 6}[opts["Mesh.Algorithm"]]
+    if _BOUNDS:  # the curvature bounds must not be overridden
+        opts["Mesh.MeshSizeMin"] = min(opts["Mesh.MeshSizeMin"],
+                                       min(_BOUNDS.values()))
     for k, val in opts.items():
         _set(k, val)
     if VARIANTS[variant].get("cadlike"):
@@ -168,14 +245,17 @@ def total_area():
                for _, s in gmsh.model.getEntities(2))
 
 
-def calibrated_mesh(part, variant, max_iter=5):
+def calibrated_mesh(part, variant, attempt=0, max_iter=5):
     """Mesh `part` so that its edge count is near the variant's target.
 
     The first size comes from the B-rep area (an equilateral mesh of size h
     has about 3.46 A / h^2 edges); it is then corrected a few times by
     (edges / target)^(1/p), p = 2 (1.5 for cadlike, whose edges mostly sit
     on curves).  Every trial rebuilds the model from scratch, so the final
-    mesh depends on its (recorded) size h only."""
+    mesh depends on its (recorded) size h only.  h stays within [h0 / 3,
+    3 h0] of the first size h0: on parts whose size is set by the curvature
+    bounds the target cannot be reached.  `attempt` > 0 (a retry after gmsh
+    crashed) starts from a 7 % smaller size per attempt."""
     v = VARIANTS[variant]
     target = v["target_edges"]
     p = 1.5 if v.get("cadlike") else 2.0
@@ -183,14 +263,19 @@ def calibrated_mesh(part, variant, max_iter=5):
     h = math.sqrt(3.46 * total_area() / target)
     if v.get("cadlike"):
         h /= 3.0
-    h = float("%.4g" % h)
+    h0 = h * (1.0 - 0.07 * attempt)
+    h = float("%.4g" % h0)
     for it in range(max_iter):
-        vol, opts, zscale, volume = build_and_mesh(part, variant, h)
+        vol, opts, zscale, volume = build_and_mesh(part, variant, h, attempt)
         ne = count_mesh_edges()
         ratio = ne / float(target)
         if 0.8 <= ratio <= 1.25 or it == max_iter - 1:
             break
-        h = float("%.4g" % (h * ratio ** (1.0 / p)))
+        hn = float("%.4g" % min(3 * h0, max(h0 / 3,
+                                            h * ratio ** (1.0 / p))))
+        if hn == h:
+            break
+        h = hn
     return vol, opts, h, zscale, volume
 
 
@@ -589,13 +674,14 @@ def write_off(path, V, F):
         f.write("".join("3 %d %d %d\n" % tuple(t) for t in F.tolist()))
 
 
-def write_edges(path, name, part, variant, opts, h, zscale, m):
+def write_edges(path, name, part, variant, opts, h, zscale, m, attempt=0):
     FE = m["E"][m["feature"]]  # E is sorted, i < j
     cc = m["curve_counts"]
     lines = [
         "# FeatureLines ground truth: feature edges of %s.off" % name,
         "# part: %s - %s" % (part, dataset_parts.describe(part)),
-        "# variant: %s" % variant,
+        "# variant: %s%s" % (variant, "" if not attempt else
+                             " (attempt %d: gmsh crashed before)" % attempt),
         "# mesher: gmsh %s + OpenCASCADE, 2D mesh; %s" % (
             gmsh.__version__, ", ".join(
                 "%s=%s" % (k, ("%.6g" % v) if isinstance(v, float) else v)
@@ -689,11 +775,13 @@ def make_mesh(job):
     gmsh.initialize(readConfigFiles=False)
     try:
         set_common_options()
-        vol, opts, h, zscale, volume = calibrated_mesh(part, variant)
+        vol, opts, h, zscale, volume = calibrated_mesh(
+            part, variant, job.get("attempt", 0))
         m = extract(vol, zscale, volume)
         write_off(os.path.join(out, name + ".off"), m["V"], m["F"])
         header, FE = write_edges(os.path.join(out, name + ".edges"), name,
-                                 part, variant, opts, h, zscale, m)
+                                 part, variant, opts, h, zscale, m,
+                                 job.get("attempt", 0))
         res = self_check(m, planar_surfaces()) if job["check"] else None
     finally:
         gmsh.finalize()
@@ -716,15 +804,36 @@ def make_mesh(job):
     return rows
 
 
+ATTEMPTS = 3
+
+
+def run_job(job):
+    """Runs make_mesh(job) in a child process (gmsh 4.8 aborts on a few
+    meshes: that must not kill the generator).  After a crash the job is
+    retried with attempt = 1, 2 (smaller size, then another algorithm);
+    the attempt is recorded in the ground-truth header.  Returns the rows,
+    or None when every attempt failed."""
+    for attempt in range(ATTEMPTS):
+        job = dict(job, attempt=attempt)
+        p = subprocess.run([sys.executable, os.path.abspath(__file__),
+                            "--worker", json.dumps(job)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True)
+        if p.returncode == 0:
+            return json.loads(p.stdout.strip().splitlines()[-1])
+        sys.stderr.write("%s: attempt %d failed (exit %d): %s\n" % (
+            job["name"], attempt, p.returncode,
+            (p.stderr.strip().splitlines() or [""])[-1]))
+    return None
+
+
 def run(jobs, njobs):
-    if njobs > 1:
-        import multiprocessing
-        ctx = multiprocessing.get_context("spawn")
-        with ctx.Pool(njobs) as pool:
-            results = pool.map(make_mesh, jobs, chunksize=1)
-    else:
-        results = [make_mesh(j) for j in jobs]
-    return [r for rows in results for r in rows]
+    """Runs the jobs, njobs at a time; rows in job order (deterministic)."""
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(max(1, njobs)) as pool:
+        results = list(pool.map(run_job, jobs))
+    failed = [j["name"] for j, r in zip(jobs, results) if r is None]
+    return [r for rows in results if rows for r in rows], failed
 
 
 MANIFEST_COLUMNS = ["name", "part", "variant", "noise_pct", "seed",
@@ -975,7 +1084,13 @@ def main(argv=None):
                     help="only check the files listed in DIR/manifest.tsv")
     ap.add_argument("--jobs", type=int, default=1,
                     help="parallel processes (output is identical)")
+    ap.add_argument("--worker", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
+
+    if a.worker:  # child process of run_job: one job, rows as JSON
+        rows = make_mesh(json.loads(a.worker))
+        print(json.dumps(rows, default=lambda x: x.item()))
+        return 0
 
     if a.list:
         print("parts:")
@@ -1016,14 +1131,17 @@ def main(argv=None):
             ap.error("--noise levels must be positive")
         jobs = [dict(name="%s_%s" % (p, v), part=p, variant=v, out=out,
                      check=a.check, noise=noise)
-                for p in parts for v in variants]
+                for p in parts for v in variants if (p, v) not in EXCLUDED]
+        for (p, v), why in sorted(EXCLUDED.items()):
+            if p in parts and v in variants:
+                print("left out: %s_%s (%s)" % (p, v, why))
     else:
         ap.error("give --out DIR, --default-data DIR, --check-only DIR or "
                  "--list")
     os.makedirs(out, exist_ok=True)
 
     t0 = time.time()
-    rows = run(jobs, max(1, a.jobs))
+    rows, failed = run(jobs, max(1, a.jobs))
     elapsed = time.time() - t0
     cpu = sum(resource.getrusage(w).ru_utime + resource.getrusage(w).ru_stime
               for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN))
@@ -1040,6 +1158,8 @@ def main(argv=None):
               sum(r["edges"] for r in rows),
               sum(r["feature_edges"] for r in rows),
               dir_size(out, rows) / 1e6, elapsed, cpu))
+    for n in failed:
+        print("FAILED: %s (gmsh crashed %d times)" % (n, ATTEMPTS))
     if a.check:
         print()
         print(CHECK_HEADER)
@@ -1052,8 +1172,8 @@ def main(argv=None):
         print()
         mrows = read_manifest(os.path.join(out, "manifest.tsv"))
         bad += check_dir(out, mrows)
-        return 1 if bad else 0
-    return 0
+        return 1 if bad or failed else 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

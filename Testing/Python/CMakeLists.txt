@@ -13,3 +13,13 @@ foreach (name IN LISTS python_tests)
       --cli "$<TARGET_FILE:featurelines>")
   set_tests_properties(Python.${name} PROPERTIES TIMEOUT 300 LABELS python)
 endforeach ()
+
+# Data set generator (scripts/generate_dataset.py) on a tiny subset, run by
+# Debian's python3, which has gmsh and numpy (python3-gmsh, python3-numpy).
+find_program(FEATURELINES_GMSH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Python.DatasetGenerator
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDatasetGenerator.py"
+    --generator "${PROJECT_SOURCE_DIR}/scripts/generate_dataset.py"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/dataset-test"
+    --cli "$<TARGET_FILE:featurelines>")
+set_tests_properties(Python.DatasetGenerator PROPERTIES TIMEOUT 300 LABELS python)
