@@ -3,8 +3,13 @@ Markdown files (docs/user-guide.md, docs/paraview.md) in this pvpython, so
 the documented examples cannot rot. The blocks name the plugin and the data
 as in a checkout (build/lib/.../FeatureLines.so, Data/...); they are
 rewritten to this build's plugin and data folder and run in a scratch
-folder. A block fails if it raises; files it saves must exist afterwards."""
+folder. A block fails if it raises, if files it saves are missing
+afterwards, or if it prints an F1 figure ("F1 0.694") that the document
+does not quote (so the figures in the text stay those the code gives)."""
 import argparse
+import contextlib
+import glob
+import io
 import os
 import re
 import sys
@@ -28,15 +33,25 @@ for doc in args.docs:
         count += 1
         code = block.replace(DOC_PLUGIN, args.plugin).replace('"Data/', '"%s/' % args.data)
         label = "%s block %d" % (os.path.basename(doc), number)
+        output = io.StringIO()
         try:
-            exec(compile(code, label, "exec"), {"__name__": "__doc_example__"})
+            with contextlib.redirect_stdout(output):
+                exec(compile(code, label, "exec"), {"__name__": "__doc_example__"})
         except Exception:
+            print(output.getvalue())
             traceback.print_exc()
             print("FAIL", label)
             failures += 1
             continue
+        print(output.getvalue(), end="")
+        # Figures the block prints ("F1 0.694") must be the ones the doc quotes.
+        stale = [v for v in re.findall(r"F1 (\d\.\d{3})", output.getvalue()) if "F1 " + v not in text]
+        if stale:
+            print("FAIL %s: prints F1 %s, which %s does not quote" % (label, ", ".join(stale), doc))
+            failures += 1
+            continue
         saved = re.findall(r'SaveScreenshot\("([^"]+)"', code)
-        missing = [f for f in saved if not os.path.exists(f)]
+        missing = [f for f in saved if not glob.glob(f.replace("%s", "*"))]
         if missing:
             print("FAIL %s: did not write %s" % (label, ", ".join(missing)))
             failures += 1
