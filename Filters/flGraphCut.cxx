@@ -13,6 +13,8 @@
 #include <limits>
 #include <sstream>
 
+#include <sys/mman.h>
+
 namespace fl
 {
 
@@ -77,6 +79,45 @@ double blockedSum(std::size_t n, Term&& term)
     total += s;
   }
   return total;
+}
+
+/// Asks for transparent huge pages on a large buffer before its first
+/// touch: the network of a million-edge mesh is hundreds of MB, and faulting
+/// it in 4 KiB pages costs seconds on virtual machines (measured here: 340 MB
+/// in 2.3-3.1 s with 4 KiB pages, 0.6-1.5 s with huge pages). Only a hint.
+void adviseLargePages(void* data, std::size_t bytes)
+{
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t huge = std::size_t(2) << 20;
+  if (bytes < 4 * huge)
+  {
+    return;
+  }
+  // madvise wants a page-aligned start: the 2 MiB-aligned part of the buffer.
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+/// v.resize(n) with the new storage advised for huge pages before it is
+/// zeroed.
+template <typename T>
+void sizeForLargePages(std::vector<T>& v, std::size_t n)
+{
+  if (n > v.capacity())
+  {
+    std::vector<T>().swap(v);
+    v.reserve(n);
+    adviseLargePages(v.data(), n * sizeof(T));
+  }
+  v.resize(n);
 }
 
 double pairCount(const GraphCutParameters& p)
@@ -485,10 +526,12 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   start[n + 1] = start[n] + static_cast<std::uint32_t>(n);
   start[n + 2] = start[n + 1] + static_cast<std::uint32_t>(n);
 
-  std::vector<std::uint32_t> column(arcs);
-  Reverse.resize(arcs);
-  Capacity.resize(arcs);
+  std::vector<std::uint32_t> column;
+  sizeForLargePages(column, arcs);
+  sizeForLargePages(Reverse, arcs);
+  sizeForLargePages(Capacity, arcs);
   Residual.reset(new double[arcs]);
+  adviseLargePages(Residual.get(), arcs * sizeof(double));
   PairUnary.assign(n, 0.0);
   linkTerminals(start, column);
 

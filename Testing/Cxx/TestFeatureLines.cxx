@@ -510,3 +510,76 @@ TEST(FeatureLines, ClearErrors)
     0);
   EXPECT_NE(log.find("dihedral-graphcut, svm-graphcut"), std::string::npos) << log;
 }
+
+TEST(FeatureLines, SvmMethodsSameAsTheCli)
+{
+  // A small model trained by the CLI on two Data meshes, then svm and
+  // svm-graphcut on a third one through the CLI and through the filter.
+  const std::string model = test::tempFile("feature-lines-test.model");
+  std::string log;
+  ASSERT_EQ(
+    test::runCli("train --out " + model + " " + test::dataFile("chamfer_box.off") + " " +
+                   test::dataFile("roof_box.off") + " --folds 3 --log2c 1:5:4 --log2g -5:-3:2",
+      log),
+    0)
+    << log;
+  const std::string mesh = test::dataFile("fandisk.off");
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input = vtkFeatureLinesIO::ReadMesh(mesh, error);
+  ASSERT_TRUE(input) << error;
+  struct Case
+  {
+    std::string options;
+    int method;
+    void (*configure)(vtkFeatureLines*);
+  };
+  const Case cases[] = {
+    { "--method svm --bias -0.25 --all-edges", vtkFeatureLines::SVM,
+      [](vtkFeatureLines* f) { f->SetBias(-0.25); } },
+    { "--method svm-graphcut --all-edges", vtkFeatureLines::SVM_GRAPHCUT, [](vtkFeatureLines*) {} },
+    { "--method svm-graphcut --bias -0.5 --mu 0.5 --beta 0.01 --all-edges",
+      vtkFeatureLines::SVM_GRAPHCUT,
+      [](vtkFeatureLines* f)
+      {
+        f->SetBias(-0.5);
+        f->SetSVMMu(0.5);
+        f->SetSVMBeta(0.01);
+      } },
+  };
+  std::vector<vtkSmartPointer<vtkPolyData>> outputs;
+  for (const Case& c : cases)
+  {
+    const std::string out = test::tempFile("cli-svm.vtp");
+    ASSERT_EQ(
+      test::runCli("detect " + mesh + " -o " + out + " --model " + model + " " + c.options, log), 0)
+      << log;
+    vtkNew<vtkFeatureLines> filter;
+    filter->SetInputData(input);
+    filter->SetMethod(c.method);
+    filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+    filter->SetModelFileName(model.c_str());
+    c.configure(filter);
+    ASSERT_EQ(test::updateAndCaptureError(filter), "") << c.options;
+    expectSamePolyData(filter->GetOutput(), readVtp(out), c.options);
+    outputs.emplace_back(filter->GetOutput());
+  }
+  // The graph cut keeps the SVM's score and, with beta = 0 and bias 0, every
+  // edge the SVM itself (bias 0) calls a feature.
+  std::vector<double> d, graphCut, score;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(outputs[1], "SVMDecision", d));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(outputs[1], "FeatureEdge", graphCut));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(outputs[1], "FeatureScore", score));
+  EXPECT_EQ(score, d);
+  std::size_t local = 0, kept = 0, added = 0;
+  for (std::size_t e = 0; e < d.size(); ++e)
+  {
+    local += d[e] > 0.0;
+    kept += d[e] > 0.0 && graphCut[e] != 0.0;
+    added += d[e] <= 0.0 && graphCut[e] != 0.0;
+  }
+  EXPECT_GT(local, 100u);
+  EXPECT_EQ(kept, local);
+  std::printf("fandisk, svm-graphcut (paper parameters): %zu local feature edges kept, %zu added "
+              "(borders included)\n",
+    kept, added);
+}
