@@ -187,33 +187,42 @@ double turningAngle(const Vec3& a, const Vec3& v, const Vec3& b)
 
 EdgeAdjacency computeEdgeAdjacency(const TriangleMesh& mesh, const MeshEdges& edges)
 {
-  EdgeAdjacency adj;
-  std::size_t total = 0;
-  for (std::size_t v = 0; v + 1 < edges.vertexOffsets.size(); ++v)
+  // Pairs of vertex v occupy [first[v], first[v + 1]) in the same order as a
+  // sequential walk (vertices in order, then (i, j) with i < j), so the
+  // parallel fill gives the same arrays for any number of threads.
+  const std::size_t nVertices = edges.vertexOffsets.empty() ? 0 : edges.vertexOffsets.size() - 1;
+  std::vector<std::size_t> first(nVertices + 1, 0);
+  for (std::size_t v = 0; v < nVertices; ++v)
   {
     const std::size_t d = edges.vertexOffsets[v + 1] - edges.vertexOffsets[v];
-    total += d * (d - (d > 0 ? 1 : 0)) / 2;
+    first[v + 1] = first[v] + (d > 1 ? d * (d - 1) / 2 : 0);
   }
-  adj.pairs.reserve(total);
-  adj.sharedVertex.reserve(total);
-  adj.turningAngle.reserve(total);
-  for (std::size_t v = 0; v + 1 < edges.vertexOffsets.size(); ++v)
-  {
-    const auto sv = static_cast<std::int32_t>(v);
-    for (std::int32_t i = edges.vertexOffsets[v]; i < edges.vertexOffsets[v + 1]; ++i)
+  EdgeAdjacency adj;
+  adj.pairs.resize(first[nVertices]);
+  adj.sharedVertex.resize(first[nVertices]);
+  adj.turningAngle.resize(first[nVertices]);
+  parallelFor(0, nVertices,
+    [&](std::size_t begin, std::size_t end)
     {
-      const std::int32_t e1 = edges.vertexEdges[i];
-      const Vec3& a = mesh.points[edges.otherVertex(e1, sv)];
-      for (std::int32_t j = i + 1; j < edges.vertexOffsets[v + 1]; ++j)
+      for (std::size_t v = begin; v < end; ++v)
       {
-        const std::int32_t e2 = edges.vertexEdges[j];
-        const Vec3& b = mesh.points[edges.otherVertex(e2, sv)];
-        adj.pairs.push_back({ e1, e2 });
-        adj.sharedVertex.push_back(sv);
-        adj.turningAngle.push_back(turningAngle(a, mesh.points[v], b));
+        const auto sv = static_cast<std::int32_t>(v);
+        std::size_t k = first[v];
+        for (std::int32_t i = edges.vertexOffsets[v]; i < edges.vertexOffsets[v + 1]; ++i)
+        {
+          const std::int32_t e1 = edges.vertexEdges[i];
+          const Vec3& a = mesh.points[edges.otherVertex(e1, sv)];
+          for (std::int32_t j = i + 1; j < edges.vertexOffsets[v + 1]; ++j, ++k)
+          {
+            const std::int32_t e2 = edges.vertexEdges[j];
+            const Vec3& b = mesh.points[edges.otherVertex(e2, sv)];
+            adj.pairs[k] = { e1, e2 };
+            adj.sharedVertex[k] = sv;
+            adj.turningAngle[k] = turningAngle(a, mesh.points[v], b);
+          }
+        }
       }
-    }
-  }
+    });
   return adj;
 }
 
@@ -231,20 +240,22 @@ std::vector<double> computeDihedralAngles(const MeshEdges& edges, const Triangle
 {
   constexpr double toDegrees = 180.0 / 3.14159265358979323846;
   std::vector<double> angles(edges.size());
-  parallelFor(0, edges.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t e = begin; e < end; ++e)
+  parallelFor(0, edges.size(),
+    [&](std::size_t begin, std::size_t end)
     {
-      if (edges.types[e] != InteriorEdge)
+      for (std::size_t e = begin; e < end; ++e)
       {
-        angles[e] = 180.0;
-        continue;
+        if (edges.types[e] != InteriorEdge)
+        {
+          angles[e] = 180.0;
+          continue;
+        }
+        const Vec3 n0 = orientedNormal(edges, geometry, e, 0);
+        const Vec3 n1 = orientedNormal(edges, geometry, e, 1);
+        const bool degenerate = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0;
+        angles[e] = degenerate ? 0.0 : angleBetween(n0, n1) * toDegrees;
       }
-      const Vec3 n0 = orientedNormal(edges, geometry, e, 0);
-      const Vec3 n1 = orientedNormal(edges, geometry, e, 1);
-      const bool degenerate = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0;
-      angles[e] = degenerate ? 0.0 : angleBetween(n0, n1) * toDegrees;
-    }
-  });
+    });
   return angles;
 }
 

@@ -449,6 +449,33 @@ TEST(GraphCut, SameResultWithOneAndTwoThreads)
   EXPECT_EQ(one.labels, two.labels);
   EXPECT_EQ(one.energy, two.energy); // bit for bit
   EXPECT_EQ(one.flowEnergy, two.flowEnergy);
+  // The adjacency (built in parallel) is the same too, in the documented
+  // order: shared vertices increasing, then the vertex's edge pairs (i < j).
+  const TriangleMesh mesh = test::box(6);
+  const MeshEdges edges = buildMeshEdges(mesh);
+  initializeParallel(1);
+  const EdgeAdjacency a1 = computeEdgeAdjacency(mesh, edges);
+  initializeParallel(2);
+  const EdgeAdjacency a2 = computeEdgeAdjacency(mesh, edges);
+  EXPECT_EQ(a1.pairs, a2.pairs);
+  EXPECT_EQ(a1.sharedVertex, a2.sharedVertex);
+  EXPECT_EQ(a1.turningAngle, a2.turningAngle);
+  std::size_t k = 0, expectedPairs = 0;
+  for (std::size_t v = 0; v + 1 < edges.vertexOffsets.size(); ++v)
+  {
+    for (int i = edges.vertexOffsets[v]; i < edges.vertexOffsets[v + 1]; ++i)
+    {
+      for (int j = i + 1; j < edges.vertexOffsets[v + 1]; ++j, ++k)
+      {
+        ++expectedPairs;
+        ASSERT_LT(k, a2.pairs.size());
+        EXPECT_EQ(a2.pairs[k][0], edges.vertexEdges[i]);
+        EXPECT_EQ(a2.pairs[k][1], edges.vertexEdges[j]);
+        EXPECT_EQ(a2.sharedVertex[k], static_cast<std::int32_t>(v));
+      }
+    }
+  }
+  EXPECT_EQ(a2.pairs.size(), expectedPairs);
 }
 
 TEST(GraphCut, ParameterChecks)
