@@ -7,9 +7,9 @@
 //   --small N   box with N subdivisions per side, 18 N^2 edges (default 33:
 //               19602 edges), run whole with 1 and 2 threads
 //   --large N   box with N subdivisions (default 289: 1.0M triangles); the
-//               paper's reference is run on every K-th edge (default 100) and
-//               extrapolated, the mean-edge reference (scales 4..28 edge
-//               lengths) on every edge
+//               paper's reference and the mean-edge one (4..28 edge lengths)
+//               are run on every K-th edge (default 100) and extrapolated;
+//               then every edge with scales 1..5 mean edge lengths
 //   --growth    subdivisions of the resolution series at fixed relative
 //               scales (default 16,32,64,128), at most 20000 sampled edges each
 //   --mesh      also time an OFF file (whole, 1 and 2 threads)
@@ -201,8 +201,12 @@ int main(int argc, char* argv[])
     report((label + ", sample").c_str(), p, paper, 1, sampleStride);
     report((label + ", sample").c_str(), p, paper, 2, sampleStride);
     const std::string meanLabel = "box " + std::to_string(large) + " 3x2x1, mean edge";
-    report(meanLabel.c_str(), p, meanEdge, 1, 1);
-    report(meanLabel.c_str(), p, meanEdge, 2, 1);
+    report((meanLabel + ", sample").c_str(), p, meanEdge, 2, sampleStride);
+    // Every edge, with small spheres (1..5 mean edge lengths): the memory of
+    // a whole run (9 doubles per edge of output) and the fixed costs.
+    fl::TangentPlaneAngleParameters local = meanEdge;
+    local.scales = { 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0 };
+    report((meanLabel + " 1..5x, all").c_str(), p, local, 2, 1);
   }
   return 0;
 }

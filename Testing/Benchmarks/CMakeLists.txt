@@ -31,3 +31,10 @@ target_compile_definitions(BenchmarkGraphCut PRIVATE
   FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
   FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
 add_dependencies(BenchmarkGraphCut featurelines)
+add_executable(AccuracyTangentPlaneAngle AccuracyTangentPlaneAngle.cxx ../Cxx/flTestMeshes.cxx ../Cxx/flTestMeshesTPA.cxx)
+target_include_directories(AccuracyTangentPlaneAngle PRIVATE ../Cxx)
+target_link_libraries(AccuracyTangentPlaneAngle PRIVATE FeatureLines::Filters VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(AccuracyTangentPlaneAngle PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
