@@ -45,6 +45,9 @@ options:
                       side of 1, as the paper's meshes)
   --pooled            one F-score over the edges of all meshes together
                       instead of the mean of the per-mesh F-scores
+  --median            the median of the per-mesh F-scores instead of their
+                      mean (a mesh whose classes a feature separates almost
+                      perfectly gives it a huge F-score that dominates a mean)
   --csv FILE          also write the table as CSV (feature,group,clean[,noisy])
   --threads N         worker threads (0 or absent: all cores)
 )";
@@ -109,32 +112,42 @@ std::string formatScore(double f)
   {
     return "inf";
   }
-  std::snprintf(buffer, sizeof buffer, f >= 1000.0 ? "%.1f" : "%.4f", f);
+  std::snprintf(buffer, sizeof buffer, f >= 1e6 ? "%.3e" : (f >= 1000.0 ? "%.1f" : "%.4f"), f);
   return buffer;
 }
 
-/// Mean over meshes of finite-or-infinite scores (NaN = left out).
-std::vector<double> meanOverMeshes(const std::vector<MeshScores>& meshes, std::size_t count)
+/// Mean (or median) over meshes of each feature's score (NaN = left out).
+std::vector<double> overMeshes(
+  const std::vector<MeshScores>& meshes, std::size_t count, bool median)
 {
-  std::vector<double> mean(count, std::nan(""));
+  std::vector<double> result(count, std::nan(""));
   for (std::size_t i = 0; i < count; ++i)
   {
-    double sum = 0.0;
-    std::size_t n = 0;
+    std::vector<double> values;
     for (const MeshScores& m : meshes)
     {
       if (!std::isnan(m.scores[i]))
       {
-        sum += m.scores[i];
-        ++n;
+        values.push_back(m.scores[i]);
       }
     }
-    if (n > 0)
+    if (values.empty())
     {
-      mean[i] = sum / static_cast<double>(n);
+      continue;
+    }
+    if (median)
+    {
+      std::sort(values.begin(), values.end());
+      const std::size_t n = values.size();
+      result[i] = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    }
+    else
+    {
+      result[i] =
+        std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
     }
   }
-  return mean;
+  return result;
 }
 
 /// Rank of every feature (1 = highest score; NaN last).
@@ -161,7 +174,7 @@ std::vector<std::size_t> ranks(const std::vector<double>& scores)
 int fscoreCommand(const std::vector<std::string>& argv)
 {
   const Arguments args(argv, { "--truth", "--noise", "--seed", "--csv", "--threads" },
-    { "--no-normalize", "--pooled" });
+    { "--no-normalize", "--pooled", "--median" });
   if (args.help())
   {
     std::fputs(FscoreUsage, stdout);
@@ -205,6 +218,11 @@ int fscoreCommand(const std::vector<std::string>& argv)
   }
   const bool normalize = !args.has("--no-normalize");
   const bool pooled = args.has("--pooled");
+  const bool median = args.has("--median");
+  if (pooled && median)
+  {
+    throw UsageError("--pooled and --median exclude each other");
+  }
   setThreads(args);
 
   const std::vector<fl::EdgeFeatureGroup> groups = fl::edgeFeatureGroups();
@@ -245,7 +263,7 @@ int fscoreCommand(const std::vector<std::string>& argv)
   for (int v = 0; v < variants; ++v)
   {
     table[v] = pooled ? fl::fScores(pooledFeatures[v], names.size(), pooledLabels[v])
-                      : meanOverMeshes(perMesh[v], names.size());
+                      : overMeshes(perMesh[v], names.size(), median);
   }
 
   std::size_t used = 0, edges = 0, positives = 0;
@@ -271,9 +289,10 @@ int fscoreCommand(const std::vector<std::string>& argv)
       leftOut.empty() ? "" : " (left out, fewer than two feature edges: ", leftOut.c_str(),
       leftOut.empty() ? "" : ")");
   }
-  std::printf("F-score         %s\n", pooled
-                                        ? "over the edges of all meshes together"
-                                        : "mean over the scored meshes of the per-mesh F-scores");
+  std::printf("F-score         %s\n",
+    pooled ? "over the edges of all meshes together"
+           : (median ? "median over the scored meshes of the per-mesh F-scores"
+                     : "mean over the scored meshes of the per-mesh F-scores"));
   if (noisy)
   {
     std::printf("noise           %g %% of the largest side, seed %lld\n", sigma, seed);

@@ -661,6 +661,42 @@ TEST(FScoreCli, RanksFeaturesOfLabelledMeshes)
   }
   EXPECT_EQ(rows, 43);
 
+  // --median: the median of the per-mesh F-scores (three meshes here).
+  std::vector<double> perMesh;
+  for (const char* name : { "fandisk", "chamfer_box", "roof_box" })
+  {
+    vtkSmartPointer<vtkPolyData> m =
+      vtkFeatureLinesIO::ReadMesh(test::dataFile(std::string(name) + ".off"), error);
+    ASSERT_NE(m, nullptr) << error;
+    TriangleMesh t;
+    ASSERT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(m, t, error, warning));
+    const Prepared q(t);
+    std::vector<std::uint8_t> l;
+    ASSERT_TRUE(readGroundTruth(test::dataFile(std::string(name) + ".edges"), q.edges, l, error));
+    const EdgeFeatures g = q.features(parameters);
+    perMesh.push_back(fScores(g.values, g.numberOfFeatures, l)[0]);
+  }
+  std::sort(perMesh.begin(), perMesh.end());
+  ASSERT_EQ(test::runCli("fscore " + mesh + " " + test::dataFile("chamfer_box.off") + " " +
+                           test::dataFile("roof_box.off") + " --median --csv " +
+                           test::tempFile("fscore-median.csv"),
+              output),
+    0)
+    << output;
+  EXPECT_NE(output.find("median over the scored meshes"), std::string::npos) << output;
+  std::ifstream medianCsv(test::tempFile("fscore-median.csv"));
+  bool found = false;
+  while (std::getline(medianCsv, line))
+  {
+    if (line.rfind("cos_dihedral,", 0) == 0)
+    {
+      found = true;
+      EXPECT_NEAR(std::stod(line.substr(line.rfind(',') + 1)), perMesh[1], 1e-8 * perMesh[1]);
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_NE(test::runCli("fscore " + mesh + " --median --pooled", output), 0);
+
   // Bad input: a mesh without ground truth, a --truth count that does not fit.
   EXPECT_NE(test::runCli("fscore " + test::tempFile("missing.off"), output), 0);
   EXPECT_NE(output.find("featurelines: error:"), std::string::npos) << output;
