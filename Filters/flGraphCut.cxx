@@ -394,10 +394,12 @@ struct GraphCutSolver::Network
   std::size_t Nodes = 0;
   Graph FlowGraph;
   std::vector<std::uint32_t> Reverse;
+  /// Capacities, also the max-flow's residual capacities: Boost's
+  /// Boykov-Kolmogorov reads the capacity map only to initialise the
+  /// residual map, so one array serves both (168 MB less on a 1.5M-edge
+  /// mesh). A max-flow run consumes it; restoreCapacities rewrites it.
   std::vector<double> Capacity;
-  /// Residual capacities: the max-flow initialises them, so they are left
-  /// uninitialised here (hundreds of MB on million-edge meshes).
-  std::unique_ptr<double[]> Residual;
+  bool CapacitiesFresh = false;
   std::vector<double> PairUnary; ///< sum of the pair terms' share of a_v
   double PairConstant = 0.0;
 
@@ -421,6 +423,7 @@ struct GraphCutSolver::Network
   std::string build(const GraphCutInput& input, const GraphCutParameters& p);
   void numberNodes(const GraphCutInput& input, const GraphCutParameters& p);
   void linkTerminals(std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& column);
+  void restoreCapacities(const GraphCutInput& input);
 };
 
 void GraphCutSolver::Network::computeAlpha(const GraphCutInput& input, const GraphCutParameters& p)
@@ -530,8 +533,6 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   sizeForLargePages(column, arcs);
   sizeForLargePages(Reverse, arcs);
   sizeForLargePages(Capacity, arcs);
-  Residual.reset(new double[arcs]);
-  adviseLargePages(Residual.get(), arcs * sizeof(double));
   PairUnary.assign(n, 0.0);
   linkTerminals(start, column);
 
@@ -584,11 +585,48 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   Color.resize(n + 2);
   Distance.resize(n + 2);
   Built = true;
+  CapacitiesFresh = true;
   Mu = p.mu;
   Beta = p.beta;
   OrderedPairs = p.orderedPairs;
   FixBorderEdges = p.fixBorderEdges;
   return {};
+}
+
+/// The pair capacities and the zero capacities of the terminal arcs' reverse
+/// arcs after a max-flow run, exactly as build wrote them (same pair order,
+/// same expressions). The terminal capacities are rewritten by every solve.
+void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
+{
+  const std::vector<std::uint32_t>& start = rowStart();
+  const std::uint32_t sinkRow = start[Nodes + 1];
+  parallelFor(0, Nodes,
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t v = first; v < last; ++v)
+      {
+        Capacity[start[v] + 1] = 0.0;
+        Capacity[sinkRow + v] = 0.0;
+      }
+    });
+  const double c = OrderedPairs ? 2.0 : 1.0;
+  const double e00 = -Mu * c * Beta;
+  std::vector<std::uint32_t> fill(Nodes);
+  for (std::size_t v = 0; v < Nodes; ++v)
+  {
+    fill[v] = start[v] + 2;
+  }
+  const auto& pairs = input.adjacency.pairs;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    const std::int32_t a = NodeOfEdge[pairs[k][0]], b = NodeOfEdge[pairs[k][1]];
+    if (a >= 0 && b >= 0)
+    {
+      const double e11 = -Mu * c * Alpha[k];
+      Capacity[fill[a]++] = Capacity[fill[b]++] = -0.5 * (e00 + e11);
+    }
+  }
+  CapacitiesFresh = true;
 }
 
 GraphCutSolver::GraphCutSolver(const GraphCutInput& input)
@@ -639,6 +677,10 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
 
   // Terminal capacities from the data terms; the constant of the rewriting.
   clock = std::chrono::steady_clock::now();
+  if (!net.CapacitiesFresh)
+  {
+    net.restoreCapacities(Input);
+  }
   const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
   const std::vector<std::uint32_t>& start = net.rowStart();
   const std::uint32_t sourceRow = start[net.Nodes];
@@ -686,13 +728,14 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
     const auto vertexIndex = get(boost::vertex_index, net.FlowGraph);
     result.maxFlow = boost::boykov_kolmogorov_max_flow(net.FlowGraph,
       boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
-      boost::make_iterator_property_map(net.Residual.get(), arcIndex),
+      boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
       ReverseArcMap{ net.targets().data(), net.Reverse.data() },
       boost::make_iterator_property_map(net.Predecessor.begin(), vertexIndex),
       boost::make_iterator_property_map(net.Color.begin(), vertexIndex),
       boost::make_iterator_property_map(net.Distance.begin(), vertexIndex), vertexIndex,
       net.sourceVertex(), net.sinkVertex());
   }
+  net.CapacitiesFresh = net.Nodes == 0;
   result.timings.maxFlow = secondsSince(clock);
 
   // The source side (black: the source search tree) is label 0.
