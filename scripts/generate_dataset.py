@@ -151,7 +151,7 @@ def build_model(part, variant):
         gmsh.model.occ.dilate([(3, vol)], 0, 0, 0, 1, 1, 1.0 / zscale)
         gmsh.model.occ.synchronize()
         vol = dataset_parts._volume()
-        if topology() != before:  # the bounds are keyed by surface tag
+        if bounds and topology() != before:  # bounds keyed by surface tag
             raise MeshError("dilate changed the surface tags")
     set_size_bounds(bounds)
     _BOUNDS.clear()
