@@ -11,7 +11,7 @@ mesh=${1:-$here/Data/bracket.off}
 name=$(basename "${mesh%.*}")
 mkdir -p "$here/out"
 "$build/bin/featurelines" detect "$mesh" -o "$here/out/$name-features.vtp"
-xvfb-run -a -s "-screen 0 1600x1200x24" pvpython --force-offscreen-rendering \
+xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" pvpython --force-offscreen-rendering \
   "$here/scripts/render_feature_lines.py" --plugin "$build/lib/paraview-5.11/plugins/FeatureLines/FeatureLines.so" \
   --mesh "$mesh" --lines "$here/out/$name-features.vtp" --png "$here/out/$name-features.png"
 echo "feature lines: out/$name-features.vtp, picture: out/$name-features.png"

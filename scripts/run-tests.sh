@@ -8,4 +8,7 @@ bash "$here/scripts/build.sh"
 build=${FEATURELINES_BUILD_DIR:-$here/build}
 cd "$build"
 # Rendering tests need a display: one virtual X server for the whole run.
-xvfb-run -a -s "-screen 0 1600x1200x24" ctest --output-on-failure -j "$(nproc)" "$@"
+# -noreset: by default Xvfb resets when its last client disconnects, and a
+# test (or a second connection of the same pvpython) that connects during
+# the reset dies with "bad X server connection".
+xvfb-run -a -s "-screen 0 1600x1200x24 -noreset" ctest --output-on-failure -j "$(nproc)" "$@"
