@@ -76,12 +76,15 @@ def main():
                     help="comma-separated noise levels of the noisy columns (default 0.5)")
     ap.add_argument("--parts", help="comma-separated parts to leave out (default: all "
                     "with feature edges)")
+    ap.add_argument("--training-samples", help="final-model subsample (default: the model's)")
+    ap.add_argument("--search-samples", help="grid-search subsample (default: the model's)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--work", help="directory of the models and lists "
                     "(default DATASET/leave-one-part-out)")
     ap.add_argument("--out", help="also write the table to this file")
     a = ap.parse_args()
 
+    a.dataset = os.path.abspath(a.dataset)
     rows = read_manifest(os.path.join(a.dataset, "manifest.tsv"))
     work = a.work or os.path.join(a.dataset, "leave-one-part-out")
     os.makedirs(work, exist_ok=True)
@@ -112,8 +115,8 @@ def main():
                "--group-folds", "--folds", "3", "--log2c", log2c, "--log2g", log2g,
                "--samples-per-mesh", header["samples_per_mesh"],
                "--feature-weight", header["feature_weight"],
-               "--search-samples", header["search_samples"],
-               "--training-samples", header["training_samples"],
+               "--search-samples", a.search_samples or header["search_samples"],
+               "--training-samples", a.training_samples or header["training_samples"],
                "--max-support-vectors", header["max_support_vectors"],
                "--seed", header["seed"], "--threads", str(a.threads)]
         out = subprocess.run(cmd, capture_output=True, text=True)
@@ -149,10 +152,12 @@ def main():
     names.update({"noise%g" % n: "noise %g %%" % n for n in noise_levels})
     out = []
     out.append("Leave-one-part-out on %s: %d parts, each model trained on the other %d parts "
-               "(log2 C %s, log2 gamma %s); mean over the left-out part's meshes of the ROC AUC "
+               "(log2 C %s, log2 gamma %s, final model on %s samples); mean over the left-out part's meshes of the ROC AUC "
                "(and of the AUC over FPR in [0, 0.01] / 0.01), dihedral angle threshold vs SVM. "
                "%.0f s in all." % (os.path.basename(os.path.normpath(a.dataset)), len(results),
-                                   len(parts) - 1, log2c, log2g, time.time() - t0))
+                                   len(parts) - 1, log2c, log2g,
+                                   a.training_samples or header["training_samples"],
+                                   time.time() - t0))
     out.append("")
     head = "| part | meshes per column | clean edges | clean feature edges |"
     rule = "|---|---|---|---|"

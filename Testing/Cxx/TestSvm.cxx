@@ -8,6 +8,7 @@
 #include "flSvmTraining.h"
 #include "flTestMeshes.h"
 #include "vtkDihedralAngleThreshold.h"
+#include "vtkEdgeFeatureVector.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkSVMEdgeClassifier.h"
 #include "vtkSVMTrainer.h"
@@ -926,4 +927,50 @@ TEST(SvmCli, ClearErrors)
               output),
     1);
   EXPECT_NE(output.find("does not exist"), std::string::npos) << output;
+}
+
+TEST(SvmDefaultModel, FoundAndCreasesArePositive)
+{
+  // The shipped model, found with no configuration, on a mesh it has not
+  // seen (a structured box, not a gmsh mesh): its 12 crease lines have
+  // d(e) > 0, the flat faces d(e) < 0.
+  const char* saved = std::getenv("FEATURELINES_MODEL");
+  ASSERT_EQ(saved, nullptr) << "unset FEATURELINES_MODEL for this test";
+  std::string path, error;
+  ASSERT_TRUE(findDefaultSvmModel(path, error)) << error;
+  SvmModel model;
+  ASSERT_TRUE(SvmModel::load(path, model, error)) << error;
+  EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames());
+  EXPECT_EQ(model.featureVersion(), fl::EdgeFeatureVersion);
+  EXPECT_GT(model.summary().crossValidatedAuc, 0.95);
+  EXPECT_LE(model.supportVectorCount(), model.parameters().maxSupportVectors);
+
+  vtkNew<vtkEdgeFeatureVector> features;
+  features->SetInputData(test::toPolyData(test::box(12, 3.0, 2.0, 1.0)));
+  vtkNew<vtkSVMEdgeClassifier> classifier;
+  classifier->SetInputConnection(features->GetOutputPort());
+  EXPECT_EQ(test::updateAndCaptureError(classifier), "");
+  EXPECT_EQ(classifier->GetUsedModelFile(), path);
+  vtkPolyData* out = classifier->GetOutput();
+  std::vector<double> d, angle;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "SVMDecision", d));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", angle));
+  std::size_t creases = 0, flat = 0, flatNegative = 0;
+  for (std::size_t e = 0; e < d.size(); ++e)
+  {
+    if (angle[e] > 80.0)
+    {
+      ++creases;
+      EXPECT_GT(d[e], 0.0) << "crease edge " << e;
+    }
+    else if (angle[e] < 1.0)
+    {
+      ++flat;
+      flatNegative += d[e] < 0.0;
+    }
+  }
+  EXPECT_EQ(creases, 12u * 12u);
+  EXPECT_GT(flat, 1000u);
+  // Edges right next to a crease see it at the larger scales; the rest are normal.
+  EXPECT_GT(static_cast<double>(flatNegative), 0.95 * flat) << flatNegative << " of " << flat;
 }
