@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Principal curvatures from the normal-cycle curvature tensor of
 // Cohen-Steiner and Morvan (2003), per vertex, over balls of a given radius
-// (docs/edge-features.md, "Curvature").
+// (docs/features.md, "Choices").
 #ifndef flCurvature_h
 #define flCurvature_h
 
@@ -52,7 +52,7 @@ struct FEATURELINESFILTERS_EXPORT CurvatureParameters
   /// 1-ring it sees only the edges at v; over a disc area it then grows as
   /// 1 / r). On a geodesic
   /// sphere the worst error is 6 % at 1 x, 4 % at 2.5 x and under 2 % from
-  /// 2.75 x on (docs/edge-features.md). 0 disables it.
+  /// 2.75 x on. 0 disables it.
   double minimumRadiusFactor = 3.0;
   CurvatureSign sign = CurvatureSign::Signed;
   /// Adds half the normal eigenvalue to each principal curvature, so that

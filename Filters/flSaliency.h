@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Centre-surround "similarity" measure of Mesh Saliency (Lee, Varshney and
-// Jacobs 2005), per vertex (docs/edge-features.md, "Saliency").
+// Jacobs 2005), per vertex (docs/features.md, "Choices").
 #ifndef flSaliency_h
 #define flSaliency_h
 

@@ -738,3 +738,28 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
     ASSERT_EQ(values[i], f.values[i]) << f.names[i % 43] << " edge " << i / 43;
   }
 }
+
+TEST(EdgeFeatures, NonManifoldAndDegenerateTrianglesGiveFiniteValues)
+{
+  // Three triangles on edge (0, 1) (a fin), plus a zero-area triangle.
+  TriangleMesh mesh = test::box(3);
+  const auto base = static_cast<std::int32_t>(mesh.points.size());
+  const std::int32_t v0 = mesh.triangles[0][0];
+  mesh.points.push_back({ 0.5, 0.5, 2.0 });
+  mesh.points.push_back(0.5 * (mesh.points[v0] + mesh.points[base])); // collinear
+  const Triangle fin = { v0, mesh.triangles[0][1], base };
+  mesh.triangles.push_back(fin);
+  mesh.triangles.push_back({ v0, base + 1, base });
+  const Prepared p(mesh);
+  const std::int32_t e = p.edges.find(fin[0], fin[1]);
+  ASSERT_GE(e, 0);
+  ASSERT_EQ(p.edges.types[e], NonManifoldEdge);
+  const EdgeFeatures f = p.features();
+  EXPECT_EQ(f.at(e, 0), -1.0);
+  EXPECT_EQ(f.at(e, 1), -1.0);
+  EXPECT_EQ(f.at(e, 4), -1.0);
+  for (double v : f.values)
+  {
+    ASSERT_TRUE(std::isfinite(v));
+  }
+}
