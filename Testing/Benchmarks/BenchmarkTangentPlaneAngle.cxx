@@ -9,11 +9,13 @@
 //   --large N   box with N subdivisions (default 289: 1.0M triangles); the
 //               paper's reference and the mean-edge one (4..28 edge lengths)
 //               are run on every K-th edge (default 100) and extrapolated;
-//               then every edge with scales 1..5 mean edge lengths
+//               then every edge with scales 1..3 mean edge lengths
 //   --growth    subdivisions of the resolution series at fixed relative
 //               scales (default 16,32,64,128), at most 20000 sampled edges each
 //   --mesh      also time an OFF file (whole, 1 and 2 threads)
-// Every mesh gets the paper's noise (0.5 % of the largest side).
+// The small mesh and the file get the paper's noise (0.5 % of the largest
+// side); the growth series and the large mesh are clean: there that noise is
+// several edge lengths and would crumple the surface.
 #include "flMeshEdges.h"
 #include "flMeshIO.h"
 #include "flNoise.h"
@@ -61,12 +63,17 @@ struct Prepared
   fl::TriangleGeometry geometry;
 };
 
-Prepared prepare(fl::TriangleMesh mesh)
+/// With noise, the paper's 0.5 % of the largest side (only meaningful when
+/// that is well below the edge length times a few, as on ~20k-edge meshes).
+Prepared prepare(fl::TriangleMesh mesh, bool noisy)
 {
-  fl::NoiseParameters noise;
-  noise.sigmaPercent = 0.5;
-  noise.seed = 1;
-  mesh.points = fl::addGaussianNoise(mesh.points, noise);
+  if (noisy)
+  {
+    fl::NoiseParameters noise;
+    noise.sigmaPercent = 0.5;
+    noise.seed = 1;
+    mesh.points = fl::addGaussianNoise(mesh.points, noise);
+  }
   Prepared p;
   p.mesh = std::move(mesh);
   const fl::MeshDiagnostics d = fl::prepareMesh(p.mesh);
@@ -153,12 +160,12 @@ int main(int argc, char* argv[])
   fl::TangentPlaneAngleParameters meanEdge;
   meanEdge.reference = fl::ScaleReference::MeanEdgeLength;
 
-  std::printf("9 scales (4..28), acceptance 23 deg, re-test on, noise 0.5 %%; "
+  std::printf("9 scales (4..28), acceptance 23 deg, re-test on; "
               "'all' extrapolates sampled runs to every edge; ns per visit in CPU time\n");
   header();
   if (small > 0)
   {
-    const Prepared p = prepare(fl::test::box(small));
+    const Prepared p = prepare(fl::test::box(small), true);
     const std::string label = "box " + std::to_string(small) + ", smallest side";
     report(label.c_str(), p, paper, 1, 1);
     report(label.c_str(), p, paper, 2, 1);
@@ -183,30 +190,30 @@ int main(int argc, char* argv[])
           static_cast<std::int32_t>(soup.indices[i + 1]) });
       }
     }
-    const Prepared p = prepare(mesh);
+    const Prepared p = prepare(mesh, true);
     report("file, smallest side", p, paper, 1, 1);
     report("file, smallest side", p, paper, 2, 1);
   }
   for (int n : growth)
   {
-    const Prepared p = prepare(fl::test::box(n));
+    const Prepared p = prepare(fl::test::box(n), false);
     const std::size_t stride = std::max<std::size_t>(1, p.edges.size() / 20000);
     const std::string label = "growth: box " + std::to_string(n) + ", smallest side";
     report(label.c_str(), p, paper, 2, stride);
   }
   if (large > 0)
   {
-    const Prepared p = prepare(fl::test::box(large, 3.0, 2.0, 1.0));
+    const Prepared p = prepare(fl::test::box(large, 3.0, 2.0, 1.0), false);
     const std::string label = "box " + std::to_string(large) + " 3x2x1, smallest side";
     report((label + ", sample").c_str(), p, paper, 1, sampleStride);
     report((label + ", sample").c_str(), p, paper, 2, sampleStride);
     const std::string meanLabel = "box " + std::to_string(large) + " 3x2x1, mean edge";
     report((meanLabel + ", sample").c_str(), p, meanEdge, 2, sampleStride);
-    // Every edge, with small spheres (1..5 mean edge lengths): the memory of
+    // Every edge, with small spheres (1..3 mean edge lengths): the memory of
     // a whole run (9 doubles per edge of output) and the fixed costs.
     fl::TangentPlaneAngleParameters local = meanEdge;
-    local.scales = { 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0 };
-    report((meanLabel + " 1..5x, all").c_str(), p, local, 2, 1);
+    local.scales = { 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0 };
+    report((meanLabel + " 1..3x, all").c_str(), p, local, 2, 1);
   }
   return 0;
 }
