@@ -21,7 +21,7 @@ def main():
     parser.add_argument("--range", type=float, default=60.0, help="colour range 0..RANGE degrees")
     parser.add_argument("--size", default="1000,800", help="size of each of the two views")
     parser.add_argument("--camera", default="1.0,-1.6,1.2", help="camera direction")
-    parser.add_argument("--zoom", type=float, default=1.5, help="camera dolly after the reset")
+    parser.add_argument("--zoom", type=float, default=1.2, help="camera dolly after the reset")
     args = parser.parse_args()
 
     LoadPlugin(args.plugin, remote=False, ns=globals())
