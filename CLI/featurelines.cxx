@@ -14,6 +14,7 @@
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
+#include "vtkGraphCutSweepROC.h"
 #include "vtkMeshNoise.h"
 #include "vtkSVMEdgeClassifier.h"
 
@@ -26,6 +27,7 @@
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -246,14 +248,19 @@ void writeCurve(vtkTable* curve, const std::string& path)
 int evaluate(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
-  values.insert({ "--truth", "--max-fpr", "--curve" });
+  values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values" });
   const Arguments args(argv, values, {});
   if (args.help())
   {
     std::printf("usage: featurelines evaluate IN --truth IN.edges [--method NAME]\n"
                 "                             [--max-fpr F] [--curve ROC.csv] [method options]\n\n"
                 "Prints the ROC AUC of FeatureScore, the AUC over FPR in [0, F] (default\n"
-                "0.01) divided by F, and precision, recall and F1 of FeatureEdge.\n\n%s",
+                "0.01) divided by F, and precision, recall and F1 of FeatureEdge.\n"
+                "For dihedral-graphcut and svm-graphcut the ROC curve is traced as in the\n"
+                "paper: theta_true swept over [0, 180] degrees, or the SVM bias over [-2, 1],\n"
+                "--sweep-values N values (default 200), the graph cut re-solved at each;\n"
+                "their AUCs, best F1 and --curve come from that sweep (Threshold = the swept\n"
+                "value), and 'score AUC' is the ROC AUC of the data term's own score.\n\n%s",
       MethodOptionsHelp);
     return 0;
   }
@@ -268,8 +275,19 @@ int evaluate(const std::vector<std::string>& argv)
   {
     throw UsageError("--max-fpr must lie in (0, 1]");
   }
+  const std::string method = args.text("--method", defaultMethod());
+  const bool graphCut = method == "dihedral-graphcut" || method == "svm-graphcut";
+  const long long sweepValues = args.integer("--sweep-values", 200);
+  if (sweepValues < 2 || sweepValues > 100000)
+  {
+    throw UsageError("--sweep-values must lie in [2, 100000]");
+  }
   setThreads(args);
-  vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  const auto methodStart = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args);
+  const double methodSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - methodStart).count();
   vtkNew<vtkEdgeGroundTruth> truth;
   truth->SetInputData(edges);
   truth->SetFileName(truthFile.c_str());
@@ -277,12 +295,28 @@ int evaluate(const std::vector<std::string>& argv)
   vtkNew<vtkEdgeClassificationROC> roc;
   roc->SetInputConnection(truth->GetOutputPort());
   roc->SetMaxFPR(maxFpr);
+  const auto rocStart = std::chrono::steady_clock::now();
   runAlgorithm(roc, "ROC");
   vtkTable* table = roc->GetOutput();
+  vtkNew<vtkGraphCutSweepROC> sweep;
+  if (graphCut)
+  {
+    sweep->SetInputConnection(truth->GetOutputPort());
+    sweep->SetMaxFPR(maxFpr);
+    sweep->SetNumberOfValues(static_cast<int>(sweepValues));
+    runAlgorithm(sweep, "graph-cut sweep");
+  }
+  const double rocSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - rocStart).count();
+  const double scoreAuc = table->GetFieldData()->GetArray("AUC")->GetComponent(0, 0);
+  if (graphCut)
+  {
+    table = sweep->GetOutput();
+  }
   auto value = [&](const char* name)
   { return table->GetFieldData()->GetArray(name)->GetComponent(0, 0); };
   std::printf("mesh            %s\n", in.c_str());
-  std::printf("method          %s\n", args.text("--method", defaultMethod()).c_str());
+  std::printf("method          %s\n", method.c_str());
   std::printf("edges           %lld\n", static_cast<long long>(edges->GetNumberOfCells()));
   std::printf("feature edges   %.0f (truth)\n", value("Positives"));
   std::printf("AUC             %.6f\n", value("AUC"));
@@ -292,8 +326,23 @@ int evaluate(const std::vector<std::string>& argv)
   std::printf("precision       %.6f\n", value("Precision"));
   std::printf("recall          %.6f\n", value("Recall"));
   std::printf("F1              %.6f\n", value("F1"));
-  std::printf(
-    "best F1         %.6f (FeatureScore >= %g)\n", value("BestF1"), value("BestF1Threshold"));
+  if (graphCut)
+  {
+    const bool svm = method == "svm-graphcut";
+    std::printf("best F1         %.6f (%s = %g)\n", value("BestF1"), svm ? "bias" : "theta-true",
+      value("BestF1Threshold"));
+    std::printf("sweep           %s %g..%g, %lld values, graph cut re-solved at each\n",
+      svm ? "bias" : "theta-true", value("SweepFirst"), value("SweepLast"), sweepValues);
+    std::printf("score AUC       %.6f (FeatureScore, no graph cut)\n", scoreAuc);
+    std::printf("default FPR     %.6g\n", value("DefaultFPR"));
+    std::printf("default TPR     %.6g\n", value("DefaultTPR"));
+  }
+  else
+  {
+    std::printf(
+      "best F1         %.6f (FeatureScore >= %g)\n", value("BestF1"), value("BestF1Threshold"));
+  }
+  std::printf("seconds         method %.3f, ROC %.3f\n", methodSeconds, rocSeconds);
   if (args.has("--curve"))
   {
     writeCurve(table, args.text("--curve", ""));

@@ -48,6 +48,7 @@ set(classes
   vtkFeatureLines
   vtkFeatureLinesIO
   vtkGraphCutEdgeLabeler
+  vtkGraphCutSweepROC
   vtkMeshNoise
   vtkOFFReader
   vtkSVMEdgeClassifier

@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGraphCutSweepROC.h"
+
+#include "flGraphCut.h"
+#include "flROC.h"
+#include "vtkEdgeLinesAlgorithm.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkGraphCutSweepROC);
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+void addColumn(vtkTable* table, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> column;
+  column->SetName(name);
+  column->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), column->GetPointer(0));
+  table->AddColumn(column);
+}
+
+void addValue(vtkTable* table, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  table->GetFieldData()->AddArray(array);
+}
+
+void addText(vtkTable* table, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  table->GetFieldData()->AddArray(array);
+}
+
+/// A one-tuple numeric parameter of the field data; false when missing.
+bool readNumber(vtkPolyData* input, const char* name, double& value)
+{
+  vtkDataArray* array = input->GetFieldData()->GetArray(name);
+  if (array == nullptr || array->GetNumberOfTuples() < 1 || array->GetNumberOfComponents() != 1)
+  {
+    return false;
+  }
+  value = array->GetComponent(0, 0);
+  return true;
+}
+
+std::string readText(vtkPolyData* input, const char* name)
+{
+  auto* array = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(name));
+  return array != nullptr && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
+}
+
+/// FPR and TPR of labels against truth.
+void operatingPoint(const std::vector<std::uint8_t>& labels, const std::vector<std::uint8_t>& truth,
+  double& fpr, double& tpr)
+{
+  std::size_t tp = 0, fp = 0, positives = 0;
+  for (std::size_t e = 0; e < truth.size(); ++e)
+  {
+    positives += truth[e];
+    tp += labels[e] && truth[e];
+    fp += labels[e] && !truth[e];
+  }
+  const std::size_t negatives = truth.size() - positives;
+  tpr = positives > 0 ? static_cast<double>(tp) / static_cast<double>(positives) : 1.0;
+  fpr = negatives > 0 ? static_cast<double>(fp) / static_cast<double>(negatives) : 0.0;
+}
+} // namespace
+
+void vtkGraphCutSweepROC::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfValues: " << this->NumberOfValues << "\n";
+  os << indent << "MaxFPR: " << this->MaxFPR << "\n";
+}
+
+int vtkGraphCutSweepROC::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkGraphCutSweepROC::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* output = vtkTable::GetData(outputVector, 0);
+  if (input == nullptr || input->GetNumberOfLines() == 0 || input->GetNumberOfPolys() > 0 ||
+      input->GetNumberOfStrips() > 0)
+  {
+    vtkErrorMacro(<< "the input must be the edge lines of a graph-cut labelling (Graph Cut Edge "
+                     "Labeler or Feature Lines with a graph-cut method), not a mesh");
+    return 0;
+  }
+  const std::string term = readText(input, "DataTerm");
+  const std::string svmName = fl::dataTermName(fl::GraphCutDataTerm::SVM);
+  const std::string dihedralName = fl::dataTermName(fl::GraphCutDataTerm::Dihedral);
+  if (term != svmName && term != dihedralName)
+  {
+    vtkErrorMacro(<< "the input has no 'DataTerm' field data ('" << svmName << "' or '"
+                  << dihedralName
+                  << "'): connect the output of Graph Cut Edge Labeler or of Feature Lines with a "
+                     "graph-cut method");
+    return 0;
+  }
+  fl::GraphCutParameters p = fl::GraphCutParameters::paperDefaults(
+    term == svmName ? fl::GraphCutDataTerm::SVM : fl::GraphCutDataTerm::Dihedral);
+  for (const auto& [name, value] : { std::make_pair("Mu", &p.mu), std::make_pair("Beta", &p.beta),
+         std::make_pair("Lambda", &p.lambda), std::make_pair("Sigma", &p.sigma) })
+  {
+    if (!readNumber(input, name, *value))
+    {
+      vtkErrorMacro(<< "the input has no '" << name
+                    << "' field data (the graph-cut parameter the labelling was made with)");
+      return 0;
+    }
+  }
+  double flag = 0.0;
+  if (readNumber(input, "OrderedPairs", flag))
+  {
+    p.orderedPairs = flag != 0.0;
+  }
+  if (readNumber(input, "FixBorderEdges", flag))
+  {
+    p.fixBorderEdges = flag != 0.0;
+  }
+  const std::string invalid = fl::checkGraphCutParameters(p);
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< "invalid graph-cut parameters in the input's field data: " << invalid);
+    return 0;
+  }
+  std::vector<double> truthValues, predicted, decision;
+  if (!vtkEdgeLinesAlgorithm::GetEdgeArray(input, "GroundTruth", truthValues))
+  {
+    vtkErrorMacro(<< "the input has no 'GroundTruth' cell array (use Edge Ground Truth first)");
+    return 0;
+  }
+  const bool svm = p.dataTerm == fl::GraphCutDataTerm::SVM;
+  if (svm && !vtkEdgeLinesAlgorithm::GetEdgeArray(input, "SVMDecision", decision))
+  {
+    vtkErrorMacro(<< "the SVM data term needs the 'SVMDecision' cell array of the edge lines");
+    return 0;
+  }
+  vtkEdgeLinesInput data;
+  std::string error, warning;
+  if (!vtkEdgeLinesAlgorithm::ReadInput(input, false, data, error, warning))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  data.Mesh.points.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    input->GetPoint(i, data.Mesh.points[static_cast<std::size_t>(i)].data());
+  }
+  const fl::GraphCutInput graphInput =
+    fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  const std::string badInput = fl::checkGraphCutInput(graphInput, p.dataTerm);
+  if (!badInput.empty())
+  {
+    vtkErrorMacro(<< "graph cut: " << badInput);
+    return 0;
+  }
+  const std::vector<std::uint8_t> truth(truthValues.begin(), truthValues.end());
+  this->UpdateProgress(0.05);
+
+  const auto count = static_cast<std::size_t>(this->NumberOfValues);
+  const double first = svm ? -2.0 : 0.0;
+  const double last = svm ? 1.0 : Pi;
+  const std::vector<double> values = fl::linearSweep(first, last, count);
+  std::vector<double> fpr(count), tpr(count), parameter(count);
+  fl::BestF1 best;
+  best.threshold = values.front();
+  const auto start = std::chrono::steady_clock::now();
+  fl::GraphCutSolver solver(graphInput);
+  const fl::GraphCutSolver::SweepVisitor visit =
+    [&](std::size_t i, double value, const fl::GraphCutResult& result)
+  {
+    operatingPoint(result.labels, truth, fpr[i], tpr[i]);
+    parameter[i] = svm ? value : value * 180.0 / Pi;
+    const double f1 = fl::scoreLabels(result.labels, truth).f1;
+    if (f1 > best.f1)
+    {
+      best.f1 = f1;
+      best.threshold = parameter[i];
+    }
+    this->UpdateProgress(0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(count));
+  };
+  const std::string sweepError =
+    svm ? solver.sweepBias(p, values, visit) : solver.sweepThetaTrue(p, values, visit);
+  if (!sweepError.empty())
+  {
+    vtkErrorMacro(<< "graph cut: " << sweepError);
+    return 0;
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const fl::RocCurve curve = fl::rocFromOperatingPoints(fpr, tpr, parameter);
+  std::size_t positives = 0;
+  for (std::uint8_t t : truth)
+  {
+    positives += t != 0;
+  }
+  addColumn(output, "FPR", curve.fpr);
+  addColumn(output, "TPR", curve.tpr);
+  addColumn(output, "Threshold", curve.threshold);
+  addValue(output, "AUC", fl::rocArea(curve, 1.0));
+  addValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
+  addValue(output, "MaxFPR", this->MaxFPR);
+  addValue(output, "Positives", static_cast<double>(positives));
+  addValue(output, "Negatives", static_cast<double>(truth.size() - positives));
+  addText(output, "SweepParameter", svm ? "Bias" : "ThetaTrue");
+  addValue(output, "SweepFirst", svm ? first : 0.0);
+  addValue(output, "SweepLast", svm ? last : 180.0);
+  addValue(output, "SweepValues", static_cast<double>(count));
+  addValue(output, "BestF1", best.f1);
+  addValue(output, "BestF1Threshold", best.threshold);
+  addValue(output, "SweepSeconds", seconds);
+  if (vtkEdgeLinesAlgorithm::GetEdgeArray(input, "FeatureEdge", predicted))
+  {
+    const std::vector<std::uint8_t> labels(predicted.begin(), predicted.end());
+    const fl::BinaryScores s = fl::scoreLabels(labels, truth);
+    addValue(output, "Precision", s.precision);
+    addValue(output, "Recall", s.recall);
+    addValue(output, "F1", s.f1);
+    double defaultFpr = 0.0, defaultTpr = 0.0;
+    operatingPoint(labels, truth, defaultFpr, defaultTpr);
+    addValue(output, "DefaultFPR", defaultFpr);
+    addValue(output, "DefaultTPR", defaultTpr);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
