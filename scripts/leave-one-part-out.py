@@ -18,6 +18,7 @@ scripts/train-default-model.sh (DATASET/features) when present.
 """
 
 import argparse
+import json
 import math
 import os
 import re
@@ -100,6 +101,11 @@ def main():
     results = []
     t0 = time.time()
     for part in chosen:
+        done = os.path.join(work, "result-%s.json" % part)
+        if os.path.exists(done):  # a rerun resumes where it stopped
+            with open(done) as f:
+                results.append(json.load(f))
+            continue
         train = [r for r in rows if r["part"] != part]
         test = [r for r in rows if r["part"] == part]
         listfile = os.path.join(work, "without-%s.list" % part)
@@ -142,6 +148,8 @@ def main():
                 svm_p.append(s[1])
             line[label] = (mean(dih), mean(svm), mean(dih_p), mean(svm_p), len(meshes))
         results.append(line)
+        with open(done, "w") as f:
+            json.dump(line, f)
         print("%-16s trained in %5.0f s (%s SVs); " % (part, train_seconds, sv)
               + "; ".join("%s dihedral %.4f svm %.4f" % (k, line[k][0], line[k][1])
                           for k in ["clean"] + ["noise%g" % n for n in noise_levels]),
@@ -171,7 +179,7 @@ def main():
         row = "| %s | %d | %d | %d |" % (line["part"], line["clean"][4], line["edges"],
                                          line["features"])
         for k in labels:
-            row += " %.4f | %.4f | %.4f | %.4f |" % line[k][:4]
+            row += " %.4f | %.4f | %.4f | %.4f |" % tuple(line[k][:4])
         out.append(row)
     row = "| **mean** | | | |"
     for k in labels:
