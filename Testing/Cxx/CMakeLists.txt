@@ -12,6 +12,7 @@ set(test_sources
   TestSvm.cxx
   TestFeatureLines.cxx
   TestGraphCut.cxx
+  TestGraphCutSweepROC.cxx
   TestThreshold.cxx
   flTestMeshes.cxx
   flTestMeshesGraphCut.cxx

@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkGraphCutSweepROC: the ROC of the graph-cut methods traced by re-solving
+// the cut over the paper's sweeps, checked against independent solves on a
+// real mesh (Data/fandisk with its ground truth, with the paper's noise).
+#include "flGraphCut.h"
+#include "flROC.h"
+#include "flTestMeshes.h"
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkEdgeClassificationROC.h"
+#include "vtkEdgeGroundTruth.h"
+#include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesIO.h"
+#include "vtkGraphCutEdgeLabeler.h"
+#include "vtkGraphCutSweepROC.h"
+#include "vtkMeshNoise.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace fl;
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkPolyData> noisyFandisk()
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
+  EXPECT_TRUE(mesh) << error;
+  vtkNew<vtkMeshNoise> noise;
+  noise->SetInputData(mesh);
+  noise->SetSigma(0.5);
+  noise->SetSeed(7);
+  noise->Update();
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(noise->GetOutput());
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> withTruth(vtkPolyData* edgeLines)
+{
+  vtkNew<vtkEdgeGroundTruth> truth;
+  truth->SetInputData(edgeLines);
+  truth->SetFileName(test::dataFile("fandisk.edges").c_str());
+  EXPECT_EQ(test::updateAndCaptureError(truth), "");
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(truth->GetOutput());
+  return result;
+}
+
+std::vector<double> column(vtkTable* table, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
+  EXPECT_NE(array, nullptr) << name;
+  std::vector<double> values;
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(array->GetComponent(i, 0));
+  }
+  return values;
+}
+
+double field(vtkTable* table, const char* name)
+{
+  vtkDataArray* array = table->GetFieldData()->GetArray(name);
+  EXPECT_NE(array, nullptr) << name;
+  return array ? array->GetComponent(0, 0) : NAN;
+}
+
+std::vector<std::uint8_t> labelsOf(vtkPolyData* edgeLines, const char* name)
+{
+  std::vector<double> values;
+  EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edgeLines, name, values)) << name;
+  return std::vector<std::uint8_t>(values.begin(), values.end());
+}
+
+/// (FPR, TPR) of a labelling.
+std::pair<double, double> operatingPoint(
+  const std::vector<std::uint8_t>& labels, const std::vector<std::uint8_t>& truth)
+{
+  const BinaryScores s = scoreLabels(labels, truth);
+  return { static_cast<double>(s.falsePositives) / (s.falsePositives + s.trueNegatives),
+    static_cast<double>(s.truePositives) / (s.truePositives + s.falseNegatives) };
+}
+
+vtkSmartPointer<vtkTable> sweep(vtkPolyData* labelled, int values)
+{
+  vtkNew<vtkGraphCutSweepROC> roc;
+  roc->SetInputData(labelled);
+  roc->SetNumberOfValues(values);
+  EXPECT_EQ(test::updateAndCaptureError(roc), "");
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->ShallowCopy(roc->GetOutput());
+  table->GetFieldData()->ShallowCopy(roc->GetOutput()->GetFieldData());
+  return table;
+}
+
+/// Labels of the Graph Cut Edge Labeler run once per value (a fresh solve,
+/// no network reuse), then the curve rocFromOperatingPoints makes of them.
+template <typename Configure>
+RocCurve independentSolves(vtkPolyData* input, const std::vector<std::uint8_t>& truth,
+  const std::vector<double>& values, Configure configure)
+{
+  std::vector<double> fpr, tpr;
+  for (double v : values)
+  {
+    vtkNew<vtkGraphCutEdgeLabeler> labeler;
+    labeler->SetInputData(input);
+    configure(labeler.Get(), v);
+    EXPECT_EQ(test::updateAndCaptureError(labeler), "");
+    const auto point = operatingPoint(labelsOf(labeler->GetOutput(), "FeatureEdge"), truth);
+    fpr.push_back(point.first);
+    tpr.push_back(point.second);
+  }
+  return rocFromOperatingPoints(fpr, tpr, values);
+}
+
+void expectSameCurve(vtkTable* table, const RocCurve& expected)
+{
+  const std::vector<double> fpr = column(table, "FPR"), tpr = column(table, "TPR"),
+                            threshold = column(table, "Threshold");
+  ASSERT_EQ(fpr.size(), expected.fpr.size());
+  for (std::size_t i = 0; i < fpr.size(); ++i)
+  {
+    EXPECT_DOUBLE_EQ(fpr[i], expected.fpr[i]) << i;
+    EXPECT_DOUBLE_EQ(tpr[i], expected.tpr[i]) << i;
+    if (std::isfinite(expected.threshold[i]))
+    {
+      EXPECT_NEAR(threshold[i], expected.threshold[i], 1e-9) << i;
+    }
+  }
+  EXPECT_NEAR(field(table, "AUC"), rocArea(expected, 1.0), 1e-12);
+  EXPECT_NEAR(field(table, "PartialAUC"), rocArea(expected, 0.01), 1e-12);
+}
+
+void expectMonotoneWithEndpoints(vtkTable* table)
+{
+  const std::vector<double> fpr = column(table, "FPR"), tpr = column(table, "TPR");
+  ASSERT_GE(fpr.size(), 3u);
+  EXPECT_EQ(fpr.front(), 0.0);
+  EXPECT_EQ(tpr.front(), 0.0);
+  EXPECT_EQ(fpr.back(), 1.0);
+  EXPECT_EQ(tpr.back(), 1.0);
+  for (std::size_t i = 1; i < fpr.size(); ++i)
+  {
+    EXPECT_GE(fpr[i], fpr[i - 1]) << i;
+    EXPECT_GE(tpr[i], tpr[i - 1]) << i;
+  }
+}
+} // namespace
+
+TEST(GraphCutSweepROC, DihedralSweepEqualsIndependentSolves)
+{
+  vtkSmartPointer<vtkPolyData> mesh = noisyFandisk();
+  vtkNew<vtkGraphCutEdgeLabeler> labeler;
+  labeler->SetDataTermToDihedral();
+  labeler->SetInputData(mesh);
+  ASSERT_EQ(test::updateAndCaptureError(labeler), "");
+  vtkSmartPointer<vtkPolyData> labelled = withTruth(labeler->GetOutput());
+  const std::vector<std::uint8_t> truth = labelsOf(labelled, "GroundTruth");
+
+  // The paper's sweep: 200 values of theta_true over [0, pi].
+  vtkSmartPointer<vtkTable> full = sweep(labelled, 200);
+  EXPECT_EQ(full->GetNumberOfRows(), 202);
+  expectMonotoneWithEndpoints(full);
+  EXPECT_EQ(field(full, "SweepValues"), 200.0);
+  EXPECT_EQ(field(full, "SweepFirst"), 0.0);
+  EXPECT_EQ(field(full, "SweepLast"), 180.0);
+  EXPECT_EQ(vtkStringArray::SafeDownCast(full->GetFieldData()->GetAbstractArray("SweepParameter"))
+              ->GetValue(0),
+    "ThetaTrue");
+  // The sweep reaches both ends: at theta_true = 0 both labels cost the same
+  // and the pairwise reward makes (nearly) every edge a feature; at pi almost
+  // nothing but the sharpest creases is one.
+  const std::vector<double> fpr = column(full, "FPR"), threshold = column(full, "Threshold");
+  double fprAtZero = -1.0, smallestFpr = 1.0;
+  for (std::size_t i = 0; i < fpr.size(); ++i)
+  {
+    if (threshold[i] == 0.0)
+    {
+      fprAtZero = fpr[i];
+    }
+    if (std::isfinite(threshold[i]))
+    {
+      smallestFpr = std::min(smallestFpr, fpr[i]);
+    }
+  }
+  EXPECT_GT(fprAtZero, 0.9);
+  EXPECT_LT(smallestFpr, 1e-3);
+
+  // Against the ROC of the data term's own score (the dihedral angle): the
+  // graph cut traces a curve of the same quality, neither a broken curve
+  // (AUC near 0.5) nor an impossible one.
+  vtkNew<vtkEdgeClassificationROC> scoreRoc;
+  scoreRoc->SetInputData(labelled);
+  ASSERT_EQ(test::updateAndCaptureError(scoreRoc), "");
+  const double scoreAuc =
+    scoreRoc->GetOutput()->GetFieldData()->GetArray("AUC")->GetComponent(0, 0);
+  const double sweepAuc = field(full, "AUC");
+  EXPECT_GT(sweepAuc, 0.85);
+  EXPECT_LT(sweepAuc, 1.0);
+  EXPECT_NEAR(sweepAuc, scoreAuc, 0.1);
+  EXPECT_GT(field(full, "PartialAUC"), 0.0);
+  EXPECT_LE(field(full, "PartialAUC"), 1.0);
+
+  // A coarse sweep point by point equal to independent solves.
+  const std::vector<double> degrees = { 0, 180.0 / 11, 360.0 / 11, 540.0 / 11, 720.0 / 11,
+    900.0 / 11, 1080.0 / 11, 1260.0 / 11, 1440.0 / 11, 1620.0 / 11, 1800.0 / 11, 180.0 };
+  vtkSmartPointer<vtkTable> coarse = sweep(labelled, 12);
+  expectSameCurve(coarse, independentSolves(labelled, truth, degrees,
+                            [](vtkGraphCutEdgeLabeler* f, double v)
+                            {
+                              f->SetDataTermToDihedral();
+                              f->SetThetaTrue(v);
+                            }));
+
+  // The default operating point is the input's own labels (theta_true 65).
+  const auto point = operatingPoint(labelsOf(labelled, "FeatureEdge"), truth);
+  EXPECT_DOUBLE_EQ(field(full, "DefaultFPR"), point.first);
+  EXPECT_DOUBLE_EQ(field(full, "DefaultTPR"), point.second);
+  EXPECT_DOUBLE_EQ(field(full, "F1"), scoreLabels(labelsOf(labelled, "FeatureEdge"), truth).f1);
+  EXPECT_GE(field(full, "BestF1"), field(full, "F1") - 0.05);
+}
+
+TEST(GraphCutSweepROC, BiasSweepEqualsIndependentSolves)
+{
+  // SVM term with a decision value made from the dihedral angle, so that no
+  // trained model is needed: d = (angle - 40 degrees) / 20 degrees.
+  vtkSmartPointer<vtkPolyData> mesh = noisyFandisk();
+  vtkNew<vtkDihedralAngleThreshold> lines;
+  lines->SetInputData(mesh);
+  ASSERT_EQ(test::updateAndCaptureError(lines), "");
+  auto edges = vtkSmartPointer<vtkPolyData>::New();
+  edges->ShallowCopy(lines->GetOutput());
+  std::vector<double> angle;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "DihedralAngle", angle));
+  std::vector<double> decision(angle.size());
+  std::transform(
+    angle.begin(), angle.end(), decision.begin(), [](double a) { return (a - 40.0) / 20.0; });
+  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "SVMDecision", decision);
+
+  vtkNew<vtkGraphCutEdgeLabeler> labeler;
+  labeler->SetDataTermToSVM();
+  labeler->SetInputData(edges);
+  ASSERT_EQ(test::updateAndCaptureError(labeler), "");
+  vtkSmartPointer<vtkPolyData> labelled = withTruth(labeler->GetOutput());
+  const std::vector<std::uint8_t> truth = labelsOf(labelled, "GroundTruth");
+
+  vtkSmartPointer<vtkTable> full = sweep(labelled, 200);
+  expectMonotoneWithEndpoints(full);
+  EXPECT_EQ(field(full, "SweepFirst"), -2.0);
+  EXPECT_EQ(field(full, "SweepLast"), 1.0);
+  const double sweepAuc = field(full, "AUC");
+  EXPECT_GT(sweepAuc, 0.8);
+  EXPECT_LT(sweepAuc, 1.0);
+
+  const std::vector<double> biases = linearSweep(-2.0, 1.0, 7);
+  vtkSmartPointer<vtkTable> coarse = sweep(labelled, 7);
+  expectSameCurve(coarse, independentSolves(labelled, truth, biases,
+                            [](vtkGraphCutEdgeLabeler* f, double v)
+                            {
+                              f->SetDataTermToSVM();
+                              f->SetBias(v);
+                            }));
+}
+
+TEST(GraphCutSweepROC, BadInput)
+{
+  vtkSmartPointer<vtkPolyData> mesh = noisyFandisk();
+  vtkNew<vtkDihedralAngleThreshold> lines;
+  lines->SetInputData(mesh);
+  ASSERT_EQ(test::updateAndCaptureError(lines), "");
+  {
+    // Not a graph-cut labelling: no DataTerm.
+    vtkNew<vtkGraphCutSweepROC> roc;
+    roc->SetInputData(withTruth(lines->GetOutput()));
+    EXPECT_NE(test::updateAndCaptureError(roc).find("DataTerm"), std::string::npos);
+  }
+  {
+    // A mesh, not edge lines.
+    vtkNew<vtkGraphCutSweepROC> roc;
+    roc->SetInputData(mesh);
+    EXPECT_NE(test::updateAndCaptureError(roc).find("not a mesh"), std::string::npos);
+  }
+  {
+    // No ground truth.
+    vtkNew<vtkGraphCutEdgeLabeler> labeler;
+    labeler->SetDataTermToDihedral();
+    labeler->SetInputData(mesh);
+    ASSERT_EQ(test::updateAndCaptureError(labeler), "");
+    vtkNew<vtkGraphCutSweepROC> roc;
+    roc->SetInputData(labeler->GetOutput());
+    EXPECT_NE(test::updateAndCaptureError(roc).find("GroundTruth"), std::string::npos);
+  }
+}
