@@ -64,9 +64,9 @@ int vtkFeatureLines::GetMethodFromName(const std::string& name)
 
 int vtkFeatureLines::DefaultMethod()
 {
-  // svm-graphcut once the shipped default model exists (see docs/graph-cut.md);
-  // until then the hysteresis baseline, which needs no model.
-  return HYSTERESIS;
+  // The paper's full method, SVM+G, with the shipped default model
+  // (Data/featurelines-default.model); docs/graph-cut.md has the figures.
+  return SVM_GRAPHCUT;
 }
 
 vtkFeatureLines::vtkFeatureLines()

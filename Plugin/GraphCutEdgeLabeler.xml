@@ -150,7 +150,7 @@
         <Documentation>A triangle mesh.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Method" label="Method" command="SetMethod"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="threshold"/>
           <Entry value="1" text="hysteresis"/>
