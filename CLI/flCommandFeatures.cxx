@@ -147,12 +147,10 @@ vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
   return filter;
 }
 
-/// The stages, in order. To add a per-edge array, add a stage here: e.g.
-/// vtkEdgeFeatureVector configured from the same options with arrays
-/// { "EdgeFeatures" } (or, since it writes TangentPlaneAngle as well, in
-/// place of the tangent-plane stage with { "TangentPlaneAngle",
-/// "EdgeFeatures" }, so that the angles are computed once), its options
-/// added to the Arguments of featuresCommand and to FeaturesUsage.
+/// The stages, in order. To add a per-edge array, add a stage here (its
+/// options to the Arguments of featuresCommand and to FeaturesUsage). The
+/// feature vector stage writes TangentPlaneAngle too, so the angles are
+/// computed once.
 std::vector<Stage> makeStages(const Arguments& args)
 {
   std::vector<Stage> stages;
