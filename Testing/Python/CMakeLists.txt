@@ -23,3 +23,12 @@ add_test(NAME Python.DatasetGenerator
     --out "${CMAKE_CURRENT_BINARY_DIR}/dataset-test"
     --cli "$<TARGET_FILE:featurelines>")
 set_tests_properties(Python.DatasetGenerator PROPERTIES TIMEOUT 300 LABELS python)
+
+# The Table 2 command (scripts/reproduce-table2.py --subset) into the build
+# tree: two parts, coarse, a one-point training grid (docs/results.md).
+add_test(NAME Python.ReproduceTable2
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestReproduceTable2.py"
+    --script "${PROJECT_SOURCE_DIR}/scripts/reproduce-table2.py"
+    --cli "$<TARGET_FILE:featurelines>"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/table2-test")
+set_tests_properties(Python.ReproduceTable2 PROPERTIES TIMEOUT 400 LABELS python)

@@ -1,0 +1,98 @@
+"""scripts/reproduce-table2.py --subset, run into the build tree (docs/results.md).
+
+Regenerates two parts (box, cut_cone; coarse meshes, clean and three noise
+levels), trains the two leave-one-part-out models on a one-point grid, runs
+the four methods with the paper's sweeps (shortened to 40 values) and checks
+the report: its sections and one table row per mesh and noise level, the
+four ROC plots (PNG), and numbers that would be wrong if the pipeline were:
+  - every AUC, partial AUC, precision, recall and F1 in [0, 1];
+  - the clean box (90-degree creases, flat faces) is separated perfectly by
+    the dihedral threshold: full and partial AUC 1, default F1 1;
+  - dih+G's data-term score is the dihedral angle, so its score AUC equals
+    the threshold's AUC on every mesh;
+  - the swept graph-cut curves of the clean box have AUC > 0.95;
+  - noise lowers the threshold's partial AUC on the box (0.5 % vs clean);
+  - the claims block counts the noisy meshes (6).
+"""
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--script", required=True)
+ap.add_argument("--cli", required=True)
+ap.add_argument("--work", required=True)
+a = ap.parse_args()
+
+if os.path.isdir(a.work):
+    shutil.rmtree(a.work)
+out_dir = os.path.join(a.work, "docs")
+t0 = time.time()
+proc = subprocess.run([sys.executable, a.script, "--subset", "--cli", a.cli, "--work", a.work,
+                       "--out-dir", out_dir], capture_output=True, text=True)
+seconds = time.time() - t0
+if proc.returncode != 0:
+    sys.exit("reproduce-table2.py failed:\n%s\n%s" % (proc.stdout[-3000:], proc.stderr[-3000:]))
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+
+
+report = json.load(open(os.path.join(a.work, "results.json")))
+results = report["results"]
+names = sorted(r["name"] for r in results)
+expected = sorted("%s_coarse%s" % (p, s) for p in ["box", "cut_cone"]
+                  for s in ["", "_noise0.1", "_noise0.25", "_noise0.5"])
+check(names == expected, "meshes %s, expected %s" % (names, expected))
+methods = ["thres.", "Hys.", "dih+G", "SVM+G"]
+by_name = {r["name"]: r for r in results}
+for r in results:
+    check(r["feature_edges"] > 0 and r["edges"] > r["feature_edges"], "%s counts" % r["name"])
+    check(sorted(r["methods"]) == sorted(methods), "%s methods %s" % (r["name"], r["methods"]))
+    for k, m in r["methods"].items():
+        for field in ["auc", "pauc", "precision", "recall", "f1"]:
+            check(0.0 <= m[field] <= 1.0, "%s %s %s = %s" % (r["name"], k, field, m[field]))
+        check(m["method_seconds"] >= 0 and m["roc_seconds"] >= 0, "%s %s times" % (r["name"], k))
+    check(abs(r["methods"]["dih+G"]["score_auc"] - r["methods"]["thres."]["auc"]) < 2e-6,
+          "%s: dih+G score AUC %s != threshold AUC %s" % (
+              r["name"], r["methods"]["dih+G"]["score_auc"], r["methods"]["thres."]["auc"]))
+box = by_name.get("box_coarse", {"methods": {}})
+t = box["methods"].get("thres.", {})
+check(t.get("auc") == 1.0 and t.get("pauc") == 1.0 and t.get("f1") == 1.0,
+      "clean box threshold: %s" % t)
+for k in ["dih+G", "SVM+G"]:
+    check(box["methods"].get(k, {}).get("auc", 0) > 0.95, "clean box %s AUC %s" % (
+        k, box["methods"].get(k)))
+noisy = by_name.get("box_coarse_noise0.5", {"methods": {}})
+check(noisy["methods"].get("thres.", {}).get("pauc", 1) < 1.0,
+      "noise 0.5 %% box threshold partial AUC %s" % noisy["methods"].get("thres."))
+check(report["claims"]["noisy_meshes"] == 6, "claims: %s" % report["claims"])
+check(report["info"]["sweep_values"] == 40, "sweep values %s" % report["info"]["sweep_values"])
+
+text = open(os.path.join(out_dir, "results.md")).read()
+for section in ["## Table 2: AUC per mesh", "### clean", "### noise 0.5 %",
+                "## Default operating points", "## Time per mesh and stage", "## ROC curves",
+                "## The issue's claims on this run"]:
+    check(section in text, "report has no '%s'" % section)
+for name in expected:
+    check(text.count("| %s |" % name) == 3, "report rows of %s: %d (AUC, P/R/F1, time)" % (
+        name, text.count("| %s |" % name)))
+for png in ["roc-clean.png", "roc-noise0.1.png", "roc-noise0.25.png", "roc-noise0.5.png"]:
+    path = os.path.join(out_dir, "images", png)
+    ok = os.path.isfile(path) and open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    check(ok, "no PNG %s" % path)
+    check("images/%s" % png in text, "report does not show %s" % png)
+
+print("reproduce-table2 --subset: %.0f s, %d meshes" % (seconds, len(results)))
+if failures:
+    sys.exit("FAILED:\n  " + "\n  ".join(failures))
+print("OK")

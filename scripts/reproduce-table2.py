@@ -1,0 +1,453 @@
+#!/usr/bin/python3
+"""The paper's Table 2 reproduced (docs/results.md): thres., Hys., dih+G and SVM+G per mesh.
+
+  /usr/bin/python3 scripts/reproduce-table2.py [--dataset DIR] [--subset]
+      [--parts a,b] [--variants coarse] [--out-dir docs] [--cli build/bin/featurelines]
+
+Without --dataset the data set is regenerated (scripts/generate_dataset.py)
+into WORK/dataset. The SVM is trained with whole parts left out, the folds of
+scripts/leave-one-part-out.py: for each part with feature edges, one model on
+every mesh of every other selected part (clean and noisy), and that part's
+meshes are evaluated with it only, so no model sees the part it is tested on.
+Every mesh is evaluated with `featurelines evaluate` for the four methods: the
+threshold and hysteresis ROC from the dihedral angle, the graph-cut ROC by the
+paper's sweeps (theta_true over [0, pi], SVM bias over [-2, 1], 200 values,
+the cut re-solved at each). Writes WORK/results.json, a Markdown report
+(tables per mesh: edges, feature edges, AUC over FPR in [0, 0.01] normalised
+and full AUC; precision, recall and F1 at each method's default operating
+point; time of each stage) and one ROC plot per noise level (matplotlib PNG).
+--subset is a quick run: two parts, coarse meshes, a one-point training grid.
+"""
+
+import argparse
+import concurrent.futures
+import datetime
+import importlib.util
+import json
+import math
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# The leave-one-part-out helper's manifest reader (one definition of the folds' input).
+_spec = importlib.util.spec_from_file_location("lopo", os.path.join(HERE, "leave-one-part-out.py"))
+lopo = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(lopo)
+
+METHODS = [
+    ("thres.", "threshold", []),
+    ("Hys.", "hysteresis", []),
+    ("dih+G", "dihedral-graphcut", []),
+    ("SVM+G", "svm-graphcut", None),  # model added per fold
+]
+DEFAULTS = {
+    "thres.": "dihedral angle >= 30 deg",
+    "Hys.": "seeds >= 40 deg, grown >= 20 deg",
+    "dih+G": "theta_true 65 deg, mu 2, beta 1e-3, lambda 15, sigma 10",
+    "SVM+G": "bias 0, mu 0.1, beta 0, lambda 15, sigma 10",
+}
+SUBSET_PARTS = "box,cut_cone"
+
+
+def run(cmd):
+    out = subprocess.run(cmd, capture_output=True, text=True)
+    if out.returncode != 0:
+        tail = (out.stderr.strip() or out.stdout.strip()).splitlines()[-1:]
+        raise RuntimeError("%s: %s" % (" ".join(cmd), tail))
+    return out.stdout
+
+
+def number(pattern, text):
+    m = re.search(pattern, text, re.M)
+    if not m:
+        raise RuntimeError("no '%s' in the output:\n%s" % (pattern, text))
+    return float(m.group(1))
+
+
+def evaluate(cli, off, truth, method, extra, curve, threads, sweep_values, max_fpr):
+    cmd = [cli, "evaluate", off, "--truth", truth, "--method", method, "--threads", str(threads),
+           "--max-fpr", repr(max_fpr), "--curve", curve, "--sweep-values", str(sweep_values)]
+    text = run(cmd + extra)
+    r = dict(auc=number(r"^AUC\s+(\S+)", text),
+             pauc=number(r"^AUC\[0,[^\]]*\]\s+(\S+)", text),
+             precision=number(r"^precision\s+(\S+)", text),
+             recall=number(r"^recall\s+(\S+)", text),
+             f1=number(r"^F1\s+(\S+)", text),
+             method_seconds=number(r"^seconds\s+method (\S+),", text),
+             roc_seconds=number(r"^seconds\s+method \S+, ROC (\S+)", text))
+    if method.endswith("graphcut"):
+        r["score_auc"] = number(r"^score AUC\s+(\S+)", text)
+    return r
+
+
+def read_curve(path):
+    fpr, tpr = [], []
+    with open(path) as f:
+        next(f)
+        for line in f:
+            a, b, _ = line.strip().split(",")
+            fpr.append(float(a))
+            tpr.append(float(b))
+    return fpr, tpr
+
+
+def interp(fpr, tpr, x):
+    """TPR of a monotone step/linear ROC at FPR x (linear between points)."""
+    for i in range(1, len(fpr)):
+        if fpr[i] >= x:
+            if fpr[i] == fpr[i - 1]:
+                return tpr[i]
+            t = (x - fpr[i - 1]) / (fpr[i] - fpr[i - 1])
+            return tpr[i - 1] + t * (tpr[i] - tpr[i - 1])
+    return tpr[-1]
+
+
+def level_name(level):
+    return "clean" if level == 0 else "noise %g %%" % level
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--dataset", help="an existing data set (default: regenerate into WORK/dataset)")
+    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "bin", "featurelines"))
+    ap.add_argument("--work", help="models, curves, results.json (default OUT_DIR/../build-table2 "
+                    "or WORK)", default=None)
+    ap.add_argument("--out-dir", default=os.path.join(ROOT, "docs"),
+                    help="where results.md and images/ go (default docs/)")
+    ap.add_argument("--report", default="results.md", help="report file name in --out-dir")
+    ap.add_argument("--parts", help="comma-separated parts (default all; --subset: %s)"
+                    % SUBSET_PARTS)
+    ap.add_argument("--variants", help="comma-separated mesh variants (default all; --subset: "
+                    "coarse)")
+    ap.add_argument("--noise", default="0.1,0.25,0.5", help="noise levels besides clean")
+    ap.add_argument("--subset", action="store_true",
+                    help="quick run: %s, coarse, one-point grid, 40 sweep values" % SUBSET_PARTS)
+    ap.add_argument("--log2c", default="1:9:4", help="training grid of log2 C (MIN:MAX:STEP)")
+    ap.add_argument("--log2g", default="-7:-1:3", help="training grid of log2 gamma")
+    ap.add_argument("--training-samples", default="20000")
+    ap.add_argument("--search-samples", default="8000")
+    ap.add_argument("--sweep-values", type=int, default=200)
+    ap.add_argument("--max-fpr", type=float, default=0.01)
+    ap.add_argument("--threads", type=int, default=2, help="threads of each CLI run")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="CLI runs at once (models after the first two, evaluations)")
+    ap.add_argument("--label", default="", help="a line saying what this run is, for the report")
+    a = ap.parse_args()
+    if a.subset:
+        a.parts = a.parts or SUBSET_PARTS
+        a.variants = a.variants or "coarse"
+        a.log2c, a.log2g = "3:3:1", "-3:-3:1"
+        a.sweep_values = min(a.sweep_values, 40)
+        a.training_samples, a.search_samples = "3000", "2000"
+    work = a.work or os.path.join(ROOT, "build-table2")
+    os.makedirs(work, exist_ok=True)
+    images = os.path.join(a.out_dir, "images")
+    os.makedirs(images, exist_ok=True)
+    noise_levels = [float(x) for x in a.noise.split(",") if x]
+    levels = [0.0] + noise_levels
+    timing = {}
+
+    t0 = time.time()
+    dataset = a.dataset
+    if not dataset:
+        dataset = os.path.join(work, "dataset")
+        cmd = [sys.executable, os.path.join(HERE, "generate_dataset.py"), "--out", dataset,
+               "--noise", ",".join("%g" % n for n in noise_levels), "--jobs", str(a.threads)]
+        if a.parts:
+            cmd += ["--parts", a.parts]
+        if a.variants:
+            cmd += ["--variants", a.variants]
+        print("generating the data set into %s" % dataset, file=sys.stderr, flush=True)
+        run(cmd)
+    timing["dataset_seconds"] = time.time() - t0
+
+    rows = lopo.read_manifest(os.path.join(dataset, "manifest.tsv"))
+    if a.parts:
+        wanted = set(a.parts.split(","))
+        rows = [r for r in rows if r["part"] in wanted]
+    if a.variants:
+        wanted = set(a.variants.split(","))
+        rows = [r for r in rows if r["variant"] in wanted]
+    rows = [r for r in rows if any(abs(float(r["noise_pct"]) - l) < 1e-9 for l in levels)]
+    if not rows:
+        sys.exit("reproduce-table2: no mesh of the data set matches the parts/variants chosen")
+    parts = sorted({r["part"] for r in rows})
+    with_features = [p for p in parts
+                     if sum(int(r["feature_edges"]) for r in rows if r["part"] == p) > 0]
+    if len(parts) < 2:
+        sys.exit("reproduce-table2: leaving a part out needs at least two parts")
+
+    # Leave-one-part-out folds (as scripts/leave-one-part-out.py): one model per
+    # part with feature edges, trained on every selected mesh of the other parts.
+    models, train_seconds = {}, {}
+
+    def train(part):
+        listfile = os.path.join(work, "without-%s.list" % part)
+        # Cross-validation folds of whole parts; with fewer than 3 training
+        # parts (a --subset run) there are too few groups, and each mesh is one.
+        group_by_part = len(parts) - 1 >= 3
+        with open(listfile, "w") as f:
+            for r in rows:
+                if r["part"] != part:
+                    f.write("%s %s %s\n" % (os.path.join(dataset, r["name"] + ".off"),
+                                            os.path.join(dataset, r["name"] + ".edges"),
+                                            r["part"] if group_by_part else r["name"]))
+        model = os.path.join(work, "without-%s.model" % part)
+        t1 = time.time()
+        run([a.cli, "train", "--out", model, listfile, "--cache", os.path.join(work, "features"),
+             "--group-folds", "--folds", "3", "--log2c", a.log2c, "--log2g", a.log2g,
+             "--samples-per-mesh", "5000", "--feature-weight", "9",
+             "--search-samples", a.search_samples, "--training-samples", a.training_samples,
+             "--seed", "1", "--threads", str(a.threads)])
+        train_seconds[part] = time.time() - t1
+        models[part] = model
+        print("model without %-16s %6.1f s" % (part, train_seconds[part]), file=sys.stderr,
+              flush=True)
+
+    # The first two folds fill the feature cache (every mesh is in one of
+    # them), the others only read it and may run at once.
+    for part in with_features[:2]:
+        train(part)
+    with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
+        list(pool.map(train, with_features[2:]))
+
+    curves = os.path.join(work, "curves")
+    os.makedirs(curves, exist_ok=True)
+
+    def evaluate_mesh(r):
+        entry = dict(name=r["name"], part=r["part"], variant=r["variant"],
+                     noise=float(r["noise_pct"]), edges=int(r["edges"]),
+                     feature_edges=int(r["feature_edges"]), methods={})
+        if entry["feature_edges"] == 0:
+            return entry  # no AUC without feature edges (the paper's sphere, torus)
+        off = os.path.join(dataset, r["name"] + ".off")
+        truth = os.path.join(dataset, r["name"] + ".edges")
+        for label, method, extra in METHODS:
+            if extra is None:
+                extra = ["--model", models[r["part"]]]
+            curve = os.path.join(curves, "%s.%s.csv" % (r["name"], method))
+            m = evaluate(a.cli, off, truth, method, extra, curve, a.threads, a.sweep_values,
+                         a.max_fpr)
+            m["curve"] = os.path.relpath(curve, work)
+            entry["methods"][label] = m
+        entry["train_seconds"] = train_seconds[r["part"]]
+        print("%-34s " % r["name"] + "  ".join(
+            "%s %.4f/%.4f" % (k, v["pauc"], v["auc"]) for k, v in entry["methods"].items()),
+            file=sys.stderr, flush=True)
+        return entry
+
+    ordered = sorted(rows, key=lambda r: (float(r["noise_pct"]), r["part"], r["variant"]))
+    with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
+        results = list(pool.map(evaluate_mesh, ordered))
+    timing["total_seconds"] = time.time() - t0
+
+    claims = check_claims(results, noise_levels)
+    info = dict(date=datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+                machine="%s, %d cores (%s)" % (platform.node(), os.cpu_count() or 0,
+                                                platform.processor() or platform.machine()),
+                dataset=os.path.abspath(dataset), parts=parts, variants=sorted(
+                    {r["variant"] for r in rows}), noise_levels=noise_levels,
+                max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
+                training_samples=a.training_samples, subset=a.subset, label=a.label,
+                methods=[m[0] for m in METHODS], defaults=DEFAULTS)
+    plots = plot_rocs(results, levels, images, work, a.max_fpr)
+    report = dict(info=info, timing=timing, results=results, claims=claims, plots=plots)
+    with open(os.path.join(work, "results.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    text = markdown(report, a.out_dir)
+    with open(os.path.join(a.out_dir, a.report), "w") as f:
+        f.write(text)
+    print(text)
+
+
+def check_claims(results, noise_levels):
+    """The issue's three claims, mesh by mesh."""
+    scored = [r for r in results if r["methods"]]
+    noisy = [r for r in scored if r["noise"] > 0]
+    clean = [r for r in scored if r["noise"] == 0]
+    best = [r["name"] for r in noisy
+            if r["methods"]["SVM+G"]["pauc"] >= max(v["pauc"] for v in r["methods"].values())]
+    f1 = [r["name"] for r in noisy
+          if r["methods"]["SVM+G"]["f1"] > r["methods"]["thres."]["f1"]]
+    losses = {r["name"]: max(v["auc"] for k, v in r["methods"].items() if k != "SVM+G")
+              - r["methods"]["SVM+G"]["auc"] for r in clean}
+    per_level = {}
+    for level in noise_levels:
+        at = [r for r in noisy if abs(r["noise"] - level) < 1e-9]
+        per_level["%g" % level] = dict(
+            meshes=len(at), svmg_best_pauc=sum(r["name"] in best for r in at),
+            svmg_f1_beats_threshold=sum(r["name"] in f1 for r in at))
+    return dict(
+        noisy_meshes=len(noisy),
+        svmg_best_pauc=len(best),
+        svmg_best_pauc_holds=len(noisy) > 0 and len(best) > len(noisy) / 2,
+        svmg_f1_beats_threshold=len(f1),
+        svmg_f1_beats_threshold_holds=len(noisy) > 0 and len(f1) == len(noisy),
+        f1_failures=sorted(set(r["name"] for r in noisy) - set(f1)),
+        clean_meshes=len(clean),
+        clean_auc_loss=losses,
+        clean_max_auc_loss=max(losses.values()) if losses else float("nan"),
+        clean_loss_holds=bool(losses) and max(losses.values()) <= 0.002,
+        per_level=per_level)
+
+
+def plot_rocs(results, levels, images, work, max_fpr):
+    """One PNG per noise level: the vertical mean over the meshes of each method's ROC."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing: no ROC plots", file=sys.stderr)
+        return []
+    grid = [10 ** (-4 + 4 * i / 200.0) for i in range(201)]
+    written = []
+    for level in levels:
+        at = [r for r in results if r["methods"] and abs(r["noise"] - level) < 1e-9]
+        if not at:
+            continue
+        fig, ax = plt.subplots(figsize=(6, 4.2), dpi=100)
+        for label in [m[0] for m in METHODS]:
+            mean = [0.0] * len(grid)
+            for r in at:
+                fpr, tpr = read_curve(os.path.join(work, r["methods"][label]["curve"]))
+                for i, x in enumerate(grid):
+                    mean[i] += interp(fpr, tpr, x) / len(at)
+            pauc = sum(r["methods"][label]["pauc"] for r in at) / len(at)
+            ax.plot(grid, mean, label="%s (mean AUC[0,%g] %.3f)" % (label, max_fpr, pauc))
+        ax.axvline(max_fpr, color="grey", lw=0.8, ls="--")
+        ax.set_xscale("log")
+        ax.set_xlim(1e-4, 1)
+        ax.set_ylim(0, 1.02)
+        ax.set_xlabel("false positive rate")
+        ax.set_ylabel("true positive rate (mean over %d meshes)" % len(at))
+        ax.set_title("ROC, %s" % level_name(level))
+        ax.legend(loc="lower right", fontsize=8)
+        ax.grid(True, which="both", alpha=0.3)
+        name = "roc-%s.png" % ("clean" if level == 0 else "noise%g" % level)
+        fig.tight_layout()
+        fig.savefig(os.path.join(images, name))
+        plt.close(fig)
+        written.append(name)
+    return written
+
+
+def markdown(report, out_dir):
+    info, results, claims = report["info"], report["results"], report["claims"]
+    labels = info["methods"]
+    L = []
+    L.append("<!-- written by scripts/reproduce-table2.py; do not edit by hand -->")
+    L.append("## Run")
+    L.append("")
+    L.append("%s on %s%s. Parts: %s; variants: %s; noise levels: clean, %s %%. "
+             "SVM trained with whole parts left out (log2 C %s, log2 gamma %s, %s training "
+             "samples); graph-cut curves from %d swept values. %.0f s in all."
+             % (info["date"], info["machine"], " (" + info["label"] + ")" if info["label"] else "",
+                ", ".join(info["parts"]), ", ".join(info["variants"]),
+                ", ".join("%g" % n for n in info["noise_levels"]), info["log2c"], info["log2g"],
+                info["training_samples"], info["sweep_values"], report["timing"]["total_seconds"]))
+    L.append("")
+    L.append("## Table 2: AUC per mesh")
+    L.append("")
+    L.append("Each cell: AUC over FPR in [0, %g] divided by %g (1 = perfect), then the full AUC, "
+             "both in %%. Meshes without feature edges have no ROC (-)." % (info["max_fpr"],
+                                                                       info["max_fpr"]))
+    for level in [0.0] + info["noise_levels"]:
+        at = [r for r in results if abs(r["noise"] - level) < 1e-9]
+        if not at:
+            continue
+        L.append("")
+        L.append("### %s" % level_name(level))
+        L.append("")
+        L.append("| mesh | #t.e. | #f.e. | " + " | ".join(labels) + " |")
+        L.append("|---|---:|---:|" + "---:|" * len(labels))
+        for r in at:
+            cells = []
+            for k in labels:
+                m = r["methods"].get(k)
+                cells.append("%.1f / %.1f" % (100 * m["pauc"], 100 * m["auc"]) if m else "-")
+            L.append("| %s | %d | %d | %s |" % (r["name"], r["edges"], r["feature_edges"],
+                                               " | ".join(cells)))
+        scored = [r for r in at if r["methods"]]
+        if scored:
+            L.append("| **mean** | %d | %d | %s |" % (
+                sum(r["edges"] for r in at), sum(r["feature_edges"] for r in at),
+                " | ".join("**%.1f / %.1f**" % (
+                    100 * sum(r["methods"][k]["pauc"] for r in scored) / len(scored),
+                    100 * sum(r["methods"][k]["auc"] for r in scored) / len(scored))
+                    for k in labels)))
+    L.append("")
+    L.append("## Default operating points: precision / recall / F1")
+    L.append("")
+    L.append("What a user gets without tuning: " + "; ".join(
+        "%s %s" % (k, v) for k, v in info["defaults"].items()) + ".")
+    for level in [0.0] + info["noise_levels"]:
+        at = [r for r in results if abs(r["noise"] - level) < 1e-9 and r["methods"]]
+        if not at:
+            continue
+        L.append("")
+        L.append("### %s" % level_name(level))
+        L.append("")
+        L.append("| mesh | " + " | ".join(labels) + " |")
+        L.append("|---|" + "---:|" * len(labels))
+        for r in at:
+            L.append("| %s | %s |" % (r["name"], " | ".join(
+                "%.3f / %.3f / **%.3f**" % (r["methods"][k]["precision"],
+                                            r["methods"][k]["recall"], r["methods"][k]["f1"])
+                for k in labels)))
+        L.append("| **mean F1** | %s |" % " | ".join(
+            "**%.3f**" % (sum(r["methods"][k]["f1"] for r in at) / len(at)) for k in labels))
+    L.append("")
+    L.append("## Time per mesh and stage (seconds, wall clock)")
+    L.append("")
+    L.append("method = reading the mesh's edges and running the method (for SVM+G: the 43 "
+             "features, the SVM and one graph cut); ROC = the score ROC, plus for dih+G and SVM+G "
+             "the sweep of %d graph cuts; training = the fold's model (shared by the part's "
+             "meshes)." % info["sweep_values"])
+    L.append("")
+    L.append("| mesh | edges | " + " | ".join("%s method | %s ROC" % (k, k) for k in labels)
+             + " | training |")
+    L.append("|---|---:|" + "---:|" * (2 * len(labels) + 1))
+    for r in results:
+        if not r["methods"]:
+            continue
+        L.append("| %s | %d | %s | %.1f |" % (r["name"], r["edges"], " | ".join(
+            "%.2f | %.2f" % (r["methods"][k]["method_seconds"], r["methods"][k]["roc_seconds"])
+            for k in labels), r["train_seconds"]))
+    L.append("")
+    L.append("## ROC curves")
+    L.append("")
+    for p in report["plots"]:
+        L.append("![%s](images/%s)" % (p, p))
+    L.append("")
+    L.append("## The issue's claims on this run")
+    L.append("")
+    L.append("- SVM+G has the highest AUC over FPR in [0, %g] on %d of %d noisy meshes (%s)."
+             % (info["max_fpr"], claims["svmg_best_pauc"], claims["noisy_meshes"],
+                "holds: most" if claims["svmg_best_pauc_holds"] else "does not hold"))
+    L.append("- SVM+G's default F1 beats the threshold's on %d of %d noisy meshes (%s)%s."
+             % (claims["svmg_f1_beats_threshold"], claims["noisy_meshes"],
+                "holds" if claims["svmg_f1_beats_threshold_holds"] else "does not hold",
+                "; not on " + ", ".join(claims["f1_failures"]) if claims["f1_failures"] else ""))
+    L.append("- On clean meshes SVM+G's full AUC is at most %.4f below the best other method "
+             "(claim: <= 0.002; %s)." % (claims["clean_max_auc_loss"],
+                                        "holds" if claims["clean_loss_holds"] else "does not hold"))
+    for level, c in claims["per_level"].items():
+        L.append("  - noise %s %%: best partial AUC on %d of %d, F1 above threshold on %d of %d"
+                 % (level, c["svmg_best_pauc"], c["meshes"], c["svmg_f1_beats_threshold"],
+                    c["meshes"]))
+    L.append("")
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except RuntimeError as e:
+        sys.exit("reproduce-table2: %s" % e)
