@@ -83,7 +83,9 @@ int vtkEdgeClassificationROC::RequestData(
     return 0;
   }
   const std::vector<std::uint8_t> labels(truth.begin(), truth.end());
+  this->UpdateProgress(0.2);
   const fl::RocCurve curve = fl::computeRoc(scores, labels);
+  this->UpdateProgress(0.6);
   addColumn(output, "FPR", curve.fpr);
   addColumn(output, "TPR", curve.tpr);
   addColumn(output, "Threshold", curve.threshold);
@@ -103,5 +105,6 @@ int vtkEdgeClassificationROC::RequestData(
     addValue(output, "Recall", s.recall);
     addValue(output, "F1", s.f1);
   }
+  this->UpdateProgress(1.0);
   return 1;
 }

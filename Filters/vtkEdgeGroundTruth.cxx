@@ -35,6 +35,7 @@ int vtkEdgeGroundTruth::RequestData(
   {
     return 0;
   }
+  this->UpdateProgress(0.5);
   std::vector<std::uint8_t> labels;
   std::string error;
   if (!fl::readGroundTruth(this->FileName, data.Edges, labels, error))
@@ -45,5 +46,6 @@ int vtkEdgeGroundTruth::RequestData(
   }
   AddEdgeArray(output, "GroundTruth", labels);
   AddParameter(output, "GroundTruthFile", std::string(this->FileName));
+  this->UpdateProgress(1.0);
   return 1;
 }

@@ -44,7 +44,9 @@ int vtkMeshNoise::RequestData(
   parameters.sigmaPercent = this->Sigma;
   parameters.seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
   parameters.normalize = this->Normalize;
+  this->UpdateProgress(0.2);
   const std::vector<fl::Vec3> noisy = fl::addGaussianNoise(points, parameters);
+  this->UpdateProgress(0.8);
 
   output->ShallowCopy(input);
   vtkNew<vtkPoints> outPoints;
@@ -66,5 +68,6 @@ int vtkMeshNoise::RequestData(
   seed->SetName("NoiseSeed");
   seed->InsertNextValue(this->Seed);
   output->GetFieldData()->AddArray(seed);
+  this->UpdateProgress(1.0);
   return 1;
 }

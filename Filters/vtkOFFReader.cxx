@@ -52,6 +52,8 @@ int vtkOFFReader::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  this->UpdateProgress(0.7);
   output->ShallowCopy(vtkFeatureLinesIO::ToPolyData(soup));
+  this->UpdateProgress(1.0);
   return 1;
 }
