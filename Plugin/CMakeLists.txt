@@ -13,4 +13,5 @@ paraview_add_plugin(FeatureLines
     GraphCutEdgeLabeler.xml
     EdgeFeatureVector.xml
     SVM.xml
-    TangentPlaneAngle.xml)
+    TangentPlaneAngle.xml
+    Evaluation.xml)

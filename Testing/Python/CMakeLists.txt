@@ -2,7 +2,8 @@
 # through paraview.simple.
 find_program(PVPYTHON_EXECUTABLE pvpython REQUIRED)
 set(python_tests
-  TestPluginFilters)
+  TestPluginFilters
+  TestGraphCutROC)
 foreach (name IN LISTS python_tests)
   add_test(NAME Python.${name}
     COMMAND "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
