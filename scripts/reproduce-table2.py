@@ -343,6 +343,9 @@ def markdown(report, out_dir):
     labels = info["methods"]
     L = []
     L.append("<!-- written by scripts/reproduce-table2.py; do not edit by hand -->")
+    L.append("How the curves are traced, why the interval is FPR in [0, 0.01], and what the "
+             "figures mean: [evaluation.md](evaluation.md).")
+    L.append("")
     L.append("## Run")
     L.append("")
     L.append("%s on %s%s. Parts: %s; variants: %s; noise levels: clean, %s %%. "
