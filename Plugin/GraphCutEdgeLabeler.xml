@@ -122,6 +122,24 @@
         <BooleanDomain name="bool"/>
         <Documentation>Border and non-manifold edges are feature edges by definition and keep label 1; off gives them their data term like other edges.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="SVM data term">
+        <Property name="Bias"/>
+        <Property name="SVMMu"/>
+        <Property name="SVMBeta"/>
+        <Property name="SVMLambda"/>
+        <Property name="SVMSigma"/>
+      </PropertyGroup>
+      <PropertyGroup label="Dihedral data term">
+        <Property name="DihedralMu"/>
+        <Property name="DihedralBeta"/>
+        <Property name="DihedralLambda"/>
+        <Property name="DihedralSigma"/>
+        <Property name="ThetaTrue"/>
+      </PropertyGroup>
+      <PropertyGroup label="Energy">
+        <Property name="OrderedPairs"/>
+        <Property name="FixBorderEdges"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Feature Lines"/>
       </Hints>
@@ -288,6 +306,29 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutputMode" values="2"/>
         </Hints>
       </DoubleVectorProperty>
+      <PropertyGroup label="Dihedral baselines">
+        <Property name="FeatureAngle"/>
+        <Property name="HighAngle"/>
+        <Property name="LowAngle"/>
+      </PropertyGroup>
+      <PropertyGroup label="SVM">
+        <Property name="ModelFileName"/>
+        <Property name="Bias"/>
+      </PropertyGroup>
+      <PropertyGroup label="Graph cut">
+        <Property name="SVMMu"/>
+        <Property name="SVMBeta"/>
+        <Property name="SVMLambda"/>
+        <Property name="SVMSigma"/>
+        <Property name="DihedralMu"/>
+        <Property name="DihedralBeta"/>
+        <Property name="DihedralLambda"/>
+        <Property name="DihedralSigma"/>
+        <Property name="ThetaTrue"/>
+      </PropertyGroup>
+      <PropertyGroup label="Polylines">
+        <Property name="CornerAngle"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Feature Lines"/>
       </Hints>
