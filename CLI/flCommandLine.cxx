@@ -207,19 +207,26 @@ namespace
 {
 struct RunState
 {
-  ProgressBar* Bar;
+  const std::function<void(double)>* Progress;
   std::string Error;
 };
 } // namespace
 
-void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label)
+void updateAlgorithm(vtkAlgorithm* algorithm, const std::function<void(double)>& progress,
+  const std::string& errorPrefix)
 {
-  ProgressBar bar(label);
-  RunState state{ &bar, {} };
+  RunState state{ &progress, {} };
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&state);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* client, void* data)
-    { static_cast<RunState*>(client)->Bar->update(*static_cast<double*>(data)); });
+  onProgress->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* s = static_cast<RunState*>(client);
+      if (*s->Progress)
+      {
+        (*s->Progress)(*static_cast<double*>(data));
+      }
+    });
   vtkNew<vtkCallbackCommand> onMessage;
   onMessage->SetClientData(&state);
   onMessage->SetCallback(
@@ -257,8 +264,14 @@ void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label)
   algorithm->RemoveObserver(onMessage);
   if (!state.Error.empty())
   {
-    throw UsageError(state.Error);
+    throw UsageError(errorPrefix + state.Error);
   }
+}
+
+void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label)
+{
+  ProgressBar bar(label);
+  updateAlgorithm(algorithm, [&bar](double fraction) { bar.update(fraction); });
   bar.finish();
 }
 

@@ -6,6 +6,7 @@
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -46,6 +47,12 @@ private:
   std::set<std::string> Flags;
   bool Help = false;
 };
+
+/// Updates an algorithm, reporting its progress (0..1) to progress (may be
+/// empty); its warnings are printed as "featurelines: warning:" lines and its
+/// first error is thrown as UsageError, prefixed with errorPrefix.
+void updateAlgorithm(vtkAlgorithm* algorithm, const std::function<void(double)>& progress,
+  const std::string& errorPrefix = std::string());
 
 /// Runs an algorithm: a progress bar on stderr while it runs, its warnings
 /// as "featurelines: warning:" lines, its first error thrown as UsageError.

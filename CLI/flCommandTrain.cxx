@@ -10,7 +10,6 @@
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkSVMEdgeClassifier.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -178,60 +177,7 @@ std::size_t countOption(const Arguments& args, const char* name, std::size_t fal
 void updateQuietly(
   vtkAlgorithm* algorithm, const std::string& what, const std::function<void(double)>& progress)
 {
-  struct State
-  {
-    const std::function<void(double)>* Progress;
-    std::string Error;
-  } state{ &progress, {} };
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&state);
-  onProgress->SetCallback(
-    [](vtkObject*, unsigned long, void* client, void* data)
-    {
-      auto* s = static_cast<State*>(client);
-      if (*s->Progress)
-      {
-        (*s->Progress)(*static_cast<double*>(data));
-      }
-    });
-  vtkNew<vtkCallbackCommand> onMessage;
-  onMessage->SetClientData(&state);
-  onMessage->SetCallback(
-    [](vtkObject*, unsigned long event, void* client, void* data)
-    {
-      auto* s = static_cast<State*>(client);
-      std::string text = data ? static_cast<const char*>(data) : "unknown error";
-      const std::size_t colon = text.find("): ");
-      if (colon != std::string::npos)
-      {
-        text = text.substr(colon + 3);
-      }
-      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-      {
-        text.pop_back();
-      }
-      if (event == vtkCommand::ErrorEvent)
-      {
-        if (s->Error.empty())
-        {
-          s->Error = text;
-        }
-      }
-      else
-      {
-        std::fprintf(stderr, "\nfeaturelines: warning: %s\n", text.c_str());
-      }
-    });
-  algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
-  algorithm->AddObserver(vtkCommand::ErrorEvent, onMessage);
-  algorithm->AddObserver(vtkCommand::WarningEvent, onMessage);
-  algorithm->Update();
-  algorithm->RemoveObserver(onProgress);
-  algorithm->RemoveObserver(onMessage);
-  if (!state.Error.empty())
-  {
-    throw UsageError(what + ": " + state.Error);
-  }
+  updateAlgorithm(algorithm, progress, what + ": ");
 }
 
 /// Cache file of a mesh's features: its name, and a hash of its absolute
