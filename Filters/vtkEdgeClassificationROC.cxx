@@ -40,9 +40,8 @@ int vtkEdgeClassificationROC::FillInputPortInformation(int, vtkInformation* info
   return 1;
 }
 
-namespace
-{
-void addColumn(vtkTable* table, const char* name, const std::vector<double>& values)
+void vtkEdgeClassificationROC::AddColumn(
+  vtkTable* table, const char* name, const std::vector<double>& values)
 {
   vtkNew<vtkDoubleArray> column;
   column->SetName(name);
@@ -51,14 +50,13 @@ void addColumn(vtkTable* table, const char* name, const std::vector<double>& val
   table->AddColumn(column);
 }
 
-void addValue(vtkTable* table, const char* name, double value)
+void vtkEdgeClassificationROC::AddValue(vtkTable* table, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> array;
   array->SetName(name);
   array->InsertNextValue(value);
   table->GetFieldData()->AddArray(array);
 }
-} // namespace
 
 int vtkEdgeClassificationROC::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -86,24 +84,24 @@ int vtkEdgeClassificationROC::RequestData(
   this->UpdateProgress(0.2);
   const fl::RocCurve curve = fl::computeRoc(scores, labels);
   this->UpdateProgress(0.6);
-  addColumn(output, "FPR", curve.fpr);
-  addColumn(output, "TPR", curve.tpr);
-  addColumn(output, "Threshold", curve.threshold);
-  addValue(output, "AUC", fl::rocArea(curve, 1.0));
-  addValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
-  addValue(output, "MaxFPR", this->MaxFPR);
+  AddColumn(output, "FPR", curve.fpr);
+  AddColumn(output, "TPR", curve.tpr);
+  AddColumn(output, "Threshold", curve.threshold);
+  AddValue(output, "AUC", fl::rocArea(curve, 1.0));
+  AddValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
+  AddValue(output, "MaxFPR", this->MaxFPR);
   const fl::BestF1 best = fl::bestF1(scores, labels);
-  addValue(output, "BestF1", best.f1);
-  addValue(output, "BestF1Threshold", best.threshold);
-  addValue(output, "Positives", static_cast<double>(curve.positives));
-  addValue(output, "Negatives", static_cast<double>(curve.negatives));
+  AddValue(output, "BestF1", best.f1);
+  AddValue(output, "BestF1Threshold", best.threshold);
+  AddValue(output, "Positives", static_cast<double>(curve.positives));
+  AddValue(output, "Negatives", static_cast<double>(curve.negatives));
   if (vtkEdgeLinesAlgorithm::GetEdgeArray(input, "FeatureEdge", predicted))
   {
     const fl::BinaryScores s =
       fl::scoreLabels(std::vector<std::uint8_t>(predicted.begin(), predicted.end()), labels);
-    addValue(output, "Precision", s.precision);
-    addValue(output, "Recall", s.recall);
-    addValue(output, "F1", s.f1);
+    AddValue(output, "Precision", s.precision);
+    AddValue(output, "Recall", s.recall);
+    AddValue(output, "F1", s.f1);
   }
   this->UpdateProgress(1.0);
   return 1;

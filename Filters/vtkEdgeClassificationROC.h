@@ -18,6 +18,10 @@
 
 #include <vtkTableAlgorithm.h>
 
+#include <vector>
+
+class vtkTable;
+
 class FEATURELINESFILTERS_EXPORT vtkEdgeClassificationROC : public vtkTableAlgorithm
 {
 public:
@@ -36,6 +40,11 @@ public:
   vtkSetClampMacro(MaxFPR, double, 1e-9, 1.0);
   vtkGetMacro(MaxFPR, double);
   ///@}
+
+  /// Table helpers shared by the ROC filters: a double column, and a
+  /// one-value double array in the table's field data.
+  static void AddColumn(vtkTable* table, const char* name, const std::vector<double>& values);
+  static void AddValue(vtkTable* table, const char* name, double value);
 
 protected:
   vtkEdgeClassificationROC();

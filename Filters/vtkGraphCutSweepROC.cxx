@@ -3,6 +3,7 @@
 
 #include "flGraphCut.h"
 #include "flROC.h"
+#include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeLinesAlgorithm.h"
 
 #include <vtkAbstractArray.h>
@@ -27,23 +28,6 @@ vtkStandardNewMacro(vtkGraphCutSweepROC);
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-void addColumn(vtkTable* table, const char* name, const std::vector<double>& values)
-{
-  vtkNew<vtkDoubleArray> column;
-  column->SetName(name);
-  column->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), column->GetPointer(0));
-  table->AddColumn(column);
-}
-
-void addValue(vtkTable* table, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  table->GetFieldData()->AddArray(array);
-}
 
 void addText(vtkTable* table, const char* name, const std::string& value)
 {
@@ -224,32 +208,33 @@ int vtkGraphCutSweepROC::RequestData(
   {
     positives += t != 0;
   }
-  addColumn(output, "FPR", curve.fpr);
-  addColumn(output, "TPR", curve.tpr);
-  addColumn(output, "Threshold", curve.threshold);
-  addValue(output, "AUC", fl::rocArea(curve, 1.0));
-  addValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
-  addValue(output, "MaxFPR", this->MaxFPR);
-  addValue(output, "Positives", static_cast<double>(positives));
-  addValue(output, "Negatives", static_cast<double>(truth.size() - positives));
+  vtkEdgeClassificationROC::AddColumn(output, "FPR", curve.fpr);
+  vtkEdgeClassificationROC::AddColumn(output, "TPR", curve.tpr);
+  vtkEdgeClassificationROC::AddColumn(output, "Threshold", curve.threshold);
+  vtkEdgeClassificationROC::AddValue(output, "AUC", fl::rocArea(curve, 1.0));
+  vtkEdgeClassificationROC::AddValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
+  vtkEdgeClassificationROC::AddValue(output, "MaxFPR", this->MaxFPR);
+  vtkEdgeClassificationROC::AddValue(output, "Positives", static_cast<double>(positives));
+  vtkEdgeClassificationROC::AddValue(
+    output, "Negatives", static_cast<double>(truth.size() - positives));
   addText(output, "SweepParameter", svm ? "Bias" : "ThetaTrue");
-  addValue(output, "SweepFirst", svm ? first : 0.0);
-  addValue(output, "SweepLast", svm ? last : 180.0);
-  addValue(output, "SweepValues", static_cast<double>(count));
-  addValue(output, "BestF1", best.f1);
-  addValue(output, "BestF1Threshold", best.threshold);
-  addValue(output, "SweepSeconds", seconds);
+  vtkEdgeClassificationROC::AddValue(output, "SweepFirst", svm ? first : 0.0);
+  vtkEdgeClassificationROC::AddValue(output, "SweepLast", svm ? last : 180.0);
+  vtkEdgeClassificationROC::AddValue(output, "SweepValues", static_cast<double>(count));
+  vtkEdgeClassificationROC::AddValue(output, "BestF1", best.f1);
+  vtkEdgeClassificationROC::AddValue(output, "BestF1Threshold", best.threshold);
+  vtkEdgeClassificationROC::AddValue(output, "SweepSeconds", seconds);
   if (vtkEdgeLinesAlgorithm::GetEdgeArray(input, "FeatureEdge", predicted))
   {
     const std::vector<std::uint8_t> labels(predicted.begin(), predicted.end());
     const fl::BinaryScores s = fl::scoreLabels(labels, truth);
-    addValue(output, "Precision", s.precision);
-    addValue(output, "Recall", s.recall);
-    addValue(output, "F1", s.f1);
+    vtkEdgeClassificationROC::AddValue(output, "Precision", s.precision);
+    vtkEdgeClassificationROC::AddValue(output, "Recall", s.recall);
+    vtkEdgeClassificationROC::AddValue(output, "F1", s.f1);
     double defaultFpr = 0.0, defaultTpr = 0.0;
     operatingPoint(labels, truth, defaultFpr, defaultTpr);
-    addValue(output, "DefaultFPR", defaultFpr);
-    addValue(output, "DefaultTPR", defaultTpr);
+    vtkEdgeClassificationROC::AddValue(output, "DefaultFPR", defaultFpr);
+    vtkEdgeClassificationROC::AddValue(output, "DefaultTPR", defaultTpr);
   }
   this->UpdateProgress(1.0);
   return 1;
