@@ -144,6 +144,7 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
     {
       // The features first (edge lines that have them already are used as they are).
       auto features = vtkSmartPointer<vtkEdgeFeatureVector>::New();
+      features->MatchModel(f->GetModelFileName());
       features->SetInputData(mesh);
       runAlgorithm(features, "features");
       auto lines = vtkSmartPointer<vtkPolyData>::New();
@@ -248,7 +249,7 @@ void writeCurve(vtkTable* curve, const std::string& path)
 int evaluate(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
-  values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values" });
+  values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values", "--sweep" });
   const Arguments args(argv, values, {});
   if (args.help())
   {
@@ -260,7 +261,9 @@ int evaluate(const std::vector<std::string>& argv)
                 "paper: theta_true swept over [0, 180] degrees, or the SVM bias over [-2, 1],\n"
                 "--sweep-values N values (default 200), the graph cut re-solved at each;\n"
                 "their AUCs, best F1 and --curve come from that sweep (Threshold = the swept\n"
-                "value), and 'score AUC' is the ROC AUC of the data term's own score.\n\n%s",
+                "value), and 'score AUC' is the ROC AUC of the data term's own score.\n"
+                "--sweep extended adds N/2 biases beyond [-2, 1] that reach every decision\n"
+                "value, and prints the paper-range AUCs too (docs/evaluation.md).\n\n%s",
       MethodOptionsHelp);
     return 0;
   }
@@ -281,6 +284,11 @@ int evaluate(const std::vector<std::string>& argv)
   if (sweepValues < 2 || sweepValues > 100000)
   {
     throw UsageError("--sweep-values must lie in [2, 100000]");
+  }
+  const std::string sweepRange = args.text("--sweep", "paper");
+  if (sweepRange != "paper" && sweepRange != "extended")
+  {
+    throw UsageError("--sweep must be 'paper' or 'extended', got '" + sweepRange + "'");
   }
   setThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
@@ -304,6 +312,7 @@ int evaluate(const std::vector<std::string>& argv)
     sweep->SetInputConnection(truth->GetOutputPort());
     sweep->SetMaxFPR(maxFpr);
     sweep->SetNumberOfValues(static_cast<int>(sweepValues));
+    sweep->SetExtendBiasSweep(sweepRange == "extended");
     runAlgorithm(sweep, "graph-cut sweep");
   }
   const double rocSeconds =
@@ -331,8 +340,13 @@ int evaluate(const std::vector<std::string>& argv)
     const bool svm = method == "svm-graphcut";
     std::printf("best F1         %.6f (%s = %g)\n", value("BestF1"), svm ? "bias" : "theta-true",
       value("BestF1Threshold"));
-    std::printf("sweep           %s %g..%g, %lld values, graph cut re-solved at each\n",
-      svm ? "bias" : "theta-true", value("SweepFirst"), value("SweepLast"), sweepValues);
+    std::printf("sweep           %s %g..%g, %.0f values, graph cut re-solved at each\n",
+      svm ? "bias" : "theta-true", value("SweepFirst"), value("SweepLast"), value("SweepValues"));
+    if (table->GetFieldData()->GetArray("PaperAUC") != nullptr)
+    {
+      std::printf("paper AUC       %.6f (biases in [-2, 1] only)\n", value("PaperAUC"));
+      std::printf("paper AUC[0,%g] %.6f\n", maxFpr, value("PaperPartialAUC"));
+    }
     std::printf("score AUC       %.6f (FeatureScore, no graph cut)\n", scoreAuc);
     std::printf("default FPR     %.6g\n", value("DefaultFPR"));
     std::printf("default TPR     %.6g\n", value("DefaultTPR"));

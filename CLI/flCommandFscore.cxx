@@ -80,6 +80,10 @@ void scoreMesh(vtkPolyData* mesh, const std::string& truthFile, double sigma, in
   prepared->SetNormalize(normalize);
   runAlgorithm(prepared, sigma > 0.0 ? "noise" : "normalize");
   vtkNew<vtkEdgeFeatureVector> filter;
+  // The paper's 43 features (cosines, no mesh context), as its Table 1 ranks
+  // them, whatever the filter's defaults.
+  filter->SetAngleEncoding(vtkEdgeFeatureVector::ANGLES_COSINE);
+  filter->SetMeshContext(0);
   filter->SetInputConnection(prepared->GetOutputPort());
   runAlgorithm(filter, sigma > 0.0 ? "features (noisy)" : "features");
   vtkNew<vtkEdgeGroundTruth> truth;

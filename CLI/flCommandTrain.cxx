@@ -39,7 +39,8 @@ a list file (.txt or .list) with one training mesh a line:
                            relative paths are relative to the list file
 A MESH that already has an EdgeFeatures cell array (the edge lines of
 'featurelines features' or of --cache) is used as it is; otherwise its
-features are computed with the default parameters.
+features are computed with the default parameters of the Edge Feature
+Vector (degrees, mesh context), or as --angles and --no-mesh-context say.
 
 options:
   --out MODEL               the model file to write (required)
@@ -54,6 +55,10 @@ options:
   --log2g MIN:MAX:STEP      grid of log2 gamma (-11:1:2)
   --auc-tolerance T         near-best points compete on model size (0.002)
   --seed N                  seed of subsampling and folds (1)
+  --angles cosine|degrees   encoding of the angle features: degrees (default)
+                            or cosine, the paper's (docs/features.md)
+  --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
+                            (with --angles cosine: the paper's 43 features)
   --cache DIR               keep each mesh's features in DIR and reuse them
   --grid-csv FILE           write the grid search (AUC, SVs per point) as CSV
   --threads N               worker threads (0 or absent: all cores)
@@ -182,7 +187,8 @@ void updateQuietly(
 
 /// Cache file of a mesh's features: its name, and a hash of its absolute
 /// path, size, modification time and the feature version.
-std::string cacheFile(const std::string& cacheDir, const std::string& mesh)
+std::string cacheFile(
+  const std::string& cacheDir, const std::string& mesh, int angleEncoding, bool meshContext)
 {
   std::error_code ec;
   const fs::path absolute = fs::absolute(mesh, ec);
@@ -194,6 +200,14 @@ std::string cacheFile(const std::string& cacheDir, const std::string& mesh)
       << time << '\n'
       << fl::EdgeFeatureVersion << '\n'
       << fl::edgeFeatureNames().size();
+  if (angleEncoding != vtkEdgeFeatureVector::ANGLES_COSINE)
+  {
+    key << '\n' << "angles " << angleEncoding; // cosine keys stay those of older caches
+  }
+  if (meshContext)
+  {
+    key << '\n' << "mesh context";
+  }
   std::uint64_t h = 1469598103934665603ULL; // FNV-1a
   for (unsigned char c : key.str())
   {
@@ -212,13 +226,13 @@ bool hasFeatures(vtkPolyData* data)
 
 /// The edge lines with EdgeFeatures of one training mesh.
 vtkSmartPointer<vtkPolyData> featureLines(const TrainingItem& item, const std::string& cacheDir,
-  const std::function<void(double)>& progress, bool& cached)
+  int angleEncoding, bool meshContext, const std::function<void(double)>& progress, bool& cached)
 {
   cached = false;
   std::string cachePath;
   if (!cacheDir.empty())
   {
-    cachePath = cacheFile(cacheDir, item.mesh);
+    cachePath = cacheFile(cacheDir, item.mesh, angleEncoding, meshContext);
     std::error_code ec;
     if (fs::is_regular_file(cachePath, ec))
     {
@@ -236,6 +250,8 @@ vtkSmartPointer<vtkPolyData> featureLines(const TrainingItem& item, const std::s
     return mesh;
   }
   vtkNew<vtkEdgeFeatureVector> features;
+  features->SetAngleEncoding(angleEncoding);
+  features->SetMeshContext(meshContext);
   features->SetInputData(mesh);
   updateQuietly(features, item.mesh + ": features", progress);
   auto lines = vtkSmartPointer<vtkPolyData>::New();
@@ -275,8 +291,8 @@ int trainCommand(const std::vector<std::string>& argv)
   const Arguments args(argv,
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
-      "--seed", "--cache", "--grid-csv", "--threads" },
-    { "--group-folds" });
+      "--seed", "--cache", "--grid-csv", "--threads", "--angles" },
+    { "--group-folds", "--no-mesh-context" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -323,6 +339,13 @@ int trainCommand(const std::vector<std::string>& argv)
   params.seed = static_cast<std::uint32_t>(seed);
   setThreads(args);
   params.threads = fl::parallelThreads();
+  const std::string angles = args.text("--angles", "degrees");
+  if (angles != "cosine" && angles != "degrees")
+  {
+    throw UsageError("--angles must be 'cosine' or 'degrees', got '" + angles + "'");
+  }
+  const int angleEncoding = angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
+                                                : vtkEdgeFeatureVector::ANGLES_COSINE;
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {
@@ -371,7 +394,8 @@ int trainCommand(const std::vector<std::string>& argv)
       const double n = static_cast<double>(items.size());
       bool cached = false;
       vtkSmartPointer<vtkPolyData> lines = featureLines(
-        item, cacheDir, [&](double f) { bar.update((m + 0.95 * f) / n); }, cached);
+        item, cacheDir, angleEncoding, !args.has("--no-mesh-context"),
+        [&](double f) { bar.update((m + 0.95 * f) / n); }, cached);
       cachedMeshes += cached;
       vtkNew<vtkEdgeGroundTruth> truth;
       truth->SetInputData(lines);

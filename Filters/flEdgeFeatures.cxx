@@ -90,6 +90,35 @@ double cosDegrees(double degrees)
   }
   return std::cos(degrees * ToRadians);
 }
+
+/// Median dihedral angle of the edges with two triangles (0 when none):
+/// flat regions dominate it, so it measures the angle that noise and
+/// tessellation give an edge that is not a crease.
+double medianInteriorDihedral(const MeshEdges& edges, const std::vector<double>& dihedral)
+{
+  std::vector<double> interior;
+  interior.reserve(dihedral.size());
+  for (std::size_t e = 0; e < dihedral.size(); ++e)
+  {
+    if (edges.types[e] == InteriorEdge)
+    {
+      interior.push_back(dihedral[e]);
+    }
+  }
+  if (interior.empty())
+  {
+    return 0.0;
+  }
+  const auto middle = interior.begin() + static_cast<std::ptrdiff_t>(interior.size() / 2);
+  std::nth_element(interior.begin(), middle, interior.end());
+  return *middle;
+}
+
+/// The angle in degrees of a cosine, clamped to [-1, 1].
+double acosDegrees(double c)
+{
+  return std::acos(std::max(-1.0, std::min(1.0, c))) / ToRadians;
+}
 } // namespace
 
 const char* edgeFeatureGroupName(EdgeFeatureGroup group)
@@ -104,6 +133,8 @@ const char* edgeFeatureGroupName(EdgeFeatureGroup group)
       return "curvature";
     case EdgeFeatureGroup::Saliency:
       return "saliency";
+    case EdgeFeatureGroup::MeshContext:
+      return "mesh context";
   }
   return "unknown";
 }
@@ -143,12 +174,17 @@ std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p)
 
 std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameters)
 {
-  std::vector<std::string> names = { "cos_dihedral", "cos_opposite_vertex_normals",
-    "min_cos_dihedral_at_vertices", "normal_variation" };
+  const bool degrees = parameters.angles == AngleEncoding::Degrees;
+  std::vector<std::string> names =
+    degrees ? std::vector<std::string>{ "dihedral_deg", "opposite_vertex_normals_deg",
+      "max_dihedral_at_vertices_deg", "normal_variation_deg" }
+            : std::vector<std::string>{ "cos_dihedral", "cos_opposite_vertex_normals",
+                "min_cos_dihedral_at_vertices", "normal_variation" };
   const ScaleReference reference = parameters.tangentPlane.reference;
   for (double s : parameters.tangentPlane.scales)
   {
-    names.push_back("cos_tpa_" + scaleTag(s, reference));
+    names.push_back(
+      degrees ? "tpa_" + scaleTag(s, reference) + "_deg" : "cos_tpa_" + scaleTag(s, reference));
   }
   const std::string curvatureSuffix =
     parameters.curvature.sign == CurvatureSign::Absolute ? "_abs" : "";
@@ -165,6 +201,10 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
   {
     names.push_back("saliency_" + scaleTag(s, reference) + curvatureSuffix + saliencySuffix);
   }
+  if (parameters.meshContext)
+  {
+    names.emplace_back("mesh_median_dihedral_deg");
+  }
   return names;
 }
 
@@ -176,6 +216,10 @@ std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& par
   groups.insert(groups.end(), NumberOfCurvatureMeasures * parameters.curvatureScales.size(),
     EdgeFeatureGroup::Curvature);
   groups.insert(groups.end(), parameters.curvatureScales.size(), EdgeFeatureGroup::Saliency);
+  if (parameters.meshContext)
+  {
+    groups.push_back(EdgeFeatureGroup::MeshContext);
+  }
   return groups;
 }
 
@@ -274,6 +318,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
   const std::size_t curvatureOffset = tpaOffset + nScalesTpa;
   const std::size_t saliencyOffset = curvatureOffset + NumberOfCurvatureMeasures * nScalesCurv;
   out.values.assign(ne * nf, 0.0);
+  const bool degrees = parameters.angles == AngleEncoding::Degrees;
 
   // --- The first four.
   Stopwatch watch;
@@ -311,7 +356,6 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         double* row = &out.values[e * nf];
         const std::int32_t a = edges.vertices[e][0];
         const std::int32_t b = edges.vertices[e][1];
-        row[0] = cosDihedral[e];
         double opposite = -1.0;
         if (edges.types[e] == InteriorEdge)
         {
@@ -321,9 +365,22 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
                        ? std::max(-1.0, std::min(1.0, n0.dot(n1)))
                        : 0.0;
         }
-        row[1] = opposite;
-        row[2] = 0.5 * (minCos[a] + minCos[b]);
-        row[3] = 0.5 * (variation[a] + variation[b]);
+        if (degrees)
+        {
+          // The same four measures as angles; each endpoint's value is
+          // converted before the mean, as the mean is taken per endpoint.
+          row[0] = out.dihedralAngles[e];
+          row[1] = acosDegrees(opposite);
+          row[2] = 0.5 * (acosDegrees(minCos[a]) + acosDegrees(minCos[b]));
+          row[3] = 0.5 * (acosDegrees(variation[a]) + acosDegrees(variation[b]));
+        }
+        else
+        {
+          row[0] = cosDihedral[e];
+          row[1] = opposite;
+          row[2] = 0.5 * (minCos[a] + minCos[b]);
+          row[3] = 0.5 * (variation[a] + variation[b]);
+        }
       }
     });
   watch.addTo(out.timings.firstFour, out.cpuTimings.firstFour);
@@ -340,7 +397,8 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
       {
         for (std::size_t s = 0; s < nScalesTpa; ++s)
         {
-          out.values[e * nf + tpaOffset + s] = cosDegrees(out.tangentPlaneAngles.at(e, s));
+          const double angle = out.tangentPlaneAngles.at(e, s);
+          out.values[e * nf + tpaOffset + s] = degrees ? angle : cosDegrees(angle);
         }
       }
     });
@@ -409,6 +467,14 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         }
       });
     watch.addTo(out.timings.assembly, out.cpuTimings.assembly);
+  }
+  if (parameters.meshContext)
+  {
+    const double median = medianInteriorDihedral(edges, out.dihedralAngles);
+    for (std::size_t e = 0; e < ne; ++e)
+    {
+      out.values[e * nf + nf - 1] = median;
+    }
   }
   report(1.0);
   return out;

@@ -29,7 +29,8 @@ enum class EdgeFeatureGroup
   FirstFour,    ///< cos dihedral, opposite vertex normals, min cos dihedral, normal variation
   TangentPlane, ///< cos of the tangent-plane angle, one per scale
   Curvature,    ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
-  Saliency      ///< centre-surround measure, one per curvature scale
+  Saliency,     ///< centre-surround measure, one per curvature scale
+  MeshContext   ///< one value per mesh (EdgeFeatureParameters::meshContext)
 };
 
 /// "first four", "tangent plane", "curvature", "saliency".
@@ -44,6 +45,20 @@ enum class SaliencyCurvature
   Mean
 };
 
+/// How the angle-valued features (the first four and the tangent-plane
+/// angles) enter the vector.
+enum class AngleEncoding
+{
+  /// The cosine of the angle, as in the paper. 1 - cos(theta) ~ theta^2 / 2
+  /// squeezes small angles: a 20-degree crease is 0.06 away from a flat edge
+  /// on a [-1, 1] feature, too close for the RBF kernel to tell apart.
+  Cosine,
+  /// The angle itself in degrees (0 flat, 180 on borders): linear in the
+  /// angle, so shallow creases stay apart from flat edges
+  /// (docs/features.md, "Angle encoding").
+  Degrees
+};
+
 struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
 {
   /// The tangent-plane-angle estimator: its scales (default 4, 7, ..., 28 %),
@@ -56,6 +71,13 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   CurvatureParameters curvature;
   SaliencyParameters saliency;
   SaliencyCurvature saliencyCurvature = SaliencyCurvature::MaxAbsolute;
+  AngleEncoding angles = AngleEncoding::Cosine;
+  /// Append mesh_median_dihedral_deg, the median dihedral angle (degrees)
+  /// of the mesh's interior edges, the same for every edge: the background
+  /// angle of noise and tessellation that tells the classifier whether a
+  /// 20-degree edge stands out on this mesh (not in the paper;
+  /// docs/features.md, "Mesh context").
+  bool meshContext = false;
 };
 
 /// Empty when valid, else why not.
@@ -72,7 +94,10 @@ FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeat
 /// otherwise as %g with '.' -> 'p'; "_diag" or "_edge" follows it when the
 /// reference is the diagonal or the mean edge length, and "_abs" follows the
 /// curvature names with absolute curvatures, "_mean" the saliency names
-/// with SaliencyCurvature::Mean. Names thus change with the scales, their
+/// with SaliencyCurvature::Mean. With AngleEncoding::Degrees the first five
+/// kinds are dihedral_deg, opposite_vertex_normals_deg,
+/// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
+/// meshContext appends mesh_median_dihedral_deg. Names thus change with the scales, their
 /// reference and the variant of a measure, and a model refuses such
 /// features; the finer parameters (acceptance angle, minimum radii, ...) are
 /// recorded in the field data of vtkEdgeFeatureVector's output.

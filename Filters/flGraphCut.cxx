@@ -815,6 +815,56 @@ std::vector<double> paperBiasSweep()
   return linearSweep(-2.0, 1.0, 200);
 }
 
+namespace
+{
+/// -d + 1e-9 at `count` evenly spaced ranks of sorted values (both ends).
+void biasesAtRanks(const std::vector<double>& sorted, std::size_t count, std::vector<double>& out)
+{
+  if (sorted.empty() || count == 0)
+  {
+    return;
+  }
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    const std::size_t rank =
+      count == 1 ? 0 : (k * (sorted.size() - 1) + (count - 1) / 2) / (count - 1);
+    out.push_back(-sorted[rank] + 1e-9);
+  }
+}
+} // namespace
+
+std::vector<double> biasesBeyond(
+  const std::vector<double>& decision, double first, double last, std::size_t count)
+{
+  std::vector<double> below, above;
+  for (double d : decision)
+  {
+    if (d <= -last)
+    {
+      below.push_back(d);
+    }
+    else if (d > -first)
+    {
+      above.push_back(d);
+    }
+  }
+  std::sort(below.begin(), below.end());
+  std::sort(above.begin(), above.end());
+  const std::size_t total = below.size() + above.size();
+  std::vector<double> out;
+  if (total == 0 || count == 0)
+  {
+    return out;
+  }
+  std::size_t forAbove = above.empty() ? 0 : std::max<std::size_t>(1, count * above.size() / total);
+  forAbove = std::min(forAbove, below.empty() ? count : count - 1);
+  biasesAtRanks(below, std::min(below.size(), count - forAbove), out);
+  biasesAtRanks(above, std::min(above.size(), forAbove), out);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::vector<double> paperThetaTrueSweep()
 {
   return linearSweep(0.0, Pi, 200);

@@ -196,6 +196,16 @@ FEATURELINESFILTERS_EXPORT GraphCutResult solveGraphCut(
 FEATURELINESFILTERS_EXPORT std::vector<double> linearSweep(
   double first, double last, std::size_t count);
 
+/// Up to count biases that reach the decision values a bias sweep over
+/// [first, last] cannot separate: those below -last (labelled feature only
+/// when bias > -d) and above -first (labelled at every bias of the range).
+/// The values, -d + 1e-9 at evenly spaced ranks of the sorted decision
+/// values of each side, are shared between the two sides in proportion to
+/// their sizes (at least one for a side that is not empty); sorted,
+/// without repeats.
+FEATURELINESFILTERS_EXPORT std::vector<double> biasesBeyond(
+  const std::vector<double>& decision, double first, double last, std::size_t count);
+
 /// The paper's ROC sweeps: 200 biases in [-2, 1]; 200 theta_true in [0, pi].
 FEATURELINESFILTERS_EXPORT std::vector<double> paperBiasSweep();
 FEATURELINESFILTERS_EXPORT std::vector<double> paperThetaTrueSweep();

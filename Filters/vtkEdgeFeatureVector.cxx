@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEdgeFeatureVector.h"
 
+#include "flSvmModel.h"
+
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -50,6 +52,10 @@ vtkEdgeFeatureVector::vtkEdgeFeatureVector()
   this->CurvatureMinimumRadiusFactor = defaults.curvature.minimumRadiusFactor;
   this->AbsoluteCurvatures = defaults.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
   this->SaliencyScaleFactor = defaults.saliency.scaleFactor;
+  // Not the paper's cosines: the shipped model's encoding, which it beats
+  // (docs/features.md, "Angle encoding and mesh context").
+  this->AngleEncoding = ANGLES_DEGREES;
+  this->MeshContext = 1;
 }
 
 void vtkEdgeFeatureVector::AddTangentPlaneScale(double scale)
@@ -100,6 +106,35 @@ void vtkEdgeFeatureVector::SetCurvatureScales(const std::vector<double>& scales)
   }
 }
 
+bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
+{
+  std::string path = modelFileName ? modelFileName : "";
+  std::string error;
+  fl::SvmModel model;
+  if ((path.empty() && !fl::findDefaultSvmModel(path, error)) ||
+      !fl::SvmModel::load(path, model, error))
+  {
+    return false;
+  }
+  for (int encoding : { ANGLES_COSINE, ANGLES_DEGREES })
+  {
+    for (bool context : { false, true })
+    {
+      fl::EdgeFeatureParameters p;
+      p.angles =
+        encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
+      p.meshContext = context;
+      if (model.featureNames() == fl::edgeFeatureNames(p))
+      {
+        this->SetAngleEncoding(encoding);
+        this->SetMeshContext(context ? 1 : 0);
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -114,6 +149,8 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AbsoluteCurvatures: " << this->AbsoluteCurvatures << "\n";
   os << indent << "SaliencyScaleFactor: " << this->SaliencyScaleFactor << "\n";
   os << indent << "SaliencyCurvature: " << this->SaliencyCurvature << "\n";
+  os << indent << "AngleEncoding: " << this->AngleEncoding << "\n";
+  os << indent << "MeshContext: " << this->MeshContext << "\n";
 }
 
 bool vtkEdgeFeatureVector::GetParameters(
@@ -149,6 +186,20 @@ bool vtkEdgeFeatureVector::GetParameters(
               " is not 0 (max(|Kmin|, |Kmax|)) or 1 (mean curvature)";
       return false;
   }
+  switch (this->AngleEncoding)
+  {
+    case ANGLES_COSINE:
+      parameters.angles = fl::AngleEncoding::Cosine;
+      break;
+    case ANGLES_DEGREES:
+      parameters.angles = fl::AngleEncoding::Degrees;
+      break;
+    default:
+      error = "AngleEncoding " + std::to_string(this->AngleEncoding) +
+              " is not 0 (cosines) or 1 (degrees)";
+      return false;
+  }
+  parameters.meshContext = this->MeshContext != 0;
   parameters.tangentPlane.scales = this->TangentPlaneScales;
   parameters.tangentPlane.acceptanceAngle = this->AcceptanceAngle;
   parameters.tangentPlane.minimumRadiusFactor = this->TangentPlaneMinimumRadiusFactor;
@@ -265,6 +316,9 @@ int vtkEdgeFeatureVector::RequestData(
   AddParameter(output, "EdgeFeaturesSaliencyCurvature",
     std::string(
       parameters.saliencyCurvature == fl::SaliencyCurvature::Mean ? "mean" : "max-absolute"));
+  AddParameter(output, "EdgeFeaturesAngleEncoding",
+    std::string(parameters.angles == fl::AngleEncoding::Degrees ? "degrees" : "cosine"));
+  AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
   this->UpdateProgress(1.0);
   return 1;
 }

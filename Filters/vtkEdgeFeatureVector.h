@@ -17,7 +17,8 @@
  * EdgeFeaturesAcceptanceAngle, EdgeFeaturesTangentPlaneMinimumRadiusFactor,
  * EdgeFeaturesRetestRejected, EdgeFeaturesCurvatureMinimumRadiusFactor,
  * EdgeFeaturesAbsoluteCurvatures, EdgeFeaturesSaliencyScaleFactor,
- * EdgeFeaturesSaliencyCurvature; and the TangentPlaneAngle* field data of
+ * EdgeFeaturesSaliencyCurvature, EdgeFeaturesAngleEncoding,
+ * EdgeFeaturesMeshContext; and the TangentPlaneAngle* field data of
  * vtkTangentPlaneAngle, so that this output can stand in for that one's.
  *
  * Definitions and choices: docs/features.md.
@@ -50,6 +51,13 @@ public:
   {
     SALIENCY_MAX_ABSOLUTE = 0,
     SALIENCY_MEAN = 1
+  };
+
+  /// Values of AngleEncoding.
+  enum
+  {
+    ANGLES_COSINE = 0,
+    ANGLES_DEGREES = 1
   };
 
   ///@{
@@ -134,6 +142,32 @@ public:
   vtkGetMacro(SaliencyCurvature, int);
   ///@}
 
+  ///@{
+  /// How the first four features and the tangent-plane angles are written:
+  /// as angles in degrees (default, the shipped model's) or as cosines (the
+  /// paper's) (fl::AngleEncoding). A model only accepts the encoding it was
+  /// trained on (the names differ); vtkFeatureLines picks the model's.
+  vtkSetMacro(AngleEncoding, int);
+  vtkGetMacro(AngleEncoding, int);
+  ///@}
+
+  ///@{
+  /// Append the mesh-context feature mesh_median_dihedral_deg (the median
+  /// dihedral angle of the mesh, fl::EdgeFeatureParameters::meshContext).
+  /// Default on (the shipped model's); off with ANGLES_COSINE gives the
+  /// paper's 43 features.
+  vtkSetMacro(MeshContext, vtkTypeBool);
+  vtkGetMacro(MeshContext, vtkTypeBool);
+  vtkBooleanMacro(MeshContext, vtkTypeBool);
+  ///@}
+
+  /// Sets AngleEncoding and MeshContext to those a model file was trained
+  /// with, when its feature names are the default features in one of these
+  /// variants; true then. nullptr or "" stands for the shipped default
+  /// model. false, with nothing changed, when the model cannot be read or
+  /// has other features: the SVM stage then says why.
+  bool MatchModel(const char* modelFileName);
+
   /// Wall time of each group in the last run.
   const fl::EdgeFeatureTimings& GetTimings() const { return this->Timings; }
 
@@ -157,6 +191,8 @@ protected:
   vtkTypeBool AbsoluteCurvatures = 0;
   double SaliencyScaleFactor = 0.5;
   int SaliencyCurvature = SALIENCY_MAX_ABSOLUTE;
+  int AngleEncoding = ANGLES_DEGREES;
+  vtkTypeBool MeshContext = 1;
   fl::EdgeFeatureTimings Timings;
 
 private:

@@ -201,6 +201,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunMethod(vtkPolyData* mesh)
     case SVM_GRAPHCUT:
     {
       vtkNew<vtkEdgeFeatureVector> features;
+      features->MatchModel(this->ModelFileName);
       vtkSmartPointer<vtkPolyData> lines =
         this->RunStage(features, mesh, "edge features", 0.0, 0.7);
       if (!lines)

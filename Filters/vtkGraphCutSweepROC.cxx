@@ -19,6 +19,7 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -77,6 +78,7 @@ void vtkGraphCutSweepROC::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfValues: " << this->NumberOfValues << "\n";
   os << indent << "MaxFPR: " << this->MaxFPR << "\n";
+  os << indent << "ExtendBiasSweep: " << this->ExtendBiasSweep << "\n";
 }
 
 int vtkGraphCutSweepROC::FillInputPortInformation(int, vtkInformation* info)
@@ -173,8 +175,17 @@ int vtkGraphCutSweepROC::RequestData(
   const auto count = static_cast<std::size_t>(this->NumberOfValues);
   const double first = svm ? -2.0 : 0.0;
   const double last = svm ? 1.0 : Pi;
-  const std::vector<double> values = fl::linearSweep(first, last, count);
-  std::vector<double> fpr(count), tpr(count), parameter(count);
+  const std::vector<double> paperValues = fl::linearSweep(first, last, count);
+  std::vector<double> values = paperValues;
+  const bool extended = svm && this->ExtendBiasSweep;
+  if (extended)
+  {
+    const std::vector<double> more =
+      fl::biasesBeyond(graphInput.svmDecision, first, last, count / 2);
+    values.insert(values.end(), more.begin(), more.end());
+    std::sort(values.begin(), values.end());
+  }
+  std::vector<double> fpr(values.size()), tpr(values.size()), parameter(values.size());
   fl::BestF1 best;
   best.threshold = values.front();
   const auto start = std::chrono::steady_clock::now();
@@ -190,7 +201,8 @@ int vtkGraphCutSweepROC::RequestData(
       best.f1 = f1;
       best.threshold = parameter[i];
     }
-    this->UpdateProgress(0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(count));
+    this->UpdateProgress(
+      0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(values.size()));
   };
   const std::string sweepError =
     svm ? solver.sweepBias(p, values, visit) : solver.sweepThetaTrue(p, values, visit);
@@ -218,9 +230,29 @@ int vtkGraphCutSweepROC::RequestData(
   vtkEdgeClassificationROC::AddValue(
     output, "Negatives", static_cast<double>(truth.size() - positives));
   addText(output, "SweepParameter", svm ? "Bias" : "ThetaTrue");
-  vtkEdgeClassificationROC::AddValue(output, "SweepFirst", svm ? first : 0.0);
-  vtkEdgeClassificationROC::AddValue(output, "SweepLast", svm ? last : 180.0);
-  vtkEdgeClassificationROC::AddValue(output, "SweepValues", static_cast<double>(count));
+  vtkEdgeClassificationROC::AddValue(output, "SweepFirst", svm ? values.front() : 0.0);
+  vtkEdgeClassificationROC::AddValue(output, "SweepLast", svm ? values.back() : 180.0);
+  vtkEdgeClassificationROC::AddValue(output, "SweepValues", static_cast<double>(values.size()));
+  if (extended)
+  {
+    // The paper's points alone: the same cuts at the paper's biases (by
+    // value, not by range: an added bias -d + 1e-9 for d just above -first
+    // falls inside [first, last]).
+    std::vector<double> pf, pt, pp;
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      if (std::binary_search(paperValues.begin(), paperValues.end(), values[i]))
+      {
+        pf.push_back(fpr[i]);
+        pt.push_back(tpr[i]);
+        pp.push_back(parameter[i]);
+      }
+    }
+    const fl::RocCurve paper = fl::rocFromOperatingPoints(pf, pt, pp);
+    vtkEdgeClassificationROC::AddValue(output, "PaperAUC", fl::rocArea(paper, 1.0));
+    vtkEdgeClassificationROC::AddValue(output, "PaperPartialAUC", fl::rocArea(paper, this->MaxFPR));
+    vtkEdgeClassificationROC::AddValue(output, "ExtendedSweep", 1.0);
+  }
   vtkEdgeClassificationROC::AddValue(output, "BestF1", best.f1);
   vtkEdgeClassificationROC::AddValue(output, "BestF1Threshold", best.threshold);
   vtkEdgeClassificationROC::AddValue(output, "SweepSeconds", seconds);

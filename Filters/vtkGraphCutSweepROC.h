@@ -53,6 +53,22 @@ public:
   ///@}
 
   ///@{
+  /// Extend the SVM bias sweep past the paper's [-2, 1] (default off). The
+  /// paper's range only reaches edges with decision values in (-1, 2]: on a
+  /// clean mesh whose shallow creases have d < -1 its curve stops short of
+  /// TPR 1 and the rest of the area is a straight line to (1, 1). With
+  /// this on, NumberOfValues / 2 more biases are added, spread over the
+  /// quantiles of the decision values below -1 (bias -d + 1e-9 labels the
+  /// edge at d and those above it) and above 2, so that the curve reaches
+  /// every edge. The field data then also has `PaperAUC` and
+  /// `PaperPartialAUC`, the areas of the paper's points alone. No effect on
+  /// the dihedral term, whose theta_true range [0, pi] is already complete.
+  vtkSetMacro(ExtendBiasSweep, vtkTypeBool);
+  vtkGetMacro(ExtendBiasSweep, vtkTypeBool);
+  vtkBooleanMacro(ExtendBiasSweep, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Upper end of the FPR interval of the partial AUC. Default 0.01.
   vtkSetClampMacro(MaxFPR, double, 1e-9, 1.0);
   vtkGetMacro(MaxFPR, double);
@@ -66,6 +82,7 @@ protected:
 
   int NumberOfValues = 200;
   double MaxFPR = 0.01;
+  vtkTypeBool ExtendBiasSweep = 0;
 
 private:
   vtkGraphCutSweepROC(const vtkGraphCutSweepROC&) = delete;

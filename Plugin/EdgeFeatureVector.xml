@@ -3,14 +3,17 @@
     <SourceProxy name="EdgeFeatureVector" class="vtkEdgeFeatureVector"
       label="Edge Feature Vector">
       <Documentation
-        short_help="The paper's 43 features of every edge, for the SVM edge classifier."
-        long_help="Computes the feature vector of every mesh edge (paper section 4): cos dihedral, cos of the opposite vertex normals, minimum cos dihedral at the endpoints, normal variation, the cos of the tangent-plane angle at 9 scales, 5 normal-cycle curvature measures and the saliency at 5 ball radii.">
-        Writes the edge lines of the input mesh with EdgeFeatures (43 named components in
-        the fixed order of the feature definition, raw values: the scaling belongs to the
-        SVM model), TangentPlaneAngle (degrees, one component per scale) and
-        DihedralAngle. Border edges have cos = -1. Field data EdgeFeaturesVersion records
-        the version of the definitions; the SVM stages check it. Definitions and choices:
-        docs/features.md.
+        short_help="The paper's edge features (as angles, plus the mesh context by default), for the SVM edge classifier."
+        long_help="Computes the feature vector of every mesh edge (paper section 4): dihedral angle, angle of the opposite vertex normals, maximum dihedral angle at the endpoints, normal variation, the tangent-plane angle at 9 scales (as angles in degrees, or as the paper's cosines), 5 normal-cycle curvature measures, the saliency at 5 ball radii, and by default the mesh's median dihedral angle.">
+        Writes the edge lines of the input mesh with EdgeFeatures (named components in the
+        fixed order of the feature definition, raw values: the scaling belongs to the SVM
+        model), TangentPlaneAngle (degrees, one component per scale) and DihedralAngle. By
+        default (the shipped model's) the 13 angle features are angles in degrees (180 on
+        borders) and a 44th feature, mesh_median_dihedral_deg, is appended; Angle Encoding
+        Cosine with Mesh Context off gives the paper's 43 features (cos = -1 on borders).
+        Field data EdgeFeaturesVersion records the version of the definitions, and
+        EdgeFeaturesAngleEncoding and EdgeFeaturesMeshContext the variant; the SVM stages
+        check the names. Definitions and choices: docs/features.md.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -96,6 +99,29 @@
           <Entry value="1" text="Mean curvature"/>
         </EnumerationDomain>
         <Documentation>The curvature the centre-surround saliency is computed on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AngleEncoding" label="Angle Encoding" command="SetAngleEncoding"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Degrees"/>
+          <Entry value="0" text="Cosine"/>
+        </EnumerationDomain>
+        <Documentation>How the first four features and the tangent-plane angles are
+          written: as angles in degrees (dihedral_deg, opposite_vertex_normals_deg,
+          max_dihedral_at_vertices_deg, normal_variation_deg, tpa_RR_deg; the default and
+          the shipped model's) or as cosines (the paper's cos_dihedral, ...). Cosines
+          squeeze small angles (a 20-degree crease is 0.06 away from a flat edge), which
+          the SVM's RBF kernel cannot separate. A model only accepts the encoding it was
+          trained on; the Feature Lines filter picks its model's.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MeshContext" label="Mesh Context" command="SetMeshContext"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Append the feature mesh_median_dihedral_deg: the median dihedral
+          angle (degrees) of the mesh's interior edges, the same for every edge. It tells
+          the classifier the background angle of the mesh's noise and tessellation. On by
+          default (the shipped model's); off with Angle Encoding Cosine gives the paper's
+          43 features.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Feature Lines"/>

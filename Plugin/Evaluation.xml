@@ -32,6 +32,17 @@
         <DoubleRangeDomain name="range" min="0.000001" max="1"/>
         <Documentation>Upper end of the false-positive-rate interval of the partial AUC.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ExtendBiasSweep" label="Extend Bias Sweep"
+        command="SetExtendBiasSweep" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM data term only: add Sweep Values / 2 biases beyond the paper's
+          [-2, 1], at the ranks of the decision values below -1 and above 2, so that the curve
+          reaches every edge instead of ending in a straight line to (1, 1) from the TPR that
+          bias 1 reaches. The field data then also has PaperAUC and PaperPartialAUC, the areas
+          of the paper-range points alone, and ExtendedSweep = 1. No effect on the dihedral
+          term, whose theta_true range is complete. Off by default (the paper's
+          protocol).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Feature Lines"/>
         <View type="XYChartView"/>

@@ -80,9 +80,12 @@ std::vector<Stage> BuildPipeline(bool useSvm, std::string& method)
   vtkNew<vtkGraphCutEdgeLabeler> graphCut;
   if (useSvm)
   {
-    // 1. The 43 features of every edge (the tangent-plane angles at the
-    //    paper's 9 scales among them).
+    // 1. The features of every edge (the tangent-plane angles at the
+    //    paper's 9 scales among them), in the variant the model was trained
+    //    on: the shipped model's (degrees, mesh context; the filter's
+    //    defaults), or the paper's 43 cosines of an older model.
     vtkNew<vtkEdgeFeatureVector> features;
+    features->MatchModel(nullptr);
     stages.push_back({ "features", features.Get() });
     // 2. The SVM's signed decision value d(e) (default model).
     vtkNew<vtkSVMEdgeClassifier> svm;

@@ -8,6 +8,7 @@ set(test_sources
   TestMeshEdges.cxx
   TestCurvature.cxx
   TestEdgeFeatures.cxx
+  TestAngleEncoding.cxx
   TestTangentPlaneAngle.cxx
   TestSvm.cxx
   TestFeatureLines.cxx

@@ -534,6 +534,10 @@ TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
 {
   const TriangleMesh mesh = test::withNoise(test::creasedPlane(16, 30.0), 0.5, 2);
   vtkNew<vtkEdgeFeatureVector> filter;
+  // The paper's 43 features (the filter's defaults, degrees and mesh
+  // context: TestAngleEncoding.cxx).
+  filter->SetAngleEncoding(vtkEdgeFeatureVector::ANGLES_COSINE);
+  filter->SetMeshContext(0);
   filter->SetInputData(test::toPolyData(mesh));
   ASSERT_EQ(test::updateAndCaptureError(filter), "");
   vtkPolyData* out = filter->GetOutput();
@@ -598,6 +602,9 @@ TEST(EdgeFeatureVector, BadInputAndParameters)
   filter->SetSaliencyCurvature(3);
   EXPECT_NE(test::updateAndCaptureError(filter).find("SaliencyCurvature"), std::string::npos);
   filter->SetSaliencyCurvature(vtkEdgeFeatureVector::SALIENCY_MEAN);
+  filter->SetAngleEncoding(2);
+  EXPECT_NE(test::updateAndCaptureError(filter).find("AngleEncoding 2"), std::string::npos);
+  filter->SetAngleEncoding(vtkEdgeFeatureVector::ANGLES_DEGREES);
   filter->RemoveAllCurvatureScales();
   EXPECT_NE(test::updateAndCaptureError(filter).find("curvature scale"), std::string::npos);
   filter->AddCurvatureScale(2);
@@ -605,8 +612,10 @@ TEST(EdgeFeatureVector, BadInputAndParameters)
   ASSERT_EQ(test::updateAndCaptureError(filter), "");
   vtkDataArray* features = filter->GetOutput()->GetCellData()->GetArray("EdgeFeatures");
   ASSERT_NE(features, nullptr);
-  EXPECT_EQ(features->GetNumberOfComponents(), 4 + 9 + 10 + 2);
+  // The mesh-context feature (on by default) comes last.
+  EXPECT_EQ(features->GetNumberOfComponents(), 4 + 9 + 10 + 2 + 1);
   EXPECT_STREQ(features->GetComponentName(4 + 9 + 10 + 1), "saliency_08_mean");
+  EXPECT_STREQ(features->GetComponentName(4 + 9 + 10 + 2), "mesh_median_dihedral_deg");
 
   // Edge lines (no triangles) are refused.
   vtkNew<vtkEdgeFeatureVector> again;
@@ -715,7 +724,11 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
   std::remove(out.c_str());
   std::string log;
   ASSERT_EQ(test::runCli("features " + in + " -o " + out + " --threads 2", log), 0) << log;
-  EXPECT_NE(log.find("EdgeFeatures[43]"), std::string::npos) << log;
+  // The Edge Feature Vector's defaults: degrees and the mesh context.
+  EdgeFeatureParameters defaults;
+  defaults.angles = AngleEncoding::Degrees;
+  defaults.meshContext = true;
+  EXPECT_NE(log.find("EdgeFeatures[44]"), std::string::npos) << log;
   vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
   ASSERT_NE(lines, nullptr) << error;
   std::vector<double> values;
@@ -723,7 +736,7 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
   int version = 0;
   ASSERT_TRUE(vtkSVMEdgeClassifier::ReadEdgeFeatures(lines, values, names, version, error))
     << error;
-  EXPECT_EQ(names, edgeFeatureNames());
+  EXPECT_EQ(names, edgeFeatureNames(defaults));
   EXPECT_EQ(version, EdgeFeatureVersion);
   // The same numbers as the algorithm on the mesh read back from the .off.
   std::string warning;
@@ -731,11 +744,11 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
     vtkFeatureLinesIO::ReadMesh(in, error), back, error, warning));
   const Prepared p(back);
-  const EdgeFeatures f = p.features();
+  const EdgeFeatures f = p.features(defaults);
   ASSERT_EQ(values.size(), f.values.size());
   for (std::size_t i = 0; i < values.size(); ++i)
   {
-    ASSERT_EQ(values[i], f.values[i]) << f.names[i % 43] << " edge " << i / 43;
+    ASSERT_EQ(values[i], f.values[i]) << f.names[i % 44] << " edge " << i / 44;
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include <libsvm/svm.h>
 
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -826,9 +827,13 @@ TEST(SvmCli, TrainDetectAndEvaluate)
   SvmModel loaded;
   std::string error;
   ASSERT_TRUE(SvmModel::load(model, loaded, error)) << error;
-  EXPECT_EQ(loaded.featureNames(), fl::edgeFeatureNames());
+  // The Edge Feature Vector's defaults (train --angles degrees, mesh context).
+  fl::EdgeFeatureParameters defaults;
+  defaults.angles = fl::AngleEncoding::Degrees;
+  defaults.meshContext = true;
+  EXPECT_EQ(loaded.featureNames(), fl::edgeFeatureNames(defaults));
   EXPECT_EQ(loaded.featureVersion(), fl::EdgeFeatureVersion);
-  EXPECT_EQ(loaded.featureCount(), 43u);
+  EXPECT_EQ(loaded.featureCount(), 44u);
   EXPECT_EQ(loaded.summary().meshes, 2u);
   EXPECT_EQ(loaded.parameters().folds, 3);
   EXPECT_NEAR(loaded.summary().crossValidatedAuc, printedValue(output, "CV AUC"), 1e-6);
@@ -913,7 +918,8 @@ TEST(SvmCli, ClearErrors)
   EXPECT_EQ(
     test::runCli("detect " + mesh + " -o " + dir + "/o.vtp --method svm --model " + small, output),
     1);
-  EXPECT_NE(output.find("the model expects 4 features, got 43"), std::string::npos) << output;
+  // (no variant of the features fits it: the default 44 are computed)
+  EXPECT_NE(output.find("the model expects 4 features, got 44"), std::string::npos) << output;
   const std::string corrupt = dir + "/corrupt.model";
   const std::string text = readText(small);
   writeText(corrupt, text.substr(0, text.size() / 2));
@@ -940,12 +946,20 @@ TEST(SvmDefaultModel, FoundAndCreasesArePositive)
   ASSERT_TRUE(findDefaultSvmModel(path, error)) << error;
   SvmModel model;
   ASSERT_TRUE(SvmModel::load(path, model, error)) << error;
-  EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames());
+  // Trained on a variant of the default features, the one MatchModel picks
+  // (Feature Lines and the CLI do the same).
+  vtkNew<vtkEdgeFeatureVector> features;
+  ASSERT_TRUE(features->MatchModel(nullptr));
+  fl::EdgeFeatureParameters matched;
+  matched.angles = features->GetAngleEncoding() == vtkEdgeFeatureVector::ANGLES_DEGREES
+                     ? fl::AngleEncoding::Degrees
+                     : fl::AngleEncoding::Cosine;
+  matched.meshContext = features->GetMeshContext() != 0;
+  EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames(matched));
   EXPECT_EQ(model.featureVersion(), fl::EdgeFeatureVersion);
   EXPECT_GT(model.summary().crossValidatedAuc, 0.95);
   EXPECT_LE(model.supportVectorCount(), model.parameters().maxSupportVectors);
 
-  vtkNew<vtkEdgeFeatureVector> features;
   features->SetInputData(test::toPolyData(test::box(12, 3.0, 2.0, 1.0)));
   vtkNew<vtkSVMEdgeClassifier> classifier;
   classifier->SetInputConnection(features->GetOutputPort());
@@ -961,7 +975,11 @@ TEST(SvmDefaultModel, FoundAndCreasesArePositive)
     if (angle[e] > 80.0)
     {
       ++creases;
-      EXPECT_GT(d[e], 0.0) << "crease edge " << e;
+      double a[3], b[3];
+      out->GetPoint(out->GetCell(static_cast<vtkIdType>(e))->GetPointId(0), a);
+      out->GetPoint(out->GetCell(static_cast<vtkIdType>(e))->GetPointId(1), b);
+      EXPECT_GT(d[e], 0.0) << "crease edge " << e << " (" << a[0] << ", " << a[1] << ", " << a[2]
+                           << ") - (" << b[0] << ", " << b[1] << ", " << b[2] << ")";
     }
     else if (angle[e] < 1.0)
     {

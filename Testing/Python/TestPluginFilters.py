@@ -133,8 +133,14 @@ svm_auc = auc(d, np.asarray(svm_truth))
 check(svm_auc > 0.85, "AUC of d(e) on the unseen bracket (2 training meshes) %.4f" % svm_auc)
 default_model = os.path.join(args.data, "featurelines-default.model")
 if os.path.exists(default_model):
+    # The features the shipped model was trained on (as vtkFeatureLines'
+    # MatchModel picks them): its names say which variant.
+    shipped_text = open(default_model).read()
+    shipped_features = EdgeFeatureVector(
+        Input=reader, AngleEncoding="Degrees" if " dihedral_deg\n" in shipped_text else "Cosine",
+        MeshContext=1 if " mesh_median_dihedral_deg\n" in shipped_text else 0)
     default = dsa.WrapDataObject(servermanager.Fetch(
-        SVMEdgeClassifier(Input=bracket_features)))
+        SVMEdgeClassifier(Input=shipped_features)))
     dd = np.asarray(default.CellData["SVMDecision"])
     used = default.GetFieldData().GetAbstractArray("ModelFile").GetValue(0)
     check(os.path.samefile(used, default_model),
@@ -142,30 +148,69 @@ if os.path.exists(default_model):
     check(auc(dd, np.asarray(svm_truth)) > 0.97, "shipped model on the bracket: AUC %.4f"
           % auc(dd, np.asarray(svm_truth)))
 
-# Edge Feature Vector (Plugin/EdgeFeatureVector.xml): 43 named components,
-# checked against the DihedralAngle and TangentPlaneAngle arrays here.
+# Edge Feature Vector (Plugin/EdgeFeatureVector.xml): by default 44 named
+# components (angles in degrees, then the mesh context); with Angle Encoding
+# Cosine and Mesh Context off the paper's 43 (cosines). Both checked against
+# the DihedralAngle, EdgeType and TangentPlaneAngle arrays here.
+from vtkmodules.util.numpy_support import vtk_to_numpy  # dsa reshapes 9 components to 3x3
 efv = EdgeFeatureVector(Input=reader)
+check(efv.AngleEncoding == "Degrees" and efv.MeshContext == 1,
+      "Edge Feature Vector defaults: Angle Encoding Degrees, Mesh Context on")
 efv_data = servermanager.Fetch(efv)
 efv_array = efv_data.GetCellData().GetArray("EdgeFeatures")
-check(efv_array is not None and efv_array.GetNumberOfComponents() == 43,
-      "Edge Feature Vector writes 43 EdgeFeatures components")
+check(efv_array is not None and efv_array.GetNumberOfComponents() == 44,
+      "Edge Feature Vector writes 44 EdgeFeatures components by default")
 efv_names = [efv_array.GetComponentName(i) for i in range(efv_array.GetNumberOfComponents())]
-check(efv_names[:4] == ["cos_dihedral", "cos_opposite_vertex_normals",
-                        "min_cos_dihedral_at_vertices", "normal_variation"]
-      and efv_names[4] == "cos_tpa_04" and efv_names[13] == "kmin_01"
-      and efv_names[37] == "kmax_minus_kmin_17" and efv_names[42] == "saliency_17",
-      "EdgeFeatures components are named in the documented order")
-from vtkmodules.util.numpy_support import vtk_to_numpy  # dsa reshapes 9 components to 3x3
+check(efv_names[:4] == ["dihedral_deg", "opposite_vertex_normals_deg",
+                        "max_dihedral_at_vertices_deg", "normal_variation_deg"]
+      and efv_names[4] == "tpa_04_deg" and efv_names[12] == "tpa_28_deg"
+      and efv_names[13] == "kmin_01" and efv_names[42] == "saliency_17"
+      and efv_names[43] == "mesh_median_dihedral_deg",
+      "degree features are named in the documented order")
 efv_values = vtk_to_numpy(efv_array)
 efv_dihedral = vtk_to_numpy(efv_data.GetCellData().GetArray("DihedralAngle"))
+efv_type = vtk_to_numpy(efv_data.GetCellData().GetArray("EdgeType"))
 efv_tpa = vtk_to_numpy(efv_data.GetCellData().GetArray("TangentPlaneAngle"))
 check(efv_tpa.shape == (efv_data.GetNumberOfCells(), 9), "TangentPlaneAngle has 9 scales")
-check(np.allclose(efv_values[:, 0], np.cos(np.radians(efv_dihedral)), atol=1e-9),
-      "cos_dihedral == cos(DihedralAngle)")
-check(np.allclose(efv_values[:, 4:13], np.cos(np.radians(efv_tpa)), atol=1e-9),
-      "cos_tpa_XX == cos(TangentPlaneAngle)")
+check(np.allclose(efv_values[:, 0], efv_dihedral, rtol=0, atol=1e-9),
+      "dihedral_deg == DihedralAngle")
+check(np.allclose(efv_values[:, 4:13], efv_tpa, rtol=0, atol=1e-9),
+      "tpa_XX_deg == TangentPlaneAngle")
+interior = np.sort(efv_dihedral[efv_type == 0])
+median = interior[len(interior) // 2]
+check(np.all(efv_values[:, 43] == median),
+      "mesh_median_dihedral_deg is the median interior DihedralAngle on every edge (%.4g)" % median)
+check(efv_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetValue(0) == "degrees"
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesMeshContext").GetValue(0) == 1,
+      "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1")
 check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
       "EdgeFeaturesVersion is 1")
+
+efv.AngleEncoding = "Cosine"
+efv.MeshContext = 0
+paper_data = servermanager.Fetch(efv)
+paper_array = paper_data.GetCellData().GetArray("EdgeFeatures")
+check(paper_array.GetNumberOfComponents() == 43,
+      "Angle Encoding Cosine, Mesh Context off: the paper's 43 components")
+paper_names = [paper_array.GetComponentName(i) for i in range(43)]
+check(paper_names[:4] == ["cos_dihedral", "cos_opposite_vertex_normals",
+                          "min_cos_dihedral_at_vertices", "normal_variation"]
+      and paper_names[4] == "cos_tpa_04" and paper_names[13] == "kmin_01"
+      and paper_names[37] == "kmax_minus_kmin_17" and paper_names[42] == "saliency_17",
+      "EdgeFeatures components are named in the documented order")
+paper_values = vtk_to_numpy(paper_array)
+check(np.allclose(paper_values[:, 0], np.cos(np.radians(efv_dihedral)), atol=1e-9),
+      "cos_dihedral == cos(DihedralAngle)")
+check(np.allclose(paper_values[:, 4:13], np.cos(np.radians(efv_tpa)), atol=1e-9),
+      "cos_tpa_XX == cos(TangentPlaneAngle)")
+check(np.allclose(np.degrees(np.arccos(np.clip(paper_values[:, 1], -1, 1))), efv_values[:, 1],
+                  rtol=0, atol=1e-5),
+      "opposite_vertex_normals_deg == acos(cos_opposite_vertex_normals)")
+check(np.array_equal(paper_values[:, 13:43], efv_values[:, 13:43]),
+      "curvature and saliency do not depend on the angle encoding")
+check(paper_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetValue(0) == "cosine"
+      and paper_data.GetFieldData().GetArray("EdgeFeaturesMeshContext").GetValue(0) == 0,
+      "field data EdgeFeaturesAngleEncoding cosine, EdgeFeaturesMeshContext 0")
 efv.CurvatureScales = [2, 8]
 efv_small = servermanager.Fetch(efv).GetCellData().GetArray("EdgeFeatures")
 check(efv_small.GetNumberOfComponents() == 4 + 9 + 10 + 2
@@ -332,6 +377,27 @@ check(np.all(sg_label[local_label]) and int(sg_label.sum()) >= int(local_label.s
 sg_one = FeatureLines(Input=reader, Method="svm-graphcut", ModelFile=model_file, OutputMode="All edges")
 check(np.array_equal(np.asarray(dsa.WrapDataObject(servermanager.Fetch(sg_one)).CellData["FeatureEdge"]).astype(bool),
                      sg_label), "Feature Lines (svm-graphcut) == the three-filter chain")
+
+# Graph Cut ROC's Extend Bias Sweep (Plugin/Evaluation.xml): off by default;
+# on, more biases than the paper's 40 here, and PaperAUC / PaperPartialAUC
+# are the areas of the sweep without it.
+sg_truth = EdgeGroundTruth(Input=sg_one, GroundTruthFile=truth_file)
+roc_paper = GraphCutROC(Input=sg_truth, SweepValues=40)
+check(roc_paper.ExtendBiasSweep == 0, "Graph Cut ROC: Extend Bias Sweep off by default")
+roc_extended = GraphCutROC(Input=sg_truth, SweepValues=40, ExtendBiasSweep=1)
+t_paper = servermanager.Fetch(roc_paper)
+t_extended = servermanager.Fetch(roc_extended)
+fp, fe = t_paper.GetFieldData(), t_extended.GetFieldData()
+check(fp.GetArray("PaperAUC") is None and fe.GetArray("ExtendedSweep").GetValue(0) == 1,
+      "Graph Cut ROC: PaperAUC and ExtendedSweep only with Extend Bias Sweep")
+check(fe.GetArray("SweepValues").GetValue(0) > 40
+      and t_extended.GetNumberOfRows() > t_paper.GetNumberOfRows()
+      and (fe.GetArray("SweepFirst").GetValue(0) < -2 or fe.GetArray("SweepLast").GetValue(0) > 1),
+      "Extend Bias Sweep adds %d biases beyond [-2, 1]"
+      % (fe.GetArray("SweepValues").GetValue(0) - 40))
+check(abs(fe.GetArray("PaperAUC").GetValue(0) - fp.GetArray("AUC").GetValue(0)) < 1e-12
+      and abs(fe.GetArray("PaperPartialAUC").GetValue(0) - fp.GetArray("PartialAUC").GetValue(0)) < 1e-12,
+      "PaperAUC %.6f == AUC without the extension" % fe.GetArray("PaperAUC").GetValue(0))
 
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)
