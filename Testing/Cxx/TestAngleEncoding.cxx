@@ -135,10 +135,14 @@ void writeText(const std::string& path, const std::string& text)
 }
 
 /// A model trained by `featurelines train` on Data/roof_box with a one-point
-/// grid (a fraction of a second) and the given feature options.
+/// grid (a fraction of a second) and the given feature options; its file
+/// belongs to the running test (CTest runs the tests in parallel processes).
 std::string trainedModel(const std::string& name, const std::string& options)
 {
-  const std::string path = test::tempFile("angle-encoding-" + name + ".model");
+  const std::string path =
+    test::tempFile("angle-encoding-" +
+                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                   "-" + name + ".model");
   std::remove(path.c_str());
   std::string output;
   EXPECT_EQ(test::runCli("train --out " + path + " " + test::dataFile("roof_box.off") +
