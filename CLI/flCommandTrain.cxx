@@ -54,6 +54,8 @@ options:
   --log2c MIN:MAX:STEP      grid of log2 C (-1:11:2)
   --log2g MIN:MAX:STEP      grid of log2 gamma (-11:1:2)
   --auc-tolerance T         near-best points compete on model size (0.002)
+  --no-calibration          keep libsvm's constant term (default: shift it by the
+                            bias of best F1 on the CV decision values, docs/svm.md)
   --seed N                  seed of subsampling and folds (1)
   --angles cosine|degrees   encoding of the angle features: degrees (default)
                             or cosine, the paper's (docs/features.md)
@@ -292,7 +294,7 @@ int trainCommand(const std::vector<std::string>& argv)
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles" },
-    { "--group-folds", "--no-mesh-context" });
+    { "--group-folds", "--no-mesh-context", "--no-calibration" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -315,6 +317,7 @@ int trainCommand(const std::vector<std::string>& argv)
   }
   params.folds = static_cast<int>(folds);
   params.groupFolds = args.has("--group-folds");
+  params.calibrateBias = !args.has("--no-calibration");
   params.samplesPerMesh = countOption(args, "--samples-per-mesh", params.samplesPerMesh);
   params.searchSamples = countOption(args, "--search-samples", params.searchSamples);
   params.trainingSamples = countOption(args, "--training-samples", params.trainingSamples);
@@ -487,6 +490,8 @@ int trainCommand(const std::vector<std::string>& argv)
     s.C, s.gamma, result.model.supportVectorCount(), s.finalSamples, result.finalAttempts,
     result.finalSeconds);
   std::printf("CV AUC          %.6f\n", s.crossValidatedAuc);
+  std::printf("calibrated bias %+.4f%s\n", s.calibratedBias,
+    params.calibrateBias ? " (best F1 of the CV decision values, in the model)" : " (off)");
   std::printf(
     "time            %.1f s features, %.1f s total\n", featureSeconds, secondsSince(start));
   std::printf("model file      %s\n", out.c_str());

@@ -516,7 +516,9 @@ bool readHeader(LineReader& reader, Header& header, std::string& error)
     "feature_label", "C", "gamma", "feature_weight", "folds", "group_folds", "samples_per_mesh",
     "search_samples", "training_samples", "max_support_vectors", "seed", "grid_log2_c",
     "grid_log2_gamma", "auc_tolerance", "cv_auc", "training_meshes", "training_set_samples",
-    "training_set_positives", "search_set_samples", "final_samples", "support_vectors" };
+    "training_set_positives", "search_set_samples", "final_samples", "support_vectors",
+    "calibrated_bias" };
+  static const std::set<std::string> optional = { "calibrated_bias" };
   std::string line;
   bool first = true;
   while (true)
@@ -555,7 +557,7 @@ bool readHeader(LineReader& reader, Header& header, std::string& error)
   }
   for (const std::string& key : keys)
   {
-    if (!header.values.count(key))
+    if (!header.values.count(key) && !optional.count(key))
     {
       return reader.fail(error, "the header lacks the key '" + key + "'");
     }
@@ -670,7 +672,8 @@ bool interpretHeader(const Header& header, const std::string& source, int& featu
       !v.count("training_set_positives", s.positiveSamples) ||
       !v.count("search_set_samples", s.searchSamples) ||
       !v.count("final_samples", s.finalSamples) ||
-      !v.count("support_vectors", parsed.supportVectors))
+      !v.count("support_vectors", parsed.supportVectors) ||
+      (header.values.count("calibrated_bias") && !v.real("calibrated_bias", s.calibratedBias)))
   {
     return false;
   }
@@ -905,6 +908,7 @@ void SvmModel::write(std::ostream& out) const
       << "grid_log2_gamma = " << triple(p.log2Gamma) << "\n"
       << "auc_tolerance = " << num(p.aucTolerance) << "\n"
       << "cv_auc = " << num(s.crossValidatedAuc) << "\n"
+      << "calibrated_bias = " << num(s.calibratedBias) << "\n"
       << "training_meshes = " << s.meshes << "\n"
       << "training_set_samples = " << s.samples << "\n"
       << "training_set_positives = " << s.positiveSamples << "\n"

@@ -66,6 +66,11 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingParameters
   /// Among grid points whose AUC is within this of the best, the one with
   /// the fewest support vectors wins (a smaller model predicts faster).
   double aucTolerance = 0.002;
+  /// Shift the decision function by the bias that maximises F1 of d > 0 on
+  /// the grid search's pooled held-out decision values (see
+  /// SvmTrainingSummary::calibratedBias). The 9-to-1 class weight trades
+  /// precision for recall; this puts d = 0 back at the best F1.
+  bool calibrateBias = true;
   /// Worker threads of the grid search (0 = fl::parallelThreads()).
   int threads = 0;
   /// libsvm kernel cache per training run, MB (not recorded in the model).
@@ -78,6 +83,11 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingSummary
   double C = 0.0;
   double gamma = 0.0;
   double crossValidatedAuc = 0.0; ///< pooled CV decision values of the chosen (C, gamma)
+  /// Added to libsvm's decision value (and included in the stored rho):
+  /// the offset b maximising F1 of d + b > 0 on the held-out decision values
+  /// of the chosen (C, gamma); 0 without calibration. Optional in the file
+  /// (models written before it have 0).
+  double calibratedBias = 0.0;
   std::size_t meshes = 0;
   std::size_t samples = 0;         ///< training set, after per-mesh caps and duplicates
   std::size_t positiveSamples = 0; ///< feature edges among them

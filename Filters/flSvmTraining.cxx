@@ -658,6 +658,38 @@ bool checkInputs(const SvmSampleSet& set, const std::vector<std::string>& featur
 }
 } // namespace
 
+double bestF1Bias(const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels)
+{
+  std::vector<std::size_t> order(decisions.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return decisions[a] > decisions[b]; });
+  const auto positives = static_cast<double>(std::count(labels.begin(), labels.end(), 1));
+  if (positives == 0.0 || positives == static_cast<double>(labels.size()))
+  {
+    return 0.0;
+  }
+  double bestF1 = -1.0, bestBias = 0.0, truePositives = 0.0;
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    truePositives += labels[order[k]] ? 1.0 : 0.0;
+    if (k + 1 < order.size() && decisions[order[k + 1]] == decisions[order[k]])
+    {
+      continue; // a threshold can only fall between different values
+    }
+    const double lower = k + 1 < order.size() ? decisions[order[k + 1]] : decisions[order[k]] - 1.0;
+    const double bias = std::max(-3.0, std::min(3.0, -0.5 * (decisions[order[k]] + lower)));
+    const double f1 = 2.0 * truePositives / (static_cast<double>(k + 1) + positives);
+    if (f1 > bestF1 + 1e-12 ||
+        (std::abs(f1 - bestF1) <= 1e-12 && std::abs(bias) < std::abs(bestBias)))
+    {
+      bestF1 = f1;
+      bestBias = bias;
+    }
+  }
+  return bestBias;
+}
+
 bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNames,
   int featureVersion, const SvmTrainingParameters& params, SvmTrainingResult& result,
   std::string& error, const SvmProgress& progress)
@@ -755,6 +787,8 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
     result.grid.push_back(p);
   }
   result.chosen = choosePoint(result.grid, params.aucTolerance);
+  const double calibratedBias =
+    params.calibrateBias ? bestF1Bias(search.decisions[result.chosen], subsetLabels) : 0.0;
   result.searchSeconds = secondsSince(searchStart);
   const SvmGridPoint& best = result.grid[result.chosen];
   const std::size_t searchSize = search.subset.size();
@@ -800,7 +834,12 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   }
   result.finalSeconds = secondsSince(finalStart);
 
+  // d = sign (f - rho), sign +1 when libsvm's first label is the feature
+  // label: d + b = sign (f - (rho - sign b)).
+  const double sign = function.labels[0] == SvmModel::FeatureLabel ? 1.0 : -1.0;
+  function.rho -= sign * calibratedBias;
   SvmTrainingSummary summary;
+  summary.calibratedBias = calibratedBias;
   summary.C = std::exp2(best.log2C);
   summary.gamma = function.gamma;
   summary.crossValidatedAuc = best.auc;

@@ -70,6 +70,15 @@ using SvmProgress = std::function<void(double fraction, const std::string& stage
 /// The values of one grid axis {min, max, step}: min, min + step, ... <= max.
 FEATURELINESFILTERS_EXPORT std::vector<double> gridValues(const std::array<double, 3>& axis);
 
+/// The bias b maximising F1 of d + b > 0 over decision values with labels
+/// 0/1 (training uses the held-out values of its grid search): labelling
+/// the k highest values feature gives F1 = 2 TP_k / (k + P); b is minus the
+/// midpoint between the k-th and the next lower value (the lowest value - 1
+/// below the last), the smallest |b| among equal F1, clamped to [-3, 3] so
+/// that a few outliers cannot move the whole model. 0 without both classes.
+FEATURELINESFILTERS_EXPORT double bestF1Bias(
+  const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels);
+
 /// Trains the classifier on set, whose columns are the features named
 /// featureNames (version featureVersion):
 /// 1. duplicates between meshes removed; scaling = per-feature min/max;
@@ -82,7 +91,9 @@ FEATURELINESFILTERS_EXPORT std::vector<double> gridValues(const std::array<doubl
 ///    params.aucTolerance of the best AUC;
 /// 4. the final model trained with it on a stratified subsample of
 ///    params.trainingSamples, retrained on fewer samples while it has more
-///    than params.maxSupportVectors support vectors (at most 4 times).
+///    than params.maxSupportVectors support vectors (at most 4 times);
+/// 5. with params.calibrateBias, the decision function shifted by
+///    bestF1Bias of the chosen point's held-out decision values.
 /// Deterministic for a given set and parameters. False with a message when
 /// the set cannot be trained on (one class only, fewer samples than folds...).
 FEATURELINESFILTERS_EXPORT bool trainSvm(const SvmSampleSet& set,

@@ -47,6 +47,7 @@ void vtkSVMTrainer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Log2GammaRange: " << this->Log2GammaRange[0] << " " << this->Log2GammaRange[1]
      << " " << this->Log2GammaRange[2] << "\n";
   os << indent << "AucTolerance: " << this->AucTolerance << "\n";
+  os << indent << "CalibrateBias: " << this->CalibrateBias << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
 }
@@ -105,6 +106,7 @@ void writeGridTable(const fl::SvmTrainingResult& result, vtkTable* table)
   addColumn(table, "Chosen", chosen);
   const fl::SvmTrainingSummary& s = result.model.summary();
   addValue(table, "CrossValidatedAUC", s.crossValidatedAuc);
+  addValue(table, "CalibratedBias", s.calibratedBias);
   addValue(table, "SupportVectors", static_cast<double>(result.model.supportVectorCount()));
   addValue(table, "TrainingSamples", static_cast<double>(s.samples));
   addValue(table, "FinalSamples", static_cast<double>(s.finalSamples));
@@ -118,6 +120,7 @@ int vtkSVMTrainer::RequestData(
 {
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   this->CrossValidatedAUC = 0.0;
+  this->CalibratedBias = 0.0;
   this->NumberOfSupportVectors = 0;
   if (this->OutputFileName == nullptr || *this->OutputFileName == '\0')
   {
@@ -142,6 +145,7 @@ int vtkSVMTrainer::RequestData(
   params.log2C = { this->Log2CRange[0], this->Log2CRange[1], this->Log2CRange[2] };
   params.log2Gamma = { this->Log2GammaRange[0], this->Log2GammaRange[1], this->Log2GammaRange[2] };
   params.aucTolerance = this->AucTolerance;
+  params.calibrateBias = this->CalibrateBias;
   params.threads = this->Threads;
 
   const int inputs = inputVector[0]->GetNumberOfInformationObjects();
@@ -207,6 +211,7 @@ int vtkSVMTrainer::RequestData(
     return 0;
   }
   this->CrossValidatedAUC = result.model.summary().crossValidatedAuc;
+  this->CalibratedBias = result.model.summary().calibratedBias;
   this->NumberOfSupportVectors = static_cast<int>(result.model.supportVectorCount());
   writeGridTable(result, output);
   this->UpdateProgress(1.0);

@@ -87,6 +87,14 @@ public:
   ///@}
 
   ///@{
+  /// Shift the model's constant term to the bias of best F1 on the
+  /// cross-validation decision values (default on; docs/svm.md, step 6).
+  vtkSetMacro(CalibrateBias, bool);
+  vtkGetMacro(CalibrateBias, bool);
+  vtkBooleanMacro(CalibrateBias, bool);
+  ///@}
+
+  ///@{
   /// Seed of the random choices (default 1) and worker threads (0 = all).
   vtkSetMacro(Seed, int);
   vtkGetMacro(Seed, int);
@@ -97,6 +105,7 @@ public:
   ///@{
   /// Results of the last run.
   vtkGetMacro(CrossValidatedAUC, double);
+  vtkGetMacro(CalibratedBias, double);
   vtkGetMacro(NumberOfSupportVectors, int);
   ///@}
 
@@ -117,9 +126,11 @@ protected:
   double Log2CRange[3] = { -1.0, 11.0, 2.0 };
   double Log2GammaRange[3] = { -11.0, 1.0, 2.0 };
   double AucTolerance = 0.002;
+  bool CalibrateBias = true;
   int Seed = 1;
   int Threads = 0;
   double CrossValidatedAUC = 0.0;
+  double CalibratedBias = 0.0;
   int NumberOfSupportVectors = 0;
 
 private:

@@ -138,6 +138,14 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Grid points within this AUC of the best compete on model size.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CalibrateBias" label="Calibrate Bias" command="SetCalibrateBias"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Shift the model's constant term to the bias of best F1 on the
+          cross-validation decision values, so that the decision value 0 (the default
+          operating point) is where F1 is best; off keeps libsvm's constant term. Not in the
+          paper: its 9-to-1 class weight otherwise puts the default too low.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
         default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="2147483647"/>

@@ -44,7 +44,7 @@ METHODS = [
     ("thres.", "threshold", []),
     ("Hys.", "hysteresis", []),
     ("dih+G", "dihedral-graphcut", []),
-    ("SVM+G", "svm-graphcut", None),  # model added per fold
+    ("SVM+G", "svm-graphcut", None),  # model and --sweep extended added per fold
 ]
 DEFAULTS = {
     "thres.": "dihedral angle >= 30 deg",
@@ -83,6 +83,9 @@ def evaluate(cli, off, truth, method, extra, curve, threads, sweep_values, max_f
              roc_seconds=number(r"^seconds\s+method \S+, ROC (\S+)", text))
     if method.endswith("graphcut"):
         r["score_auc"] = number(r"^score AUC\s+(\S+)", text)
+    if re.search(r"^paper AUC\s", text, re.M):
+        r["paper_auc"] = number(r"^paper AUC\s+(\S+)", text)
+        r["paper_pauc"] = number(r"^paper AUC\[0,[^\]]*\]\s+(\S+)", text)
     return r
 
 
@@ -130,6 +133,17 @@ def main():
                     help="quick run: %s, coarse, one-point grid, 40 sweep values" % SUBSET_PARTS)
     ap.add_argument("--log2c", default="1:9:4", help="training grid of log2 C (MIN:MAX:STEP)")
     ap.add_argument("--log2g", default="-7:-1:3", help="training grid of log2 gamma")
+    ap.add_argument("--angles", default="degrees", choices=["cosine", "degrees"],
+                    help="encoding of the angle features of the trained models (train --angles; "
+                    "default degrees, the shipped model's)")
+    ap.add_argument("--no-mesh-context", action="store_true",
+                    help="train without the mesh-context feature (train --no-mesh-context); "
+                    "with --angles cosine: the paper's 43 features")
+    ap.add_argument("--sweep", default="extended", choices=["paper", "extended"],
+                    help="SVM+G bias sweep: the paper's [-2, 1], or extended to every decision "
+                    "value (default; the paper-range AUCs are reported beside)")
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the report and plots from WORK/results.json, run nothing")
     ap.add_argument("--training-samples", default="20000")
     ap.add_argument("--search-samples", default="8000")
     ap.add_argument("--sweep-values", type=int, default=200)
@@ -149,6 +163,16 @@ def main():
     os.makedirs(work, exist_ok=True)
     images = os.path.join(a.out_dir, "images")
     os.makedirs(images, exist_ok=True)
+    if a.report_only:
+        with open(os.path.join(work, "results.json")) as f:
+            report = json.load(f)
+        report["claims"] = check_claims(report["results"], report["info"]["noise_levels"])
+        levels = [0.0] + report["info"]["noise_levels"]
+        report["plots"] = plot_rocs(report["results"], levels, images, work,
+                                    report["info"]["max_fpr"])
+        with open(os.path.join(a.out_dir, a.report), "w") as f:
+            f.write(markdown(report, a.out_dir))
+        return
     noise_levels = [float(x) for x in a.noise.split(",") if x]
     levels = [0.0] + noise_levels
     timing = {}
@@ -204,7 +228,8 @@ def main():
              "--group-folds", "--folds", "3", "--log2c", a.log2c, "--log2g", a.log2g,
              "--samples-per-mesh", "5000", "--feature-weight", "9",
              "--search-samples", a.search_samples, "--training-samples", a.training_samples,
-             "--seed", "1", "--threads", str(a.threads)])
+             "--seed", "1", "--threads", str(a.threads), "--angles", a.angles]
+            + (["--no-mesh-context"] if a.no_mesh_context else []))
         train_seconds[part] = time.time() - t1
         models[part] = model
         print("model without %-16s %6.1f s" % (part, train_seconds[part]), file=sys.stderr,
@@ -230,7 +255,7 @@ def main():
         truth = os.path.join(dataset, r["name"] + ".edges")
         for label, method, extra in METHODS:
             if extra is None:
-                extra = ["--model", models[r["part"]]]
+                extra = ["--model", models[r["part"]], "--sweep", a.sweep]
             curve = os.path.join(curves, "%s.%s.csv" % (r["name"], method))
             m = evaluate(a.cli, off, truth, method, extra, curve, a.threads, a.sweep_values,
                          a.max_fpr)
@@ -255,6 +280,7 @@ def main():
                     {r["variant"] for r in rows}), noise_levels=noise_levels,
                 max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
                 training_samples=a.training_samples, subset=a.subset, label=a.label,
+                angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
     report = dict(info=info, timing=timing, results=results, claims=claims, plots=plots)
@@ -275,6 +301,9 @@ def check_claims(results, noise_levels):
             if r["methods"]["SVM+G"]["pauc"] >= max(v["pauc"] for v in r["methods"].values())]
     f1 = [r["name"] for r in noisy
           if r["methods"]["SVM+G"]["f1"] > r["methods"]["thres."]["f1"]]
+    # Equal to 3 decimals (as the report prints F1): a tie, e.g. both perfect.
+    f1_ties = [r["name"] for r in noisy if r["name"] not in f1 and
+               round(r["methods"]["SVM+G"]["f1"], 3) >= round(r["methods"]["thres."]["f1"], 3)]
     losses = {r["name"]: max(v["auc"] for k, v in r["methods"].items() if k != "SVM+G")
               - r["methods"]["SVM+G"]["auc"] for r in clean}
     per_level = {}
@@ -282,7 +311,8 @@ def check_claims(results, noise_levels):
         at = [r for r in noisy if abs(r["noise"] - level) < 1e-9]
         per_level["%g" % level] = dict(
             meshes=len(at), svmg_best_pauc=sum(r["name"] in best for r in at),
-            svmg_f1_beats_threshold=sum(r["name"] in f1 for r in at))
+            svmg_f1_beats_threshold=sum(r["name"] in f1 for r in at),
+            svmg_f1_ties_threshold=sum(r["name"] in f1_ties for r in at))
     return dict(
         noisy_meshes=len(noisy),
         svmg_best_pauc=len(best),
@@ -290,6 +320,8 @@ def check_claims(results, noise_levels):
         svmg_f1_beats_threshold=len(f1),
         svmg_f1_beats_threshold_holds=len(noisy) > 0 and len(f1) == len(noisy),
         f1_failures=sorted(set(r["name"] for r in noisy) - set(f1)),
+        svmg_f1_ties_threshold=len(f1_ties),
+        f1_losses=sorted(set(r["name"] for r in noisy) - set(f1) - set(f1_ties)),
         clean_meshes=len(clean),
         clean_auc_loss=losses,
         clean_max_auc_loss=max(losses.values()) if losses else float("nan"),
@@ -356,6 +388,12 @@ def markdown(report, out_dir):
                 ", ".join("%g" % n for n in info["noise_levels"]), info["log2c"], info["log2g"],
                 info["training_samples"], info["sweep_values"], report["timing"]["total_seconds"]))
     L.append("")
+    L.append("SVM features: %s angles%s (docs/features.md). SVM+G bias sweep: %s."
+             % (info.get("angles", "cosine"),
+                ", with the mesh-context feature" if info.get("mesh_context") else "",
+                "the paper's [-2, 1] extended to every decision value (the paper-range areas "
+                "in the last column)" if info.get("sweep") == "extended" else "the paper's [-2, 1]"))
+    L.append("")
     L.append("## Table 2: AUC per mesh")
     L.append("")
     L.append("Each cell: AUC over FPR in [0, %g] divided by %g (1 = perfect), then the full AUC, "
@@ -368,13 +406,18 @@ def markdown(report, out_dir):
         L.append("")
         L.append("### %s" % level_name(level))
         L.append("")
-        L.append("| mesh | #t.e. | #f.e. | " + " | ".join(labels) + " |")
-        L.append("|---|---:|---:|" + "---:|" * len(labels))
+        # (column, method, partial-AUC key, AUC key): the four methods, and the
+        # SVM+G areas of the paper's bias range alone when the sweep was extended.
+        columns = [(k, k, "pauc", "auc") for k in labels]
+        if any("paper_auc" in r["methods"].get("SVM+G", {}) for r in at):
+            columns.append(("SVM+G, bias in [-2, 1]", "SVM+G", "paper_pauc", "paper_auc"))
+        L.append("| mesh | #t.e. | #f.e. | " + " | ".join(c[0] for c in columns) + " |")
+        L.append("|---|---:|---:|" + "---:|" * len(columns))
         for r in at:
             cells = []
-            for k in labels:
+            for _, k, pk, ak in columns:
                 m = r["methods"].get(k)
-                cells.append("%.1f / %.1f" % (100 * m["pauc"], 100 * m["auc"]) if m else "-")
+                cells.append("%.1f / %.1f" % (100 * m[pk], 100 * m[ak]) if m else "-")
             L.append("| %s | %d | %d | %s |" % (r["name"], r["edges"], r["feature_edges"],
                                                " | ".join(cells)))
         scored = [r for r in at if r["methods"]]
@@ -382,9 +425,9 @@ def markdown(report, out_dir):
             L.append("| **mean** | %d | %d | %s |" % (
                 sum(r["edges"] for r in at), sum(r["feature_edges"] for r in at),
                 " | ".join("**%.1f / %.1f**" % (
-                    100 * sum(r["methods"][k]["pauc"] for r in scored) / len(scored),
-                    100 * sum(r["methods"][k]["auc"] for r in scored) / len(scored))
-                    for k in labels)))
+                    100 * sum(r["methods"][k][pk] for r in scored) / len(scored),
+                    100 * sum(r["methods"][k][ak] for r in scored) / len(scored))
+                    for _, k, pk, ak in columns)))
     L.append("")
     L.append("## Default operating points: precision / recall / F1")
     L.append("")
@@ -409,7 +452,7 @@ def markdown(report, out_dir):
     L.append("")
     L.append("## Time per mesh and stage (seconds, wall clock)")
     L.append("")
-    L.append("method = reading the mesh's edges and running the method (for SVM+G: the 43 "
+    L.append("method = reading the mesh's edges and running the method (for SVM+G: the edge "
              "features, the SVM and one graph cut); ROC = the score ROC, plus for dih+G and SVM+G "
              "the sweep of %d graph cuts; training = the fold's model (shared by the part's "
              "meshes)." % info["sweep_values"])
@@ -434,17 +477,20 @@ def markdown(report, out_dir):
     L.append("- SVM+G has the highest AUC over FPR in [0, %g] on %d of %d noisy meshes (%s)."
              % (info["max_fpr"], claims["svmg_best_pauc"], claims["noisy_meshes"],
                 "holds: most" if claims["svmg_best_pauc_holds"] else "does not hold"))
-    L.append("- SVM+G's default F1 beats the threshold's on %d of %d noisy meshes (%s)%s."
+    L.append("- SVM+G's default F1 beats the threshold's on %d of %d noisy meshes (%s), ties "
+             "it (equal to 3 decimals) on %d and is below it on %d%s."
              % (claims["svmg_f1_beats_threshold"], claims["noisy_meshes"],
                 "holds" if claims["svmg_f1_beats_threshold_holds"] else "does not hold",
-                "; not on " + ", ".join(claims["f1_failures"]) if claims["f1_failures"] else ""))
+                claims.get("svmg_f1_ties_threshold", 0), len(claims.get("f1_losses", [])),
+                ": " + ", ".join(claims["f1_losses"]) if claims.get("f1_losses") else ""))
     L.append("- On clean meshes SVM+G's full AUC is at most %.4f below the best other method "
              "(claim: <= 0.002; %s)." % (claims["clean_max_auc_loss"],
                                         "holds" if claims["clean_loss_holds"] else "does not hold"))
     for level, c in claims["per_level"].items():
-        L.append("  - noise %s %%: best partial AUC on %d of %d, F1 above threshold on %d of %d"
-                 % (level, c["svmg_best_pauc"], c["meshes"], c["svmg_f1_beats_threshold"],
-                    c["meshes"]))
+        L.append("  - noise %s %%: best partial AUC on %d of %d, F1 above threshold on %d of %d, "
+                 "tied on %d" % (level, c["svmg_best_pauc"], c["meshes"],
+                                 c["svmg_f1_beats_threshold"], c["meshes"],
+                                 c.get("svmg_f1_ties_threshold", 0)))
     L.append("")
     return "\n".join(L)
 

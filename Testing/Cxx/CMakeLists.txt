@@ -11,6 +11,7 @@ set(test_sources
   TestAngleEncoding.cxx
   TestTangentPlaneAngle.cxx
   TestSvm.cxx
+  TestSvmCalibration.cxx
   TestFeatureLines.cxx
   TestGraphCut.cxx
   TestGraphCutSweepROC.cxx

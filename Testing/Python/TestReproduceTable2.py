@@ -12,7 +12,13 @@ four ROC plots (PNG), and numbers that would be wrong if the pipeline were:
     the threshold's AUC on every mesh;
   - the swept graph-cut curves of the clean box have AUC > 0.95;
   - noise lowers the threshold's partial AUC on the box (0.5 % vs clean);
-  - the claims block counts the noisy meshes (6).
+  - the claims block counts the noisy meshes (6);
+  - SVM+G's sweep is the extended one (the default): its curve contains the
+    paper-range points, so its AUC is at least the paper-range AUC, and it
+    reaches at least the paper-range TPR on every mesh; the report shows the
+    paper-range column;
+  - the models were trained on the degree-encoded features with mesh context
+    and a calibrated bias (calibrated_bias in the model files, in [-3, 3]).
 """
 
 import argparse
@@ -77,11 +83,28 @@ check(noisy["methods"].get("thres.", {}).get("pauc", 1) < 1.0,
       "noise 0.5 %% box threshold partial AUC %s" % noisy["methods"].get("thres."))
 check(report["claims"]["noisy_meshes"] == 6, "claims: %s" % report["claims"])
 check(report["info"]["sweep_values"] == 40, "sweep values %s" % report["info"]["sweep_values"])
+check(report["info"].get("sweep") == "extended" and report["info"].get("angles") == "degrees"
+      and report["info"].get("mesh_context") is True, "run settings %s" % report["info"])
+for r in results:
+    g = r["methods"].get("SVM+G", {})
+    check("paper_auc" in g and "paper_pauc" in g, "%s: no paper-range AUC in %s" % (r["name"], g))
+    if "paper_auc" in g:
+        check(0.0 <= g["paper_auc"] <= g["auc"] + 1e-9 and 0.0 <= g["paper_pauc"] <= g["pauc"] + 1e-9,
+              "%s: extended AUC %s / %s below the paper-range one %s / %s" % (
+                  r["name"], g["auc"], g["pauc"], g["paper_auc"], g["paper_pauc"]))
+for part in ["box", "cut_cone"]:
+    model = open(os.path.join(a.work, "without-%s.model" % part)).read()
+    bias = [float(line.split("=")[1]) for line in model.splitlines()
+            if line.startswith("calibrated_bias")]
+    check(len(bias) == 1 and -3.0 <= bias[0] <= 3.0, "model without %s: calibrated_bias %s"
+          % (part, bias))
+    check("mesh_median_dihedral_deg" in model and "dihedral_deg" in model,
+          "model without %s lacks the degree features with mesh context" % part)
 
 text = open(os.path.join(out_dir, "results.md")).read()
 for section in ["## Table 2: AUC per mesh", "### clean", "### noise 0.5 %",
                 "## Default operating points", "## Time per mesh and stage", "## ROC curves",
-                "## The issue's claims on this run"]:
+                "## The issue's claims on this run", "SVM+G, bias in [-2, 1]"]:
     check(section in text, "report has no '%s'" % section)
 for name in expected:
     check(text.count("| %s |" % name) == 3, "report rows of %s: %d (AUC, P/R/F1, time)" % (

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Bias calibration of the trained SVM (fl::bestF1Bias, SvmTrainingParameters::
+// calibrateBias, docs/svm.md step 6).
+#include "flROC.h"
+#include "flSvmModel.h"
+#include "flSvmTraining.h"
+#include "flTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace fl;
+
+namespace
+{
+constexpr std::size_t Features = 3;
+
+/// Overlapping classes: feature edges have x0 in [0.35, 1], normal ones in
+/// [0, 0.65]; one feature edge in five. With the paper's 9-to-1 class weight
+/// the SVM's boundary moves into the normal class (too many features).
+struct Problem
+{
+  std::vector<double> features;
+  std::vector<std::uint8_t> labels;
+};
+
+Problem overlapping(std::size_t n, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Problem p;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const bool feature = u(random) < 0.2;
+    const double x0 = feature ? 0.35 + 0.65 * u(random) : 0.65 * u(random);
+    p.features.push_back(x0);
+    p.features.push_back(0.5 * x0 + 0.5 * u(random));
+    p.features.push_back(u(random));
+    p.labels.push_back(feature ? 1 : 0);
+  }
+  return p;
+}
+
+SvmTrainingResult train(bool calibrate)
+{
+  SvmTrainingParameters params;
+  params.folds = 3;
+  params.log2C = { 0.0, 0.0, 1.0 };
+  params.log2Gamma = { 0.0, 0.0, 1.0 };
+  params.searchSamples = 0;
+  params.trainingSamples = 0;
+  params.threads = 2;
+  params.calibrateBias = calibrate;
+  SvmSampleSet set;
+  set.featureCount = Features;
+  std::string error;
+  for (unsigned m = 0; m < 3; ++m)
+  {
+    const Problem p = overlapping(400, 10 + m);
+    EXPECT_TRUE(
+      addMeshSamples(set, p.features, p.labels, static_cast<std::int32_t>(m), params, error))
+      << error;
+  }
+  SvmTrainingResult result;
+  EXPECT_TRUE(trainSvm(set, { "x0", "x1", "noise" }, 1, params, result, error)) << error;
+  return result;
+}
+
+double f1AtZero(const std::vector<double>& d, const std::vector<std::uint8_t>& labels)
+{
+  std::vector<std::uint8_t> predicted(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i)
+  {
+    predicted[i] = d[i] > 0.0 ? 1 : 0;
+  }
+  return scoreLabels(predicted, labels).f1;
+}
+} // namespace
+
+TEST(SvmCalibration, BestF1BiasByHand)
+{
+  // Top k labelled: F1 0.5, 0.8, 0.667, 0.857 (k = 4), 0.75: the threshold
+  // falls between 0 and -1, b = 0.5.
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 3, 2, 1, 0, -1 }, { 1, 1, 0, 1, 0 }), 0.5);
+  // Order of the input does not matter.
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 0, -1, 3, 1, 2 }, { 1, 0, 1, 0, 1 }), 0.5);
+  // Tied values are one threshold: {1, 1} together (F1 2/3) beats all three.
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 1, 1, 0 }, { 1, 0, 0 }), -0.5);
+  // Far from 0: clamped to [-3, 3].
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 20, 19, 10, 9 }, { 1, 1, 0, 0 }), -3.0);
+  EXPECT_DOUBLE_EQ(bestF1Bias({ -9, -10, -19, -20 }, { 1, 1, 0, 0 }), 3.0);
+  // One class only, or none: 0.
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 0.5, 0.25 }, { 1, 1 }), 0.0);
+  EXPECT_DOUBLE_EQ(bestF1Bias({}, {}), 0.0);
+  EXPECT_DOUBLE_EQ(bestF1Bias({ 0.2, -0.4 }, { 0, 0 }), 0.0);
+}
+
+TEST(SvmCalibration, ShiftsTheDecisionFunctionByTheCalibratedBias)
+{
+  const SvmTrainingResult plain = train(false);
+  const SvmTrainingResult calibrated = train(true);
+  EXPECT_EQ(plain.model.summary().calibratedBias, 0.0);
+  const double b = calibrated.model.summary().calibratedBias;
+  // The class weight 9 labels too many normal edges: the best F1 is higher up.
+  EXPECT_LT(b, -0.05);
+  EXPECT_GE(b, -3.0);
+  // Same seed, same fit: the two models differ by b exactly, with d + b.
+  const Problem test = overlapping(2000, 99);
+  const std::vector<double> d0 = plain.model.decisions(test.features);
+  const std::vector<double> d1 = calibrated.model.decisions(test.features);
+  ASSERT_EQ(d0.size(), d1.size());
+  for (std::size_t i = 0; i < d0.size(); ++i)
+  {
+    ASSERT_NEAR(d1[i], d0[i] + b, 1e-9) << i;
+  }
+  // On unseen samples the calibrated default operating point is better.
+  const double f1Plain = f1AtZero(d0, test.labels);
+  const double f1Calibrated = f1AtZero(d1, test.labels);
+  EXPECT_GT(f1Calibrated, f1Plain + 0.01) << f1Plain << " -> " << f1Calibrated;
+}
+
+TEST(SvmCalibration, ModelFileKeepsTheBiasAndOldFilesReadAsZero)
+{
+  const SvmTrainingResult calibrated = train(true);
+  std::ostringstream text;
+  calibrated.model.write(text);
+  const std::string written = text.str();
+  ASSERT_NE(written.find("\ncalibrated_bias = "), std::string::npos);
+  const std::string path = test::tempFile("svm-calibrated.model");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << written;
+  }
+  SvmModel loaded;
+  std::string error;
+  ASSERT_TRUE(SvmModel::load(path, loaded, error)) << error;
+  EXPECT_DOUBLE_EQ(loaded.summary().calibratedBias, calibrated.model.summary().calibratedBias);
+  const Problem test = overlapping(50, 5);
+  EXPECT_EQ(loaded.decisions(test.features), calibrated.model.decisions(test.features));
+
+  // A file written before calibration existed has no key: it reads as 0.
+  const std::size_t at = written.find("\ncalibrated_bias = ");
+  const std::string old =
+    written.substr(0, at + 1) + written.substr(written.find('\n', at + 1) + 1);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << old;
+  }
+  SvmModel legacy;
+  ASSERT_TRUE(SvmModel::load(path, legacy, error)) << error;
+  EXPECT_EQ(legacy.summary().calibratedBias, 0.0);
+  // And a bad value is refused with the key's name.
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << written.substr(0, at + 1) + "calibrated_bias = nope" +
+             written.substr(written.find('\n', at + 1));
+  }
+  SvmModel bad;
+  EXPECT_FALSE(SvmModel::load(path, bad, error));
+  EXPECT_NE(error.find("calibrated_bias"), std::string::npos) << error;
+}
