@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -817,18 +818,36 @@ std::vector<double> paperBiasSweep()
 
 namespace
 {
-/// -d + 1e-9 at `count` evenly spaced ranks of sorted values (both ends).
-void biasesAtRanks(const std::vector<double>& sorted, std::size_t count, std::vector<double>& out)
+/// -d + 1e-9 at `count` distinct ranks of values sorted from the nearest to
+/// the sweep's window to the farthest (both ends included), spaced
+/// geometrically: rank k of count is about n^(k / (count - 1)) - 1, and at
+/// least one more than the previous. The values next to the window decide
+/// the curve at low FPR (on a clean mesh, its shallow creases just below
+/// the flat edges), so they get the resolution; evenly spaced ranks put
+/// hundreds of flat edges into each step there.
+void biasesAtRanks(
+  const std::vector<double>& nearestFirst, std::size_t count, std::vector<double>& out)
 {
-  if (sorted.empty() || count == 0)
+  const std::size_t n = nearestFirst.size();
+  if (n == 0 || count == 0)
   {
     return;
   }
+  count = std::min(count, n);
+  std::size_t previous = 0;
   for (std::size_t k = 0; k < count; ++k)
   {
-    const std::size_t rank =
-      count == 1 ? 0 : (k * (sorted.size() - 1) + (count - 1) / 2) / (count - 1);
-    out.push_back(-sorted[rank] + 1e-9);
+    std::size_t rank = 0;
+    if (k > 0)
+    {
+      const double geometric =
+        std::pow(static_cast<double>(n), static_cast<double>(k) / static_cast<double>(count - 1));
+      rank = static_cast<std::size_t>(std::llround(geometric)) - 1;
+      rank = std::max(rank, previous + 1);    // distinct
+      rank = std::min(rank, n - (count - k)); // room for the rest
+    }
+    out.push_back(-nearestFirst[rank] + 1e-9);
+    previous = rank;
   }
 }
 } // namespace
@@ -848,8 +867,8 @@ std::vector<double> biasesBeyond(
       above.push_back(d);
     }
   }
-  std::sort(below.begin(), below.end());
-  std::sort(above.begin(), above.end());
+  std::sort(below.begin(), below.end(), std::greater<double>()); // nearest -last first
+  std::sort(above.begin(), above.end());                         // nearest -first first
   const std::size_t total = below.size() + above.size();
   std::vector<double> out;
   if (total == 0 || count == 0)

@@ -199,8 +199,10 @@ FEATURELINESFILTERS_EXPORT std::vector<double> linearSweep(
 /// Up to count biases that reach the decision values a bias sweep over
 /// [first, last] cannot separate: those below -last (labelled feature only
 /// when bias > -d) and above -first (labelled at every bias of the range).
-/// The values, -d + 1e-9 at evenly spaced ranks of the sorted decision
-/// values of each side, are shared between the two sides in proportion to
+/// The values, -d + 1e-9 at ranks of each side's decision values sorted
+/// from the nearest to the range to the farthest, both ends included, spaced
+/// geometrically (dense next to the range, where the low-FPR part of the
+/// curve is decided), are shared between the two sides in proportion to
 /// their sizes (at least one for a side that is not empty); sorted,
 /// without repeats.
 FEATURELINESFILTERS_EXPORT std::vector<double> biasesBeyond(

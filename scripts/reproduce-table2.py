@@ -83,6 +83,10 @@ def evaluate(cli, off, truth, method, extra, curve, threads, sweep_values, max_f
              roc_seconds=number(r"^seconds\s+method \S+, ROC (\S+)", text))
     if method.endswith("graphcut"):
         r["score_auc"] = number(r"^score AUC\s+(\S+)", text)
+    m = re.search(r"^sweep\s+\S+ (\S+)\.\.(\S+), (\d+) values", text, re.M)
+    if m:
+        r["sweep_first"], r["sweep_last"] = float(m.group(1)), float(m.group(2))
+        r["sweep_count"] = int(m.group(3))
     if re.search(r"^paper AUC\s", text, re.M):
         r["paper_auc"] = number(r"^paper AUC\s+(\S+)", text)
         r["paper_pauc"] = number(r"^paper AUC\[0,[^\]]*\]\s+(\S+)", text)
@@ -142,6 +146,10 @@ def main():
     ap.add_argument("--sweep", default="extended", choices=["paper", "extended"],
                     help="SVM+G bias sweep: the paper's [-2, 1], or extended to every decision "
                     "value (default; the paper-range AUCs are reported beside)")
+    ap.add_argument("--reuse-models", action="store_true",
+                    help="use WORK/without-PART.model when it exists (training is deterministic: "
+                    "the same settings give the same model) and its training time from "
+                    "WORK/results.json")
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report and plots from WORK/results.json, run nothing")
     ap.add_argument("--training-samples", default="20000")
@@ -211,7 +219,20 @@ def main():
     # part with feature edges, trained on every selected mesh of the other parts.
     models, train_seconds = {}, {}
 
+    previous_train_seconds = {}
+    if a.reuse_models and os.path.isfile(os.path.join(work, "results.json")):
+        with open(os.path.join(work, "results.json")) as f:
+            for r in json.load(f)["results"]:
+                if "train_seconds" in r:
+                    previous_train_seconds[r["part"]] = r["train_seconds"]
+
     def train(part):
+        model = os.path.join(work, "without-%s.model" % part)
+        if a.reuse_models and os.path.isfile(model):
+            models[part] = model
+            train_seconds[part] = previous_train_seconds.get(part, 0.0)
+            print("model without %-16s reused" % part, file=sys.stderr, flush=True)
+            return
         listfile = os.path.join(work, "without-%s.list" % part)
         # Cross-validation folds of whole parts; with fewer than 3 training
         # parts (a --subset run) there are too few groups, and each mesh is one.
@@ -222,7 +243,6 @@ def main():
                     f.write("%s %s %s\n" % (os.path.join(dataset, r["name"] + ".off"),
                                             os.path.join(dataset, r["name"] + ".edges"),
                                             r["part"] if group_by_part else r["name"]))
-        model = os.path.join(work, "without-%s.model" % part)
         t1 = time.time()
         run([a.cli, "train", "--out", model, listfile, "--cache", os.path.join(work, "features"),
              "--group-folds", "--folds", "3", "--log2c", a.log2c, "--log2g", a.log2g,
@@ -281,6 +301,7 @@ def main():
                 max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
                 training_samples=a.training_samples, subset=a.subset, label=a.label,
                 angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
+                reused_models=a.reuse_models,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
     report = dict(info=info, timing=timing, results=results, claims=claims, plots=plots)

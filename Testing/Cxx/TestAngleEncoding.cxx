@@ -557,10 +557,11 @@ TEST(BiasesBeyond, HandMadeDecisionVectors)
   // The paper's range [-2, 1] labels (through the data term's sign of
   // d + bias) the edges with d in (-1, 2]; beyond: d <= -1 and d > 2.
   const std::vector<double> d = { 0.5, -5, 3, -1.5, 2, -4, 1, -1, 2.5, -3, 0, -2 };
-  // 6 below (-5, -4, -3, -2, -1.5, -1), 2 above (2.5, 3): of 4 values, 4 * 2 / 8 = 1
-  // above (the smallest) and 3 below at ranks 0, 3, 5 of the sorted six.
+  // 6 below (-1, -1.5, -2, -3, -4, -5 from the nearest to the range), 2 above
+  // (2.5, 3): of 4 values, 4 * 2 / 8 = 1 above (the nearest, 2.5) and 3 below
+  // at the geometric ranks 0, round(6^0.5) - 1 = 1 and 5.
   EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 4),
-    (std::vector<double>{ -2.5 + 1e-9, 1.0 + 1e-9, 2.0 + 1e-9, 5.0 + 1e-9 }));
+    (std::vector<double>{ -2.5 + 1e-9, 1.0 + 1e-9, 1.5 + 1e-9, 5.0 + 1e-9 }));
   // Of 8: 8 * 2 / 8 = 2 above, 6 below: every value beyond the range.
   EXPECT_EQ(
     biasesBeyond(d, -2.0, 1.0, 8), (std::vector<double>{ -3.0 + 1e-9, -2.5 + 1e-9, 1.0 + 1e-9,
@@ -578,8 +579,8 @@ TEST(BiasesBeyond, HandMadeDecisionVectors)
   EXPECT_EQ(
     biasesBeyond({ 4, 0, 2.5 }, -2.0, 1.0, 3), (std::vector<double>{ -4.0 + 1e-9, -2.5 + 1e-9 }));
   EXPECT_EQ(biasesBeyond({ -3, -3, -3, 0 }, -2.0, 1.0, 3), (std::vector<double>{ 3.0 + 1e-9 }));
-  // One value and both sides: the lowest decision value (below comes first).
-  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 1), (std::vector<double>{ 5.0 + 1e-9 }));
+  // One value and both sides: below comes first, its value nearest the range.
+  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 1), (std::vector<double>{ 1.0 + 1e-9 }));
 
   // Counts on a large vector, whatever its order: 300 below, 100 above,
   // 100 values shared 75 / 25, sorted, both ends of each side included.
@@ -606,6 +607,16 @@ TEST(BiasesBeyond, HandMadeDecisionVectors)
   EXPECT_EQ(std::count_if(b.begin(), b.end(), [](double v) { return v > 1.0; }), 75);
   EXPECT_EQ(b.front(), -(2.01 + 0.01 * 99) + 1e-9);
   EXPECT_EQ(b.back(), -(-1.0 - 0.01 * 299) + 1e-9);
+  // Geometric ranks: the 10 decision values nearest -1 each get a bias (the
+  // low-FPR end of the curve), the far end is sparse.
+  for (int k = 0; k < 10; ++k)
+  {
+    EXPECT_NE(std::find_if(b.begin(), b.end(),
+                [k](double v) { return std::abs(v - (1.0 + 0.01 * k + 1e-9)) < 1e-12; }),
+      b.end())
+      << k;
+  }
+  EXPECT_LT(std::count_if(b.begin(), b.end(), [](double v) { return v > 3.0; }), 20);
   for (double v : b)
   {
     // Each one is -d + 1e-9 for a decision value of the input.

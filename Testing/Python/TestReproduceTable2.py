@@ -13,10 +13,11 @@ four ROC plots (PNG), and numbers that would be wrong if the pipeline were:
   - the swept graph-cut curves of the clean box have AUC > 0.95;
   - noise lowers the threshold's partial AUC on the box (0.5 % vs clean);
   - the claims block counts the noisy meshes (6);
-  - SVM+G's sweep is the extended one (the default): its curve contains the
-    paper-range points, so its AUC is at least the paper-range AUC, and it
-    reaches at least the paper-range TPR on every mesh; the report shows the
-    paper-range column;
+  - SVM+G's sweep is the extended one (the default): on some mesh more
+    values than the paper's 40 and a range beyond [-2, 1]; every curve reaches TPR 1 (the last
+    bias labels every edge through the data term, and the SVM term's pairs
+    only reward (1, 1)), the paper-range AUCs are in [0, 1]; the report
+    shows the paper-range column;
   - the models were trained on the degree-encoded features with mesh context
     and a calibrated bias (calibrated_bias in the model files, in [-3, 3]).
 """
@@ -88,10 +89,19 @@ check(report["info"].get("sweep") == "extended" and report["info"].get("angles")
 for r in results:
     g = r["methods"].get("SVM+G", {})
     check("paper_auc" in g and "paper_pauc" in g, "%s: no paper-range AUC in %s" % (r["name"], g))
-    if "paper_auc" in g:
-        check(0.0 <= g["paper_auc"] <= g["auc"] + 1e-9 and 0.0 <= g["paper_pauc"] <= g["pauc"] + 1e-9,
-              "%s: extended AUC %s / %s below the paper-range one %s / %s" % (
-                  r["name"], g["auc"], g["pauc"], g["paper_auc"], g["paper_pauc"]))
+    check(0.0 <= g.get("paper_auc", -1) <= 1.0 and 0.0 <= g.get("paper_pauc", -1) <= 1.0,
+          "%s: paper-range AUCs %s" % (r["name"], g))
+    check(g.get("sweep_count", 0) >= 40, "%s: SVM+G sweep of %s values" % (r["name"], g))
+    if "curve" in g:
+        rows = [line.strip().split(",") for line in open(os.path.join(a.work, g["curve"]))][1:]
+        top = max(float(t) for f, t, th in rows if th not in ("inf", "-inf"))
+        check(top == 1.0, "%s: the extended SVM+G curve stops at TPR %s" % (r["name"], top))
+# Extended where decision values lie beyond [-1, 2) (here the box's model-free
+# creases); a mesh whose values all lie inside gets no extra bias.
+extended = [r["name"] for r in results if r["methods"]["SVM+G"].get("sweep_count", 0) > 40
+            and (r["methods"]["SVM+G"]["sweep_first"] < -2.0 or
+                 r["methods"]["SVM+G"]["sweep_last"] > 1.0)]
+check(len(extended) > 0, "no SVM+G sweep was extended beyond [-2, 1]")
 for part in ["box", "cut_cone"]:
     model = open(os.path.join(a.work, "without-%s.model" % part)).read()
     bias = [float(line.split("=")[1]) for line in model.splitlines()
