@@ -946,20 +946,21 @@ TEST(SvmDefaultModel, FoundAndCreasesArePositive)
   ASSERT_TRUE(findDefaultSvmModel(path, error)) << error;
   SvmModel model;
   ASSERT_TRUE(SvmModel::load(path, model, error)) << error;
-  // Trained on a variant of the default features, the one MatchModel picks
-  // (Feature Lines and the CLI do the same).
-  vtkNew<vtkEdgeFeatureVector> features;
-  ASSERT_TRUE(features->MatchModel(nullptr));
-  fl::EdgeFeatureParameters matched;
-  matched.angles = features->GetAngleEncoding() == vtkEdgeFeatureVector::ANGLES_DEGREES
-                     ? fl::AngleEncoding::Degrees
-                     : fl::AngleEncoding::Cosine;
-  matched.meshContext = features->GetMeshContext() != 0;
-  EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames(matched));
+  // Trained on the Edge Feature Vector's defaults (degrees, mesh context),
+  // so that the plain filter's features fit it, and MatchModel keeps them.
+  fl::EdgeFeatureParameters defaults;
+  defaults.angles = fl::AngleEncoding::Degrees;
+  defaults.meshContext = true;
+  EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames(defaults));
   EXPECT_EQ(model.featureVersion(), fl::EdgeFeatureVersion);
   EXPECT_GT(model.summary().crossValidatedAuc, 0.95);
   EXPECT_LE(model.supportVectorCount(), model.parameters().maxSupportVectors);
 
+  vtkNew<vtkEdgeFeatureVector> features;
+  vtkNew<vtkEdgeFeatureVector> matched;
+  EXPECT_TRUE(matched->MatchModel(nullptr));
+  EXPECT_EQ(matched->GetAngleEncoding(), features->GetAngleEncoding());
+  EXPECT_EQ(matched->GetMeshContext(), features->GetMeshContext());
   features->SetInputData(test::toPolyData(test::box(12, 3.0, 2.0, 1.0)));
   vtkNew<vtkSVMEdgeClassifier> classifier;
   classifier->SetInputConnection(features->GetOutputPort());

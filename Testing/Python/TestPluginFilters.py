@@ -136,9 +136,13 @@ if os.path.exists(default_model):
     # The features the shipped model was trained on (as vtkFeatureLines'
     # MatchModel picks them): its names say which variant.
     shipped_text = open(default_model).read()
+    shipped_degrees = " dihedral_deg\n" in shipped_text
+    shipped_context = " mesh_median_dihedral_deg\n" in shipped_text
+    check(shipped_degrees and shipped_context,
+          "the shipped model is trained on the Edge Feature Vector's defaults (degrees, mesh context)")
     shipped_features = EdgeFeatureVector(
-        Input=reader, AngleEncoding="Degrees" if " dihedral_deg\n" in shipped_text else "Cosine",
-        MeshContext=1 if " mesh_median_dihedral_deg\n" in shipped_text else 0)
+        Input=reader, AngleEncoding="Degrees" if shipped_degrees else "Cosine",
+        MeshContext=1 if shipped_context else 0)
     default = dsa.WrapDataObject(servermanager.Fetch(
         SVMEdgeClassifier(Input=shipped_features)))
     dd = np.asarray(default.CellData["SVMDecision"])
