@@ -9,6 +9,10 @@
 # (0.1, 0.25, 0.5 %), the two smooth controls included; the cross-validation
 # folds are whole parts (all resolutions and noise levels of a part in one
 # fold), so that (C, gamma) are chosen for parts the model has not seen.
+# The grid is the moderate corner that scripts/reproduce-table2.py's folds
+# search (docs/results.md measures this configuration on left-out parts): the
+# full grid's best points (C 512, gamma 2) are within 0.004 CV AUC but miss
+# crease edges of unusual triangulations (docs/svm.md, "The shipped model").
 # Features are cached in DATASET_DIR/features (reused by
 # scripts/leave-one-part-out.py). Environment: FEATURELINES (the CLI, default
 # build/bin/featurelines), FEATURELINES_THREADS (default 2).
@@ -37,7 +41,7 @@ exec "$cli" train --out "$out" "$list" \
   --cache "$dataset/features" \
   --group-folds --folds 5 \
   --samples-per-mesh 5000 --feature-weight 9 \
-  --log2c -1:11:2 --log2g -11:1:2 \
+  --log2c 1:3:2 --log2g -7:-4:3 \
   --search-samples 10000 --training-samples 30000 --max-support-vectors 2500 \
   --seed 1 --threads "$threads" \
   --grid-csv "$dataset/default-model-grid.csv"
