@@ -57,7 +57,8 @@ Meshes: .vtp .vtk .stl .ply .obj .off. Run 'featurelines COMMAND --help'.
 const char* const MethodOptionsHelp = R"(methods (--method NAME):
   threshold    dihedral angle >= --angle DEG (default 30), like vtkFeatureEdges
   hysteresis   seeds at >= --high DEG (default 40), grown along >= --low DEG (default 20)
-  svm          the paper's SVM on the 43 edge features: d(e) > --bias B (default 0),
+  svm          the paper's SVM on the edge features (the model's: the shipped one has
+               the 43 in degrees + mesh context): d(e) > --bias B (default 0),
                model --model FILE (default: the shipped featurelines-default.model)
   dihedral-graphcut  graph cut of the paper's energy with the dihedral data term
                ("dih+G"): --theta-true DEG (default 65) and --mu, --beta, --lambda,

@@ -148,7 +148,7 @@
     <SourceProxy name="FeatureLines" class="vtkFeatureLines" label="Feature Lines">
       <Documentation
         short_help="Feature lines of a triangle mesh in one step."
-        long_help="Runs a whole detection method on a triangle mesh (the same as featurelines detect): dihedral threshold or hysteresis, the SVM on the 43 edge features, or the graph cut with the dihedral or SVM data term. Output: feature edges, all edges, or polylines.">
+        long_help="Runs a whole detection method on a triangle mesh (the same as featurelines detect): dihedral threshold or hysteresis, the SVM on the edge features (those of its model), or the graph cut with the dihedral or SVM data term. Output: feature edges, all edges, or polylines.">
         Runs a detection method on a triangle mesh, as featurelines detect --method does:
         threshold, hysteresis, svm (edge features, tangent-plane angles and the SVM model),
         dihedral-graphcut (dih+G) or svm-graphcut (SVM+G). The output holds the feature edges
