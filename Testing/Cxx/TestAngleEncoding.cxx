@@ -48,20 +48,9 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-struct Prepared
+struct Prepared : test::PreparedMesh
 {
-  TriangleMesh mesh;
-  MeshEdges edges;
-  TriangleGeometry geometry;
-
-  explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
-  {
-    const MeshDiagnostics d = prepareMesh(mesh);
-    EXPECT_TRUE(d.error.empty()) << d.error;
-    edges = buildMeshEdges(mesh);
-    geometry = computeTriangleGeometry(mesh);
-  }
+  using PreparedMesh::PreparedMesh;
 
   EdgeFeatures features(const EdgeFeatureParameters& p) const
   {
@@ -629,42 +618,11 @@ TEST(BiasesBeyond, HandMadeDecisionVectors)
 
 namespace
 {
-vtkSmartPointer<vtkTable> sweepTable(vtkPolyData* labelled, int values, bool extended)
-{
-  vtkNew<vtkGraphCutSweepROC> roc;
-  roc->SetInputData(labelled);
-  roc->SetNumberOfValues(values);
-  roc->SetExtendBiasSweep(extended);
-  EXPECT_EQ(test::updateAndCaptureError(roc), "");
-  auto table = vtkSmartPointer<vtkTable>::New();
-  table->ShallowCopy(roc->GetOutput());
-  table->GetFieldData()->ShallowCopy(roc->GetOutput()->GetFieldData());
-  return table;
-}
-
-std::vector<double> columnOf(vtkTable* table, const char* name)
-{
-  vtkDataArray* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
-  EXPECT_NE(array, nullptr) << name;
-  std::vector<double> values;
-  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
-  {
-    values.push_back(array->GetComponent(i, 0));
-  }
-  return values;
-}
-
-double fieldOf(vtkTable* table, const char* name)
-{
-  vtkDataArray* array = table->GetFieldData()->GetArray(name);
-  EXPECT_NE(array, nullptr) << name;
-  return array ? array->GetComponent(0, 0) : NAN;
-}
-
 /// Highest TPR of the curve's operating points (not the (1, 1) end).
 double highestTpr(vtkTable* table)
 {
-  const std::vector<double> tpr = columnOf(table, "TPR"), threshold = columnOf(table, "Threshold");
+  const std::vector<double> tpr = test::tableColumn(table, "TPR"),
+                            threshold = test::tableColumn(table, "Threshold");
   double best = 0.0;
   for (std::size_t i = 0; i < tpr.size(); ++i)
   {
@@ -686,17 +644,7 @@ TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
   vtkSmartPointer<vtkPolyData> mesh =
     vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
   ASSERT_TRUE(mesh) << error;
-  vtkNew<vtkDihedralAngleThreshold> lines;
-  lines->SetInputData(mesh);
-  ASSERT_EQ(test::updateAndCaptureError(lines), "");
-  auto edges = vtkSmartPointer<vtkPolyData>::New();
-  edges->ShallowCopy(lines->GetOutput());
-  std::vector<double> angle;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "DihedralAngle", angle));
-  std::vector<double> decision(angle.size());
-  std::transform(
-    angle.begin(), angle.end(), decision.begin(), [](double a) { return (a - 60.0) / 10.0; });
-  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "SVMDecision", decision);
+  vtkSmartPointer<vtkPolyData> edges = test::dihedralDecisionLines(mesh, 60.0, 10.0);
   vtkNew<vtkGraphCutEdgeLabeler> labeler;
   labeler->SetDataTermToSVM();
   labeler->SetInputData(edges);
@@ -708,29 +656,32 @@ TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
   vtkPolyData* labelled = truth->GetOutput();
 
   const int values = 40;
-  vtkSmartPointer<vtkTable> paper = sweepTable(labelled, values, false);
-  vtkSmartPointer<vtkTable> extended = sweepTable(labelled, values, true);
+  vtkSmartPointer<vtkTable> paper = test::sweepROC(labelled, values, false);
+  vtkSmartPointer<vtkTable> extended = test::sweepROC(labelled, values, true);
   EXPECT_EQ(paper->GetFieldData()->GetArray("PaperAUC"), nullptr);
   EXPECT_EQ(paper->GetFieldData()->GetArray("ExtendedSweep"), nullptr);
-  EXPECT_EQ(fieldOf(extended, "ExtendedSweep"), 1.0);
+  EXPECT_EQ(test::tableField(extended, "ExtendedSweep"), 1.0);
 
   // The added biases are fl::biasesBeyond's for this decision vector.
   std::vector<double> input;
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(labelled, "SVMDecision", input));
   const std::vector<double> more = biasesBeyond(input, -2.0, 1.0, values / 2);
   ASSERT_GT(more.size(), 4u);
-  EXPECT_EQ(fieldOf(extended, "SweepValues"), static_cast<double>(values + more.size()));
-  EXPECT_EQ(fieldOf(extended, "SweepFirst"), std::min(-2.0, more.front()));
-  EXPECT_EQ(fieldOf(extended, "SweepLast"), std::max(1.0, more.back()));
-  EXPECT_GT(fieldOf(extended, "SweepLast"), 1.0);
+  EXPECT_EQ(test::tableField(extended, "SweepValues"), static_cast<double>(values + more.size()));
+  EXPECT_EQ(test::tableField(extended, "SweepFirst"), std::min(-2.0, more.front()));
+  EXPECT_EQ(test::tableField(extended, "SweepLast"), std::max(1.0, more.back()));
+  EXPECT_GT(test::tableField(extended, "SweepLast"), 1.0);
 
   // The paper's points alone give the AUCs of the sweep without extension.
-  EXPECT_NEAR(fieldOf(extended, "PaperAUC"), fieldOf(paper, "AUC"), 1e-12);
-  EXPECT_NEAR(fieldOf(extended, "PaperPartialAUC"), fieldOf(paper, "PartialAUC"), 1e-12);
+  EXPECT_NEAR(test::tableField(extended, "PaperAUC"), test::tableField(paper, "AUC"), 1e-12);
+  EXPECT_NEAR(
+    test::tableField(extended, "PaperPartialAUC"), test::tableField(paper, "PartialAUC"), 1e-12);
   // And they are points of the extended curve.
-  const std::vector<double> pf = columnOf(paper, "FPR"), pt = columnOf(paper, "TPR"),
-                            ef = columnOf(extended, "FPR"), et = columnOf(extended, "TPR"),
-                            eb = columnOf(extended, "Threshold");
+  const std::vector<double> pf = test::tableColumn(paper, "FPR"),
+                            pt = test::tableColumn(paper, "TPR"),
+                            ef = test::tableColumn(extended, "FPR"),
+                            et = test::tableColumn(extended, "TPR"),
+                            eb = test::tableColumn(extended, "Threshold");
   for (std::size_t i = 0; i < pf.size(); ++i)
   {
     bool found = false;
@@ -747,7 +698,7 @@ TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
   EXPECT_GT(extendedTop, paperTop + 0.03);
   EXPECT_GT(extendedTop, 0.98);
   std::printf("highest TPR: paper %.4f, extended %.4f; AUC paper %.6f, extended %.6f\n", paperTop,
-    extendedTop, fieldOf(paper, "AUC"), fieldOf(extended, "AUC"));
+    extendedTop, test::tableField(paper, "AUC"), test::tableField(extended, "AUC"));
 
   // An added point is the graph cut solved afresh at its bias.
   std::vector<double> truthValues;
@@ -781,11 +732,11 @@ TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
   dihedralTruth->SetInputConnection(dihedral->GetOutputPort());
   dihedralTruth->SetFileName(test::dataFile("fandisk.edges").c_str());
   ASSERT_EQ(test::updateAndCaptureError(dihedralTruth), "");
-  vtkSmartPointer<vtkTable> dp = sweepTable(dihedralTruth->GetOutput(), 12, false);
-  vtkSmartPointer<vtkTable> de = sweepTable(dihedralTruth->GetOutput(), 12, true);
+  vtkSmartPointer<vtkTable> dp = test::sweepROC(dihedralTruth->GetOutput(), 12, false);
+  vtkSmartPointer<vtkTable> de = test::sweepROC(dihedralTruth->GetOutput(), 12, true);
   EXPECT_EQ(de->GetFieldData()->GetArray("PaperAUC"), nullptr);
-  EXPECT_EQ(fieldOf(de, "SweepValues"), 12.0);
-  EXPECT_EQ(fieldOf(de, "AUC"), fieldOf(dp, "AUC"));
+  EXPECT_EQ(test::tableField(de, "SweepValues"), 12.0);
+  EXPECT_EQ(test::tableField(de, "AUC"), test::tableField(dp, "AUC"));
 }
 
 TEST(EvaluateCli, ExtendedSweepPrintsThePaperAuc)

@@ -33,20 +33,9 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-struct Prepared
+struct Prepared : test::PreparedMesh
 {
-  TriangleMesh mesh;
-  MeshEdges edges;
-  TriangleGeometry geometry;
-
-  explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
-  {
-    const MeshDiagnostics d = prepareMesh(mesh);
-    EXPECT_TRUE(d.error.empty()) << d.error;
-    edges = buildMeshEdges(mesh);
-    geometry = computeTriangleGeometry(mesh);
-  }
+  using PreparedMesh::PreparedMesh;
 
   EdgeFeatures features(const EdgeFeatureParameters& p = {}) const
   {

@@ -60,25 +60,6 @@ vtkSmartPointer<vtkPolyData> withTruth(vtkPolyData* edgeLines)
   return result;
 }
 
-std::vector<double> column(vtkTable* table, const char* name)
-{
-  vtkDataArray* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
-  EXPECT_NE(array, nullptr) << name;
-  std::vector<double> values;
-  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
-  {
-    values.push_back(array->GetComponent(i, 0));
-  }
-  return values;
-}
-
-double field(vtkTable* table, const char* name)
-{
-  vtkDataArray* array = table->GetFieldData()->GetArray(name);
-  EXPECT_NE(array, nullptr) << name;
-  return array ? array->GetComponent(0, 0) : NAN;
-}
-
 std::vector<std::uint8_t> labelsOf(vtkPolyData* edgeLines, const char* name)
 {
   std::vector<double> values;
@@ -93,18 +74,6 @@ std::pair<double, double> operatingPoint(
   const BinaryScores s = scoreLabels(labels, truth);
   return { static_cast<double>(s.falsePositives) / (s.falsePositives + s.trueNegatives),
     static_cast<double>(s.truePositives) / (s.truePositives + s.falseNegatives) };
-}
-
-vtkSmartPointer<vtkTable> sweep(vtkPolyData* labelled, int values)
-{
-  vtkNew<vtkGraphCutSweepROC> roc;
-  roc->SetInputData(labelled);
-  roc->SetNumberOfValues(values);
-  EXPECT_EQ(test::updateAndCaptureError(roc), "");
-  auto table = vtkSmartPointer<vtkTable>::New();
-  table->ShallowCopy(roc->GetOutput());
-  table->GetFieldData()->ShallowCopy(roc->GetOutput()->GetFieldData());
-  return table;
 }
 
 /// Labels of the Graph Cut Edge Labeler run once per value (a fresh solve,
@@ -129,8 +98,9 @@ RocCurve independentSolves(vtkPolyData* input, const std::vector<std::uint8_t>& 
 
 void expectSameCurve(vtkTable* table, const RocCurve& expected)
 {
-  const std::vector<double> fpr = column(table, "FPR"), tpr = column(table, "TPR"),
-                            threshold = column(table, "Threshold");
+  const std::vector<double> fpr = test::tableColumn(table, "FPR"),
+                            tpr = test::tableColumn(table, "TPR"),
+                            threshold = test::tableColumn(table, "Threshold");
   ASSERT_EQ(fpr.size(), expected.fpr.size());
   for (std::size_t i = 0; i < fpr.size(); ++i)
   {
@@ -141,13 +111,14 @@ void expectSameCurve(vtkTable* table, const RocCurve& expected)
       EXPECT_NEAR(threshold[i], expected.threshold[i], 1e-9) << i;
     }
   }
-  EXPECT_NEAR(field(table, "AUC"), rocArea(expected, 1.0), 1e-12);
-  EXPECT_NEAR(field(table, "PartialAUC"), rocArea(expected, 0.01), 1e-12);
+  EXPECT_NEAR(test::tableField(table, "AUC"), rocArea(expected, 1.0), 1e-12);
+  EXPECT_NEAR(test::tableField(table, "PartialAUC"), rocArea(expected, 0.01), 1e-12);
 }
 
 void expectMonotoneWithEndpoints(vtkTable* table)
 {
-  const std::vector<double> fpr = column(table, "FPR"), tpr = column(table, "TPR");
+  const std::vector<double> fpr = test::tableColumn(table, "FPR"),
+                            tpr = test::tableColumn(table, "TPR");
   ASSERT_GE(fpr.size(), 3u);
   EXPECT_EQ(fpr.front(), 0.0);
   EXPECT_EQ(tpr.front(), 0.0);
@@ -172,19 +143,20 @@ TEST(GraphCutSweepROC, DihedralSweepEqualsIndependentSolves)
   const std::vector<std::uint8_t> truth = labelsOf(labelled, "GroundTruth");
 
   // The paper's sweep: 200 values of theta_true over [0, pi].
-  vtkSmartPointer<vtkTable> full = sweep(labelled, 200);
+  vtkSmartPointer<vtkTable> full = test::sweepROC(labelled, 200);
   EXPECT_EQ(full->GetNumberOfRows(), 202);
   expectMonotoneWithEndpoints(full);
-  EXPECT_EQ(field(full, "SweepValues"), 200.0);
-  EXPECT_EQ(field(full, "SweepFirst"), 0.0);
-  EXPECT_EQ(field(full, "SweepLast"), 180.0);
+  EXPECT_EQ(test::tableField(full, "SweepValues"), 200.0);
+  EXPECT_EQ(test::tableField(full, "SweepFirst"), 0.0);
+  EXPECT_EQ(test::tableField(full, "SweepLast"), 180.0);
   EXPECT_EQ(vtkStringArray::SafeDownCast(full->GetFieldData()->GetAbstractArray("SweepParameter"))
               ->GetValue(0),
     "ThetaTrue");
   // The sweep reaches both ends: at theta_true = 0 both labels cost the same
   // and the pairwise reward makes (nearly) every edge a feature; at pi almost
   // nothing but the sharpest creases is one.
-  const std::vector<double> fpr = column(full, "FPR"), threshold = column(full, "Threshold");
+  const std::vector<double> fpr = test::tableColumn(full, "FPR"),
+                            threshold = test::tableColumn(full, "Threshold");
   double fprAtZero = -1.0, smallestFpr = 1.0;
   for (std::size_t i = 0; i < fpr.size(); ++i)
   {
@@ -208,17 +180,17 @@ TEST(GraphCutSweepROC, DihedralSweepEqualsIndependentSolves)
   ASSERT_EQ(test::updateAndCaptureError(scoreRoc), "");
   const double scoreAuc =
     scoreRoc->GetOutput()->GetFieldData()->GetArray("AUC")->GetComponent(0, 0);
-  const double sweepAuc = field(full, "AUC");
+  const double sweepAuc = test::tableField(full, "AUC");
   EXPECT_GT(sweepAuc, 0.85);
   EXPECT_LT(sweepAuc, 1.0);
   EXPECT_NEAR(sweepAuc, scoreAuc, 0.1);
-  EXPECT_GT(field(full, "PartialAUC"), 0.0);
-  EXPECT_LE(field(full, "PartialAUC"), 1.0);
+  EXPECT_GT(test::tableField(full, "PartialAUC"), 0.0);
+  EXPECT_LE(test::tableField(full, "PartialAUC"), 1.0);
 
   // A coarse sweep point by point equal to independent solves.
   const std::vector<double> degrees = { 0, 180.0 / 11, 360.0 / 11, 540.0 / 11, 720.0 / 11,
     900.0 / 11, 1080.0 / 11, 1260.0 / 11, 1440.0 / 11, 1620.0 / 11, 1800.0 / 11, 180.0 };
-  vtkSmartPointer<vtkTable> coarse = sweep(labelled, 12);
+  vtkSmartPointer<vtkTable> coarse = test::sweepROC(labelled, 12);
   expectSameCurve(coarse, independentSolves(labelled, truth, degrees,
                             [](vtkGraphCutEdgeLabeler* f, double v)
                             {
@@ -228,10 +200,11 @@ TEST(GraphCutSweepROC, DihedralSweepEqualsIndependentSolves)
 
   // The default operating point is the input's own labels (theta_true 65).
   const auto point = operatingPoint(labelsOf(labelled, "FeatureEdge"), truth);
-  EXPECT_DOUBLE_EQ(field(full, "DefaultFPR"), point.first);
-  EXPECT_DOUBLE_EQ(field(full, "DefaultTPR"), point.second);
-  EXPECT_DOUBLE_EQ(field(full, "F1"), scoreLabels(labelsOf(labelled, "FeatureEdge"), truth).f1);
-  EXPECT_GE(field(full, "BestF1"), field(full, "F1") - 0.05);
+  EXPECT_DOUBLE_EQ(test::tableField(full, "DefaultFPR"), point.first);
+  EXPECT_DOUBLE_EQ(test::tableField(full, "DefaultTPR"), point.second);
+  EXPECT_DOUBLE_EQ(
+    test::tableField(full, "F1"), scoreLabels(labelsOf(labelled, "FeatureEdge"), truth).f1);
+  EXPECT_GE(test::tableField(full, "BestF1"), test::tableField(full, "F1") - 0.05);
 }
 
 TEST(GraphCutSweepROC, BiasSweepEqualsIndependentSolves)
@@ -239,17 +212,7 @@ TEST(GraphCutSweepROC, BiasSweepEqualsIndependentSolves)
   // SVM term with a decision value made from the dihedral angle, so that no
   // trained model is needed: d = (angle - 40 degrees) / 20 degrees.
   vtkSmartPointer<vtkPolyData> mesh = noisyFandisk();
-  vtkNew<vtkDihedralAngleThreshold> lines;
-  lines->SetInputData(mesh);
-  ASSERT_EQ(test::updateAndCaptureError(lines), "");
-  auto edges = vtkSmartPointer<vtkPolyData>::New();
-  edges->ShallowCopy(lines->GetOutput());
-  std::vector<double> angle;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "DihedralAngle", angle));
-  std::vector<double> decision(angle.size());
-  std::transform(
-    angle.begin(), angle.end(), decision.begin(), [](double a) { return (a - 40.0) / 20.0; });
-  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "SVMDecision", decision);
+  vtkSmartPointer<vtkPolyData> edges = test::dihedralDecisionLines(mesh, 40.0, 20.0);
 
   vtkNew<vtkGraphCutEdgeLabeler> labeler;
   labeler->SetDataTermToSVM();
@@ -258,16 +221,16 @@ TEST(GraphCutSweepROC, BiasSweepEqualsIndependentSolves)
   vtkSmartPointer<vtkPolyData> labelled = withTruth(labeler->GetOutput());
   const std::vector<std::uint8_t> truth = labelsOf(labelled, "GroundTruth");
 
-  vtkSmartPointer<vtkTable> full = sweep(labelled, 200);
+  vtkSmartPointer<vtkTable> full = test::sweepROC(labelled, 200);
   expectMonotoneWithEndpoints(full);
-  EXPECT_EQ(field(full, "SweepFirst"), -2.0);
-  EXPECT_EQ(field(full, "SweepLast"), 1.0);
-  const double sweepAuc = field(full, "AUC");
+  EXPECT_EQ(test::tableField(full, "SweepFirst"), -2.0);
+  EXPECT_EQ(test::tableField(full, "SweepLast"), 1.0);
+  const double sweepAuc = test::tableField(full, "AUC");
   EXPECT_GT(sweepAuc, 0.8);
   EXPECT_LT(sweepAuc, 1.0);
 
   const std::vector<double> biases = linearSweep(-2.0, 1.0, 7);
-  vtkSmartPointer<vtkTable> coarse = sweep(labelled, 7);
+  vtkSmartPointer<vtkTable> coarse = test::sweepROC(labelled, 7);
   expectSameCurve(coarse, independentSolves(labelled, truth, biases,
                             [](vtkGraphCutEdgeLabeler* f, double v)
                             {

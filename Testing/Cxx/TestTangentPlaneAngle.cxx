@@ -31,21 +31,14 @@ namespace
 constexpr double ToDegrees = 180.0 / 3.14159265358979323846;
 
 /// A prepared mesh with everything the estimator needs.
-struct Prepared
+struct Prepared : test::PreparedMesh
 {
-  TriangleMesh mesh;
-  MeshEdges edges;
-  TriangleGeometry geometry;
   std::vector<double> dihedral;
 
   explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
+    : PreparedMesh(std::move(m))
+    , dihedral(computeDihedralAngles(edges, geometry))
   {
-    const MeshDiagnostics d = prepareMesh(mesh);
-    EXPECT_TRUE(d.error.empty()) << d.error;
-    edges = buildMeshEdges(mesh);
-    geometry = computeTriangleGeometry(mesh);
-    dihedral = computeDihedralAngles(edges, geometry);
   }
 
   TangentPlaneAngles estimate(const TangentPlaneAngleParameters& p) const
