@@ -233,22 +233,15 @@ int vtkEdgeFeatureVector::RequestData(
     return 0;
   }
   this->UpdateProgress(0.05);
-  if (!(fl::scaleReferenceLength(data.Mesh, data.Edges, parameters.tangentPlane.reference) > 0.0))
-  {
-    vtkWarningMacro(<< "the scale reference length is 0 (a flat mesh has no smallest side): every "
-                       "radius falls back to its minimum; use the diagonal or mean edge length "
-                       "reference");
-  }
+  this->ScaleReferenceLength(data, parameters.tangentPlane.reference);
   fl::EdgeFeatures features;
-  try
+  if (!this->RunReportingErrors(output,
+        [&]
+        {
+          features = fl::computeEdgeFeatures(data.Mesh, data.Edges, data.Geometry, parameters,
+            [this](double fraction) { this->UpdateProgress(0.05 + 0.9 * fraction); });
+        }))
   {
-    features = fl::computeEdgeFeatures(data.Mesh, data.Edges, data.Geometry, parameters,
-      [this](double fraction) { this->UpdateProgress(0.05 + 0.9 * fraction); });
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
     return 0;
   }
   this->Timings = features.timings;

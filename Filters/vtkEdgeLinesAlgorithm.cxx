@@ -20,6 +20,7 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <exception>
 #include <limits>
 
 namespace
@@ -381,6 +382,35 @@ vtkSmartPointer<vtkPolyData> vtkEdgeLinesAlgorithm::ExtractFeatureEdges(vtkPolyD
   }
   result->SetLines(lines);
   return result;
+}
+
+double vtkEdgeLinesAlgorithm::ScaleReferenceLength(
+  const vtkEdgeLinesInput& data, fl::ScaleReference reference)
+{
+  const double length = fl::scaleReferenceLength(data.Mesh, data.Edges, reference);
+  if (!(length > 0.0))
+  {
+    vtkWarningMacro(<< "the scale reference length is 0 (a flat mesh has no smallest side): every "
+                       "radius falls back to its minimum; use the diagonal or mean edge length "
+                       "reference");
+  }
+  return length;
+}
+
+bool vtkEdgeLinesAlgorithm::RunReportingErrors(
+  vtkPolyData* output, const std::function<void()>& compute)
+{
+  try
+  {
+    compute();
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return false;
+  }
 }
 
 bool vtkEdgeLinesAlgorithm::PrepareOutput(

@@ -17,10 +17,12 @@
 
 #include "FeatureLinesFiltersModule.h"
 #include "flMeshEdges.h"
+#include "flTangentPlaneAngle.h"
 
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -87,6 +89,15 @@ protected:
   /// left empty).
   bool PrepareOutput(
     vtkPolyData* input, vtkPolyData* output, bool requireMesh, vtkEdgeLinesInput& data);
+
+  /// The length the scales of the tangent-plane angle (and the curvature
+  /// balls) refer to; warns when it is 0 (a flat mesh has no smallest side),
+  /// since every radius then falls back to its minimum.
+  double ScaleReferenceLength(const vtkEdgeLinesInput& data, fl::ScaleReference reference);
+
+  /// Runs compute; a std::exception it throws is reported with
+  /// vtkErrorMacro and empties output. False then.
+  bool RunReportingErrors(vtkPolyData* output, const std::function<void()>& compute);
 
   /// Fetches input and output of a one-port RequestData.
   static void GetPolyData(vtkInformationVector** inputVector, vtkInformationVector* outputVector,

@@ -170,24 +170,15 @@ int vtkTangentPlaneAngle::RequestData(
     return 0;
   }
   this->UpdateProgress(0.1);
-  const double referenceLength =
-    fl::scaleReferenceLength(data.Mesh, data.Edges, parameters.reference);
-  if (!(referenceLength > 0.0))
-  {
-    vtkWarningMacro(<< "the scale reference length is 0 (a flat mesh has no smallest side): every "
-                       "radius falls back to the minimum radius; use the diagonal or mean edge "
-                       "length reference");
-  }
+  const double referenceLength = this->ScaleReferenceLength(data, parameters.reference);
   fl::TangentPlaneAngles angles;
-  try
+  if (!this->RunReportingErrors(output,
+        [&]
+        {
+          angles = fl::estimateTangentPlaneAngles(data.Mesh, data.Edges, data.Geometry, parameters,
+            [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); });
+        }))
   {
-    angles = fl::estimateTangentPlaneAngles(data.Mesh, data.Edges, data.Geometry, parameters,
-      [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); });
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
     return 0;
   }
   this->CandidatesVisited = angles.candidatesVisited;
@@ -195,8 +186,7 @@ int vtkTangentPlaneAngle::RequestData(
   output->GetCellData()->AddArray(makeAngleArray(angles, parameters));
   output->GetCellData()->SetActiveScalars("TangentPlaneAngle");
   addVectorParameter(output, "TangentPlaneAngleScales", parameters.scales);
-  addVectorParameter(
-    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, referenceLength));
+  addVectorParameter(output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, referenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.reference)));
   AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);

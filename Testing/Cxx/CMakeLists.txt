@@ -17,6 +17,7 @@ set(test_sources
   TestGraphCutSweepROC.cxx
   TestThreshold.cxx
   flTestMeshes.cxx
+  flTestPipelines.cxx
   flTestMeshesGraphCut.cxx
   flTestMeshesTPA.cxx
   flTestMeshesFeatures.cxx)

@@ -13,6 +13,7 @@
 #include "flSvmModel.h"
 #include "flTangentPlaneAngle.h"
 #include "flTestMeshes.h"
+#include "flTestPipelines.h"
 #include "flTestMeshesTPA.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeFeatureVector.h"

@@ -6,6 +6,7 @@
 #include "flMeshIO.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
+#include "flTestPipelines.h"
 #include "flTestMeshesFeatures.h"
 #include "flTestMeshesTPA.h"
 #include "vtkEdgeFeatureVector.h"

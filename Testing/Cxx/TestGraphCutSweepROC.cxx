@@ -5,6 +5,7 @@
 #include "flGraphCut.h"
 #include "flROC.h"
 #include "flTestMeshes.h"
+#include "flTestPipelines.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeGroundTruth.h"

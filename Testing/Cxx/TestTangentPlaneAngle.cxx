@@ -4,6 +4,7 @@
 #include "flParallel.h"
 #include "flTangentPlaneAngle.h"
 #include "flTestMeshes.h"
+#include "flTestPipelines.h"
 #include "flTestMeshesTPA.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkTangentPlaneAngle.h"

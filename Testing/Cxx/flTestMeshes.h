@@ -3,17 +3,14 @@
 #ifndef flTestMeshes_h
 #define flTestMeshes_h
 
-#include "flMeshEdges.h"
 #include "flTriangleMesh.h"
 
 #include <vtkSmartPointer.h>
 
 #include <string>
-#include <vector>
 
 class vtkAlgorithm;
 class vtkPolyData;
-class vtkTable;
 
 namespace fl::test
 {
@@ -32,37 +29,12 @@ TriangleMesh creasedPlane(int n, double creaseDegrees, double jitter = 0.3, unsi
 /// (consistently outward oriented).
 TriangleMesh box(int n, double a = 1.0, double b = 1.0, double c = 1.0);
 
-/// A mesh cleaned by prepareMesh (a test failure when it reports an
-/// error), with its edges and triangle geometry: what the fl algorithms take.
-struct PreparedMesh
-{
-  TriangleMesh mesh;
-  MeshEdges edges;
-  TriangleGeometry geometry;
-
-  explicit PreparedMesh(TriangleMesh m);
-};
-
 /// TriangleMesh as vtkPolyData (double points, triangle polys).
 vtkSmartPointer<vtkPolyData> toPolyData(const TriangleMesh& mesh);
 
 /// Updates the algorithm and returns its first error message (empty when
 /// it ran without error); the message does not reach the output window.
 std::string updateAndCaptureError(vtkAlgorithm* algorithm);
-
-/// The edge lines of mesh (Dihedral Angle Threshold's output) with an
-/// SVMDecision array made from the dihedral angle, d = (angle - offset) /
-/// scale (degrees): the SVM data term without a trained model.
-vtkSmartPointer<vtkPolyData> dihedralDecisionLines(vtkPolyData* mesh, double offset, double scale);
-
-/// Output of Graph Cut ROC (vtkGraphCutSweepROC) on labelled edge lines,
-/// copied with its field data; expects no error.
-vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool extended = false);
-
-/// A table column as numbers (empty, with a test failure, when missing) and
-/// the first value of a field-data array (NaN when missing).
-std::vector<double> tableColumn(vtkTable* table, const char* name);
-double tableField(vtkTable* table, const char* name);
 
 /// Path of a file in Data/ and in the test's temporary folder.
 std::string dataFile(const std::string& name);

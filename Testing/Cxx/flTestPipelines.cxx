@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flTestPipelines.h"
+
+#include "vtkDihedralAngleThreshold.h"
+#include "vtkEdgeLinesAlgorithm.h"
+#include "vtkGraphCutSweepROC.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkTable.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fl::test
+{
+
+PreparedMesh::PreparedMesh(TriangleMesh m)
+  : mesh(std::move(m))
+{
+  const MeshDiagnostics d = prepareMesh(mesh);
+  EXPECT_TRUE(d.error.empty()) << d.error;
+  edges = buildMeshEdges(mesh);
+  geometry = computeTriangleGeometry(mesh);
+}
+
+vtkSmartPointer<vtkPolyData> dihedralDecisionLines(vtkPolyData* mesh, double offset, double scale)
+{
+  vtkNew<vtkDihedralAngleThreshold> lines;
+  lines->SetInputData(mesh);
+  EXPECT_EQ(updateAndCaptureError(lines), "");
+  auto edges = vtkSmartPointer<vtkPolyData>::New();
+  edges->ShallowCopy(lines->GetOutput());
+  std::vector<double> angle;
+  EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "DihedralAngle", angle));
+  std::vector<double> decision(angle.size());
+  for (std::size_t e = 0; e < angle.size(); ++e)
+  {
+    decision[e] = (angle[e] - offset) / scale;
+  }
+  vtkEdgeLinesAlgorithm::AddEdgeArray(edges, "SVMDecision", decision);
+  return edges;
+}
+
+vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool extended)
+{
+  vtkNew<vtkGraphCutSweepROC> roc;
+  roc->SetInputData(labelled);
+  roc->SetNumberOfValues(values);
+  roc->SetExtendBiasSweep(extended);
+  EXPECT_EQ(updateAndCaptureError(roc), "");
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->ShallowCopy(roc->GetOutput());
+  table->GetFieldData()->ShallowCopy(roc->GetOutput()->GetFieldData());
+  return table;
+}
+
+std::vector<double> tableColumn(vtkTable* table, const char* name)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(table->GetColumnByName(name));
+  EXPECT_NE(array, nullptr) << name;
+  std::vector<double> values;
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(array->GetComponent(i, 0));
+  }
+  return values;
+}
+
+double tableField(vtkTable* table, const char* name)
+{
+  vtkDataArray* array = table->GetFieldData()->GetArray(name);
+  EXPECT_NE(array, nullptr) << name;
+  return array ? array->GetComponent(0, 0) : std::nan("");
+}
+
+} // namespace fl::test

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Test helpers that check as they go (GoogleTest assertions): prepared
+// meshes for the fl algorithms and small VTK pipelines. Only for the test
+// executable; the benchmarks use flTestMeshes.h alone.
+#ifndef flTestPipelines_h
+#define flTestPipelines_h
+
+#include "flMeshEdges.h"
+#include "flTestMeshes.h"
+
+#include <vector>
+
+class vtkTable;
+
+namespace fl::test
+{
+
+/// A mesh cleaned by prepareMesh (a test failure when it reports an
+/// error), with its edges and triangle geometry: what the fl algorithms take.
+struct PreparedMesh
+{
+  TriangleMesh mesh;
+  MeshEdges edges;
+  TriangleGeometry geometry;
+
+  explicit PreparedMesh(TriangleMesh m);
+};
+
+/// The edge lines of mesh (Dihedral Angle Threshold's output) with an
+/// SVMDecision array made from the dihedral angle, d = (angle - offset) /
+/// scale (degrees): the SVM data term without a trained model.
+vtkSmartPointer<vtkPolyData> dihedralDecisionLines(vtkPolyData* mesh, double offset, double scale);
+
+/// Output of Graph Cut ROC (vtkGraphCutSweepROC) on labelled edge lines,
+/// copied with its field data; expects no error.
+vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool extended = false);
+
+/// A table column as numbers (empty, with a test failure, when missing) and
+/// the first value of a field-data array (NaN when missing).
+std::vector<double> tableColumn(vtkTable* table, const char* name);
+double tableField(vtkTable* table, const char* name);
+
+} // namespace fl::test
+
+#endif
