@@ -46,6 +46,13 @@ TriangleMesh jitteredGrid(
       mesh.points.emplace_back(x, y, 0.0);
     }
   }
+  addGridTriangles(mesh, nx, ny, rng);
+  return mesh;
+}
+} // namespace
+
+void addGridTriangles(TriangleMesh& mesh, int nx, int ny, std::mt19937& rng)
+{
   auto id = [&](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j < ny; ++j)
   {
@@ -64,9 +71,7 @@ TriangleMesh jitteredGrid(
       }
     }
   }
-  return mesh;
 }
-} // namespace
 
 TriangleMesh irregularPlane(int n, double size, double jitter, unsigned seed)
 {

@@ -7,6 +7,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <random>
 #include <string>
 
 class vtkAlgorithm;
@@ -14,6 +15,10 @@ class vtkPolyData;
 
 namespace fl::test
 {
+
+/// Appends the triangles of an nx x ny grid whose (nx + 1) x (ny + 1) points
+/// are mesh.points row by row: each cell split along a diagonal drawn from rng.
+void addGridTriangles(TriangleMesh& mesh, int nx, int ny, std::mt19937& rng);
 
 /// Irregular triangulation of the square [0, size]^2 in the plane z = 0: an
 /// n x n grid whose inner points are jittered by up to jitter * spacing and

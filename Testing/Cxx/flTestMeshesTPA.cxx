@@ -82,24 +82,7 @@ TriangleMesh foldedStrip(int n, const std::vector<double>& creases,
       mesh.points.push_back(profilePoint(u, y, creases, turnDegrees));
     }
   }
-  auto id = [&](int i, int j) { return j * (columns + 1) + i; };
-  for (int j = 0; j < columns; ++j)
-  {
-    for (int i = 0; i < columns; ++i)
-    {
-      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if (rng() % 2)
-      {
-        mesh.triangles.push_back({ a, b, c });
-        mesh.triangles.push_back({ a, c, d });
-      }
-      else
-      {
-        mesh.triangles.push_back({ a, b, d });
-        mesh.triangles.push_back({ b, c, d });
-      }
-    }
-  }
+  addGridTriangles(mesh, columns, columns, rng);
   return mesh;
 }
 
