@@ -6,6 +6,7 @@
 // noisy meshes of Data/ (when there).
 //
 // Usage: AccuracyTangentPlaneAngle [--seeds N] [--data DIR]
+#include "flBenchmark.h"
 #include "flGroundTruth.h"
 #include "flMeshEdges.h"
 #include "flMeshIO.h"
@@ -26,26 +27,14 @@
 
 namespace
 {
-struct Prepared
+struct Prepared : fl::bench::PreparedMesh
 {
-  fl::TriangleMesh mesh;
-  fl::MeshEdges edges;
-  fl::TriangleGeometry geometry;
   std::vector<double> dihedral;
 };
 
 Prepared prepare(fl::TriangleMesh mesh)
 {
-  Prepared p;
-  p.mesh = std::move(mesh);
-  const fl::MeshDiagnostics d = fl::prepareMesh(p.mesh);
-  if (!d.error.empty())
-  {
-    std::fprintf(stderr, "mesh error: %s\n", d.error.c_str());
-    std::exit(1);
-  }
-  p.edges = fl::buildMeshEdges(p.mesh);
-  p.geometry = fl::computeTriangleGeometry(p.mesh);
+  Prepared p{ fl::bench::prepareOrExit(std::move(mesh)), {} };
   p.dihedral = fl::computeDihedralAngles(p.edges, p.geometry);
   return p;
 }

@@ -7,6 +7,7 @@
 //   no-tpa: the tangent-plane angle at one scale of 0.01 %, i.e. at its
 //   minimum radius (2 x the shortest edge of the two triangles), to measure
 //   the other groups on meshes where the 9 paper scales take too long.
+#include "flBenchmark.h"
 #include "flEdgeFeatures.h"
 #include "flMeshIO.h"
 #include "flNoise.h"
@@ -21,22 +22,9 @@
 
 namespace
 {
-double megabytes(long kilobytes)
-{
-  return kilobytes / 1024.0;
-}
-
-long peakKilobytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using fl::bench::megabytes;
+using fl::bench::peakKilobytes;
+using fl::bench::secondsSince;
 
 bool loadMesh(const std::string& spec, fl::TriangleMesh& mesh)
 {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Time and peak memory of edge topology + dihedral angles on a ~1M-triangle
 // mesh. Usage: BenchmarkEdges [subdivisions=289] [threads=2]
+#include "flBenchmark.h"
 #include "flMeshEdges.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
@@ -12,22 +13,10 @@
 
 namespace
 {
-double megabytes(long kilobytes)
-{
-  return kilobytes / 1024.0;
-}
+using fl::bench::megabytes;
+using fl::bench::peakKilobytes;
+using fl::bench::secondsSince;
 
-long peakKilobytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 } // namespace
 
 int main(int argc, char* argv[])

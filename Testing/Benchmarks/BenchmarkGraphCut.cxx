@@ -3,6 +3,7 @@
 // ~20k and ~1.5M edges, both data terms, and of the whole
 // `featurelines detect` on the ~20k-edge mesh.
 // Usage: BenchmarkGraphCut [threads=2] [large subdivisions=289] [model file]
+#include "flBenchmark.h"
 #include "flGraphCut.h"
 #include "flMeshEdges.h"
 #include "flNoise.h"
@@ -22,27 +23,9 @@
 
 namespace
 {
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// CPU seconds of the process (all threads, user + system): the machine is
-/// shared, so wall times alone overstate the cost when it is loaded.
-double cpuSeconds()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-double peakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
+using fl::bench::cpuSeconds;
+using fl::bench::peakMegabytes;
+using fl::bench::secondsSince;
 
 /// A box of n subdivisions per side with vertex noise: the paper's 0.5 % of
 /// the largest side at n = 33 (~20k edges, about a sixth of the edge

@@ -13,6 +13,7 @@
 //                                         EdgeFeatures of LINES.vtp (default:
 //                                         20000 rows drawn in the model's
 //                                         training range), 1 and 2 threads
+#include "flBenchmark.h"
 #include "flParallel.h"
 #include "flSvmModel.h"
 #include "flSvmTraining.h"
@@ -35,6 +36,8 @@ using namespace fl;
 
 namespace
 {
+using fl::bench::cpuSeconds;
+
 constexpr std::size_t Features = 43;
 using Clock = std::chrono::steady_clock;
 
@@ -137,15 +140,6 @@ SvmModel randomModel(std::size_t supportVectors)
   scaling.minimum.assign(Features, -1.0);
   scaling.maximum.assign(Features, 1.0);
   return SvmModel(names(), 1, scaling, f, SvmTrainingParameters(), SvmTrainingSummary());
-}
-
-/// CPU time (user + system, all threads) of the process so far.
-double cpuSeconds()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 /// CPU seconds of the fastest run of the last predictSeconds call: on a

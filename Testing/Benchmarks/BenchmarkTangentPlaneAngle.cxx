@@ -16,6 +16,7 @@
 // The small mesh and the file get the paper's noise (0.5 % of the largest
 // side); the growth series and the large mesh are clean: there that noise is
 // several edge lengths and would crumple the surface.
+#include "flBenchmark.h"
 #include "flMeshEdges.h"
 #include "flMeshIO.h"
 #include "flNoise.h"
@@ -34,34 +35,10 @@
 
 namespace
 {
-double peakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
-
-/// User + system CPU seconds of the process (all threads): the figure that
-/// stays meaningful when other jobs share the cores.
-double cpuSeconds()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-struct Prepared
-{
-  fl::TriangleMesh mesh;
-  fl::MeshEdges edges;
-  fl::TriangleGeometry geometry;
-};
+using fl::bench::cpuSeconds;
+using fl::bench::peakMegabytes;
+using fl::bench::secondsSince;
+using Prepared = fl::bench::PreparedMesh;
 
 /// With noise, the paper's 0.5 % of the largest side (only meaningful when
 /// that is well below the edge length times a few, as on ~20k-edge meshes).
@@ -74,17 +51,7 @@ Prepared prepare(fl::TriangleMesh mesh, bool noisy)
     noise.seed = 1;
     mesh.points = fl::addGaussianNoise(mesh.points, noise);
   }
-  Prepared p;
-  p.mesh = std::move(mesh);
-  const fl::MeshDiagnostics d = fl::prepareMesh(p.mesh);
-  if (!d.error.empty())
-  {
-    std::fprintf(stderr, "mesh error: %s\n", d.error.c_str());
-    std::exit(1);
-  }
-  p.edges = fl::buildMeshEdges(p.mesh);
-  p.geometry = fl::computeTriangleGeometry(p.mesh);
-  return p;
+  return fl::bench::prepareOrExit(std::move(mesh));
 }
 
 /// One run: seconds, visits, and the extrapolation factor when sampled.

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What every benchmark measures with: wall and CPU time, peak memory, and a
+// mesh prepared for the fl algorithms (exit with a message when it is bad).
+// Header only: each benchmark is one source file plus the test meshes.
+#ifndef flBenchmark_h
+#define flBenchmark_h
+
+#include "flMeshEdges.h"
+#include "flTriangleMesh.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sys/resource.h>
+#include <utility>
+
+namespace fl::bench
+{
+
+inline double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// CPU seconds of the process so far (all threads, user + system): the
+/// machine is shared, so wall times alone overstate the cost when loaded.
+inline double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/// Peak resident set size of the process so far.
+inline long peakKilobytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+inline double megabytes(long kilobytes)
+{
+  return kilobytes / 1024.0;
+}
+
+inline double peakMegabytes()
+{
+  return megabytes(peakKilobytes());
+}
+
+/// A mesh cleaned by prepareMesh, with its edges and triangle geometry.
+struct PreparedMesh
+{
+  TriangleMesh mesh;
+  MeshEdges edges;
+  TriangleGeometry geometry;
+};
+
+/// Prepares mesh; a mesh prepareMesh refuses ends the benchmark (exit 1).
+inline PreparedMesh prepareOrExit(TriangleMesh mesh)
+{
+  PreparedMesh p;
+  p.mesh = std::move(mesh);
+  const MeshDiagnostics d = prepareMesh(p.mesh);
+  if (!d.error.empty())
+  {
+    std::fprintf(stderr, "mesh error: %s\n", d.error.c_str());
+    std::exit(1);
+  }
+  p.edges = buildMeshEdges(p.mesh);
+  p.geometry = computeTriangleGeometry(p.mesh);
+  return p;
+}
+
+} // namespace fl::bench
+
+#endif
