@@ -28,17 +28,22 @@ Writes every edge of mesh IN as edge lines (docs/edge-lines-schema.md) with
 every per-edge array the pipeline computes: EdgeType, DihedralAngle (degrees),
 TangentPlaneAngle (degrees, one component per scale, named "4%", or "4x"
 for multiples of the mean edge length; 180 on border edges; method and
-choices: docs/tangent-plane-angle.md) and EdgeFeatures (the paper's 43
-features, named components, raw values: docs/features.md; its curvature
-balls of 1, 5, 9, 13, 17 use the same --reference).
+choices: docs/tangent-plane-angle.md) and EdgeFeatures (the edge feature
+vector of --features, named components, raw values: docs/features.md; its
+curvature balls use the same --reference).
 
 options:
+  --features SET          invariant (default: the shipped model's; scales
+                          2,4,...,18 % of the radius of gyration, curvature
+                          balls 1,3,6,9,12 %, dimensionless curvatures),
+                          degrees, or paper (the paper's 43 features)
   --scales LIST           sphere radii, comma-separated, strictly increasing
-                          (default 4,7,10,13,16,19,22,25,28, the paper's)
-  --reference NAME        what the scales refer to: smallest (smallest
-                          bounding-box side, in %, the paper's, default),
-                          diagonal (bounding-box diagonal, in %), mean-edge
-                          (multiples of the mean edge length)
+                          (default: the set's; the paper's 4,7,10,...,28)
+  --reference NAME        what the scales refer to: gyration (radius of
+                          gyration of the surface, in %, the invariant
+                          set's), smallest (smallest bounding-box side, in %,
+                          the paper's), diagonal (bounding-box diagonal, in
+                          %), mean-edge (multiples of the mean edge length)
   --acceptance DEG        acceptance angle of the region growing (23)
   --min-radius-factor F   radius at least F x the shortest edge of the edge's
                           two triangles (2; 0: no minimum)
@@ -100,7 +105,8 @@ vtkSmartPointer<vtkTangentPlaneAngle> tangentPlaneFilter(const Arguments& args)
     fl::ScaleReference reference;
     if (!fl::parseScaleReference(name, reference))
     {
-      throw UsageError("unknown --reference '" + name + "' (smallest, diagonal, mean-edge)");
+      throw UsageError(
+        "unknown --reference '" + name + "' (smallest, diagonal, mean-edge, gyration)");
     }
     switch (reference)
     {
@@ -112,6 +118,9 @@ vtkSmartPointer<vtkTangentPlaneAngle> tangentPlaneFilter(const Arguments& args)
         break;
       case fl::ScaleReference::MeanEdgeLength:
         filter->SetScaleReferenceToMeanEdgeLength();
+        break;
+      case fl::ScaleReference::GyrationRadius:
+        filter->SetScaleReferenceToGyrationRadius();
         break;
     }
   }
@@ -139,8 +148,16 @@ vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
 {
   const vtkSmartPointer<vtkTangentPlaneAngle> options = tangentPlaneFilter(args);
   auto filter = vtkSmartPointer<vtkEdgeFeatureVector>::New();
-  filter->SetTangentPlaneScales(options->GetScales());
-  filter->SetScaleReference(options->GetScaleReference()); // same enumeration
+  filter->SetFeatureSet(featureSetOption(args));
+  // The set's scales and reference unless given (the enumerations agree).
+  if (args.has("--scales"))
+  {
+    filter->SetTangentPlaneScales(options->GetScales());
+  }
+  if (args.has("--reference"))
+  {
+    filter->SetScaleReference(options->GetScaleReference());
+  }
   filter->SetAcceptanceAngle(options->GetAcceptanceAngle());
   filter->SetTangentPlaneMinimumRadiusFactor(options->GetMinimumRadiusFactor());
   filter->SetRetestRejected(options->GetRetestRejected());
@@ -187,7 +204,7 @@ int featuresCommand(const std::vector<std::string>& argv)
 {
   const Arguments args(argv,
     { "-o", "--output", "--scales", "--reference", "--acceptance", "--min-radius-factor",
-      "--threads" },
+      "--threads", "--features" },
     { "--no-retest" });
   if (args.help())
   {

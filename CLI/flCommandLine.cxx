@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flCommandLine.h"
 
+#include "flEdgeFeatures.h"
 #include "flParallel.h"
 #include "vtkFeatureLinesIO.h"
 
@@ -148,6 +149,17 @@ std::string requireOne(const Arguments& args, const char* what)
     throw UsageError(std::string("expected one ") + what + " (see --help)");
   }
   return args.positional()[0];
+}
+
+int featureSetOption(const Arguments& args)
+{
+  const std::string name = args.text("--features", "invariant");
+  fl::EdgeFeatureSet set;
+  if (!fl::parseEdgeFeatureSet(name, set))
+  {
+    throw UsageError("unknown --features '" + name + "' (paper, degrees, invariant)");
+  }
+  return static_cast<int>(set); // vtkEdgeFeatureVector's FEATURES_* follow fl::EdgeFeatureSet
 }
 
 void setThreads(const Arguments& args)

@@ -70,6 +70,11 @@ std::string requireOne(const Arguments& args, const char* what);
 /// Applies --threads N (0 or absent: all cores) to vtkSMPTools.
 void setThreads(const Arguments& args);
 
+/// The feature set named by --features (paper, degrees, invariant; default
+/// invariant) as a vtkEdgeFeatureVector FEATURES_* value; UsageError for an
+/// unknown name.
+int featureSetOption(const Arguments& args);
+
 /// A command: its arguments after the command name; returns the exit code.
 using Command = int (*)(const std::vector<std::string>& args);
 

@@ -40,7 +40,8 @@ a list file (.txt or .list) with one training mesh a line:
 A MESH that already has an EdgeFeatures cell array (the edge lines of
 'featurelines features' or of --cache) is used as it is; otherwise its
 features are computed with the default parameters of the Edge Feature
-Vector (degrees, mesh context), or as --angles and --no-mesh-context say.
+Vector (the invariant set), or as --features, --angles and
+--no-mesh-context say.
 
 options:
   --out MODEL               the model file to write (required)
@@ -57,10 +58,12 @@ options:
   --no-calibration          keep libsvm's constant term (default: shift it by the
                             bias of best F1 on the CV decision values, docs/svm.md)
   --seed N                  seed of subsampling and folds (1)
-  --angles cosine|degrees   encoding of the angle features: degrees (default)
-                            or cosine, the paper's (docs/features.md)
+  --features SET            invariant (default), degrees (the version-1 default
+                            model's) or paper (the paper's 43; docs/features.md)
+  --angles cosine|degrees   encoding of the angle features (default: the set's,
+                            degrees except for paper; docs/features.md)
   --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
-                            (with --angles cosine: the paper's 43 features)
+                            (with --features paper: the paper's 43 features)
   --cache DIR               keep each mesh's features in DIR and reuse them
   --grid-csv FILE           write the grid search (AUC, SVs per point) as CSV
   --threads N               worker threads (0 or absent: all cores)
@@ -187,11 +190,41 @@ void updateQuietly(
   updateAlgorithm(algorithm, progress, what + ": ");
 }
 
-/// Cache file of a mesh's features: its name, and a hash of its absolute
-/// path, size, modification time and the feature version.
-std::string cacheFile(
-  const std::string& cacheDir, const std::string& mesh, int angleEncoding, bool meshContext)
+/// How the features of a training mesh are computed.
+struct FeatureOptions
 {
+  int set = vtkEdgeFeatureVector::FEATURES_INVARIANT;
+  /// The set's own encoding and context unless --angles / --no-mesh-context.
+  int angleEncoding = vtkEdgeFeatureVector::ANGLES_DEGREES;
+  bool meshContext = true;
+
+  FeatureOptions() = default;
+  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext)
+    : set(featureSet)
+  {
+    vtkNew<vtkEdgeFeatureVector> features;
+    features->SetFeatureSet(featureSet);
+    this->angleEncoding = angles.empty()        ? features->GetAngleEncoding()
+                          : angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
+                                                : vtkEdgeFeatureVector::ANGLES_COSINE;
+    this->meshContext = features->GetMeshContext() && !noMeshContext;
+  }
+
+  void apply(vtkEdgeFeatureVector* features) const
+  {
+    features->SetFeatureSet(this->set);
+    features->SetAngleEncoding(this->angleEncoding);
+    features->SetMeshContext(this->meshContext);
+  }
+};
+
+/// Cache file of a mesh's features: its name, and a hash of its absolute
+/// path, size, modification time and the feature version (and names).
+std::string cacheFile(
+  const std::string& cacheDir, const std::string& mesh, const FeatureOptions& options)
+{
+  const int angleEncoding = options.angleEncoding;
+  const bool meshContext = options.meshContext;
   std::error_code ec;
   const fs::path absolute = fs::absolute(mesh, ec);
   const auto size = fs::file_size(mesh, ec);
@@ -209,6 +242,19 @@ std::string cacheFile(
   if (meshContext)
   {
     key << '\n' << "mesh context";
+  }
+  if (options.set == vtkEdgeFeatureVector::FEATURES_INVARIANT)
+  {
+    // Other scales and names than the older sets with the same flags.
+    vtkNew<vtkEdgeFeatureVector> features;
+    options.apply(features);
+    fl::EdgeFeatureParameters parameters;
+    std::string error;
+    features->GetParameters(parameters, error);
+    for (const std::string& name : fl::edgeFeatureNames(parameters))
+    {
+      key << '\n' << name;
+    }
   }
   std::uint64_t h = 1469598103934665603ULL; // FNV-1a
   for (unsigned char c : key.str())
@@ -228,13 +274,13 @@ bool hasFeatures(vtkPolyData* data)
 
 /// The edge lines with EdgeFeatures of one training mesh.
 vtkSmartPointer<vtkPolyData> featureLines(const TrainingItem& item, const std::string& cacheDir,
-  int angleEncoding, bool meshContext, const std::function<void(double)>& progress, bool& cached)
+  const FeatureOptions& options, const std::function<void(double)>& progress, bool& cached)
 {
   cached = false;
   std::string cachePath;
   if (!cacheDir.empty())
   {
-    cachePath = cacheFile(cacheDir, item.mesh, angleEncoding, meshContext);
+    cachePath = cacheFile(cacheDir, item.mesh, options);
     std::error_code ec;
     if (fs::is_regular_file(cachePath, ec))
     {
@@ -252,8 +298,7 @@ vtkSmartPointer<vtkPolyData> featureLines(const TrainingItem& item, const std::s
     return mesh;
   }
   vtkNew<vtkEdgeFeatureVector> features;
-  features->SetAngleEncoding(angleEncoding);
-  features->SetMeshContext(meshContext);
+  options.apply(features);
   features->SetInputData(mesh);
   updateQuietly(features, item.mesh + ": features", progress);
   auto lines = vtkSmartPointer<vtkPolyData>::New();
@@ -293,7 +338,7 @@ int trainCommand(const std::vector<std::string>& argv)
   const Arguments args(argv,
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
-      "--seed", "--cache", "--grid-csv", "--threads", "--angles" },
+      "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features" },
     { "--group-folds", "--no-mesh-context", "--no-calibration" });
   if (args.help())
   {
@@ -342,13 +387,13 @@ int trainCommand(const std::vector<std::string>& argv)
   params.seed = static_cast<std::uint32_t>(seed);
   setThreads(args);
   params.threads = fl::parallelThreads();
-  const std::string angles = args.text("--angles", "degrees");
-  if (angles != "cosine" && angles != "degrees")
+  const std::string angles = args.text("--angles", "");
+  if (!angles.empty() && angles != "cosine" && angles != "degrees")
   {
     throw UsageError("--angles must be 'cosine' or 'degrees', got '" + angles + "'");
   }
-  const int angleEncoding = angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
-                                                : vtkEdgeFeatureVector::ANGLES_COSINE;
+  const FeatureOptions featureOptions(
+    featureSetOption(args), angles, args.has("--no-mesh-context"));
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {
@@ -397,8 +442,7 @@ int trainCommand(const std::vector<std::string>& argv)
       const double n = static_cast<double>(items.size());
       bool cached = false;
       vtkSmartPointer<vtkPolyData> lines = featureLines(
-        item, cacheDir, angleEncoding, !args.has("--no-mesh-context"),
-        [&](double f) { bar.update((m + 0.95 * f) / n); }, cached);
+        item, cacheDir, featureOptions, [&](double f) { bar.update((m + 0.95 * f) / n); }, cached);
       cachedMeshes += cached;
       vtkNew<vtkEdgeGroundTruth> truth;
       truth->SetInputData(lines);

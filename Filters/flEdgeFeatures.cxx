@@ -55,6 +55,9 @@ std::string scaleTag(double scale, ScaleReference reference)
     case ScaleReference::MeanEdgeLength:
       tag += "_edge";
       break;
+    case ScaleReference::GyrationRadius:
+      tag += "_rg";
+      break;
   }
   return tag;
 }
@@ -187,7 +190,8 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
       degrees ? "tpa_" + scaleTag(s, reference) + "_deg" : "cos_tpa_" + scaleTag(s, reference));
   }
   const std::string curvatureSuffix =
-    parameters.curvature.sign == CurvatureSign::Absolute ? "_abs" : "";
+    std::string(parameters.curvature.sign == CurvatureSign::Absolute ? "_abs" : "") +
+    (parameters.scaleFreeCurvature ? "_kr" : "");
   for (double s : parameters.curvatureScales)
   {
     for (const char* measure : CurvatureMeasures)
@@ -206,6 +210,63 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
     names.emplace_back("mesh_median_dihedral_deg");
   }
   return names;
+}
+
+const char* edgeFeatureSetName(EdgeFeatureSet set)
+{
+  switch (set)
+  {
+    case EdgeFeatureSet::Paper:
+      return "paper";
+    case EdgeFeatureSet::Degrees:
+      return "degrees";
+    case EdgeFeatureSet::Invariant:
+      return "invariant";
+  }
+  return "unknown";
+}
+
+bool parseEdgeFeatureSet(const std::string& name, EdgeFeatureSet& out)
+{
+  for (EdgeFeatureSet set :
+    { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
+  {
+    if (name == edgeFeatureSetName(set))
+    {
+      out = set;
+      return true;
+    }
+  }
+  return false;
+}
+
+EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
+{
+  EdgeFeatureParameters p;
+  if (set == EdgeFeatureSet::Paper)
+  {
+    return p;
+  }
+  p.angles = AngleEncoding::Degrees;
+  p.meshContext = true;
+  if (set == EdgeFeatureSet::Invariant)
+  {
+    // About the paper's balls on a compact part (the radius of gyration of a
+    // cube's surface is 0.65 times its side), without its collapse on thin
+    // ones (docs/features.md, "Scale reference").
+    p.tangentPlane.reference = ScaleReference::GyrationRadius;
+    p.tangentPlane.scales = { 2, 4, 6, 8, 10, 12, 14, 16, 18 };
+    p.curvatureScales = { 1, 3, 6, 9, 12 };
+    p.scaleFreeCurvature = true;
+    // Over pi r^2 and without a minimum radius, K r of a straight crease of
+    // angle beta through the ball is 2 beta / pi whether the ball holds many
+    // rings or lies inside the first (it then sees the edges at the vertex
+    // alone): the smallest scales do not explode on fine meshes nor follow
+    // the long edges of CAD exports (docs/features.md, "Invariant features").
+    p.curvature.area = BallArea::Disc;
+    p.curvature.minimumRadiusFactor = 0.0;
+  }
+  return p;
 }
 
 std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& parameters)
@@ -429,7 +490,8 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
       {
         for (std::size_t v = begin; v < end; ++v)
         {
-          const double kmin = k.kmin[v], kmax = k.kmax[v];
+          const double unit = parameters.scaleFreeCurvature ? k.radius[v] : 1.0;
+          const double kmin = unit * k.kmin[v], kmax = unit * k.kmax[v];
           double* m = &perVertex[v * NumberOfCurvatureMeasures];
           m[0] = kmin;
           m[1] = kmax;

@@ -78,7 +78,41 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// 20-degree edge stands out on this mesh (not in the paper;
   /// docs/features.md, "Mesh context").
   bool meshContext = false;
+  /// Multiply every curvature by the radius of the ball it was measured in
+  /// (Kmin r, Kmax r, Kmin Kmax r^2, ...) and compute the saliency on
+  /// max(|Kmin| r, |Kmax| r): dimensionless values that do not change with
+  /// the unit of the mesh, and that a crease gives the same at every radius
+  /// and resolution (about 2 beta / pi for a straight crease of angle beta
+  /// through the ball) instead of growing as 1 / r. The names get "_kr".
+  bool scaleFreeCurvature = false;
 };
+
+/// The feature sets a model can be trained on.
+enum class EdgeFeatureSet
+{
+  /// The paper's 43 features: cosines, scales in % of the smallest
+  /// bounding-box side, curvatures per unit length (EdgeFeatureParameters{}).
+  Paper,
+  /// The paper's features with the angles in degrees and the mesh-context
+  /// feature (the default model of version 1 of the data set).
+  Degrees,
+  /// The default: invariant under rotation, translation, uniform scaling,
+  /// renumbering and the orientation of the triangles (with the mesh
+  /// oriented by fl::orientOutward), and defined at scales relative to the
+  /// part: angles in degrees, scales in % of the surface's radius of
+  /// gyration, dimensionless curvatures, mesh context (docs/features.md,
+  /// "Invariant features").
+  Invariant
+};
+
+/// "paper", "degrees", "invariant" (the CLI's names).
+FEATURELINESFILTERS_EXPORT const char* edgeFeatureSetName(EdgeFeatureSet set);
+
+/// Inverse of edgeFeatureSetName; false for an unknown name.
+FEATURELINESFILTERS_EXPORT bool parseEdgeFeatureSet(const std::string& name, EdgeFeatureSet& out);
+
+/// The parameters of a feature set.
+FEATURELINESFILTERS_EXPORT EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set);
 
 /// Empty when valid, else why not.
 FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p);

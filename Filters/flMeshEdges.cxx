@@ -280,4 +280,116 @@ double signedDihedralAngle(
   return height <= 0.0 ? angle : -angle;
 }
 
+TriangleOrientation consistentOrientation(const MeshEdges& edges)
+{
+  const std::size_t n = edges.triangleEdges.size();
+  TriangleOrientation out;
+  out.sign.assign(n, 0); // 0: not reached yet
+  out.component.assign(n, -1);
+  std::vector<std::int32_t> stack;
+  for (std::size_t root = 0; root < n; ++root)
+  {
+    if (out.sign[root] != 0)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::int32_t>(out.numberOfComponents++);
+    out.sign[root] = 1;
+    out.component[root] = id;
+    stack.push_back(static_cast<std::int32_t>(root));
+    while (!stack.empty())
+    {
+      const std::int32_t t = stack.back();
+      stack.pop_back();
+      for (std::int32_t e : edges.triangleEdges[t])
+      {
+        if (edges.types[e] != InteriorEdge)
+        {
+          continue; // orientation does not propagate through non-manifold edges
+        }
+        const std::int32_t first = edges.triangleOffsets[e];
+        const int k = edges.incidentTriangles[first] == t ? 0 : 1;
+        const std::int32_t other = edges.incidentTriangles[first + 1 - k];
+        if (out.sign[other] != 0)
+        {
+          continue;
+        }
+        // Consistent neighbours run along their shared edge in opposite directions.
+        const bool consistent = edges.forward[first] != edges.forward[first + 1];
+        out.sign[other] = static_cast<std::int8_t>(consistent ? out.sign[t] : -out.sign[t]);
+        out.component[other] = id;
+        stack.push_back(other);
+      }
+    }
+  }
+  return out;
+}
+
+OutwardOrientation orientOutward(TriangleMesh& mesh, MeshEdges& edges)
+{
+  TriangleOrientation orientation = consistentOrientation(edges);
+  const std::size_t nc = orientation.numberOfComponents;
+  const std::size_t nt = mesh.triangles.size();
+  // Signed volume of each component about its own area centroid: the same
+  // value as about the origin for a closed component, and, for an open one,
+  // a sign that rigid motions do not change.
+  std::vector<double> area(nc, 0.0);
+  std::vector<Vec3> centroid(nc, Vec3::Zero());
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3& a = mesh.points[tri[0]];
+    const Vec3& b = mesh.points[tri[1]];
+    const Vec3& c = mesh.points[tri[2]];
+    const double at = 0.5 * (b - a).cross(c - a).norm();
+    const std::int32_t k = orientation.component[t];
+    area[k] += at;
+    centroid[k] += at * (a + b + c) / 3.0;
+  }
+  for (std::size_t k = 0; k < nc; ++k)
+  {
+    if (area[k] > 0.0)
+    {
+      centroid[k] /= area[k];
+    }
+  }
+  std::vector<double> volume(nc, 0.0);
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const Triangle& tri = mesh.triangles[t];
+    const std::int32_t k = orientation.component[t];
+    const Vec3 a = mesh.points[tri[0]] - centroid[k];
+    const Vec3 b = mesh.points[tri[1]] - centroid[k];
+    const Vec3 c = mesh.points[tri[2]] - centroid[k];
+    volume[k] += orientation.sign[t] * a.dot(b.cross(c)) / 6.0;
+  }
+  OutwardOrientation result;
+  result.components = nc;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const bool reverse = (orientation.sign[t] < 0) != (volume[orientation.component[t]] < 0.0);
+    if (!reverse)
+    {
+      continue;
+    }
+    ++result.reversedTriangles;
+    // (t0, t2, t1): the edges opposite to vertices 2, 0, 1 become
+    // (t0, t2), (t2, t1), (t1, t0), i.e. the old third, second and first.
+    Triangle& tri = mesh.triangles[t];
+    std::swap(tri[1], tri[2]);
+    std::swap(edges.triangleEdges[t][0], edges.triangleEdges[t][2]);
+    for (std::int32_t e : edges.triangleEdges[t])
+    {
+      for (std::int32_t i = edges.triangleOffsets[e]; i < edges.triangleOffsets[e + 1]; ++i)
+      {
+        if (edges.incidentTriangles[i] == static_cast<std::int32_t>(t))
+        {
+          edges.forward[i] = edges.forward[i] ? 0 : 1;
+        }
+      }
+    }
+  }
+  return result;
+}
+
 } // namespace fl

@@ -114,6 +114,40 @@ FEATURELINESFILTERS_EXPORT double signedDihedralAngle(const TriangleMesh& mesh,
 FEATURELINESFILTERS_EXPORT Vec3 orientedNormal(
   const MeshEdges& edges, const TriangleGeometry& geometry, std::size_t e, int k);
 
+/// Orientation of every triangle relative to its stored winding, from
+/// propagating consistency across manifold edges.
+struct FEATURELINESFILTERS_EXPORT TriangleOrientation
+{
+  /// +1 keeps the stored winding, -1 reverses it.
+  std::vector<std::int8_t> sign;
+  /// Edge-connected component of every triangle (through interior edges),
+  /// numbered in order of their smallest triangle id.
+  std::vector<std::int32_t> component;
+  std::size_t numberOfComponents = 0;
+};
+
+/// Signs that make neighbours across every interior edge agree, propagated
+/// from the smallest triangle id of each component (whose winding is kept).
+/// On a non-orientable component the first orientation reached wins.
+FEATURELINESFILTERS_EXPORT TriangleOrientation consistentOrientation(const MeshEdges& edges);
+
+/// What orientOutward did.
+struct FEATURELINESFILTERS_EXPORT OutwardOrientation
+{
+  std::size_t components = 0;
+  std::size_t reversedTriangles = 0;
+};
+
+/// Rewinds the triangles of mesh (and updates edges to match) so that every
+/// edge-connected component is consistently oriented with a non-negative
+/// signed volume, measured about the component's area centroid: outward
+/// normals on a closed part, whatever the input's winding (inward, outward,
+/// mixed per part or per triangle). Signed quantities (the normal-cycle
+/// curvatures) are then the same for a mesh and its reversed copy; edge ids,
+/// points and the unsigned measures do not change. edges must be
+/// buildMeshEdges(mesh).
+FEATURELINESFILTERS_EXPORT OutwardOrientation orientOutward(TriangleMesh& mesh, MeshEdges& edges);
+
 } // namespace fl
 
 #endif

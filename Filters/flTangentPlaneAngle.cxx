@@ -505,8 +505,46 @@ double scaleReferenceLength(
       }
       return sum / static_cast<double>(edges.size());
     }
+    case ScaleReference::GyrationRadius:
+      return surfaceGyrationRadius(mesh);
   }
   return 0.0;
+}
+
+double surfaceGyrationRadius(const TriangleMesh& mesh)
+{
+  // Two passes (centroid, then moments about it) so that a part far from the
+  // origin loses no digits; a triangle's own second moment about its centroid
+  // is area * (|a - g|^2 + |b - g|^2 + |c - g|^2) / 12.
+  double area = 0.0;
+  Vec3 weighted = Vec3::Zero();
+  for (const Triangle& t : mesh.triangles)
+  {
+    const Vec3& a = mesh.points[t[0]];
+    const Vec3& b = mesh.points[t[1]];
+    const Vec3& c = mesh.points[t[2]];
+    const double at = 0.5 * (b - a).cross(c - a).norm();
+    area += at;
+    weighted += at * (a + b + c) / 3.0;
+  }
+  if (!(area > 0.0))
+  {
+    return 0.0;
+  }
+  const Vec3 centroid = weighted / area;
+  double moment = 0.0;
+  for (const Triangle& t : mesh.triangles)
+  {
+    const Vec3 a = mesh.points[t[0]] - centroid;
+    const Vec3 b = mesh.points[t[1]] - centroid;
+    const Vec3 c = mesh.points[t[2]] - centroid;
+    const double at = 0.5 * (b - a).cross(c - a).norm();
+    const Vec3 g = (a + b + c) / 3.0;
+    const double own =
+      ((a - g).squaredNorm() + (b - g).squaredNorm() + (c - g).squaredNorm()) / 12.0;
+    moment += at * (g.squaredNorm() + own);
+  }
+  return std::sqrt(moment / area);
 }
 
 std::vector<double> scaleRadii(
@@ -534,14 +572,16 @@ const char* scaleReferenceName(ScaleReference reference)
       return "diagonal";
     case ScaleReference::MeanEdgeLength:
       return "mean-edge";
+    case ScaleReference::GyrationRadius:
+      return "gyration";
   }
   return "unknown";
 }
 
 bool parseScaleReference(const std::string& name, ScaleReference& out)
 {
-  for (ScaleReference r :
-    { ScaleReference::SmallestSide, ScaleReference::Diagonal, ScaleReference::MeanEdgeLength })
+  for (ScaleReference r : { ScaleReference::SmallestSide, ScaleReference::Diagonal,
+         ScaleReference::MeanEdgeLength, ScaleReference::GyrationRadius })
   {
     if (name == scaleReferenceName(r))
     {
@@ -599,6 +639,7 @@ std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& 
     case ScaleReference::SmallestSide:
     case ScaleReference::Diagonal:
     case ScaleReference::MeanEdgeLength:
+    case ScaleReference::GyrationRadius:
       return {};
   }
   return "unknown scale reference";
@@ -607,45 +648,12 @@ std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& 
 std::vector<Vec3> consistentlyOrientedNormals(
   const MeshEdges& edges, const TriangleGeometry& geometry)
 {
+  const TriangleOrientation orientation = consistentOrientation(edges);
   const std::size_t n = geometry.normals.size();
-  std::vector<std::int8_t> sign(n, 0); // 0: not reached yet
-  std::vector<std::int32_t> stack;
-  for (std::size_t root = 0; root < n; ++root)
-  {
-    if (sign[root] != 0)
-    {
-      continue;
-    }
-    sign[root] = 1;
-    stack.push_back(static_cast<std::int32_t>(root));
-    while (!stack.empty())
-    {
-      const std::int32_t t = stack.back();
-      stack.pop_back();
-      for (std::int32_t e : edges.triangleEdges[t])
-      {
-        if (edges.types[e] != InteriorEdge)
-        {
-          continue; // orientation does not propagate through non-manifold edges
-        }
-        const std::int32_t first = edges.triangleOffsets[e];
-        const int k = edges.incidentTriangles[first] == t ? 0 : 1;
-        const std::int32_t other = edges.incidentTriangles[first + 1 - k];
-        if (sign[other] != 0)
-        {
-          continue;
-        }
-        // Consistent neighbours run along their shared edge in opposite directions.
-        const bool consistent = edges.forward[first] != edges.forward[first + 1];
-        sign[other] = static_cast<std::int8_t>(consistent ? sign[t] : -sign[t]);
-        stack.push_back(other);
-      }
-    }
-  }
   std::vector<Vec3> normals(n);
   for (std::size_t t = 0; t < n; ++t)
   {
-    normals[t] = sign[t] > 0 ? geometry.normals[t] : Vec3(-geometry.normals[t]);
+    normals[t] = orientation.sign[t] > 0 ? geometry.normals[t] : Vec3(-geometry.normals[t]);
   }
   return normals;
 }

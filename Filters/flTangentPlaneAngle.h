@@ -19,10 +19,21 @@ namespace fl
 /// What the scales of the estimator are relative to.
 enum class ScaleReference
 {
-  SmallestSide,  ///< smallest bounding-box side (the paper's "min BB"); scales in %
-  Diagonal,      ///< bounding-box diagonal; scales in %
-  MeanEdgeLength ///< mean edge length; scales are multiples of it
+  SmallestSide,   ///< smallest bounding-box side (the paper's "min BB"); scales in %
+  Diagonal,       ///< bounding-box diagonal; scales in %
+  MeanEdgeLength, ///< mean edge length; scales are multiples of it
+  /// Radius of gyration of the surface (root mean square distance of its
+  /// area to its area centroid); scales in %. Invariant under rotation,
+  /// independent of the tessellation, and it does not collapse on thin
+  /// plates or long shafts as the smallest side does (docs/features.md,
+  /// "Scale reference").
+  GyrationRadius
 };
+
+/// Radius of gyration of the triangle surface about its area centroid:
+/// sqrt(integral |x - c|^2 dA / A), integrated exactly over every triangle;
+/// 0 when the total area is 0.
+FEATURELINESFILTERS_EXPORT double surfaceGyrationRadius(const TriangleMesh& mesh);
 
 struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
 {
@@ -41,7 +52,7 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
 };
 
 /// Length in mesh units that the scales refer to (smallest bbox side, bbox
-/// diagonal, or mean edge length). 0 for a flat mesh with SmallestSide: every
+/// diagonal, mean edge length or radius of gyration). 0 for a flat mesh with SmallestSide: every
 /// radius then falls back to the minimum radius.
 FEATURELINESFILTERS_EXPORT double scaleReferenceLength(
   const TriangleMesh& mesh, const MeshEdges& edges, ScaleReference reference);
@@ -50,7 +61,8 @@ FEATURELINESFILTERS_EXPORT double scaleReferenceLength(
 FEATURELINESFILTERS_EXPORT std::vector<double> scaleRadii(
   const TangentPlaneAngleParameters& parameters, double referenceLength);
 
-/// "smallest", "diagonal" or "mean-edge" (the CLI's and the field data's names).
+/// "smallest", "diagonal", "mean-edge" or "gyration" (the CLI's and the
+/// field data's names).
 FEATURELINESFILTERS_EXPORT const char* scaleReferenceName(ScaleReference reference);
 
 /// Inverse of scaleReferenceName; false for an unknown name.

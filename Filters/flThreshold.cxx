@@ -13,7 +13,7 @@ std::vector<std::uint8_t> thresholdEdges(
   std::vector<std::uint8_t> labels(dihedralDegrees.size());
   for (std::size_t e = 0; e < labels.size(); ++e)
   {
-    labels[e] = types[e] != InteriorEdge || dihedralDegrees[e] >= angle;
+    labels[e] = types[e] != InteriorEdge || dihedralDegrees[e] >= angle - ThresholdAngleTolerance;
   }
   return labels;
 }
@@ -57,7 +57,7 @@ std::vector<std::uint8_t> hysteresisEdges(
       for (std::int32_t i = edges.vertexOffsets[v]; i < edges.vertexOffsets[v + 1]; ++i)
       {
         const std::int32_t n = edges.vertexEdges[i];
-        if (!labels[n] && dihedralDegrees[n] >= low)
+        if (!labels[n] && dihedralDegrees[n] >= low - ThresholdAngleTolerance)
         {
           labels[n] = 1;
           stack.push_back(n);

@@ -12,7 +12,15 @@
 namespace fl
 {
 
-/// 1 where the dihedral angle (degrees) is at least angle, or the edge is a
+/// Angles within this many degrees below a threshold count as reaching it:
+/// a crease modelled at exactly the threshold (a 20-degree bevel against the
+/// 20-degree hysteresis threshold) must not be decided by the rounding of its
+/// coordinates, which moves with a translation or a change of unit (about
+/// 1e-9 degrees for a part moved 1000 times its size away).
+constexpr double ThresholdAngleTolerance = 1e-6;
+
+/// 1 where the dihedral angle (degrees) is at least angle (less
+/// ThresholdAngleTolerance), or the edge is a
 /// border or non-manifold edge; 0 elsewhere. Same rule as vtkFeatureEdges
 /// with feature, boundary and non-manifold edges on.
 FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> thresholdEdges(

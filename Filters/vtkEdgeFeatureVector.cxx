@@ -43,19 +43,51 @@ void printScales(ostream& os, vtkIndent indent, const char* name, const std::vec
 
 vtkEdgeFeatureVector::vtkEdgeFeatureVector()
 {
-  const fl::EdgeFeatureParameters defaults;
-  this->TangentPlaneScales = defaults.tangentPlane.scales;
-  this->CurvatureScales = defaults.curvatureScales;
-  this->AcceptanceAngle = defaults.tangentPlane.acceptanceAngle;
-  this->TangentPlaneMinimumRadiusFactor = defaults.tangentPlane.minimumRadiusFactor;
-  this->RetestRejected = defaults.tangentPlane.retestRejected ? 1 : 0;
-  this->CurvatureMinimumRadiusFactor = defaults.curvature.minimumRadiusFactor;
-  this->AbsoluteCurvatures = defaults.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
-  this->SaliencyScaleFactor = defaults.saliency.scaleFactor;
-  // Not the paper's cosines: the shipped model's encoding, which it beats
-  // (docs/features.md, "Angle encoding and mesh context").
-  this->AngleEncoding = ANGLES_DEGREES;
-  this->MeshContext = 1;
+  // Not the paper's features: the invariant set of the shipped model
+  // (docs/features.md, "Invariant features").
+  this->SetFeatureSet(FEATURES_INVARIANT);
+}
+
+void vtkEdgeFeatureVector::SetFeatureSet(int set)
+{
+  if (set < FEATURES_PAPER || set > FEATURES_INVARIANT)
+  {
+    vtkErrorMacro(<< "FeatureSet " << set << " is not 0 (paper), 1 (degrees) or 2 (invariant)");
+    return;
+  }
+  const fl::EdgeFeatureParameters p =
+    fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
+  this->TangentPlaneScales = p.tangentPlane.scales;
+  this->CurvatureScales = p.curvatureScales;
+  switch (p.tangentPlane.reference)
+  {
+    case fl::ScaleReference::SmallestSide:
+      this->ScaleReference = SMALLEST_SIDE;
+      break;
+    case fl::ScaleReference::Diagonal:
+      this->ScaleReference = DIAGONAL;
+      break;
+    case fl::ScaleReference::MeanEdgeLength:
+      this->ScaleReference = MEAN_EDGE_LENGTH;
+      break;
+    case fl::ScaleReference::GyrationRadius:
+      this->ScaleReference = GYRATION_RADIUS;
+      break;
+  }
+  this->AcceptanceAngle = p.tangentPlane.acceptanceAngle;
+  this->TangentPlaneMinimumRadiusFactor = p.tangentPlane.minimumRadiusFactor;
+  this->RetestRejected = p.tangentPlane.retestRejected ? 1 : 0;
+  this->CurvatureMinimumRadiusFactor = p.curvature.minimumRadiusFactor;
+  this->AbsoluteCurvatures = p.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
+  this->SaliencyScaleFactor = p.saliency.scaleFactor;
+  this->SaliencyCurvature =
+    p.saliencyCurvature == fl::SaliencyCurvature::Mean ? SALIENCY_MEAN : SALIENCY_MAX_ABSOLUTE;
+  this->AngleEncoding = p.angles == fl::AngleEncoding::Degrees ? ANGLES_DEGREES : ANGLES_COSINE;
+  this->MeshContext = p.meshContext ? 1 : 0;
+  this->ScaleFreeCurvature = p.scaleFreeCurvature ? 1 : 0;
+  this->CurvatureBallArea =
+    p.curvature.area == fl::BallArea::Disc ? BALL_AREA_DISC : BALL_AREA_MESH;
+  this->Modified();
 }
 
 void vtkEdgeFeatureVector::AddTangentPlaneScale(double scale)
@@ -116,19 +148,24 @@ bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
   {
     return false;
   }
-  for (int encoding : { ANGLES_COSINE, ANGLES_DEGREES })
+  for (int set : { FEATURES_INVARIANT, FEATURES_DEGREES, FEATURES_PAPER })
   {
-    for (bool context : { false, true })
+    for (int encoding : { ANGLES_DEGREES, ANGLES_COSINE })
     {
-      fl::EdgeFeatureParameters p;
-      p.angles =
-        encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
-      p.meshContext = context;
-      if (model.featureNames() == fl::edgeFeatureNames(p))
+      for (bool context : { true, false })
       {
-        this->SetAngleEncoding(encoding);
-        this->SetMeshContext(context ? 1 : 0);
-        return true;
+        fl::EdgeFeatureParameters p =
+          fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
+        p.angles =
+          encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
+        p.meshContext = context;
+        if (model.featureNames() == fl::edgeFeatureNames(p))
+        {
+          this->SetFeatureSet(set);
+          this->SetAngleEncoding(encoding);
+          this->SetMeshContext(context ? 1 : 0);
+          return true;
+        }
       }
     }
   }
@@ -151,6 +188,8 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SaliencyCurvature: " << this->SaliencyCurvature << "\n";
   os << indent << "AngleEncoding: " << this->AngleEncoding << "\n";
   os << indent << "MeshContext: " << this->MeshContext << "\n";
+  os << indent << "ScaleFreeCurvature: " << this->ScaleFreeCurvature << "\n";
+  os << indent << "CurvatureBallArea: " << this->CurvatureBallArea << "\n";
 }
 
 bool vtkEdgeFeatureVector::GetParameters(
@@ -168,9 +207,13 @@ bool vtkEdgeFeatureVector::GetParameters(
     case MEAN_EDGE_LENGTH:
       parameters.tangentPlane.reference = fl::ScaleReference::MeanEdgeLength;
       break;
+    case GYRATION_RADIUS:
+      parameters.tangentPlane.reference = fl::ScaleReference::GyrationRadius;
+      break;
     default:
       error = "ScaleReference " + std::to_string(this->ScaleReference) +
-              " is not 0 (smallest side), 1 (diagonal) or 2 (mean edge length)";
+              " is not 0 (smallest side), 1 (diagonal), 2 (mean edge length) or 3 (radius of "
+              "gyration)";
       return false;
   }
   switch (this->SaliencyCurvature)
@@ -200,6 +243,9 @@ bool vtkEdgeFeatureVector::GetParameters(
       return false;
   }
   parameters.meshContext = this->MeshContext != 0;
+  parameters.scaleFreeCurvature = this->ScaleFreeCurvature != 0;
+  parameters.curvature.area =
+    this->CurvatureBallArea == BALL_AREA_DISC ? fl::BallArea::Disc : fl::BallArea::Mesh;
   parameters.tangentPlane.scales = this->TangentPlaneScales;
   parameters.tangentPlane.acceptanceAngle = this->AcceptanceAngle;
   parameters.tangentPlane.minimumRadiusFactor = this->TangentPlaneMinimumRadiusFactor;
@@ -312,6 +358,9 @@ int vtkEdgeFeatureVector::RequestData(
   AddParameter(output, "EdgeFeaturesAngleEncoding",
     std::string(parameters.angles == fl::AngleEncoding::Degrees ? "degrees" : "cosine"));
   AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesScaleFreeCurvature", parameters.scaleFreeCurvature ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesCurvatureBallArea",
+    std::string(parameters.curvature.area == fl::BallArea::Disc ? "disc" : "mesh"));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -43,7 +43,23 @@ public:
   {
     SMALLEST_SIDE = 0,
     DIAGONAL = 1,
-    MEAN_EDGE_LENGTH = 2
+    MEAN_EDGE_LENGTH = 2,
+    GYRATION_RADIUS = 3
+  };
+
+  /// Values of CurvatureBallArea (fl::BallArea).
+  enum
+  {
+    BALL_AREA_MESH = 0,
+    BALL_AREA_DISC = 1
+  };
+
+  /// Values of FeatureSet (fl::EdgeFeatureSet).
+  enum
+  {
+    FEATURES_PAPER = 0,
+    FEATURES_DEGREES = 1,
+    FEATURES_INVARIANT = 2
   };
 
   /// Values of SaliencyCurvature.
@@ -86,10 +102,26 @@ public:
   ///@}
 
   ///@{
-  /// Reference length of every scale: smallest bounding-box side (default,
-  /// the paper's), diagonal, or mean edge length.
+  /// Reference length of every scale: smallest bounding-box side (the
+  /// paper's), diagonal, mean edge length, or the surface's radius of
+  /// gyration (default: rotation-invariant, does not collapse on thin parts).
   vtkSetMacro(ScaleReference, int);
   vtkGetMacro(ScaleReference, int);
+  ///@}
+
+  /// Sets every parameter to those of a feature set (FEATURES_PAPER: the
+  /// paper's 43; FEATURES_DEGREES: the version-1 default model's;
+  /// FEATURES_INVARIANT: the default, fl::EdgeFeatureSet::Invariant).
+  /// Out-of-range values are ignored with an error message.
+  void SetFeatureSet(int set);
+
+  ///@{
+  /// Curvatures times the radius of their ball, saliency of those
+  /// (dimensionless, fl::EdgeFeatureParameters::scaleFreeCurvature).
+  /// Default on (the invariant set).
+  vtkSetMacro(ScaleFreeCurvature, vtkTypeBool);
+  vtkGetMacro(ScaleFreeCurvature, vtkTypeBool);
+  vtkBooleanMacro(ScaleFreeCurvature, vtkTypeBool);
   ///@}
 
   ///@{
@@ -118,6 +150,14 @@ public:
   /// longest edge (default 3, see fl::CurvatureParameters).
   vtkSetMacro(CurvatureMinimumRadiusFactor, double);
   vtkGetMacro(CurvatureMinimumRadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// What the curvature tensor of a ball is divided by: the mesh area in the
+  /// ball (BALL_AREA_MESH, the paper's features) or pi r^2 (BALL_AREA_DISC,
+  /// the invariant set's). See fl::BallArea.
+  vtkSetClampMacro(CurvatureBallArea, int, BALL_AREA_MESH, BALL_AREA_DISC);
+  vtkGetMacro(CurvatureBallArea, int);
   ///@}
 
   ///@{
@@ -161,9 +201,10 @@ public:
   vtkBooleanMacro(MeshContext, vtkTypeBool);
   ///@}
 
-  /// Sets AngleEncoding and MeshContext to those a model file was trained
-  /// with, when its feature names are the default features in one of these
-  /// variants; true then. nullptr or "" stands for the shipped default
+  /// Sets the parameters to those a model file was trained with, when its
+  /// feature names are those of a feature set (SetFeatureSet) or of the
+  /// paper's or the degree set with the other angle encoding or mesh
+  /// context; true then. nullptr or "" stands for the shipped default
   /// model. false, with nothing changed, when the model cannot be read or
   /// has other features: the SVM stage then says why.
   bool MatchModel(const char* modelFileName);
@@ -183,7 +224,7 @@ protected:
 
   std::vector<double> TangentPlaneScales;
   std::vector<double> CurvatureScales;
-  int ScaleReference = SMALLEST_SIDE;
+  int ScaleReference = GYRATION_RADIUS;
   double AcceptanceAngle = 23.0;
   double TangentPlaneMinimumRadiusFactor = 2.0;
   vtkTypeBool RetestRejected = 1;
@@ -193,6 +234,8 @@ protected:
   int SaliencyCurvature = SALIENCY_MAX_ABSOLUTE;
   int AngleEncoding = ANGLES_DEGREES;
   vtkTypeBool MeshContext = 1;
+  vtkTypeBool ScaleFreeCurvature = 1;
+  int CurvatureBallArea = BALL_AREA_DISC;
   fl::EdgeFeatureTimings Timings;
 
 private:

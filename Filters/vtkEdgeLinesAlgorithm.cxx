@@ -283,6 +283,9 @@ bool vtkEdgeLinesAlgorithm::ReadInput(vtkPolyData* input, bool requireMesh, vtkE
   }
   data.HasMesh = true;
   data.Edges = fl::buildMeshEdges(data.Mesh);
+  // Every stage sees outward-oriented parts, so that signed measures do not
+  // depend on how the input was wound (docs/features.md, "Invariance").
+  fl::orientOutward(data.Mesh, data.Edges);
   data.Geometry = fl::computeTriangleGeometry(data.Mesh);
   data.DihedralAngles = fl::computeDihedralAngles(data.Edges, data.Geometry);
   return true;

@@ -31,6 +31,9 @@ bool toReference(int value, fl::ScaleReference& reference)
     case vtkTangentPlaneAngle::MEAN_EDGE_LENGTH:
       reference = fl::ScaleReference::MeanEdgeLength;
       return true;
+    case vtkTangentPlaneAngle::GYRATION_RADIUS:
+      reference = fl::ScaleReference::GyrationRadius;
+      return true;
     default:
       return false;
   }

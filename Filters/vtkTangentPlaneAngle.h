@@ -38,7 +38,8 @@ public:
   {
     SMALLEST_SIDE = 0,
     DIAGONAL = 1,
-    MEAN_EDGE_LENGTH = 2
+    MEAN_EDGE_LENGTH = 2,
+    GYRATION_RADIUS = 3
   };
 
   ///@{
@@ -64,6 +65,7 @@ public:
   void SetScaleReferenceToSmallestSide() { this->SetScaleReference(SMALLEST_SIDE); }
   void SetScaleReferenceToDiagonal() { this->SetScaleReference(DIAGONAL); }
   void SetScaleReferenceToMeanEdgeLength() { this->SetScaleReference(MEAN_EDGE_LENGTH); }
+  void SetScaleReferenceToGyrationRadius() { this->SetScaleReference(GYRATION_RADIUS); }
   ///@}
 
   ///@{

@@ -28,27 +28,32 @@
       <DoubleVectorProperty name="TangentPlaneScales" label="Tangent Plane Scales"
         command="AddTangentPlaneScale" clean_command="RemoveAllTangentPlaneScales"
         repeat_command="1" number_of_elements_per_command="1" use_index="0"
-        number_of_elements="9" default_values="4 7 10 13 16 19 22 25 28">
+        number_of_elements="9" default_values="2 4 6 8 10 12 14 16 18">
         <Documentation>Sphere radii of the tangent-plane angle, strictly increasing, in %
           of the scale reference (multiples of the mean edge length for that
-          reference). The paper's: 4, 7, ..., 28.</Documentation>
+          reference). Default (the shipped model's): 2, 4, ..., 18 % of the radius of
+          gyration. The paper's: 4, 7, ..., 28 % of the smallest side.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CurvatureScales" label="Curvature Scales"
         command="AddCurvatureScale" clean_command="RemoveAllCurvatureScales"
         repeat_command="1" number_of_elements_per_command="1" use_index="0"
-        number_of_elements="5" default_values="1 5 9 13 17">
-        <Documentation>Ball radii of the curvature and saliency features, same units. The
-          paper's: 1, 5, 9, 13, 17.</Documentation>
+        number_of_elements="5" default_values="1 3 6 9 12">
+        <Documentation>Ball radii of the curvature and saliency features, same units.
+          Default: 1, 3, 6, 9, 12. The paper's: 1, 5, 9, 13, 17.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ScaleReference" label="Scale Reference" command="SetScaleReference"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
+          <Entry value="3" text="Radius of gyration"/>
           <Entry value="0" text="Smallest bounding-box side"/>
           <Entry value="1" text="Bounding-box diagonal"/>
           <Entry value="2" text="Mean edge length"/>
         </EnumerationDomain>
-        <Documentation>What the scales are relative to. The paper's is the smallest side,
-          which collapses on thin parts.</Documentation>
+        <Documentation>What the scales are relative to. The default, the radius of
+          gyration of the surface, does not change when the mesh is rotated or
+          re-tessellated and does not collapse on thin parts. The paper's is the smallest
+          bounding-box side, which collapses on thin parts and changes with the
+          rotation.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="AcceptanceAngle" label="Acceptance Angle"
         command="SetAcceptanceAngle" number_of_elements="1" default_values="23"
@@ -72,10 +77,11 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="CurvatureMinimumRadiusFactor"
         label="Curvature Minimum Radius Factor" command="SetCurvatureMinimumRadiusFactor"
-        number_of_elements="1" default_values="3" panel_visibility="advanced">
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>The curvature ball at a vertex is at least this factor times its
-          longest edge (0: no minimum).</Documentation>
+          longest edge (0, the default: no minimum; the paper's features use 3, which on
+          the long edges of CAD exports grows the ball to the size of the part).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AbsoluteCurvatures" label="Absolute Curvatures"
         command="SetAbsoluteCurvatures" number_of_elements="1" default_values="0"
@@ -122,6 +128,29 @@
           the classifier the background angle of the mesh's noise and tessellation. On by
           default (the shipped model's); off with Angle Encoding Cosine gives the paper's
           43 features.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CurvatureBallArea" label="Curvature Ball Area"
+        command="SetCurvatureBallArea" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Disc (pi r^2)"/>
+          <Entry value="0" text="Mesh area in the ball"/>
+        </EnumerationDomain>
+        <Documentation>What the curvature tensor of a ball is divided by. pi r^2 (the
+          default, with a curvature minimum radius factor of 0) gives a crease the same
+          dimensionless curvature at every radius, even inside the first ring of edges;
+          the mesh area in the ball is the earlier choice of the paper's
+          features.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ScaleFreeCurvature" label="Scale-Free Curvature"
+        command="SetScaleFreeCurvature" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Multiply every curvature by the radius of its ball (Kmin r, Kmax r,
+          Kmin Kmax r^2, ...) and compute the saliency on those: dimensionless values that
+          do not change with the unit of the mesh or its resolution (names with _kr). On
+          by default (the shipped model's); off gives the paper's curvatures per unit
+          length.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Feature Lines"/>

@@ -43,6 +43,7 @@
           <Entry value="0" text="Smallest bounding-box side"/>
           <Entry value="1" text="Bounding-box diagonal"/>
           <Entry value="2" text="Mean edge length"/>
+          <Entry value="3" text="Radius of gyration"/>
         </EnumerationDomain>
         <Documentation>What the scales are relative to. The smallest bounding-box side is
           the paper's; on a thin plate it is a few edge lengths and every radius falls to

@@ -70,6 +70,7 @@ inline PreparedMesh prepareOrExit(TriangleMesh mesh)
     std::exit(1);
   }
   p.edges = buildMeshEdges(p.mesh);
+  orientOutward(p.mesh, p.edges); // as the filters do
   p.geometry = computeTriangleGeometry(p.mesh);
   return p;
 }

@@ -16,6 +16,7 @@ set(test_sources
   TestGraphCut.cxx
   TestGraphCutSweepROC.cxx
   TestThreshold.cxx
+  TestInvariance.cxx
   flTestMeshes.cxx
   flTestPipelines.cxx
   flTestMeshesGraphCut.cxx

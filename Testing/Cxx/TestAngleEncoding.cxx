@@ -13,8 +13,8 @@
 #include "flSvmModel.h"
 #include "flTangentPlaneAngle.h"
 #include "flTestMeshes.h"
-#include "flTestPipelines.h"
 #include "flTestMeshesTPA.h"
+#include "flTestPipelines.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeGroundTruth.h"
@@ -73,16 +73,6 @@ EdgeFeatureParameters filterDefaults()
   return variant(AngleEncoding::Degrees, true);
 }
 
-TriangleMesh dataMesh(const std::string& name)
-{
-  std::string error, warning;
-  vtkSmartPointer<vtkPolyData> data = vtkFeatureLinesIO::ReadMesh(test::dataFile(name), error);
-  EXPECT_NE(data, nullptr) << error;
-  TriangleMesh mesh;
-  EXPECT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(data, mesh, error, warning)) << error;
-  return mesh;
-}
-
 double acosDeg(double c)
 {
   return std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / Pi;
@@ -135,9 +125,11 @@ std::string trainedModel(const std::string& name, const std::string& options)
                    "-" + name + ".model");
   std::remove(path.c_str());
   std::string output;
-  EXPECT_EQ(test::runCli("train --out " + path + " " + test::dataFile("roof_box.off") +
-                           " --folds 2 --log2c 1:1:1 --log2g -3:-3:1 --threads 2 " + options,
-              output),
+  EXPECT_EQ(
+    test::runCli("train --out " + path + " " + test::dataFile("roof_box.off") +
+                   " --folds 2 --log2c 1:1:1 --log2g -3:-3:1 --threads 2 --features degrees " +
+                   options,
+      output),
     0)
     << output;
   return path;
@@ -227,7 +219,7 @@ TEST(AngleEncoding, NamesAndGroupsOfEveryVariant)
 
 TEST(AngleEncoding, DegreesAreTheAnglesOfTheCosinesOnFandisk)
 {
-  const Prepared p(dataMesh("fandisk.off"));
+  const Prepared p(test::dataMesh("fandisk.off"));
   const EdgeFeatures cosine = p.features(variant(AngleEncoding::Cosine, false));
   const EdgeFeatures degrees = p.features(variant(AngleEncoding::Degrees, false));
   ASSERT_EQ(cosine.values.size(), degrees.values.size());
@@ -325,7 +317,7 @@ TEST(MeshContext, MedianOfTheInteriorDihedralAnglesOnEveryEdge)
   EXPECT_LT(median, 60.0);
 
   // fandisk (closed), against the sorted angles.
-  const Prepared fandisk(dataMesh("fandisk.off"));
+  const Prepared fandisk(test::dataMesh("fandisk.off"));
   const EdgeFeatures f = fandisk.features(filterDefaults());
   EXPECT_EQ(f.at(0, 43), sortedMedian(interiorDihedralAngles(fandisk)));
   EXPECT_EQ(f.at(fandisk.edges.size() - 1, 43), f.at(0, 43));
@@ -406,7 +398,7 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
     { trainedModel("cosine-context", "--angles cosine"), vtkEdgeFeatureVector::ANGLES_COSINE, 1 },
     { trainedModel("degrees-alone", "--no-mesh-context"), vtkEdgeFeatureVector::ANGLES_DEGREES,
       0 } };
-  vtkSmartPointer<vtkPolyData> roof = test::toPolyData(dataMesh("roof_box.off"));
+  vtkSmartPointer<vtkPolyData> roof = test::toPolyData(test::dataMesh("roof_box.off"));
   for (const Case& c : cases)
   {
     SvmModel model;
@@ -486,7 +478,7 @@ TEST(MatchModel, FeatureLinesAndTheCliUseTheModelsFeatures)
 {
   // vtkFeatureLines (SVM and SVM+G) with a cosine 43-feature model and with
   // a degrees 44-feature one; the same d(e) as the explicit chain.
-  vtkSmartPointer<vtkPolyData> roof = test::toPolyData(dataMesh("roof_box.off"));
+  vtkSmartPointer<vtkPolyData> roof = test::toPolyData(test::dataMesh("roof_box.off"));
   for (const std::string& model : { cosineModel(), degreesModel() })
   {
     vtkNew<vtkFeatureLines> lines;

@@ -3,6 +3,7 @@
 
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesIO.h"
 #include "vtkGraphCutSweepROC.h"
 
 #include <vtkDataArray.h>
@@ -25,6 +26,19 @@ PreparedMesh::PreparedMesh(TriangleMesh m)
   EXPECT_TRUE(d.error.empty()) << d.error;
   edges = buildMeshEdges(mesh);
   geometry = computeTriangleGeometry(mesh);
+}
+
+TriangleMesh dataMesh(const std::string& name)
+{
+  std::string error, warning;
+  vtkSmartPointer<vtkPolyData> data = vtkFeatureLinesIO::ReadMesh(dataFile(name), error);
+  EXPECT_NE(data, nullptr) << error;
+  TriangleMesh mesh;
+  if (data)
+  {
+    EXPECT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(data, mesh, error, warning)) << error;
+  }
+  return mesh;
 }
 
 vtkSmartPointer<vtkPolyData> dihedralDecisionLines(vtkPolyData* mesh, double offset, double scale)

@@ -8,6 +8,7 @@
 #include "flMeshEdges.h"
 #include "flTestMeshes.h"
 
+#include <string>
 #include <vector>
 
 class vtkTable;
@@ -25,6 +26,10 @@ struct PreparedMesh
 
   explicit PreparedMesh(TriangleMesh m);
 };
+
+/// A mesh of Data/ (any format the filters read) as the filters see it
+/// before cleaning (a test failure when it cannot be read).
+TriangleMesh dataMesh(const std::string& name);
 
 /// The edge lines of mesh (Dihedral Angle Threshold's output) with an
 /// SVMDecision array made from the dihedral angle, d = (angle - offset) /
