@@ -157,7 +157,8 @@ int vtkTangentPlaneAngle::RequestData(
   if (!toReference(this->ScaleReference, parameters.reference))
   {
     vtkErrorMacro(<< "ScaleReference " << this->ScaleReference
-                  << " is not 0 (smallest side), 1 (diagonal) or 2 (mean edge length)");
+                  << " is not 0 (smallest side), 1 (diagonal), 2 (mean edge length) or 3 "
+                     "(radius of gyration)");
     return 0;
   }
   const std::string problem = fl::checkTangentPlaneAngleParameters(parameters);

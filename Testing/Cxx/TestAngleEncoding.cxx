@@ -67,10 +67,20 @@ EdgeFeatureParameters variant(AngleEncoding angles, bool meshContext)
   return p;
 }
 
-/// The Edge Feature Vector's defaults (and the shipped model's).
+/// The Edge Feature Vector's defaults (and the shipped model's): the
+/// invariant set.
 EdgeFeatureParameters filterDefaults()
 {
-  return variant(AngleEncoding::Degrees, true);
+  return edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+}
+
+/// The invariant set with another encoding or context.
+EdgeFeatureParameters invariantVariant(AngleEncoding angles, bool meshContext)
+{
+  EdgeFeatureParameters p = filterDefaults();
+  p.angles = angles;
+  p.meshContext = meshContext;
+  return p;
 }
 
 double acosDeg(double c)
@@ -361,7 +371,7 @@ TEST(EdgeFeatureVector, DefaultsAreDegreesAndTheMeshContext)
   for (int pass = 0; pass < 2; ++pass)
   {
     const EdgeFeatureParameters expected =
-      pass == 0 ? filterDefaults() : variant(AngleEncoding::Cosine, false);
+      pass == 0 ? filterDefaults() : invariantVariant(AngleEncoding::Cosine, false);
     vtkPolyData* out = filter->GetOutput();
     std::vector<double> values;
     std::vector<std::string> names;
@@ -423,12 +433,12 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
     classifier->SetModelFileName(c.model.c_str());
     classifier->SetInputConnection(features->GetOutputPort());
     EXPECT_EQ(test::updateAndCaptureError(classifier), "") << c.model;
-    // Without it, the defaults only fit the degrees + context model.
+    // Without it, the defaults (the invariant set) fit none of these models.
     vtkNew<vtkEdgeFeatureVector> plain;
     plain->SetInputData(roof);
     classifier->SetInputConnection(plain->GetOutputPort());
     const std::string plainError = test::updateAndCaptureError(classifier);
-    EXPECT_EQ(plainError.empty(), c.encoding == vtkEdgeFeatureVector::ANGLES_DEGREES && c.context)
+    EXPECT_NE(plainError.find("does not fit the input's features"), std::string::npos)
       << c.model << ": " << plainError;
   }
 
@@ -441,11 +451,9 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
   {
     vtkNew<vtkEdgeFeatureVector> features;
     ASSERT_TRUE(features->MatchModel(name));
-    EXPECT_EQ(shipped.featureNames(),
-      edgeFeatureNames(variant(features->GetAngleEncoding() == vtkEdgeFeatureVector::ANGLES_DEGREES
-                                 ? AngleEncoding::Degrees
-                                 : AngleEncoding::Cosine,
-        features->GetMeshContext() != 0)));
+    EdgeFeatureParameters matched;
+    ASSERT_TRUE(features->GetParameters(matched, error)) << error;
+    EXPECT_EQ(shipped.featureNames(), edgeFeatureNames(matched));
   }
 }
 
@@ -491,6 +499,7 @@ TEST(MatchModel, FeatureLinesAndTheCliUseTheModelsFeatures)
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(lines->GetOutput(), "SVMDecision", d));
     vtkNew<vtkEdgeFeatureVector> features;
     const bool cosine = model == cosineModel();
+    features->SetFeatureSet(vtkEdgeFeatureVector::FEATURES_DEGREES);
     features->SetAngleEncoding(
       cosine ? vtkEdgeFeatureVector::ANGLES_COSINE : vtkEdgeFeatureVector::ANGLES_DEGREES);
     features->SetMeshContext(!cosine);

@@ -150,8 +150,7 @@ TEST(Curvature, PrincipalDirectionsOfACylinder)
     {
       continue;
     }
-    const PrincipalCurvatures pc =
-      principalCurvatures(cycle.tensor(x, 0.3), CurvatureSign::Signed);
+    const PrincipalCurvatures pc = principalCurvatures(cycle.tensor(x, 0.3), CurvatureSign::Signed);
     const Vec3 radial = Vec3(x.x(), x.y(), 0.0).normalized();
     const Vec3 around = Vec3::UnitZ().cross(radial);
     EXPECT_GT(std::abs(pc.normal.dot(radial)), 0.999);

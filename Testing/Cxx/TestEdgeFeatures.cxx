@@ -6,9 +6,9 @@
 #include "flMeshIO.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
-#include "flTestPipelines.h"
 #include "flTestMeshesFeatures.h"
 #include "flTestMeshesTPA.h"
+#include "flTestPipelines.h"
 #include "vtkEdgeFeatureVector.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkSVMEdgeClassifier.h"
@@ -524,10 +524,9 @@ TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
 {
   const TriangleMesh mesh = test::withNoise(test::creasedPlane(16, 30.0), 0.5, 2);
   vtkNew<vtkEdgeFeatureVector> filter;
-  // The paper's 43 features (the filter's defaults, degrees and mesh
-  // context: TestAngleEncoding.cxx).
-  filter->SetAngleEncoding(vtkEdgeFeatureVector::ANGLES_COSINE);
-  filter->SetMeshContext(0);
+  // The paper's 43 features (the filter's defaults, the invariant set:
+  // TestInvariance.cxx).
+  filter->SetFeatureSet(vtkEdgeFeatureVector::FEATURES_PAPER);
   filter->SetInputData(test::toPolyData(mesh));
   ASSERT_EQ(test::updateAndCaptureError(filter), "");
   vtkPolyData* out = filter->GetOutput();
@@ -585,6 +584,9 @@ TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
 TEST(EdgeFeatureVector, BadInputAndParameters)
 {
   vtkNew<vtkEdgeFeatureVector> filter;
+  filter->SetFeatureSet(vtkEdgeFeatureVector::FEATURES_PAPER);
+  filter->SetAngleEncoding(vtkEdgeFeatureVector::ANGLES_DEGREES);
+  filter->SetMeshContext(1);
   filter->SetInputData(test::toPolyData(test::box(3)));
   filter->SetScaleReference(7);
   EXPECT_NE(test::updateAndCaptureError(filter).find("ScaleReference"), std::string::npos);
@@ -714,10 +716,8 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
   std::remove(out.c_str());
   std::string log;
   ASSERT_EQ(test::runCli("features " + in + " -o " + out + " --threads 2", log), 0) << log;
-  // The Edge Feature Vector's defaults: degrees and the mesh context.
-  EdgeFeatureParameters defaults;
-  defaults.angles = AngleEncoding::Degrees;
-  defaults.meshContext = true;
+  // The Edge Feature Vector's defaults: the invariant set.
+  const EdgeFeatureParameters defaults = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
   EXPECT_NE(log.find("EdgeFeatures[44]"), std::string::npos) << log;
   vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
   ASSERT_NE(lines, nullptr) << error;

@@ -827,10 +827,9 @@ TEST(SvmCli, TrainDetectAndEvaluate)
   SvmModel loaded;
   std::string error;
   ASSERT_TRUE(SvmModel::load(model, loaded, error)) << error;
-  // The Edge Feature Vector's defaults (train --angles degrees, mesh context).
-  fl::EdgeFeatureParameters defaults;
-  defaults.angles = fl::AngleEncoding::Degrees;
-  defaults.meshContext = true;
+  // The Edge Feature Vector's defaults (train --features invariant).
+  const fl::EdgeFeatureParameters defaults =
+    fl::edgeFeatureSetParameters(fl::EdgeFeatureSet::Invariant);
   EXPECT_EQ(loaded.featureNames(), fl::edgeFeatureNames(defaults));
   EXPECT_EQ(loaded.featureVersion(), fl::EdgeFeatureVersion);
   EXPECT_EQ(loaded.featureCount(), 44u);
@@ -946,11 +945,10 @@ TEST(SvmDefaultModel, FoundAndCreasesArePositive)
   ASSERT_TRUE(findDefaultSvmModel(path, error)) << error;
   SvmModel model;
   ASSERT_TRUE(SvmModel::load(path, model, error)) << error;
-  // Trained on the Edge Feature Vector's defaults (degrees, mesh context),
-  // so that the plain filter's features fit it, and MatchModel keeps them.
-  fl::EdgeFeatureParameters defaults;
-  defaults.angles = fl::AngleEncoding::Degrees;
-  defaults.meshContext = true;
+  // Trained on the Edge Feature Vector's defaults (the invariant set), so
+  // that the plain filter's features fit it, and MatchModel keeps them.
+  const fl::EdgeFeatureParameters defaults =
+    fl::edgeFeatureSetParameters(fl::EdgeFeatureSet::Invariant);
   EXPECT_EQ(model.featureNames(), fl::edgeFeatureNames(defaults));
   EXPECT_EQ(model.featureVersion(), fl::EdgeFeatureVersion);
   EXPECT_GT(model.summary().crossValidatedAuc, 0.95);

@@ -4,8 +4,8 @@
 #include "flParallel.h"
 #include "flTangentPlaneAngle.h"
 #include "flTestMeshes.h"
-#include "flTestPipelines.h"
 #include "flTestMeshesTPA.h"
+#include "flTestPipelines.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkTangentPlaneAngle.h"
 
@@ -818,7 +818,7 @@ TEST(TangentPlaneAngle, FilterRejectsBadParametersAndEdgeLines)
               .find("minimum radius"),
     std::string::npos);
   EXPECT_NE(
-    errorWith([](vtkTangentPlaneAngle* f) { f->SetScaleReference(3); }).find("ScaleReference"),
+    errorWith([](vtkTangentPlaneAngle* f) { f->SetScaleReference(4); }).find("ScaleReference"),
     std::string::npos);
 
   // Edge lines (the output of a Feature Lines filter) are refused.

@@ -134,7 +134,8 @@ NoisyCrease noisyCrease(int n, double creaseDegrees, double noisePercent, std::u
   for (std::size_t e = 0; e < result.edges.size(); ++e)
   {
     result.crease[e] = result.edges.types[e] == InteriorEdge &&
-      onCrease[result.edges.vertices[e][0]] && onCrease[result.edges.vertices[e][1]];
+                       onCrease[result.edges.vertices[e][0]] &&
+                       onCrease[result.edges.vertices[e][1]];
   }
   return result;
 }

@@ -25,6 +25,7 @@ PreparedMesh::PreparedMesh(TriangleMesh m)
   const MeshDiagnostics d = prepareMesh(mesh);
   EXPECT_TRUE(d.error.empty()) << d.error;
   edges = buildMeshEdges(mesh);
+  orientOutward(mesh, edges); // as the filters do
   geometry = computeTriangleGeometry(mesh);
 }
 

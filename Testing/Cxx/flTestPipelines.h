@@ -17,7 +17,8 @@ namespace fl::test
 {
 
 /// A mesh cleaned by prepareMesh (a test failure when it reports an
-/// error), with its edges and triangle geometry: what the fl algorithms take.
+/// error) and oriented by orientOutward, with its edges and triangle
+/// geometry: what the fl algorithms take from the filters.
 struct PreparedMesh
 {
   TriangleMesh mesh;

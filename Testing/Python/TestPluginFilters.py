@@ -152,10 +152,12 @@ if os.path.exists(default_model):
     check(auc(dd, np.asarray(svm_truth)) > 0.97, "shipped model on the bracket: AUC %.4f"
           % auc(dd, np.asarray(svm_truth)))
 
-# Edge Feature Vector (Plugin/EdgeFeatureVector.xml): by default 44 named
-# components (angles in degrees, then the mesh context); with Angle Encoding
-# Cosine and Mesh Context off the paper's 43 (cosines). Both checked against
-# the DihedralAngle, EdgeType and TangentPlaneAngle arrays here.
+# Edge Feature Vector (Plugin/EdgeFeatureVector.xml): by default the 44
+# named components of the invariant set (angles in degrees, scales in % of
+# the radius of gyration, dimensionless curvatures, then the mesh context);
+# with Angle Encoding Cosine and Mesh Context off 43 cosines, and with the
+# paper's scales, reference and curvature settings the paper's 43. Checked
+# against the DihedralAngle, EdgeType and TangentPlaneAngle arrays here.
 from vtkmodules.util.numpy_support import vtk_to_numpy  # dsa reshapes 9 components to 3x3
 efv = EdgeFeatureVector(Input=reader)
 check(efv.AngleEncoding == "Degrees" and efv.MeshContext == 1,
@@ -167,8 +169,8 @@ check(efv_array is not None and efv_array.GetNumberOfComponents() == 44,
 efv_names = [efv_array.GetComponentName(i) for i in range(efv_array.GetNumberOfComponents())]
 check(efv_names[:4] == ["dihedral_deg", "opposite_vertex_normals_deg",
                         "max_dihedral_at_vertices_deg", "normal_variation_deg"]
-      and efv_names[4] == "tpa_04_deg" and efv_names[12] == "tpa_28_deg"
-      and efv_names[13] == "kmin_01" and efv_names[42] == "saliency_17"
+      and efv_names[4] == "tpa_02_rg_deg" and efv_names[12] == "tpa_18_rg_deg"
+      and efv_names[13] == "kmin_01_rg_kr" and efv_names[42] == "saliency_12_rg_kr"
       and efv_names[43] == "mesh_median_dihedral_deg",
       "degree features are named in the documented order")
 efv_values = vtk_to_numpy(efv_array)
@@ -195,13 +197,13 @@ efv.MeshContext = 0
 paper_data = servermanager.Fetch(efv)
 paper_array = paper_data.GetCellData().GetArray("EdgeFeatures")
 check(paper_array.GetNumberOfComponents() == 43,
-      "Angle Encoding Cosine, Mesh Context off: the paper's 43 components")
+      "Angle Encoding Cosine, Mesh Context off: 43 components")
 paper_names = [paper_array.GetComponentName(i) for i in range(43)]
 check(paper_names[:4] == ["cos_dihedral", "cos_opposite_vertex_normals",
                           "min_cos_dihedral_at_vertices", "normal_variation"]
-      and paper_names[4] == "cos_tpa_04" and paper_names[13] == "kmin_01"
-      and paper_names[37] == "kmax_minus_kmin_17" and paper_names[42] == "saliency_17",
-      "EdgeFeatures components are named in the documented order")
+      and paper_names[4] == "cos_tpa_02_rg" and paper_names[13] == "kmin_01_rg_kr"
+      and paper_names[42] == "saliency_12_rg_kr",
+      "cosine features are named in the documented order")
 paper_values = vtk_to_numpy(paper_array)
 check(np.allclose(paper_values[:, 0], np.cos(np.radians(efv_dihedral)), atol=1e-9),
       "cos_dihedral == cos(DihedralAngle)")
@@ -215,6 +217,18 @@ check(np.array_equal(paper_values[:, 13:43], efv_values[:, 13:43]),
 check(paper_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetValue(0) == "cosine"
       and paper_data.GetFieldData().GetArray("EdgeFeaturesMeshContext").GetValue(0) == 0,
       "field data EdgeFeaturesAngleEncoding cosine, EdgeFeaturesMeshContext 0")
+# The paper's settings: its scales, reference and curvatures per unit length.
+efv.ScaleReference = "Smallest bounding-box side"
+efv.TangentPlaneScales = [4, 7, 10, 13, 16, 19, 22, 25, 28]
+efv.CurvatureScales = [1, 5, 9, 13, 17]
+efv.ScaleFreeCurvature = 0
+efv.CurvatureBallArea = "Mesh area in the ball"
+efv.CurvatureMinimumRadiusFactor = 3
+paper_array = servermanager.Fetch(efv).GetCellData().GetArray("EdgeFeatures")
+paper_names = [paper_array.GetComponentName(i) for i in range(paper_array.GetNumberOfComponents())]
+check(len(paper_names) == 43 and paper_names[4] == "cos_tpa_04" and paper_names[13] == "kmin_01"
+      and paper_names[37] == "kmax_minus_kmin_17" and paper_names[42] == "saliency_17",
+      "the paper's settings give the paper's 43 names in the documented order")
 efv.CurvatureScales = [2, 8]
 efv_small = servermanager.Fetch(efv).GetCellData().GetArray("EdgeFeatures")
 check(efv_small.GetNumberOfComponents() == 4 + 9 + 10 + 2
