@@ -33,3 +33,13 @@ add_test(NAME Python.ReproduceTable2
     --cli "$<TARGET_FILE:featurelines>"
     --work "${CMAKE_CURRENT_BINARY_DIR}/table2-test")
 set_tests_properties(Python.ReproduceTable2 PROPERTIES TIMEOUT 400 LABELS python)
+
+# The evaluation script (scripts/evaluate.py) on small meshes of Data/ and
+# noisy copies of them, into the build tree (docs/evaluation.md).
+add_test(NAME Python.TestEvaluateScript
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestEvaluateScript.py"
+    --script "${PROJECT_SOURCE_DIR}/scripts/evaluate.py"
+    --cli "$<TARGET_FILE:featurelines>"
+    --data "${PROJECT_SOURCE_DIR}/Data"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/evaluate-test")
+set_tests_properties(Python.TestEvaluateScript PROPERTIES TIMEOUT 300 LABELS python)
