@@ -403,8 +403,20 @@ def curve_params(c, lines, tag_xyz, tol):
     raise MeshError("cannot recover the parameters of curve %d" % c)
 
 
-def extract(vol, zscale=1.0, vol_cad=None):
+def extract(vol, zscale=1.0, vol_cad=None, tol=1e-6):
     """Mesh of the model as (V, F, tri_surf) plus ground truth.
+
+    vol: the volume tag of the solid, or a list of the tags of disjoint
+    solids (their surfaces become separate closed components, each
+    oriented outward; scripts/cad_models.py).
+
+    tol: geometric tolerance of the B-rep, relative to the bounding-box
+    diagonal: mesh nodes must lie on their curve within it, and a curve
+    point whose (u, v) from gmsh.model.reparametrizeOnSurface is farther
+    than it from the point is projected onto the surface instead
+    (gmsh.model.getClosestPoint). 1e-6 for the data set's exact solids;
+    imported STEP files need more (their vertices and curves lie on their
+    surfaces only within the file's tolerances).
 
     zscale: the model was compressed by 1/zscale along Z (stretched
     variant); vertices are scaled back by zscale and the exact normals by
@@ -414,9 +426,10 @@ def extract(vol, zscale=1.0, vol_cad=None):
     edges), feature mask over E, exact angle over E (nan off curves), and
     bookkeeping for the header and the self-check."""
     # ---- triangles, with the B-rep surface of each
+    vols = list(vol) if isinstance(vol, (list, tuple)) else [vol]
     surfs = [s for _, s in gmsh.model.getEntities(2)]
-    bnd = sorted(abs(t) for _, t in gmsh.model.getBoundary([(3, vol)],
-                                                            oriented=False))
+    bnd = sorted(abs(t) for _, t in gmsh.model.getBoundary(
+        [(3, v) for v in vols], oriented=False))
     if sorted(surfs) != bnd:
         raise MeshError("surfaces %r are not the boundary %r of the solid"
                         % (surfs, bnd))
@@ -460,7 +473,7 @@ def extract(vol, zscale=1.0, vol_cad=None):
             F[sel] = F[sel][:, [0, 2, 1]]
     vol_mesh = signed_volume(V, F)
     if vol_cad is None:
-        vol_cad = gmsh.model.occ.getMass(3, vol) * zscale
+        vol_cad = sum(gmsh.model.occ.getMass(3, v) for v in vols) * zscale
     N, A = tri_normals(V, F)
 
     E, inc, _ = edge_table(F)
@@ -482,6 +495,7 @@ def extract(vol, zscale=1.0, vol_cad=None):
     border = np.zeros(ne, dtype=bool)
     seam = np.zeros(ne, dtype=bool)
     records = []  # (edge ids, surface, exact normals, triangle normals)
+    reparam_err = 0.0  # largest distance curve point - its (u, v) on a surface
     curve_info = []
     for _, c in gmsh.model.getEntities(1):
         types, _, nodes = gmsh.model.mesh.getElements(1, c)
@@ -490,7 +504,7 @@ def extract(vol, zscale=1.0, vol_cad=None):
         if list(types) != [1]:
             raise MeshError("curve %d has element types %r" % (c, types))
         lines = np.asarray(nodes[0], dtype=np.int64).reshape(-1, 2)
-        u = curve_params(c, lines, lambda t: xyz_of[t], 1e-6 * diag)
+        u = curve_params(c, lines, lambda t: xyz_of[t], tol * diag)
         tmid = u.mean(axis=1)
         ids = edge_ids(index_of[lines[:, 0]], index_of[lines[:, 1]])
         if np.any(on_curve[ids] >= 0):
@@ -524,6 +538,21 @@ def extract(vol, zscale=1.0, vol_cad=None):
                     sel = ss == s
                     uv = gmsh.model.reparametrizeOnSurface(
                         1, c, tmid[two][sel].tolist(), int(s))
+                    on_s = np.asarray(gmsh.model.getValue(2, int(s), uv))
+                    on_c = np.asarray(gmsh.model.getValue(
+                        1, c, tmid[two][sel].tolist()))
+                    far = np.abs(on_s - on_c).reshape(-1, 3).max(axis=1) \
+                        > tol * diag
+                    if np.any(far):
+                        uv = np.asarray(uv).reshape(-1, 2)
+                        _, puv = gmsh.model.getClosestPoint(
+                            2, int(s), on_c.reshape(-1, 3)[far].ravel()
+                            .tolist())
+                        uv[far] = np.asarray(puv).reshape(-1, 2)
+                        uv = uv.ravel().tolist()
+                        on_s = np.asarray(gmsh.model.getValue(2, int(s), uv))
+                    reparam_err = max(reparam_err, float(np.max(np.abs(
+                        on_s - on_c))))
                     n = np.asarray(gmsh.model.getNormal(int(s), uv))
                     n = n.reshape(-1, 3) * np.array([1.0, 1.0, 1.0 / zscale])
                     n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
@@ -575,7 +604,8 @@ def extract(vol, zscale=1.0, vol_cad=None):
                 angle=angle, border=border, seam=seam, on_curve=on_curve,
                 ncurves=len(curve_info), curve_counts=ncurv,
                 sign_disagree=disagree, near_threshold=int(np.sum(near)),
-                vol_mesh=vol_mesh, vol_cad=vol_cad, ncomp=ncomp)
+                vol_mesh=vol_mesh, vol_cad=vol_cad, ncomp=ncomp,
+                reparam_err=reparam_err)
 
 
 # --------------------------------------------------------------------------
@@ -601,7 +631,9 @@ def planar_surfaces():
     return out
 
 
-def self_check(m, planar):
+def self_check(m, planar, components=1):
+    """Self-check of an extracted mesh m; `components`: the number of
+    closed components expected (1: one solid)."""
     E, inc, N, feature = m["E"], m["inc"], m["N"], m["feature"]
     closed = inc[:, 1] >= 0
     dih = np.full(len(E), 180.0)
@@ -641,7 +673,7 @@ def self_check(m, planar):
         thin_pct=100.0 * float(np.mean(ang < 10.0)),
     )
     ok = (res["plane_max"] < 1e-3 and res["pp_err"] < 1e-3
-          and res["ncomp"] == 1 and m["vol_mesh"] > 0
+          and res["ncomp"] == components and m["vol_mesh"] > 0
           and res["vol_err"] < 0.05 and res["sign_disagree"] == 0)
     res["ok"] = ok
     return res
@@ -674,12 +706,18 @@ def write_off(path, V, F):
         f.write("".join("3 %d %d %d\n" % tuple(t) for t in F.tolist()))
 
 
-def write_edges(path, name, part, variant, opts, h, zscale, m, attempt=0):
+def write_edges(path, name, part, variant, opts, h, zscale, m, attempt=0,
+                description=None, extra=()):
+    """Writes NAME.edges; `description` replaces the part builder's
+    docstring (a part that is not in dataset_parts), `extra` are more
+    '# key: value' header lines, written before the format line."""
     FE = m["E"][m["feature"]]  # E is sorted, i < j
     cc = m["curve_counts"]
+    if description is None:
+        description = dataset_parts.describe(part)
     lines = [
         "# FeatureLines ground truth: feature edges of %s.off" % name,
-        "# part: %s - %s" % (part, dataset_parts.describe(part)),
+        "# part: %s - %s" % (part, description),
         "# variant: %s%s" % (variant, "" if not attempt else
                              " (attempt %d: gmsh crashed before)" % attempt),
         "# mesher: gmsh %s + OpenCASCADE, 2D mesh; %s" % (
@@ -705,6 +743,7 @@ def write_edges(path, name, part, variant, opts, h, zscale, m, attempt=0):
             m["ncurves"], cc["feature"], cc["smooth"], cc["seam"],
             cc["mixed"]),
         "# curve_edges_within_3deg_of_threshold: %d" % m["near_threshold"],
+    ] + list(extra) + [
         "# format: one feature edge per line, two 0-based vertex ids of the "
         "OFF file, i < j, sorted",
     ]
@@ -807,23 +846,37 @@ def make_mesh(job):
 ATTEMPTS = 3
 
 
-def run_job(job):
+def run_job(job, script=None, failures=None, timeout=None):
     """Runs make_mesh(job) in a child process (gmsh 4.8 aborts on a few
     meshes: that must not kill the generator).  After a crash the job is
     retried with attempt = 1, 2 (smaller size, then another algorithm);
     the attempt is recorded in the ground-truth header.  Returns the rows,
-    or None when every attempt failed."""
+    or None when every attempt failed.  `script`: the program whose
+    `--worker JSON` runs the job (default this one); `failures`: a list
+    that gets (attempt, exit code, last line of stderr) per failed
+    attempt; `timeout`: seconds after which an attempt is stopped and
+    counts as failed (exit code None)."""
     for attempt in range(ATTEMPTS):
         job = dict(job, attempt=attempt)
-        p = subprocess.run([sys.executable, os.path.abspath(__file__),
-                            "--worker", json.dumps(job)],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                           universal_newlines=True)
+        try:
+            p = subprocess.run([sys.executable,
+                                os.path.abspath(script or __file__),
+                                "--worker", json.dumps(job)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               universal_newlines=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            if failures is not None:
+                failures.append((attempt, None, "timeout after %g s" % timeout))
+            sys.stderr.write("%s: attempt %d stopped after %g s\n" % (
+                job["name"], attempt, timeout))
+            continue
         if p.returncode == 0:
             return json.loads(p.stdout.strip().splitlines()[-1])
+        last = (p.stderr.strip().splitlines() or [""])[-1]
+        if failures is not None:
+            failures.append((attempt, p.returncode, last))
         sys.stderr.write("%s: attempt %d failed (exit %d): %s\n" % (
-            job["name"], attempt, p.returncode,
-            (p.stderr.strip().splitlines() or [""])[-1]))
+            job["name"], attempt, p.returncode, last))
     return None
 
 
@@ -928,7 +981,10 @@ def check_files(out, name, source=None, noise=0.0):
     triangles; the ground truth lists distinct mesh edges (i < j, sorted)
     and matches its header. A noisy copy has the triangles and the ground
     truth of its clean source, and its displacement from the normalised
-    source has the announced standard deviation. Returns (problems, info)."""
+    source has the announced standard deviation. The surface is connected,
+    or has as many closed components as the header's `components` line
+    says (disjoint solids, scripts/cad_models.py). Returns (problems,
+    info)."""
     V, F = read_off(os.path.join(out, name + ".off"))
     header, P = read_edges(os.path.join(out, name + ".edges"))
     bad = []
@@ -986,7 +1042,7 @@ def check_files(out, name, source=None, noise=0.0):
     # connected, outward
     two = inc[:, 1] >= 0
     ncomp = n_components(nf, inc[two, 0], inc[two, 1])
-    if ncomp != 1:
+    if ncomp != int(header.get("components", "1")):
         bad.append("%d connected components" % ncomp)
     vol = signed_volume(V, F)
     if vol <= 0:
