@@ -11,7 +11,7 @@ AUC.  The default's F1 should not move with the resolution: its features
 are defined at scales relative to the part (docs/features.md).
 
   /usr/bin/python3 scripts/resolution-benchmark.py \\
-      [--parts bracket,slotted_plate] [--edges 15000,45000,120000,240000] \\
+      [--parts bracket,slotted_plate] [--edges 12000,45000,120000,240000] \\
       [--noise 0.25] [--out build/resolution] [--markdown FILE]
 
 Prints one row per mesh and method, then the spread (max - min) of each
@@ -88,7 +88,7 @@ def evaluate(cli, mesh, method, threads):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", default="bracket,slotted_plate")
-    ap.add_argument("--edges", default="15000,45000,120000,240000",
+    ap.add_argument("--edges", default="12000,45000,120000,240000",
                     help="target edge counts (comma-separated)")
     ap.add_argument("--noise", type=float, default=0.25)
     ap.add_argument("--out", default=os.path.join(HERE, "..", "build",
@@ -98,6 +98,8 @@ def main(argv=None):
                                      "featurelines")))
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--markdown", help="also write the table to this file")
+    ap.add_argument("--mesh-only", action="store_true",
+                    help="only make the meshes (kept in --out for later runs)")
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
     if a.worker:
@@ -124,6 +126,8 @@ def main(argv=None):
             with open(summary) as f:
                 for row in json.load(f):
                     meshes.append(dict(row, part=part))
+    if a.mesh_only:
+        return 0
     lines = ["| part | noise % | triangles | edges | feature edges | "
              + " | ".join("%s F1" % label for label, _ in METHODS)
              + " | default AUC | default s |",
