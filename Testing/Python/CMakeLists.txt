@@ -25,6 +25,14 @@ add_test(NAME Python.DatasetGenerator
     --cli "$<TARGET_FILE:featurelines>")
 set_tests_properties(Python.DatasetGenerator PROPERTIES TIMEOUT 300 LABELS python)
 
+# Training-set generator (scripts/generate_training_set.py): three random
+# parts, two meshes each, into the build tree; file checks, determinism.
+add_test(NAME Python.TestTrainingSetGenerator
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTrainingSetGenerator.py"
+    --generator "${PROJECT_SOURCE_DIR}/scripts/generate_training_set.py"
+    --out "${CMAKE_CURRENT_BINARY_DIR}/training-test")
+set_tests_properties(Python.TestTrainingSetGenerator PROPERTIES TIMEOUT 300 LABELS python)
+
 # The Table 2 command (scripts/reproduce-table2.py --subset) into the build
 # tree: two parts, coarse, a one-point training grid (docs/results.md).
 add_test(NAME Python.ReproduceTable2
