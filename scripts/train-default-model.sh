@@ -1,47 +1,68 @@
 #!/usr/bin/env bash
 # Trains the shipped SVM model Data/featurelines-default.model (docs/svm.md):
 #
-#   scripts/train-default-model.sh [DATASET_DIR] [OUT_MODEL]
+#   scripts/train-default-model.sh [OUT_MODEL]
 #
-# DATASET_DIR (default build/dataset) is the generated data set
-# (scripts/generate_dataset.py, docs/dataset.md); it is generated first when
-# it has no manifest.tsv. Every mesh of the manifest is used, clean and noisy
-# (0.1, 0.25, 0.5 %), the two smooth controls included; the cross-validation
-# folds are whole parts (all resolutions and noise levels of a part in one
-# fold), so that (C, gamma) are chosen for parts the model has not seen.
-# The grid is the moderate corner that scripts/reproduce-table2.py's folds
-# search (docs/results.md measures this configuration on left-out parts): the
-# full grid's best points (C 512, gamma 2) are within 0.004 CV AUC but miss
-# crease edges of unusual triangulations (docs/svm.md, "The shipped model").
-# Features are cached in DATASET_DIR/features (reused by
-# scripts/leave-one-part-out.py). Environment: FEATURELINES (the CLI, default
-# build/bin/featurelines), FEATURELINES_THREADS (default 2).
+# Training data (docs/dataset.md), each generated first when it has no
+# manifest.tsv:
+#   build/training        random CAD parts (scripts/generate_training_set.py:
+#                         520 parts, 2 meshes each at random densities and
+#                         mesher settings, random rotation, unit and winding,
+#                         clean and one noisy copy)
+#   build/realcad-train   the real CAD models that may be trained on
+#                         (../shared/cad, voron0_/voron2_ files;
+#                         scripts/cad_models.py --split train), when that
+#                         folder exists
+# Nothing of the evaluation sets (the project's 19 hand-made parts, the
+# evaluation-only real models) is used. Features: the invariant set (the
+# Edge Feature Vector's default). The cross-validation folds are whole
+# parts (all meshes and noise levels of a part in one fold), so that
+# (C, gamma) are chosen for parts the model has not seen.
+# Features are cached in each data folder's features/. Environment:
+# FEATURELINES (the CLI, default build/bin/featurelines),
+# FEATURELINES_THREADS (default 2), TRAINING_PARTS (default 520).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-dataset=${1:-$here/build/dataset}
-out=${2:-$here/Data/featurelines-default.model}
+out=${1:-$here/Data/featurelines-default.model}
 cli=${FEATURELINES:-$here/build/bin/featurelines}
 threads=${FEATURELINES_THREADS:-2}
+parts=${TRAINING_PARTS:-520}
+random=$here/build/training
+real=$here/build/realcad-train
+cad=$here/../shared/cad/models
 
 if [ ! -x "$cli" ]; then
   echo "train-default-model: '$cli' not found: build first (scripts/build.sh) or set FEATURELINES" >&2
   exit 1
 fi
-if [ ! -f "$dataset/manifest.tsv" ]; then
-  /usr/bin/python3 "$here/scripts/generate_dataset.py" --out "$dataset" --jobs "$threads"
+if [ ! -f "$random/manifest.tsv" ]; then
+  /usr/bin/python3 "$here/scripts/generate_training_set.py" --out "$random" --parts "$parts" \
+    --jobs "$threads"
+fi
+dirs=("$random")
+if [ -d "$cad" ]; then
+  if [ ! -f "$real/manifest.tsv" ]; then
+    /usr/bin/python3 "$here/scripts/cad_models.py" --split train --out "$real" --jobs "$threads"
+  fi
+  dirs+=("$real")
 fi
 
-# The list file: MESH TRUTH GROUP, one line per manifest row, grouped by part.
-list="$dataset/training.list"
-awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-  { printf "%s.off %s.edges %s\n", $col["name"], $col["name"], $col["part"] }' \
-  "$dataset/manifest.tsv" > "$list"
+# The list file: MESH TRUTH GROUP, one line per manifest row, grouped by part
+# (the part names of the two folders do not overlap: rpNNNN and voron*).
+list="$here/build/training.list"
+: > "$list"
+for dir in "${dirs[@]}"; do
+  mkdir -p "$dir/features"
+  awk -F'\t' -v dir="$dir" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    { printf "%s/%s.off %s/%s.edges %s\n", dir, $col["name"], dir, $col["name"], $col["part"] }' \
+    "$dir/manifest.tsv" >> "$list"
+done
 
 exec "$cli" train --out "$out" "$list" \
-  --cache "$dataset/features" \
+  --cache "$here/build/training-features" \
   --group-folds --folds 5 \
-  --samples-per-mesh 5000 --feature-weight 9 \
-  --log2c 1:3:2 --log2g -7:-4:3 \
-  --search-samples 10000 --training-samples 30000 --max-support-vectors 2500 \
+  --samples-per-mesh 600 --feature-weight 9 \
+  --log2c 1:5:2 --log2g -7:-3:2 \
+  --search-samples 12000 --training-samples 30000 --max-support-vectors 3000 \
   --seed 1 --threads "$threads" \
-  --grid-csv "$dataset/default-model-grid.csv"
+  --grid-csv "$here/build/default-model-grid.csv"
