@@ -846,7 +846,8 @@ def make_mesh(job):
 ATTEMPTS = 3
 
 
-def run_job(job, script=None, failures=None, timeout=None):
+def run_job(job, script=None, failures=None, timeout=None,
+            skip_after_timeout=False):
     """Runs make_mesh(job) in a child process (gmsh 4.8 aborts on a few
     meshes: that must not kill the generator).  After a crash the job is
     retried with attempt = 1, 2 (smaller size, then another algorithm);
@@ -855,9 +856,13 @@ def run_job(job, script=None, failures=None, timeout=None):
     `--worker JSON` runs the job (default this one); `failures`: a list
     that gets (attempt, exit code, last line of stderr) per failed
     attempt; `timeout`: seconds after which an attempt is stopped and
-    counts as failed (exit code None)."""
-    for attempt in range(ATTEMPTS):
+    counts as failed (exit code None); `skip_after_timeout`: an attempt
+    that timed out is followed by the last one (another algorithm: a
+    smaller size does not help a mesher that hangs)."""
+    attempt = 0
+    while attempt < ATTEMPTS:
         job = dict(job, attempt=attempt)
+        attempt += 1
         try:
             p = subprocess.run([sys.executable,
                                 os.path.abspath(script or __file__),
@@ -866,17 +871,20 @@ def run_job(job, script=None, failures=None, timeout=None):
                                universal_newlines=True, timeout=timeout)
         except subprocess.TimeoutExpired:
             if failures is not None:
-                failures.append((attempt, None, "timeout after %g s" % timeout))
+                failures.append((job["attempt"], None,
+                                 "timeout after %g s" % timeout))
             sys.stderr.write("%s: attempt %d stopped after %g s\n" % (
-                job["name"], attempt, timeout))
+                job["name"], job["attempt"], timeout))
+            if skip_after_timeout:
+                attempt = max(attempt, ATTEMPTS - 1)
             continue
         if p.returncode == 0:
             return json.loads(p.stdout.strip().splitlines()[-1])
         last = (p.stderr.strip().splitlines() or [""])[-1]
         if failures is not None:
-            failures.append((attempt, p.returncode, last))
+            failures.append((job["attempt"], p.returncode, last))
         sys.stderr.write("%s: attempt %d failed (exit %d): %s\n" % (
-            job["name"], attempt, p.returncode, last))
+            job["name"], job["attempt"], p.returncode, last))
     return None
 
 
