@@ -29,7 +29,7 @@ tuned on; voron0_/voron2_ may be used for training. The model files are
 decompressed into a temporary folder and never copied anywhere else. Each
 mesh is made in its own child process (gmsh 4.8 can abort on STEP files),
 retried after a failure with a 7 % smaller size, then with another
-algorithm. See docs/evaluation.md ("Evaluation on real CAD models").
+algorithm (after a timeout, --timeout, directly with another algorithm). See docs/evaluation.md ("Evaluation on real CAD models").
 """
 
 import argparse
@@ -278,6 +278,10 @@ def mesh_model(vols, setting, diag, attempt):
     v = gd.VARIANTS[s["options"]]
     bounds = gd.surface_size_bounds(v["turn_points"], 1.0) \
         if v.get("turn_points") else {}
+    # Singular points of B-spline surfaces (a collapsed row of control
+    # points: occt_CrankArm, occt_Bottom) give an unbounded curvature and a
+    # bound of 1e-15; no bound below h / 12, the iso setting's smallest size.
+    bounds = {k: max(b, h / 12.0) for k, b in bounds.items()}
     gd.set_size_bounds(bounds)
     if bounds:  # the curvature bounds must not be overridden
         opts["Mesh.MeshSizeMin"] = min(opts["Mesh.MeshSizeMin"],
@@ -548,7 +552,7 @@ def main(argv=None):
         failures = []
         t1 = time.time()
         rows = gd.run_job(job, script=__file__, failures=failures,
-                          timeout=a.timeout)
+                          timeout=a.timeout, skip_after_timeout=True)
         if rows is None:
             remove_outputs(a.out, job)
         line = models_line(job, rows, failures, time.time() - t1)
