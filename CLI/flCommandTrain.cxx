@@ -57,6 +57,8 @@ options:
   --auc-tolerance T         near-best points compete on model size (0.002)
   --no-calibration          keep libsvm's constant term (default: shift it by the
                             bias of best F1 on the CV decision values, docs/svm.md)
+  --no-context-calibration  one bias for every mesh (default: one per bin of the
+                            mesh-context feature, when the features have it)
   --seed N                  seed of subsampling and folds (1)
   --features SET            invariant (default), degrees (the version-1 default
                             model's) or paper (the paper's 43; docs/features.md)
@@ -339,7 +341,7 @@ int trainCommand(const std::vector<std::string>& argv)
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features" },
-    { "--group-folds", "--no-mesh-context", "--no-calibration" });
+    { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -363,6 +365,10 @@ int trainCommand(const std::vector<std::string>& argv)
   params.folds = static_cast<int>(folds);
   params.groupFolds = args.has("--group-folds");
   params.calibrateBias = !args.has("--no-calibration");
+  if (args.has("--no-context-calibration"))
+  {
+    params.contextFeature.clear();
+  }
   params.samplesPerMesh = countOption(args, "--samples-per-mesh", params.samplesPerMesh);
   params.searchSamples = countOption(args, "--search-samples", params.searchSamples);
   params.trainingSamples = countOption(args, "--training-samples", params.trainingSamples);
@@ -536,6 +542,16 @@ int trainCommand(const std::vector<std::string>& argv)
   std::printf("CV AUC          %.6f\n", s.crossValidatedAuc);
   std::printf("calibrated bias %+.4f%s\n", s.calibratedBias,
     params.calibrateBias ? " (best F1 of the CV decision values, in the model)" : " (off)");
+  if (!s.contextFeature.empty())
+  {
+    std::printf("context bias   ");
+    for (std::size_t k = 0; k < s.contextKnots.size(); ++k)
+    {
+      std::printf(
+        " %+.3f at %s %.3g", s.contextBiases[k], s.contextFeature.c_str(), s.contextKnots[k]);
+    }
+    std::printf("\n");
+  }
   std::printf(
     "time            %.1f s features, %.1f s total\n", featureSeconds, secondsSince(start));
   std::printf("model file      %s\n", out.c_str());

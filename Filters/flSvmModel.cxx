@@ -164,6 +164,36 @@ SvmModel::SvmModel(std::vector<std::string> featureNames, int featureVersion,
 void SvmModel::prepare()
 {
   this->Sign = this->Function.labels[0] == FeatureLabel ? 1.0 : -1.0;
+  this->ContextIndex = -1;
+  const auto it =
+    std::find(this->FeatureNames.begin(), this->FeatureNames.end(), this->Summary.contextFeature);
+  if (!this->Summary.contextFeature.empty() && it != this->FeatureNames.end() &&
+      !this->Summary.contextKnots.empty())
+  {
+    this->ContextIndex = it - this->FeatureNames.begin();
+  }
+}
+
+double SvmModel::contextBias(double value) const
+{
+  const std::vector<double>& knots = this->Summary.contextKnots;
+  const std::vector<double>& biases = this->Summary.contextBiases;
+  if (this->ContextIndex < 0 || !std::isfinite(value))
+  {
+    return 0.0;
+  }
+  if (value <= knots.front())
+  {
+    return biases.front();
+  }
+  if (value >= knots.back())
+  {
+    return biases.back();
+  }
+  const std::size_t k =
+    static_cast<std::size_t>(std::upper_bound(knots.begin(), knots.end(), value) - knots.begin());
+  const double t = (value - knots[k - 1]) / (knots[k] - knots[k - 1]);
+  return biases[k - 1] + t * (biases[k] - biases[k - 1]);
 }
 
 void SvmDecisionFunction::evaluate(const double* scaledRows, std::size_t rows, double* out) const
@@ -257,6 +287,43 @@ bool SvmModel::validate(std::string& error) const
   }
   else
   {
+    return this->validateContext(error);
+  }
+  return false;
+}
+
+bool SvmModel::validateContext(std::string& error) const
+{
+  const SvmTrainingSummary& s = this->Summary;
+  if (s.contextFeature.empty())
+  {
+    if (!s.contextKnots.empty() || !s.contextBiases.empty())
+    {
+      error = "context knots and biases without a context feature";
+      return false;
+    }
+    return true;
+  }
+  if (std::find(this->FeatureNames.begin(), this->FeatureNames.end(), s.contextFeature) ==
+      this->FeatureNames.end())
+  {
+    error = "the context feature '" + s.contextFeature + "' is not a feature of the model";
+  }
+  else if (s.contextKnots.empty() || s.contextKnots.size() != s.contextBiases.size())
+  {
+    error = "the context calibration needs as many biases as knots, at least one";
+  }
+  else if (!finite(s.contextKnots) || !finite(s.contextBiases))
+  {
+    error = "the context calibration has a non-finite number";
+  }
+  else if (std::adjacent_find(s.contextKnots.begin(), s.contextKnots.end(),
+             [](double a, double b) { return !(a < b); }) != s.contextKnots.end())
+  {
+    error = "the context knots must be strictly increasing";
+  }
+  else
+  {
     return true;
   }
   return false;
@@ -317,7 +384,9 @@ double SvmModel::decision(const double* features) const
     }
     sum += this->Function.coefficients[s] * std::exp(-this->Function.gamma * d2);
   }
-  return this->Sign * (sum - this->Function.rho);
+  const double context =
+    this->ContextIndex >= 0 ? this->contextBias(features[this->ContextIndex]) : 0.0;
+  return this->Sign * (sum - this->Function.rho) + context;
 }
 
 void SvmModel::decisionsSequential(
@@ -345,6 +414,10 @@ void SvmModel::decisionsSequential(
   for (std::size_t r = 0; r < rows; ++r)
   {
     out[r] *= this->Sign;
+    if (this->ContextIndex >= 0)
+    {
+      out[r] += this->contextBias(features[r * n + static_cast<std::size_t>(this->ContextIndex)]);
+    }
   }
   if (nonFinite)
   {
@@ -517,8 +590,9 @@ bool readHeader(LineReader& reader, Header& header, std::string& error)
     "search_samples", "training_samples", "max_support_vectors", "seed", "grid_log2_c",
     "grid_log2_gamma", "auc_tolerance", "cv_auc", "training_meshes", "training_set_samples",
     "training_set_positives", "search_set_samples", "final_samples", "support_vectors",
-    "calibrated_bias" };
-  static const std::set<std::string> optional = { "calibrated_bias" };
+    "calibrated_bias", "context_feature", "context_knots", "context_biases" };
+  static const std::set<std::string> optional = { "calibrated_bias", "context_feature",
+    "context_knots", "context_biases" };
   std::string line;
   bool first = true;
   while (true)
@@ -637,6 +711,42 @@ struct ParsedHeader
   std::size_t supportVectors = 0;
 };
 
+/// The optional context calibration keys (all three or none).
+bool readContext(
+  const Header& header, const std::string& source, SvmTrainingSummary& s, std::string& error)
+{
+  const int present =
+    static_cast<int>(header.values.count("context_feature") + header.values.count("context_knots") +
+                     header.values.count("context_biases"));
+  if (present == 0)
+  {
+    return true;
+  }
+  if (present != 3)
+  {
+    error =
+      "model file '" + source + "': context_feature, context_knots and context_biases go together";
+    return false;
+  }
+  s.contextFeature = trim(header.values.at("context_feature"));
+  for (const char* key : { "context_knots", "context_biases" })
+  {
+    std::vector<double>& values =
+      std::string(key) == "context_knots" ? s.contextKnots : s.contextBiases;
+    for (const std::string& item : split(header.values.at(key)))
+    {
+      double x = 0.0;
+      if (!parseDouble(item, x))
+      {
+        error = "model file '" + source + "': " + key + " has '" + item + "', not a number";
+        return false;
+      }
+      values.push_back(x);
+    }
+  }
+  return true;
+}
+
 bool interpretHeader(const Header& header, const std::string& source, int& featureVersion,
   SvmTrainingParameters& p, SvmTrainingSummary& s, ParsedHeader& parsed, std::string& error)
 {
@@ -673,7 +783,8 @@ bool interpretHeader(const Header& header, const std::string& source, int& featu
       !v.count("search_set_samples", s.searchSamples) ||
       !v.count("final_samples", s.finalSamples) ||
       !v.count("support_vectors", parsed.supportVectors) ||
-      (header.values.count("calibrated_bias") && !v.real("calibrated_bias", s.calibratedBias)))
+      (header.values.count("calibrated_bias") && !v.real("calibrated_bias", s.calibratedBias)) ||
+      !readContext(header, source, s, error))
   {
     return false;
   }
@@ -908,8 +1019,23 @@ void SvmModel::write(std::ostream& out) const
       << "grid_log2_gamma = " << triple(p.log2Gamma) << "\n"
       << "auc_tolerance = " << num(p.aucTolerance) << "\n"
       << "cv_auc = " << num(s.crossValidatedAuc) << "\n"
-      << "calibrated_bias = " << num(s.calibratedBias) << "\n"
-      << "training_meshes = " << s.meshes << "\n"
+      << "calibrated_bias = " << num(s.calibratedBias) << "\n";
+  if (!s.contextFeature.empty())
+  {
+    out << "context_feature = " << s.contextFeature << "\n"
+        << "context_knots =";
+    for (double k : s.contextKnots)
+    {
+      out << " " << num(k);
+    }
+    out << "\ncontext_biases =";
+    for (double b : s.contextBiases)
+    {
+      out << " " << num(b);
+    }
+    out << "\n";
+  }
+  out << "training_meshes = " << s.meshes << "\n"
       << "training_set_samples = " << s.samples << "\n"
       << "training_set_positives = " << s.positiveSamples << "\n"
       << "search_set_samples = " << s.searchSamples << "\n"

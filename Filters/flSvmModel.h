@@ -71,6 +71,12 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingParameters
   /// SvmTrainingSummary::calibratedBias). The 9-to-1 class weight trades
   /// precision for recall; this puts d = 0 back at the best F1.
   bool calibrateBias = true;
+  /// With calibrateBias, also calibrate by mesh context: when the features
+  /// include this one (one value per mesh, the mesh-context feature), the
+  /// held-out decision values are split into bins of its value and each bin
+  /// gets its own best-F1 bias (SvmTrainingSummary::contextBiases). Empty:
+  /// no context calibration. Not recorded in the file (the summary is).
+  std::string contextFeature = "mesh_median_dihedral_deg";
   /// Worker threads of the grid search (0 = fl::parallelThreads()).
   int threads = 0;
   /// libsvm kernel cache per training run, MB (not recorded in the model).
@@ -88,6 +94,14 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingSummary
   /// of the chosen (C, gamma); 0 without calibration. Optional in the file
   /// (models written before it have 0).
   double calibratedBias = 0.0;
+  /// Calibration by mesh context (docs/svm.md): when contextFeature names a
+  /// feature of the model, d(e) also gets the bias interpolated at that
+  /// feature's value, linear between contextKnots (strictly increasing) and
+  /// constant beyond; contextBiases are relative to calibratedBias. Empty
+  /// (optional in the file): no such term.
+  std::string contextFeature;
+  std::vector<double> contextKnots;
+  std::vector<double> contextBiases;
   std::size_t meshes = 0;
   std::size_t samples = 0;         ///< training set, after per-mesh caps and duplicates
   std::size_t positiveSamples = 0; ///< feature edges among them
@@ -144,6 +158,10 @@ public:
   const SvmTrainingSummary& summary() const { return Summary; }
   std::size_t supportVectorCount() const { return Function.size(); }
 
+  /// The context term of d(e) at a value of the context feature (0 without
+  /// context calibration, or for a non-finite value).
+  double contextBias(double value) const;
+
   /// False with a message naming the first difference when features with
   /// these names and this version are not the ones the model was trained on.
   bool checkFeatures(const std::vector<std::string>& names, int version, std::string& error) const;
@@ -181,8 +199,11 @@ private:
   SvmTrainingSummary Summary;
   // +1 when labels[0] is the feature label, else -1.
   double Sign = 1.0;
+  // Column of Summary.contextFeature, -1 when there is no context term.
+  std::ptrdiff_t ContextIndex = -1;
 
   void prepare();
+  bool validateContext(std::string& error) const;
 };
 
 /// File name of the shipped default model.

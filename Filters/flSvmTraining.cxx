@@ -690,6 +690,55 @@ double bestF1Bias(const std::vector<double>& decisions, const std::vector<std::u
   return bestBias;
 }
 
+ContextCalibration calibrateByContext(const std::vector<double>& decisions,
+  const std::vector<std::uint8_t>& labels, const std::vector<double>& contexts, double globalBias,
+  std::size_t minimumPositives)
+{
+  ContextCalibration out;
+  const std::size_t n = decisions.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return contexts[a] < contexts[b]; });
+  std::size_t remainingPositives =
+    static_cast<std::size_t>(std::count(labels.begin(), labels.end(), 1));
+  std::vector<std::pair<std::size_t, std::size_t>> bins; // [first, last) in order
+  std::size_t first = 0, positives = 0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    positives += labels[order[k]];
+    const bool boundary = k + 1 == n || contexts[order[k + 1]] != contexts[order[k]];
+    const bool enough =
+      positives >= minimumPositives && remainingPositives - positives >= minimumPositives;
+    if (k + 1 == n || (boundary && enough))
+    {
+      bins.emplace_back(first, k + 1);
+      remainingPositives -= positives;
+      first = k + 1;
+      positives = 0;
+    }
+  }
+  if (bins.size() < 2)
+  {
+    return out;
+  }
+  for (const auto& [begin, end] : bins)
+  {
+    std::vector<double> d;
+    std::vector<std::uint8_t> l;
+    double sum = 0.0;
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      d.push_back(decisions[order[k]]);
+      l.push_back(labels[order[k]]);
+      sum += contexts[order[k]];
+    }
+    out.knots.push_back(sum / static_cast<double>(end - begin));
+    out.biases.push_back(bestF1Bias(d, l) - globalBias);
+  }
+  return out;
+}
+
 bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNames,
   int featureVersion, const SvmTrainingParameters& params, SvmTrainingResult& result,
   std::string& error, const SvmProgress& progress)
@@ -745,6 +794,20 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
       data.scaled[r * n + i] = data.scaling.apply(i, raw[r * n + i]);
     }
   }
+  // The raw context value of every sample, for the context calibration.
+  const auto contextColumn =
+    std::find(featureNames.begin(), featureNames.end(), params.contextFeature) -
+    featureNames.begin();
+  const bool byContext = params.calibrateBias && !params.contextFeature.empty() &&
+                         static_cast<std::size_t>(contextColumn) < n;
+  std::vector<double> contexts;
+  if (byContext)
+  {
+    for (std::size_t r = 0; r < data.labels.size(); ++r)
+    {
+      contexts.push_back(raw[r * n + static_cast<std::size_t>(contextColumn)]);
+    }
+  }
   raw.clear();
   raw.shrink_to_fit();
   std::vector<std::size_t> rows(data.labels.size());
@@ -789,6 +852,19 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   result.chosen = choosePoint(result.grid, params.aucTolerance);
   const double calibratedBias =
     params.calibrateBias ? bestF1Bias(search.decisions[result.chosen], subsetLabels) : 0.0;
+  ContextCalibration context;
+  if (byContext)
+  {
+    std::vector<double> subsetContexts;
+    for (std::size_t r : search.subset)
+    {
+      subsetContexts.push_back(contexts[r]);
+    }
+    const auto subsetPositives =
+      static_cast<std::size_t>(std::count(subsetLabels.begin(), subsetLabels.end(), 1));
+    context = calibrateByContext(search.decisions[result.chosen], subsetLabels, subsetContexts,
+      calibratedBias, std::max<std::size_t>(100, subsetPositives / 6));
+  }
   result.searchSeconds = secondsSince(searchStart);
   const SvmGridPoint& best = result.grid[result.chosen];
   const std::size_t searchSize = search.subset.size();
@@ -840,6 +916,12 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   function.rho -= sign * calibratedBias;
   SvmTrainingSummary summary;
   summary.calibratedBias = calibratedBias;
+  if (!context.knots.empty())
+  {
+    summary.contextFeature = params.contextFeature;
+    summary.contextKnots = context.knots;
+    summary.contextBiases = context.biases;
+  }
   summary.C = std::exp2(best.log2C);
   summary.gamma = function.gamma;
   summary.crossValidatedAuc = best.auc;

@@ -79,6 +79,23 @@ FEATURELINESFILTERS_EXPORT std::vector<double> gridValues(const std::array<doubl
 FEATURELINESFILTERS_EXPORT double bestF1Bias(
   const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels);
 
+/// Calibration of the bias by mesh context (not in the paper; docs/svm.md):
+/// one bias per bin of context values.
+struct FEATURELINESFILTERS_EXPORT ContextCalibration
+{
+  std::vector<double> knots;  ///< mean context value of each bin, increasing
+  std::vector<double> biases; ///< bestF1Bias of the bin minus the global bias
+};
+
+/// Sorts the samples by context value and cuts them into consecutive bins
+/// of at least minimumPositives feature samples (the last bin takes the
+/// rest), never between equal context values (a mesh stays in one bin);
+/// each bin gets bestF1Bias of its decision values minus globalBias.
+/// Empty (no context term) when fewer than two bins can be made.
+FEATURELINESFILTERS_EXPORT ContextCalibration calibrateByContext(
+  const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels,
+  const std::vector<double>& contexts, double globalBias, std::size_t minimumPositives);
+
 /// Trains the classifier on set, whose columns are the features named
 /// featureNames (version featureVersion):
 /// 1. duplicates between meshes removed; scaling = per-feature min/max;
@@ -93,7 +110,10 @@ FEATURELINESFILTERS_EXPORT double bestF1Bias(
 ///    params.trainingSamples, retrained on fewer samples while it has more
 ///    than params.maxSupportVectors support vectors (at most 4 times);
 /// 5. with params.calibrateBias, the decision function shifted by
-///    bestF1Bias of the chosen point's held-out decision values.
+///    bestF1Bias of the chosen point's held-out decision values, and, when
+///    params.contextFeature is one of the features, a context term from
+///    calibrateByContext on the same values (bins of at least a sixth of
+///    the positives and 100 of them).
 /// Deterministic for a given set and parameters. False with a message when
 /// the set cannot be trained on (one class only, fewer samples than folds...).
 FEATURELINESFILTERS_EXPORT bool trainSvm(const SvmSampleSet& set,

@@ -8,11 +8,13 @@
 #   build/training        random CAD parts (scripts/generate_training_set.py:
 #                         520 parts, 2 meshes each at random densities and
 #                         mesher settings, random rotation, unit and winding,
-#                         clean and one noisy copy)
-#   build/realcad-train   the real CAD models that may be trained on
-#                         (../shared/cad, voron0_/voron2_ files;
-#                         scripts/cad_models.py --split train), when that
-#                         folder exists
+#                         clean and one noisy copy), of which the meshes of
+#                         the first TRAINED_PARTS parts (rp0000, rp0001, ...;
+#                         default 105, the shipped model's) are used
+#   build/realcad-train   with TRAIN_REAL_CAD=1: the real CAD models that may
+#                         be trained on (../shared/cad, voron0_/voron2_
+#                         files; scripts/cad_models.py --split train); the
+#                         shipped model does not use them
 # Nothing of the evaluation sets (the project's 19 hand-made parts, the
 # evaluation-only real models) is used. Features: the invariant set (the
 # Edge Feature Vector's default). The cross-validation folds are whole
@@ -20,13 +22,15 @@
 # (C, gamma) are chosen for parts the model has not seen.
 # Features are cached in each data folder's features/. Environment:
 # FEATURELINES (the CLI, default build/bin/featurelines),
-# FEATURELINES_THREADS (default 2), TRAINING_PARTS (default 520).
+# FEATURELINES_THREADS (default 2), TRAINING_PARTS (parts generated,
+# default 520), TRAINED_PARTS (default 105), TRAIN_REAL_CAD (default 0).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$here/Data/featurelines-default.model}
 cli=${FEATURELINES:-$here/build/bin/featurelines}
 threads=${FEATURELINES_THREADS:-2}
 parts=${TRAINING_PARTS:-520}
+trained=${TRAINED_PARTS:-105}
 random=$here/build/training
 real=$here/build/realcad-train
 cad=$here/../shared/cad/models
@@ -40,7 +44,7 @@ if [ ! -f "$random/manifest.tsv" ]; then
     --jobs "$threads"
 fi
 dirs=("$random")
-if [ -d "$cad" ]; then
+if [ "${TRAIN_REAL_CAD:-0}" = 1 ] && [ -d "$cad" ]; then
   if [ ! -f "$real/manifest.tsv" ]; then
     /usr/bin/python3 "$here/scripts/cad_models.py" --split train --out "$real" --jobs "$threads"
   fi
@@ -53,7 +57,9 @@ list="$here/build/training.list"
 : > "$list"
 for dir in "${dirs[@]}"; do
   mkdir -p "$dir/features"
-  awk -F'\t' -v dir="$dir" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+  awk -F'\t' -v dir="$dir" -v trained="$trained" \
+    'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    $col["part"] ~ /^rp[0-9]+$/ && substr($col["part"], 3) + 0 >= trained { next }
     { printf "%s/%s.off %s/%s.edges %s\n", dir, $col["name"], dir, $col["name"], $col["part"] }' \
     "$dir/manifest.tsv" >> "$list"
 done

@@ -162,3 +162,119 @@ TEST(SvmCalibration, ModelFileKeepsTheBiasAndOldFilesReadAsZero)
   EXPECT_FALSE(SvmModel::load(path, bad, error));
   EXPECT_NE(error.find("calibrated_bias"), std::string::npos) << error;
 }
+
+TEST(SvmCalibration, ContextBinsByHand)
+{
+  // Two meshes of context 0 and 5: in the first the feature edges sit above
+  // 0.5, in the second above -0.5; each bin gets its own best-F1 bias.
+  std::vector<double> d, contexts;
+  std::vector<std::uint8_t> labels;
+  for (int k = 0; k < 40; ++k)
+  {
+    const bool feature = k % 4 == 0;
+    d.push_back(feature ? 0.6 + 0.01 * k : 0.4 - 0.01 * k);
+    labels.push_back(feature);
+    contexts.push_back(0.0);
+    d.push_back(feature ? -0.4 + 0.01 * k : -0.6 - 0.01 * k);
+    labels.push_back(feature);
+    contexts.push_back(5.0);
+  }
+  const double global = bestF1Bias(d, labels);
+  const ContextCalibration c = calibrateByContext(d, labels, contexts, global, 5);
+  ASSERT_EQ(c.knots.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.knots[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.knots[1], 5.0);
+  std::vector<double> d0, d5;
+  std::vector<std::uint8_t> l0, l5;
+  for (std::size_t i = 0; i < d.size(); ++i)
+  {
+    (contexts[i] == 0.0 ? d0 : d5).push_back(d[i]);
+    (contexts[i] == 0.0 ? l0 : l5).push_back(labels[i]);
+  }
+  EXPECT_DOUBLE_EQ(c.biases[0], bestF1Bias(d0, l0) - global);
+  EXPECT_DOUBLE_EQ(c.biases[1], bestF1Bias(d5, l5) - global);
+  // The threshold of the first mesh lies between 0.4 and 0.6, of the second
+  // between -0.6 and -0.4: d + global + bias separates both.
+  EXPECT_NEAR(global + c.biases[0], -0.5, 0.1);
+  EXPECT_NEAR(global + c.biases[1], 0.5, 0.1);
+  // Not enough positives for two bins, or one context value: no context term.
+  EXPECT_TRUE(calibrateByContext(d, labels, contexts, global, 15).knots.empty());
+  EXPECT_TRUE(
+    calibrateByContext(d, labels, std::vector<double>(d.size(), 1.0), global, 5).knots.empty());
+}
+
+TEST(SvmCalibration, ContextTermInTheModelAndItsFile)
+{
+  // The third feature as the context: a model with the context term gives
+  // the plain calibrated decisions plus the interpolated bias, and its file
+  // keeps it.
+  SvmTrainingParameters params;
+  params.folds = 3;
+  params.log2C = { 0.0, 0.0, 1.0 };
+  params.log2Gamma = { 0.0, 0.0, 1.0 };
+  params.searchSamples = 0;
+  params.trainingSamples = 0;
+  params.threads = 2;
+  SvmSampleSet set;
+  set.featureCount = Features;
+  std::string error;
+  for (unsigned m = 0; m < 6; ++m)
+  {
+    Problem p = overlapping(400, 20 + m);
+    for (std::size_t r = 0; r < p.labels.size(); ++r)
+    {
+      p.features[r * Features + 2] = static_cast<double>(m); // one value per mesh
+    }
+    ASSERT_TRUE(
+      addMeshSamples(set, p.features, p.labels, static_cast<std::int32_t>(m), params, error));
+  }
+  SvmTrainingResult plain, context;
+  params.contextFeature = "";
+  ASSERT_TRUE(trainSvm(set, { "x0", "x1", "mesh" }, 1, params, plain, error)) << error;
+  params.contextFeature = "mesh";
+  ASSERT_TRUE(trainSvm(set, { "x0", "x1", "mesh" }, 1, params, context, error)) << error;
+  const SvmTrainingSummary& s = context.model.summary();
+  EXPECT_TRUE(plain.model.summary().contextFeature.empty());
+  ASSERT_EQ(s.contextFeature, "mesh");
+  ASSERT_GE(s.contextKnots.size(), 2u);
+  EXPECT_EQ(s.contextKnots.size(), s.contextBiases.size());
+  // Linear between knots, constant beyond.
+  const double middle = 0.5 * (s.contextKnots[0] + s.contextKnots[1]);
+  EXPECT_NEAR(
+    context.model.contextBias(middle), 0.5 * (s.contextBiases[0] + s.contextBiases[1]), 1e-12);
+  EXPECT_DOUBLE_EQ(context.model.contextBias(-100.0), s.contextBiases.front());
+  EXPECT_DOUBLE_EQ(context.model.contextBias(100.0), s.contextBiases.back());
+  Problem test = overlapping(300, 7);
+  for (std::size_t r = 0; r < test.labels.size(); ++r)
+  {
+    test.features[r * Features + 2] = static_cast<double>(r % 7) * 0.8;
+  }
+  const std::vector<double> d0 = plain.model.decisions(test.features);
+  const std::vector<double> d1 = context.model.decisions(test.features);
+  for (std::size_t r = 0; r < d0.size(); ++r)
+  {
+    ASSERT_NEAR(d1[r], d0[r] + context.model.contextBias(test.features[r * Features + 2]), 1e-9);
+    ASSERT_NEAR(d1[r], context.model.decision(&test.features[r * Features]), 1e-9);
+  }
+  std::ostringstream text;
+  context.model.write(text);
+  const std::string written = text.str();
+  ASSERT_NE(written.find("\ncontext_feature = mesh\n"), std::string::npos);
+  std::istringstream in(written);
+  SvmModel loaded;
+  ASSERT_TRUE(SvmModel::read(in, "context.model", loaded, error)) << error;
+  EXPECT_EQ(loaded.decisions(test.features), d1);
+  // Corrupt context keys are refused with a message.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+         { "context_feature = mesh", "context_feature = nothing" },
+         { "context_knots = ", "context_knots = x " },
+         { "context_biases = ", "context_biases = 1 " } })
+  {
+    std::string bad = written;
+    bad.replace(bad.find(from), from.size(), to);
+    std::istringstream badIn(bad);
+    SvmModel refused;
+    EXPECT_FALSE(SvmModel::read(badIn, "bad.model", refused, error)) << to;
+    EXPECT_NE(error.find("context"), std::string::npos) << error;
+  }
+}
