@@ -44,7 +44,8 @@ Problem overlapping(std::size_t n, unsigned seed)
   return p;
 }
 
-SvmTrainingResult train(bool calibrate)
+/// A one-point grid on every sample, 3 folds: a fraction of a second.
+SvmTrainingParameters smallTraining()
 {
   SvmTrainingParameters params;
   params.folds = 3;
@@ -53,6 +54,12 @@ SvmTrainingResult train(bool calibrate)
   params.searchSamples = 0;
   params.trainingSamples = 0;
   params.threads = 2;
+  return params;
+}
+
+SvmTrainingResult train(bool calibrate)
+{
+  SvmTrainingParameters params = smallTraining();
   params.calibrateBias = calibrate;
   SvmSampleSet set;
   set.featureCount = Features;
@@ -208,13 +215,7 @@ TEST(SvmCalibration, ContextTermInTheModelAndItsFile)
   // The third feature as the context: a model with the context term gives
   // the plain calibrated decisions plus the interpolated bias, and its file
   // keeps it.
-  SvmTrainingParameters params;
-  params.folds = 3;
-  params.log2C = { 0.0, 0.0, 1.0 };
-  params.log2Gamma = { 0.0, 0.0, 1.0 };
-  params.searchSamples = 0;
-  params.trainingSamples = 0;
-  params.threads = 2;
+  SvmTrainingParameters params = smallTraining();
   SvmSampleSet set;
   set.featureCount = Features;
   std::string error;
