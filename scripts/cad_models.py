@@ -93,10 +93,13 @@ TOL = 1e-3
 # Self-check bounds (generate_dataset.self_check measures, its own bounds
 # are for exact solids): the discrete dihedral angle inside a plane, and its
 # difference to the exact angle between two planes, below PLANE_TOL_DEG
-# (gmsh_Zylkopf: 0.0034 degrees inside its planes, from the file's
-# tolerances); mesh volume within VOLUME_TOL of the B-rep's; one closed
-# component per solid; every exact normal on the side of its triangle's.
-PLANE_TOL_DEG = 0.05
+# (from the files' tolerances: gmsh_Zylkopf 0.0034 degrees inside its
+# planes, voron0_FS_Hotend_Mount_Revo_Voron 0.6; far below the 5-degree
+# rule, and a wrong label or a folded mesh is off by far more: 2.5 to 45
+# degrees inside the flat-looking B-spline faces of gmsh_917_fusee); mesh
+# volume within VOLUME_TOL of the B-rep's; one closed component per solid;
+# every exact normal on the side of its triangle's.
+PLANE_TOL_DEG = 1.0
 VOLUME_TOL = 0.05
 
 
