@@ -239,14 +239,15 @@ def markdown(info, groups):
          "- model of the default method: `%s` (sha1 %s; %s)" % (info["model"],
                                                                info["model_sha1"],
                                                                info["model_info"]),
-         "- command: `%s`" % info["command"],
+         "- command: `%s`" % info["command"]] + (
+             ["- run: %s" % info["label"]] if info.get("label") else []) + [
          "- methods, each with the CLI's defaults: thres. = `--method threshold` (%s); "
          "dih+G = `--method dihedral-graphcut` (%s; ROC by sweeping theta_true); default = "
          "`--method svm-graphcut` with the model above (%s; ROC by sweeping the bias, "
          "`--sweep %s`); %d swept values" % (
              table2.DEFAULTS["thres."], table2.DEFAULTS["dih+G"], table2.DEFAULTS["SVM+G"],
              info["sweep"], info["sweep_values"]),
-         "- %d meshes, %d CLI runs, %.0f s wall clock (%s)" % (
+         "- %d meshes, %d CLI runs, %.0f s wall clock (method + ROC time the CLI reports: %s)" % (
              info["meshes"], info["runs"], info["seconds"], ", ".join(
                  "%s %.0f s" % (k, v) for k, v in info["method_seconds"].items())),
          "",
@@ -347,6 +348,7 @@ def main(argv=None):
     ap.add_argument("--csv", help="CSV of every row (default: --markdown with .csv)")
     ap.add_argument("--work", help="ROC curves of every run (default build/evaluate)")
     ap.add_argument("--title", default="Evaluation on real CAD models")
+    ap.add_argument("--label", default="", help="a line saying what this run is, for the report")
     a = ap.parse_args(argv)
     command = "/usr/bin/python3 scripts/evaluate.py " + " ".join(
         shlex.quote(rel(x) if os.path.exists(x) and os.path.isabs(x) else x)
@@ -430,7 +432,7 @@ def main(argv=None):
                 system="%s %s" % (platform.system(), platform.machine()),
                 cli=rel(a.cli), cli_sha1=sha1_of(a.cli)[:12], commit=git_commit(),
                 model=rel(a.model), model_sha1=sha1_of(a.model), model_info=model_info(a.model),
-                command=command, sweep=a.sweep, sweep_values=a.sweep_values,
+                command=command, label=a.label, sweep=a.sweep, sweep_values=a.sweep_values,
                 max_fpr=a.max_fpr, meshes=len(results), runs=len(results) * len(METHODS),
                 seconds=seconds, method_seconds=method_seconds)
     os.makedirs(os.path.dirname(os.path.abspath(a.markdown)), exist_ok=True)
