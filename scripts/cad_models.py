@@ -29,7 +29,8 @@ tuned on; voron0_/voron2_ may be used for training. The model files are
 decompressed into a temporary folder and never copied anywhere else. Each
 mesh is made in its own child process (gmsh 4.8 can abort on STEP files),
 retried after a failure with a 7 % smaller size, then with another
-algorithm (after a timeout, --timeout, directly with another algorithm). See docs/evaluation.md ("Evaluation on real CAD models").
+algorithm (after a timeout, --timeout, directly with another algorithm).
+See docs/evaluation.md ("Evaluation on real CAD models").
 """
 
 import argparse
