@@ -49,9 +49,13 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
+/// Oriented as the filters orient it: these tests compare with them.
 struct Prepared : test::PreparedMesh
 {
-  using PreparedMesh::PreparedMesh;
+  explicit Prepared(TriangleMesh m)
+    : PreparedMesh(std::move(m), true)
+  {
+  }
 
   EdgeFeatures features(const EdgeFeatureParameters& p) const
   {

@@ -336,15 +336,18 @@ TEST(EdgeFeatures, SphereCurvaturesAreOneOverRAndSaliencyVanishes)
   EXPECT_LT(worst, 0.03);
   // The curvature is constant up to the estimator's few-percent ripple.
   EXPECT_LT(worstSaliency, 0.01);
-  // Oriented inward, signed curvatures change sign; absolute ones do not.
+  // Written inward, the sphere is oriented outward again before any
+  // feature (fl::orientOutward, as the filters do): the same signed
+  // curvatures; absolute ones do not depend on it anyway.
   TriangleMesh inward = p.mesh;
   for (Triangle& t : inward.triangles)
   {
     std::swap(t[1], t[2]);
   }
-  const Prepared q(inward);
+  const Prepared q(inward, true);
   const EdgeFeatures g = q.features();
-  EXPECT_NEAR(g.at(0, column(g, "kmax_09")), -f.at(0, column(f, "kmin_09")), 1e-12);
+  EXPECT_NEAR(g.at(0, column(g, "kmax_09")), f.at(0, column(f, "kmax_09")), 1e-12);
+  EXPECT_NEAR(g.at(0, column(g, "kmin_09")), f.at(0, column(f, "kmin_09")), 1e-12);
   EdgeFeatureParameters absolute;
   absolute.curvature.sign = CurvatureSign::Absolute;
   const EdgeFeatures h = q.features(absolute);
@@ -733,7 +736,7 @@ TEST(FeaturesCli, WritesTheEdgeFeatures)
   TriangleMesh back;
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
     vtkFeatureLinesIO::ReadMesh(in, error), back, error, warning));
-  const Prepared p(back);
+  const Prepared p(back, true); // oriented as the CLI's filter orients it
   const EdgeFeatures f = p.features(defaults);
   ASSERT_EQ(values.size(), f.values.size());
   for (std::size_t i = 0; i < values.size(); ++i)

@@ -19,13 +19,16 @@
 namespace fl::test
 {
 
-PreparedMesh::PreparedMesh(TriangleMesh m)
+PreparedMesh::PreparedMesh(TriangleMesh m, bool orient)
   : mesh(std::move(m))
 {
   const MeshDiagnostics d = prepareMesh(mesh);
   EXPECT_TRUE(d.error.empty()) << d.error;
   edges = buildMeshEdges(mesh);
-  orientOutward(mesh, edges); // as the filters do
+  if (orient)
+  {
+    orientOutward(mesh, edges);
+  }
   geometry = computeTriangleGeometry(mesh);
 }
 

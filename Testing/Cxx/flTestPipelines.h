@@ -17,15 +17,16 @@ namespace fl::test
 {
 
 /// A mesh cleaned by prepareMesh (a test failure when it reports an
-/// error) and oriented by orientOutward, with its edges and triangle
-/// geometry: what the fl algorithms take from the filters.
+/// error), with its edges and triangle geometry: what the fl algorithms
+/// take. With orient, also oriented by orientOutward, as the filters orient
+/// every mesh (to compare with a filter's output).
 struct PreparedMesh
 {
   TriangleMesh mesh;
   MeshEdges edges;
   TriangleGeometry geometry;
 
-  explicit PreparedMesh(TriangleMesh m);
+  explicit PreparedMesh(TriangleMesh m, bool orient = false);
 };
 
 /// A mesh of Data/ (any format the filters read) as the filters see it
