@@ -33,6 +33,7 @@ import csv
 import datetime
 import hashlib
 import importlib.util
+import json
 import math
 import os
 import platform
@@ -40,6 +41,7 @@ import re
 import shlex
 import subprocess
 import sys
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -148,15 +150,36 @@ def level_of(noise):
     return None
 
 
-def evaluate_mesh(a, r, work):
-    out = dict(r, methods={})
-    for label, key, method, extra in METHODS:
+def run_key(a, r, cli_sha1, model_sha1):
+    """What a mesh's result depends on: the CLI, the model, the options and
+    the two input files (a result stored under another key is not reused)."""
+    files = [(os.path.getsize(p), os.path.getmtime(p)) for p in (r["off"], r["truth"])]
+    return dict(cli_sha1=cli_sha1, model_sha1=model_sha1, sweep=a.sweep,
+                sweep_values=a.sweep_values, max_fpr=a.max_fpr, files=files)
+
+
+def evaluate_mesh(a, r, work, key):
+    """The three methods on mesh r. Every result is stored in
+    WORK/results/DATASET/NAME.json; with --resume a stored result of the
+    same key is reused (a stopped run continues where it was)."""
+    stored = os.path.join(work, "results", r["dataset"], r["name"] + ".json")
+    if a.resume and os.path.isfile(stored):
+        with open(stored) as f:
+            old = json.load(f)
+        if old.get("key") == json.loads(json.dumps(key)):
+            return dict(r, methods=old["methods"], reused=True)
+    out = dict(r, methods={}, reused=False)
+    for label, name, method, extra in METHODS:
         if extra is None:
             extra = ["--model", a.model, "--sweep", a.sweep]
-        curve = os.path.join(work, "%s.%s.%s.csv" % (r["dataset"], r["name"], key))
+        curve = os.path.join(work, "curves", "%s.%s.%s.csv" % (r["dataset"], r["name"], name))
         m = table2.evaluate(a.cli, r["off"], r["truth"], method, extra, curve, a.threads,
                             a.sweep_values, a.max_fpr)
         out["methods"][label] = m
+    os.makedirs(os.path.dirname(stored), exist_ok=True)
+    with open(stored + ".tmp", "w") as f:
+        json.dump(dict(key=key, methods=out["methods"]), f)
+    os.replace(stored + ".tmp", stored)
     return out
 
 
@@ -247,9 +270,11 @@ def markdown(info, groups):
          "`--sweep %s`); %d swept values" % (
              table2.DEFAULTS["thres."], table2.DEFAULTS["dih+G"], table2.DEFAULTS["SVM+G"],
              info["sweep"], info["sweep_values"]),
-         "- %d meshes, %d CLI runs, %.0f s wall clock (method + ROC time the CLI reports: %s)" % (
-             info["meshes"], info["runs"], info["seconds"], ", ".join(
-                 "%s %.0f s" % (k, v) for k, v in info["method_seconds"].items())),
+         "- %d meshes, %d CLI runs, %.0f s wall clock%s (method + ROC time the CLI reports: %s)"
+         % (info["meshes"], info["runs"], info["seconds"],
+            " (%d meshes' results stored by an earlier run of the same CLI, model and options, "
+            "--resume)" % info["reused"] if info["reused"] else "", ", ".join(
+                "%s %.0f s" % (k, v) for k, v in info["method_seconds"].items())),
          "",
          "Each cell: full ROC AUC / AUC over FPR in [0, %g] divided by %g / F1 at the "
          "method's default operating point. Means over the meshes with feature edges; "
@@ -346,7 +371,10 @@ def main(argv=None):
     ap.add_argument("--max-fpr", type=float, default=0.01)
     ap.add_argument("--markdown", default=os.path.join(ROOT, "docs", "results-real-cad.md"))
     ap.add_argument("--csv", help="CSV of every row (default: --markdown with .csv)")
-    ap.add_argument("--work", help="ROC curves of every run (default build/evaluate)")
+    ap.add_argument("--work", help="ROC curves and per-mesh results (default build/evaluate)")
+    ap.add_argument("--resume", action="store_true",
+                    help="reuse the per-mesh results of an earlier run with the same CLI, "
+                    "model, options and files (WORK/results)")
     ap.add_argument("--title", default="Evaluation on real CAD models")
     ap.add_argument("--label", default="", help="a line saying what this run is, for the report")
     a = ap.parse_args(argv)
@@ -364,7 +392,8 @@ def main(argv=None):
         if level_of(level) is None:
             ap.error("noise level %g is not one of %s" % (level, LEVELS))
     work = a.work or os.path.join(ROOT, "build", "evaluate")
-    os.makedirs(work, exist_ok=True)
+    os.makedirs(os.path.join(work, "curves"), exist_ok=True)
+    cli_sha1, model_sha1 = sha1_of(a.cli), sha1_of(a.model)
     csv_path = a.csv or os.path.splitext(a.markdown)[0] + ".csv"
 
     rows, labels = [], []
@@ -396,11 +425,17 @@ def main(argv=None):
     t0 = time.time()
     done = [0]
 
+    lock = threading.Lock()
+
     def one(r):
-        res = evaluate_mesh(a, r, work)
-        done[0] += 1
-        print("[%d/%d] %-60s %s" % (done[0], len(rows), r["dataset"] + "/" + r["name"], "  ".join(
-            "%s %s" % (k, cell(m)) for k, m in res["methods"].items())), flush=True)
+        res = evaluate_mesh(a, r, work, run_key(a, r, cli_sha1, model_sha1))
+        with lock:  # one whole line at a time
+            done[0] += 1
+            sys.stdout.write("[%d/%d] %-60s %s%s\n" % (
+                done[0], len(rows), r["dataset"] + "/" + r["name"], "  ".join(
+                    "%s %s" % (k, cell(m)) for k, m in res["methods"].items()),
+                " (stored)" if res["reused"] else ""))
+            sys.stdout.flush()
         return res
 
     with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
@@ -430,8 +465,9 @@ def main(argv=None):
                 date=datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
                 cpu=cpu_model(), cores=os.cpu_count() or 0,
                 system="%s %s" % (platform.system(), platform.machine()),
-                cli=rel(a.cli), cli_sha1=sha1_of(a.cli)[:12], commit=git_commit(),
-                model=rel(a.model), model_sha1=sha1_of(a.model), model_info=model_info(a.model),
+                cli=rel(a.cli), cli_sha1=cli_sha1[:12], commit=git_commit(),
+                model=rel(a.model), model_sha1=model_sha1, model_info=model_info(a.model),
+                reused=sum(r["reused"] for r in results),
                 command=command, label=a.label, sweep=a.sweep, sweep_values=a.sweep_values,
                 max_fpr=a.max_fpr, meshes=len(results), runs=len(results) * len(METHODS),
                 seconds=seconds, method_seconds=method_seconds)

@@ -19,7 +19,9 @@ script were:
   - the report's per-level means and its two counts equal those recomputed
     from the CSV, over the meshes with feature edges only (the sphere, with
     none, is left out: the second directory's clean means are chamfer_box's);
-  - the report names the model by its sha1 and gives the command line.
+  - the report names the model by its sha1 and gives the command line;
+  - --resume reuses every stored result (the same CSV, no CLI run), except
+    for a mesh whose file changed, which is evaluated again.
 """
 
 import argparse
@@ -95,9 +97,10 @@ with open(os.path.join(dir_b, "manifest.tsv"), "w") as f:
 report = os.path.join(a.work, "report.md")
 table = os.path.join(a.work, "report.csv")
 t0 = time.time()
-out = run([sys.executable, a.script, "--data", dir_a, "--data", dir_b, "--cli", a.cli,
-           "--model", model, "--markdown", report, "--work", os.path.join(a.work, "curves"),
-           "--sweep-values", "40", "--jobs", "2"])
+command = [sys.executable, a.script, "--data", dir_a, "--data", dir_b, "--cli", a.cli,
+           "--model", model, "--markdown", report, "--work", os.path.join(a.work, "work"),
+           "--sweep-values", "40", "--jobs", "2"]
+out = run(command)
 print("evaluate.py: %.1f s" % (time.time() - t0))
 
 rows = list(csv.DictReader(open(table)))
@@ -216,6 +219,19 @@ check(sha1 in text, "the report gives the model's sha1 %s" % sha1)
 check("scripts/evaluate.py --data" in text and "## Run" in text and "cores" in text,
       "the report gives the command, the machine")
 check("| sphere | " in text and "- / - /" in text, "the sphere is listed without AUC")
+
+# --resume: everything stored; then one changed file is evaluated again.
+first = open(table).read()
+out = run(command + ["--resume"])
+lines = [l for l in out.splitlines() if l.startswith("[")]
+check(len(lines) == 6 and all(l.endswith("(stored)") for l in lines),
+      "--resume reuses the 6 stored results")
+check(open(table).read() == first, "--resume gives the same CSV")
+os.utime(os.path.join(dir_a, "roof_box.edges"))
+out = run(command + ["--resume"])
+again = [l for l in out.splitlines() if l.startswith("[") and not l.endswith("(stored)")]
+check(len(again) == 1 and "/roof_box " in again[0],
+      "--resume evaluates the mesh whose file changed again: %s" % again)
 
 if failures:
     print("%d check(s) failed" % len(failures))
