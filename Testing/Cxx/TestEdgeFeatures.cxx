@@ -558,8 +558,9 @@ TEST(EdgeFeatureVector, FilterWritesNamedFeaturesReadByTheSvm)
   EXPECT_DOUBLE_EQ(out->GetFieldData()->GetArray("EdgeFeaturesCurvatureRadii")->GetComponent(4, 0),
     0.17 * side->GetComponent(0, 0));
 
-  // Same numbers as the algorithm on the same mesh, edge for edge.
-  const Prepared p(mesh);
+  // Same numbers as the algorithm on the same mesh, oriented as the
+  // filter orients it, edge for edge.
+  const Prepared p(mesh, true);
   const EdgeFeatures f = p.features();
   ASSERT_EQ(features->GetNumberOfTuples(), static_cast<vtkIdType>(p.edges.size()));
   for (std::size_t e = 0; e < p.edges.size(); ++e)
