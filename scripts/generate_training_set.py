@@ -347,13 +347,15 @@ def header_floats(header, key, n):
 def check_mesh(out, r, source=None):
     """Checks one written mesh (a manifest row r; source: the row of its
     clean copy for a noisy one): the data set's file check (closed,
-    manifident, oriented, ground-truth pairs are mesh edges...), with the
+    manifold, oriented, ground-truth pairs are mesh edges...), with the
     orientation the manifest announces; the transform of the header is a
     rotation and the manifest's scale; moved back to the part's frame the
-    mesh has the B-rep's bounding box and volume and the size of the
-    manifest; the feature edges have the length of the B-rep's sharp
-    curves; a noisy copy has the triangles and ground truth of its source
-    and the announced noise.  Returns the list of problems."""
+    mesh has the size of the manifest, a bounding box between those of the
+    B-rep's vertices and of the B-rep, and (clean copy) the B-rep's volume
+    within volume_tolerance of its settings; the feature edges of a clean
+    copy are 95 to 100 % as long as the B-rep's sharp curves; a noisy copy
+    has the triangles and ground truth of its source and the announced
+    noise.  Returns the list of problems."""
     name = r["name"]
     bad, info = gd.check_files(out, name)
     rev = r["reversed"] == "1"
@@ -372,6 +374,7 @@ def check_mesh(out, r, source=None):
         vol = float(header["brep_volume_mm3"])
         bb = header_floats(header, "brep_bbox_mm", 6)
         vb = header_floats(header, "brep_vertices_bbox_mm", 6)
+        vtol = volume_tolerance(json.loads(header["mesher_settings"]))
         flen = float(header["brep_curves"].split("length ")[1].split()[0])
     except (KeyError, IndexError, ValueError) as e:
         return bad + ["header: %s" % e]
@@ -394,8 +397,9 @@ def check_mesh(out, r, source=None):
         bad.append("bounding box %s not between the B-rep vertices' %s and "
                    "the B-rep's %s" % (mb, vb, bb))
     mvol = gd.signed_volume(V, F) / s ** 3 * (-1 if rev else 1)
-    if not source and abs(mvol - vol) > 0.05 * vol:
-        bad.append("volume %.6g mm3 != B-rep %.6g" % (mvol, vol))
+    if not source and abs(mvol - vol) > vtol * vol:
+        bad.append("volume %.6g mm3 != B-rep %.6g (tolerance %.3g %%)" % (
+            mvol, vol, 100 * vtol))
     flen_mesh = float(np.sum(np.linalg.norm(Q[P[:, 0]] - Q[P[:, 1]],
                                             axis=1))) if len(P) else 0.0
     if flen > 0 and not len(P):

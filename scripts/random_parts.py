@@ -1077,17 +1077,26 @@ class RandomPart:
                 return x, y, th, pts
         return None
 
+    def place_cut(self, w, l, min_room):
+        """place_rect, with at least min_room of material under the lowest
+        point of the top inside the rectangle: (x, y, angle, outline,
+        that lowest point, room) or None."""
+        p = self.place_rect(w, l)
+        if p is None:
+            return None
+        zmin = self.zrange(p[3])[0]
+        room = zmin - self.floor
+        if room < min_room:
+            return None
+        return p + (zmin, room)
+
     def feature_pocket(self):
         S = self.S
         w, l = S * self.logu(0.04, 0.5), S * self.logu(0.04, 0.5)
-        p = self.place_rect(w, l)
+        p = self.place_cut(w, l, 0.03 * S)
         if p is None:
             return
-        x, y, th, pts = p
-        zmin, zmax = self.zrange(pts)
-        room = zmin - self.floor
-        if room < 0.03 * S:
-            return
+        x, y, th, pts, zmin, room = p
         depth = room * self.u(0.15, 0.7)
         z0 = zmin - depth
         style = self.pick(["sharp", "corners", "floor", "draft"])
@@ -1137,14 +1146,10 @@ class RandomPart:
         S = self.S
         r = S * self.logu(0.008, 0.08)
         ln = S * self.logu(0.03, 0.4)
-        p = self.place_rect(ln + 2 * r, 2 * r)
+        p = self.place_cut(ln + 2 * r, 2 * r, 0.02 * S)
         if p is None:
             return
-        x, y, th, pts = p
-        zmin, _ = self.zrange(pts)
-        room = zmin - self.floor
-        if room < 0.02 * S:
-            return
+        x, y, th, pts, zmin, room = p
         through = self.chance(0.5)
         z0 = self.floor - 0.05 * S if through else zmin - room * self.u(
             0.2, 0.7)

@@ -14,8 +14,10 @@ the generator), into the build tree, and checks, from the files:
   - the triangles are reversed (signed volume < 0) exactly when the
     manifest says so, and both orientations occur;
   - the recorded scale: |signed volume| = scale^3 x the B-rep volume of
-    the header (5 %), and the mesh moved back by the header's transform
-    (rotation with det +1) has the largest side size_mm;
+    the header (within the generator's volume tolerance for the mesh's
+    elements per turn: 5 to 12 %), and the mesh moved back by the
+    header's transform (rotation with det +1) has the largest side
+    size_mm;
   - every mesh has feature edges, their length / scale is the length of
     the B-rep's sharp curves (chords: -5 % .. 0), equal for both meshes of
     a part within 5 %;
@@ -28,6 +30,7 @@ the generator), into the build tree, and checks, from the files:
 
 import argparse
 import filecmp
+import json
 import os
 import shutil
 import subprocess
@@ -130,9 +133,10 @@ for r in rows:
     check(len(P) > 0, "%s: %d feature edges" % (name, len(P)))
     if pct == 0:
         bvol = float(h["brep_volume_mm3"])
-        check(abs(abs(vol) / s ** 3 - bvol) < 0.05 * bvol,
-              "%s: |volume| / scale^3 %.6g mm3 = B-rep volume %.6g" % (
-                  name, abs(vol) / s ** 3, bvol))
+        vtol = gt.volume_tolerance(json.loads(h["mesher_settings"]))
+        check(abs(abs(vol) / s ** 3 - bvol) < vtol * bvol,
+              "%s: |volume| / scale^3 %.6g mm3 = B-rep volume %.6g (%.3g %%)"
+              % (name, abs(vol) / s ** 3, bvol, 100 * vtol))
         L = float(np.sum(np.linalg.norm(V[P[:, 0]] - V[P[:, 1]], axis=1))) / s
         Lb = float(h["brep_curves"].split("length ")[1].split()[0])
         check(0.95 * Lb <= L <= Lb * (1 + 1e-6), "%s: feature edges %.6g mm "
