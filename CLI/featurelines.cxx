@@ -65,7 +65,9 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
                --sigma (default 2, 1e-3, 15, 10)
   svm-graphcut the svm method's d(e), then the graph cut with the SVM data term
                ("SVM+G"): --bias B added to d(e), --model FILE, and --mu, --beta,
-               --lambda, --sigma (default 0.1, 0, 15, 10)
+               --lambda, --sigma (default 0.1, 0, 15, 10); creases of >= 30 degrees
+               between planar regions at every tangent-plane scale are feature
+               edges (--no-planar-creases: the energy alone; docs/graph-cut.md)
 border and non-manifold edges are always feature edges.
 )";
 
@@ -100,6 +102,7 @@ vtkSmartPointer<vtkPolyData> runFeatureLines(
     f->SetSVMBeta(args.number("--beta", f->GetSVMBeta()));
     f->SetSVMLambda(args.number("--lambda", f->GetSVMLambda()));
     f->SetSVMSigma(args.number("--sigma", f->GetSVMSigma()));
+    f->SetPlanarCreases(!args.has("--no-planar-creases"));
   }
   else
   {
@@ -178,7 +181,7 @@ int detect(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
   values.insert({ "-o", "--output" });
-  const Arguments args(argv, values, { "--all-edges", "--polylines" });
+  const Arguments args(argv, values, { "--all-edges", "--polylines", "--no-planar-creases" });
   if (args.help())
   {
     std::printf(
@@ -251,7 +254,7 @@ int evaluate(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
   values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values", "--sweep" });
-  const Arguments args(argv, values, {});
+  const Arguments args(argv, values, { "--no-planar-creases" });
   if (args.help())
   {
     std::printf("usage: featurelines evaluate IN --truth IN.edges [--method NAME]\n"

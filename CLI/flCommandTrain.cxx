@@ -64,6 +64,8 @@ options:
                             model's) or paper (the paper's 43; docs/features.md)
   --angles cosine|degrees   encoding of the angle features (default: the set's,
                             degrees except for paper; docs/features.md)
+  --curvatures signed|absolute  principal curvatures signed (convex > 0) or
+                            as |Kmin| <= |Kmax| (default: the set's; docs/features.md)
   --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
                             (with --features paper: the paper's 43 features)
   --cache DIR               keep each mesh's features in DIR and reuse them
@@ -199,9 +201,12 @@ struct FeatureOptions
   /// The set's own encoding and context unless --angles / --no-mesh-context.
   int angleEncoding = vtkEdgeFeatureVector::ANGLES_DEGREES;
   bool meshContext = true;
+  /// The set's own unless --curvatures.
+  bool absoluteCurvatures = false;
 
   FeatureOptions() = default;
-  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext)
+  FeatureOptions(
+    int featureSet, const std::string& angles, bool noMeshContext, const std::string& curvatures)
     : set(featureSet)
   {
     vtkNew<vtkEdgeFeatureVector> features;
@@ -210,6 +215,8 @@ struct FeatureOptions
                           : angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
                                                 : vtkEdgeFeatureVector::ANGLES_COSINE;
     this->meshContext = features->GetMeshContext() && !noMeshContext;
+    this->absoluteCurvatures =
+      curvatures.empty() ? features->GetAbsoluteCurvatures() != 0 : curvatures == "absolute";
   }
 
   void apply(vtkEdgeFeatureVector* features) const
@@ -217,6 +224,7 @@ struct FeatureOptions
     features->SetFeatureSet(this->set);
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
+    features->SetAbsoluteCurvatures(this->absoluteCurvatures);
   }
 };
 
@@ -340,7 +348,7 @@ int trainCommand(const std::vector<std::string>& argv)
   const Arguments args(argv,
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
-      "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features" },
+      "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures" },
     { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration" });
   if (args.help())
   {
@@ -398,8 +406,13 @@ int trainCommand(const std::vector<std::string>& argv)
   {
     throw UsageError("--angles must be 'cosine' or 'degrees', got '" + angles + "'");
   }
+  const std::string curvatures = args.text("--curvatures", "");
+  if (!curvatures.empty() && curvatures != "signed" && curvatures != "absolute")
+  {
+    throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
+  }
   const FeatureOptions featureOptions(
-    featureSetOption(args), angles, args.has("--no-mesh-context"));
+    featureSetOption(args), angles, args.has("--no-mesh-context"), curvatures);
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

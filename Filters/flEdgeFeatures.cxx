@@ -265,6 +265,11 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // the long edges of CAD exports (docs/features.md, "Invariant features").
     p.curvature.area = BallArea::Disc;
     p.curvature.minimumRadiusFactor = 0.0;
+    // |Kmin| <= |Kmax|: a concave crease reads as the convex one of the same
+    // angle, so that the many convex creases of the training parts teach
+    // both (signed, concave creases among crowded features were missed:
+    // docs/features.md, "Invariant features").
+    p.curvature.sign = CurvatureSign::Absolute;
   }
   return p;
 }

@@ -2,6 +2,7 @@
 #include "flGraphCut.h"
 
 #include "flParallel.h"
+#include "flThreshold.h"
 
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -752,6 +753,13 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
         result.labels[e] = v < 0 || net.Color[v] != black ? 1 : 0;
       }
     });
+  if (p.dataTerm == GraphCutDataTerm::SVM && Input.forcedFeatures.size() == Input.size())
+  {
+    for (std::size_t e = 0; e < Input.size(); ++e)
+    {
+      result.labels[e] |= Input.forcedFeatures[e];
+    }
+  }
   result.energy = energyOf(Input, p, result.labels, [&](std::size_t k) { return net.Alpha[k]; });
   result.flowEnergy = unaryConstant + net.PairConstant + result.maxFlow;
   result.freeEdges = net.Nodes;
@@ -793,6 +801,27 @@ std::string GraphCutSolver::sweepThetaTrue(
     visit(i, thetas[i], result);
   }
   return {};
+}
+
+std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegrees,
+  const std::vector<double>& tangentPlaneAngles, std::size_t scales, double minimumAngle,
+  double tolerance)
+{
+  std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
+  if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales)
+  {
+    return out;
+  }
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    const double* tpa = tangentPlaneAngles.data() + e * scales;
+    const auto [low, high] = std::minmax_element(tpa, tpa + scales);
+    out[e] = dihedralDegrees[e] >= minimumAngle - ThresholdAngleTolerance &&
+                 *high - *low <= tolerance && std::abs(tpa[0] - dihedralDegrees[e]) <= tolerance
+               ? 1
+               : 0;
+  }
+  return out;
 }
 
 GraphCutResult solveGraphCut(const GraphCutInput& input, const GraphCutParameters& p)

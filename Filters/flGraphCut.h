@@ -92,6 +92,9 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   std::vector<double> dihedralAngles; ///< unsigned dihedral angle, radians (pi on borders)
   std::vector<double> svmDecision;    ///< d(e) without bias; SVM term only
   EdgeAdjacency adjacency;            ///< adjacent pairs with their turning angles
+  /// SVM term only, empty or one per edge: edges labelled feature whatever
+  /// the energy says (fl::planarCreases), after every solve.
+  std::vector<std::uint8_t> forcedFeatures;
 
   std::size_t size() const { return types.size(); }
 };
@@ -108,6 +111,21 @@ FEATURELINESFILTERS_EXPORT GraphCutInput makeGraphCutInput(const TriangleMesh& m
 /// decision values for the SVM term).
 FEATURELINESFILTERS_EXPORT std::string checkGraphCutInput(
   const GraphCutInput& input, GraphCutDataTerm term);
+
+/// Default angle and tolerance of fl::planarCreases, degrees.
+constexpr double DefaultPlanarCreaseAngle = 30.0;
+constexpr double DefaultPlanarCreaseTolerance = 1.0;
+
+/// The edges that are creases of at least minimumAngle between planar
+/// regions at every scale (not in the paper; docs/graph-cut.md): dihedral
+/// angle >= minimumAngle (with fl::ThresholdAngleTolerance), the
+/// tangent-plane angles of all scales within tolerance of each other and
+/// the first within tolerance of the dihedral angle. tangentPlaneAngles is
+/// row-major, edges x scales, degrees; scales == 0 gives no edge.
+FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
+  const std::vector<double>& dihedralDegrees, const std::vector<double>& tangentPlaneAngles,
+  std::size_t scales, double minimumAngle = DefaultPlanarCreaseAngle,
+  double tolerance = DefaultPlanarCreaseTolerance);
 
 /// Ed(0) and Ed(1) of one edge.
 struct UnaryEnergy

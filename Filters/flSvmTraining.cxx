@@ -7,6 +7,7 @@
 #include <libsvm/svm.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -122,9 +123,12 @@ std::vector<std::size_t> stratifiedSubset(const std::vector<std::size_t>& items,
   return chosen;
 }
 
-/// The first of every run of rows with the same label and features.
+/// The first of every run of rows with the same label and features. With
+/// weights (one per row of the features, or null), keptWeights receives,
+/// for each kept row, the sum of the weights of the rows it stands for.
 std::vector<std::size_t> uniqueRows(const double* features, const std::uint8_t* labels,
-  std::size_t featureCount, std::vector<std::size_t> rows)
+  std::size_t featureCount, std::vector<std::size_t> rows, const double* weights = nullptr,
+  std::vector<double>* keptWeights = nullptr)
 {
   auto less = [&](std::size_t a, std::size_t b)
   {
@@ -150,16 +154,36 @@ std::vector<std::size_t> uniqueRows(const double* features, const std::uint8_t* 
              features + b * featureCount);
   };
   std::sort(rows.begin(), rows.end(), less);
-  std::vector<std::size_t> kept;
+  std::vector<std::pair<std::size_t, double>> kept; // row, summed weight
   for (std::size_t k = 0; k < rows.size(); ++k)
   {
+    const double w = weights ? weights[rows[k]] : 1.0;
     if (k == 0 || !same(rows[k - 1], rows[k]))
     {
-      kept.push_back(rows[k]);
+      kept.emplace_back(rows[k], w);
+    }
+    else
+    {
+      kept.back().second += w;
     }
   }
   std::sort(kept.begin(), kept.end());
-  return kept;
+  std::vector<std::size_t> out;
+  out.reserve(kept.size());
+  if (keptWeights)
+  {
+    keptWeights->clear();
+    keptWeights->reserve(kept.size());
+  }
+  for (const auto& [row, w] : kept)
+  {
+    out.push_back(row);
+    if (keptWeights)
+    {
+      keptWeights->push_back(w);
+    }
+  }
+  return out;
 }
 
 void quiet(const char*) {}
@@ -200,18 +224,33 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
   set.edgesSeen += labels.size();
   set.nonFiniteRemoved += labels.size() - rows.size();
   const std::size_t finite = rows.size();
+  std::array<double, 2> edgesOfClass{ 0.0, 0.0 }; // normal, feature
+  for (std::size_t e : rows)
+  {
+    edgesOfClass[labels[e]] += 1.0;
+  }
   rows = uniqueRows(features.data(), labels.data(), n, std::move(rows));
   set.duplicatesRemoved += finite - rows.size();
   Random random(params.seed, MeshSubsample, set.meshes);
   const std::size_t unique = rows.size();
   rows = stratifiedSubset(rows, labels, params.samplesPerMesh, random);
   set.subsampledAway += unique - rows.size();
+  std::array<double, 2> samplesOfClass{ 0.0, 0.0 };
+  for (std::size_t e : rows)
+  {
+    samplesOfClass[labels[e]] += 1.0;
+  }
   for (std::size_t e : rows)
   {
     set.features.insert(
       set.features.end(), features.begin() + e * n, features.begin() + (e + 1) * n);
     set.labels.push_back(labels[e]);
     set.groups.push_back(group);
+    // The share of the mesh's edges this sample stands for: duplicates and
+    // subsampling change the class ratio (flat edges of a clean mesh are
+    // mostly duplicates), the weights restore it for the calibration.
+    set.weights.push_back(
+      edgesOfClass[labels[e]] / samplesOfClass[labels[e]] / static_cast<double>(finite));
   }
   ++set.meshes;
   return true;
@@ -354,6 +393,9 @@ struct PreparedSet
   std::vector<double> scaled; ///< row-major, the unique samples
   std::vector<std::uint8_t> labels;
   std::vector<std::int32_t> groups;
+  /// Share of the edges of its mesh each sample stands for (fl::SvmSampleSet::
+  /// weights, duplicates merged), or 1 when the set has none.
+  std::vector<double> weights;
   FeatureScaling scaling;
 };
 
@@ -658,28 +700,36 @@ bool checkInputs(const SvmSampleSet& set, const std::vector<std::string>& featur
 }
 } // namespace
 
-double bestF1Bias(const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels)
+double bestF1Bias(const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels,
+  const std::vector<double>& weights)
 {
   std::vector<std::size_t> order(decisions.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
     [&](std::size_t a, std::size_t b) { return decisions[a] > decisions[b]; });
-  const auto positives = static_cast<double>(std::count(labels.begin(), labels.end(), 1));
-  if (positives == 0.0 || positives == static_cast<double>(labels.size()))
+  auto weight = [&](std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
+  double positives = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    positives += labels[i] ? weight(i) : 0.0;
+    total += weight(i);
+  }
+  if (!(positives > 0.0) || !(total - positives > 0.0))
   {
     return 0.0;
   }
-  double bestF1 = -1.0, bestBias = 0.0, truePositives = 0.0;
+  double bestF1 = -1.0, bestBias = 0.0, truePositives = 0.0, labelled = 0.0;
   for (std::size_t k = 0; k < order.size(); ++k)
   {
-    truePositives += labels[order[k]] ? 1.0 : 0.0;
+    truePositives += labels[order[k]] ? weight(order[k]) : 0.0;
+    labelled += weight(order[k]);
     if (k + 1 < order.size() && decisions[order[k + 1]] == decisions[order[k]])
     {
       continue; // a threshold can only fall between different values
     }
     const double lower = k + 1 < order.size() ? decisions[order[k + 1]] : decisions[order[k]] - 1.0;
     const double bias = std::max(-3.0, std::min(3.0, -0.5 * (decisions[order[k]] + lower)));
-    const double f1 = 2.0 * truePositives / (static_cast<double>(k + 1) + positives);
+    const double f1 = 2.0 * truePositives / (labelled + positives);
     if (f1 > bestF1 + 1e-12 ||
         (std::abs(f1 - bestF1) <= 1e-12 && std::abs(bias) < std::abs(bestBias)))
     {
@@ -692,7 +742,7 @@ double bestF1Bias(const std::vector<double>& decisions, const std::vector<std::u
 
 ContextCalibration calibrateByContext(const std::vector<double>& decisions,
   const std::vector<std::uint8_t>& labels, const std::vector<double>& contexts, double globalBias,
-  std::size_t minimumPositives)
+  std::size_t minimumPositives, const std::vector<double>& weights)
 {
   ContextCalibration out;
   const std::size_t n = decisions.size();
@@ -724,17 +774,21 @@ ContextCalibration calibrateByContext(const std::vector<double>& decisions,
   }
   for (const auto& [begin, end] : bins)
   {
-    std::vector<double> d;
+    std::vector<double> d, w;
     std::vector<std::uint8_t> l;
     double sum = 0.0;
     for (std::size_t k = begin; k < end; ++k)
     {
       d.push_back(decisions[order[k]]);
       l.push_back(labels[order[k]]);
+      if (!weights.empty())
+      {
+        w.push_back(weights[order[k]]);
+      }
       sum += contexts[order[k]];
     }
     out.knots.push_back(sum / static_cast<double>(end - begin));
-    out.biases.push_back(bestF1Bias(d, l) - globalBias);
+    out.biases.push_back(bestF1Bias(d, l, w) - globalBias);
   }
   return out;
 }
@@ -762,10 +816,11 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   // 1. One copy of each sample (meshes can share flat or identical edges).
   std::vector<std::size_t> all(set.size());
   std::iota(all.begin(), all.end(), 0);
-  const std::vector<std::size_t> unique =
-    uniqueRows(set.features.data(), set.labels.data(), n, all);
-  result.crossMeshDuplicates = set.size() - unique.size();
+  const bool weighted = set.weights.size() == set.size();
   PreparedSet data;
+  const std::vector<std::size_t> unique = uniqueRows(set.features.data(), set.labels.data(), n, all,
+    weighted ? set.weights.data() : nullptr, &data.weights);
+  result.crossMeshDuplicates = set.size() - unique.size();
   data.featureCount = n;
   std::vector<double> raw;
   raw.reserve(unique.size() * n);
@@ -832,9 +887,11 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
     return false;
   }
   std::vector<std::uint8_t> subsetLabels;
+  std::vector<double> subsetWeights;
   for (std::size_t r : search.subset)
   {
     subsetLabels.push_back(data.labels[r]);
+    subsetWeights.push_back(data.weights[r]);
   }
   for (std::size_t point = 0; point < search.points(); ++point)
   {
@@ -851,7 +908,8 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   }
   result.chosen = choosePoint(result.grid, params.aucTolerance);
   const double calibratedBias =
-    params.calibrateBias ? bestF1Bias(search.decisions[result.chosen], subsetLabels) : 0.0;
+    params.calibrateBias ? bestF1Bias(search.decisions[result.chosen], subsetLabels, subsetWeights)
+                         : 0.0;
   ContextCalibration context;
   if (byContext)
   {
@@ -863,7 +921,7 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
     const auto subsetPositives =
       static_cast<std::size_t>(std::count(subsetLabels.begin(), subsetLabels.end(), 1));
     context = calibrateByContext(search.decisions[result.chosen], subsetLabels, subsetContexts,
-      calibratedBias, std::max<std::size_t>(100, subsetPositives / 6));
+      calibratedBias, std::max<std::size_t>(100, subsetPositives / 6), subsetWeights);
   }
   result.searchSeconds = secondsSince(searchStart);
   const SvmGridPoint& best = result.grid[result.chosen];

@@ -23,6 +23,12 @@ struct FEATURELINESFILTERS_EXPORT SvmSampleSet
   std::vector<double> features;     ///< row-major, samples x featureCount
   std::vector<std::uint8_t> labels; ///< 1 = feature edge, 0 = normal edge
   std::vector<std::int32_t> groups; ///< group of each sample's mesh (group folds)
+  /// The share of its mesh's edges each sample stands for: (edges of its
+  /// class) / (samples of its class) / (edges), so that the samples of a
+  /// mesh weigh 1 in all and keep the mesh's class ratio, which duplicate
+  /// removal and subsampling change. The bias calibrations weigh F1 with
+  /// them; empty: every sample weighs 1.
+  std::vector<double> weights;
   std::size_t meshes = 0;
   std::size_t edgesSeen = 0;         ///< edges offered by all meshes
   std::size_t nonFiniteRemoved = 0;  ///< edges with a NaN or infinite feature
@@ -76,8 +82,9 @@ FEATURELINESFILTERS_EXPORT std::vector<double> gridValues(const std::array<doubl
 /// midpoint between the k-th and the next lower value (the lowest value - 1
 /// below the last), the smallest |b| among equal F1, clamped to [-3, 3] so
 /// that a few outliers cannot move the whole model. 0 without both classes.
-FEATURELINESFILTERS_EXPORT double bestF1Bias(
-  const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels);
+/// weights (empty: 1 each) count each value that many times in TP, k and P.
+FEATURELINESFILTERS_EXPORT double bestF1Bias(const std::vector<double>& decisions,
+  const std::vector<std::uint8_t>& labels, const std::vector<double>& weights = {});
 
 /// Calibration of the bias by mesh context (not in the paper; docs/svm.md):
 /// one bias per bin of context values.
@@ -90,11 +97,13 @@ struct FEATURELINESFILTERS_EXPORT ContextCalibration
 /// Sorts the samples by context value and cuts them into consecutive bins
 /// of at least minimumPositives feature samples (the last bin takes the
 /// rest), never between equal context values (a mesh stays in one bin);
-/// each bin gets bestF1Bias of its decision values minus globalBias.
+/// each bin gets bestF1Bias of its decision values (with their weights)
+/// minus globalBias.
 /// Empty (no context term) when fewer than two bins can be made.
 FEATURELINESFILTERS_EXPORT ContextCalibration calibrateByContext(
   const std::vector<double>& decisions, const std::vector<std::uint8_t>& labels,
-  const std::vector<double>& contexts, double globalBias, std::size_t minimumPositives);
+  const std::vector<double>& contexts, double globalBias, std::size_t minimumPositives,
+  const std::vector<double>& weights = {});
 
 /// Trains the classifier on set, whose columns are the features named
 /// featureNames (version featureVersion):

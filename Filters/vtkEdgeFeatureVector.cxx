@@ -154,17 +154,22 @@ bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
     {
       for (bool context : { true, false })
       {
-        fl::EdgeFeatureParameters p =
-          fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
-        p.angles =
-          encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
-        p.meshContext = context;
-        if (model.featureNames() == fl::edgeFeatureNames(p))
+        for (auto sign : { fl::CurvatureSign::Signed, fl::CurvatureSign::Absolute })
         {
-          this->SetFeatureSet(set);
-          this->SetAngleEncoding(encoding);
-          this->SetMeshContext(context ? 1 : 0);
-          return true;
+          fl::EdgeFeatureParameters p =
+            fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
+          p.angles =
+            encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
+          p.meshContext = context;
+          p.curvature.sign = sign;
+          if (model.featureNames() == fl::edgeFeatureNames(p))
+          {
+            this->SetFeatureSet(set);
+            this->SetAngleEncoding(encoding);
+            this->SetMeshContext(context ? 1 : 0);
+            this->SetAbsoluteCurvatures(sign == fl::CurvatureSign::Absolute ? 1 : 0);
+            return true;
+          }
         }
       }
     }

@@ -112,6 +112,7 @@ void vtkFeatureLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SVMBeta: " << this->SVMBeta << "\n";
   os << indent << "SVMLambda: " << this->SVMLambda << "\n";
   os << indent << "SVMSigma: " << this->SVMSigma << "\n";
+  os << indent << "PlanarCreases: " << this->PlanarCreases << "\n";
   os << indent << "DihedralMu: " << this->DihedralMu << "\n";
   os << indent << "DihedralBeta: " << this->DihedralBeta << "\n";
   os << indent << "DihedralLambda: " << this->DihedralLambda << "\n";
@@ -226,6 +227,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunMethod(vtkPolyData* mesh)
       f->SetSVMBeta(this->SVMBeta);
       f->SetSVMLambda(this->SVMLambda);
       f->SetSVMSigma(this->SVMSigma);
+      f->SetPlanarCreases(this->PlanarCreases);
       f->SetBias(this->Bias);
       return this->RunStage(f, lines, "graph cut", 0.8, 0.9);
     }

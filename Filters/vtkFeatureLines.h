@@ -139,6 +139,15 @@ public:
   ///@}
 
   ///@{
+  /// SVM_GRAPHCUT: creases of at least 30 degrees between planar regions at
+  /// every tangent-plane scale are feature edges whatever the energy says
+  /// (vtkGraphCutEdgeLabeler::PlanarCreases; default on).
+  vtkSetMacro(PlanarCreases, bool);
+  vtkGetMacro(PlanarCreases, bool);
+  vtkBooleanMacro(PlanarCreases, bool);
+  ///@}
+
+  ///@{
   /// POLYLINES: a chain is split where it turns by more than CornerAngle
   /// degrees, [0, 180] (default fl::DefaultCornerAngleDegrees; 180 never).
   vtkSetMacro(CornerAngle, double);
@@ -162,6 +171,7 @@ protected:
   double Bias = 0.0;
   double SVMMu, SVMBeta, SVMLambda, SVMSigma;
   double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
+  bool PlanarCreases = true;
   double CornerAngle;
 
 private:

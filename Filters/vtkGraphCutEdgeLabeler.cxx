@@ -5,6 +5,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkGraphCutEdgeLabeler);
@@ -53,6 +54,30 @@ void vtkGraphCutEdgeLabeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaTrue: " << this->ThetaTrue << "\n";
   os << indent << "OrderedPairs: " << this->OrderedPairs << "\n";
   os << indent << "FixBorderEdges: " << this->FixBorderEdges << "\n";
+  os << indent << "PlanarCreases: " << this->PlanarCreases << "\n";
+  os << indent << "PlanarCreaseAngle: " << this->PlanarCreaseAngle << "\n";
+  os << indent << "PlanarCreaseTolerance: " << this->PlanarCreaseTolerance << "\n";
+}
+
+std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
+  vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance)
+{
+  vtkDataArray* tpa = lines ? lines->GetCellData()->GetArray("TangentPlaneAngle") : nullptr;
+  const auto n = static_cast<vtkIdType>(dihedralDegrees.size());
+  if (tpa == nullptr || tpa->GetNumberOfTuples() != n || n == 0)
+  {
+    return {};
+  }
+  const auto scales = static_cast<std::size_t>(tpa->GetNumberOfComponents());
+  std::vector<double> values(dihedralDegrees.size() * scales);
+  for (vtkIdType e = 0; e < n; ++e)
+  {
+    for (std::size_t k = 0; k < scales; ++k)
+    {
+      values[static_cast<std::size_t>(e) * scales + k] = tpa->GetComponent(e, static_cast<int>(k));
+    }
+  }
+  return fl::planarCreases(dihedralDegrees, values, scales, angle, tolerance);
 }
 
 fl::GraphCutParameters vtkGraphCutEdgeLabeler::GetGraphCutParameters() const
@@ -129,6 +154,11 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
   }
   graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  if (svm && this->PlanarCreases)
+  {
+    graphInput.forcedFeatures = PlanarCreaseEdges(
+      input, data.DihedralAngles, this->PlanarCreaseAngle, this->PlanarCreaseTolerance);
+  }
   return true;
 }
 
@@ -166,6 +196,12 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
   if (svm)
   {
     AddParameter(output, "Bias", p.bias);
+    AddParameter(output, "PlanarCreases", this->PlanarCreases ? 1.0 : 0.0);
+    AddParameter(output, "PlanarCreaseAngle", this->PlanarCreaseAngle);
+    AddParameter(output, "PlanarCreaseTolerance", this->PlanarCreaseTolerance);
+    AddParameter(output, "PlanarCreaseEdges",
+      static_cast<double>(std::count(
+        graphInput.forcedFeatures.begin(), graphInput.forcedFeatures.end(), std::uint8_t(1))));
   }
   else
   {

@@ -29,6 +29,14 @@
  * curve stays available: the SVM decision value, or the dihedral angle in
  * degrees); other input arrays are kept. Field data: `GraphCutEnergy` (the
  * energy of the labelling), `Method`, `DataTerm` and the parameters used.
+ *
+ * PlanarCreases (SVM term, default on; not in the paper): edges whose
+ * dihedral angle is at least PlanarCreaseAngle and whose tangent-plane
+ * angles (the `TangentPlaneAngle` array of the edge features) agree with it
+ * within PlanarCreaseTolerance at every scale are feature edges whatever
+ * the energy says: creases between planar regions, which the threshold
+ * finds and a model can miss where creases crowd (docs/graph-cut.md).
+ * Field data `PlanarCreaseEdges` counts them.
  */
 #ifndef vtkGraphCutEdgeLabeler_h
 #define vtkGraphCutEdgeLabeler_h
@@ -108,6 +116,26 @@ public:
   vtkBooleanMacro(FixBorderEdges, bool);
   ///@}
 
+  ///@{
+  /// The planar-crease rule of the SVM term (see the class description):
+  /// on/off (default on), the smallest dihedral angle (degrees, default
+  /// fl::DefaultPlanarCreaseAngle) and the tolerance (degrees, default
+  /// fl::DefaultPlanarCreaseTolerance).
+  vtkSetMacro(PlanarCreases, bool);
+  vtkGetMacro(PlanarCreases, bool);
+  vtkBooleanMacro(PlanarCreases, bool);
+  vtkSetMacro(PlanarCreaseAngle, double);
+  vtkGetMacro(PlanarCreaseAngle, double);
+  vtkSetMacro(PlanarCreaseTolerance, double);
+  vtkGetMacro(PlanarCreaseTolerance, double);
+  ///@}
+
+  /// The planar creases (fl::planarCreases) of edge lines with
+  /// `DihedralAngle` (dihedralDegrees, one per edge) and a `TangentPlaneAngle`
+  /// array of one component per scale; empty when it has none.
+  static std::vector<std::uint8_t> PlanarCreaseEdges(
+    vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance);
+
   /// The parameters of the current DataTerm as the solver takes them
   /// (angles in radians).
   fl::GraphCutParameters GetGraphCutParameters() const;
@@ -125,6 +153,9 @@ protected:
   double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
   bool OrderedPairs = true;
   bool FixBorderEdges = true;
+  bool PlanarCreases = true;
+  double PlanarCreaseAngle = fl::DefaultPlanarCreaseAngle;
+  double PlanarCreaseTolerance = fl::DefaultPlanarCreaseTolerance;
 
 private:
   vtkGraphCutEdgeLabeler(const vtkGraphCutEdgeLabeler&) = delete;

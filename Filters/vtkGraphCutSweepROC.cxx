@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGraphCutSweepROC.h"
 
+#include "vtkGraphCutEdgeLabeler.h"
+
 #include "flGraphCut.h"
 #include "flROC.h"
 #include "vtkEdgeClassificationROC.h"
@@ -161,8 +163,17 @@ int vtkGraphCutSweepROC::RequestData(
   {
     input->GetPoint(i, data.Mesh.points[static_cast<std::size_t>(i)].data());
   }
-  const fl::GraphCutInput graphInput =
+  fl::GraphCutInput graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  double planar = 0.0, planarAngle = 0.0, planarTolerance = 0.0;
+  if (svm && readNumber(input, "PlanarCreases", planar) && planar != 0.0 &&
+      readNumber(input, "PlanarCreaseAngle", planarAngle) &&
+      readNumber(input, "PlanarCreaseTolerance", planarTolerance))
+  {
+    // The labelling's rule at every swept bias, as the labeler applies it.
+    graphInput.forcedFeatures = vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
+      input, data.DihedralAngles, planarAngle, planarTolerance);
+  }
   const std::string badInput = fl::checkGraphCutInput(graphInput, p.dataTerm);
   if (!badInput.empty())
   {

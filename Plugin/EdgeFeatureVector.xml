@@ -84,11 +84,12 @@
           the long edges of CAD exports grows the ball to the size of the part).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AbsoluteCurvatures" label="Absolute Curvatures"
-        command="SetAbsoluteCurvatures" number_of_elements="1" default_values="0"
+        command="SetAbsoluteCurvatures" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Unsigned curvatures (|Kmin| &lt;= |Kmax|, as the authors' earlier
-          code) instead of signed ones. The feature names get an _abs suffix.</Documentation>
+          code; the invariant set's and the shipped model's) instead of signed ones
+          (convex positive). The feature names get an _abs suffix.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SaliencyScaleFactor" label="Saliency Scale Factor"
         command="SetSaliencyScaleFactor" number_of_elements="1" default_values="0.5"

@@ -72,6 +72,36 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PlanarCreases" label="Planar Creases" command="SetPlanarCreases"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM data term: edges of at least Planar Crease Angle between regions
+          that are planar at every tangent-plane scale (the TangentPlaneAngle array agrees with
+          the dihedral angle within Planar Crease Tolerance) are feature edges whatever the
+          energy says. Not in the paper (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PlanarCreaseAngle" label="Planar Crease Angle"
+        command="SetPlanarCreaseAngle" number_of_elements="1" default_values="30"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Smallest dihedral angle of a planar crease, degrees.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PlanarCreaseTolerance" label="Planar Crease Tolerance"
+        command="SetPlanarCreaseTolerance" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>Largest spread of the tangent-plane angles over the scales, and
+          largest difference to the dihedral angle, of a planar crease, degrees.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
         number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>
@@ -128,6 +158,9 @@
         <Property name="SVMBeta"/>
         <Property name="SVMLambda"/>
         <Property name="SVMSigma"/>
+        <Property name="PlanarCreases"/>
+        <Property name="PlanarCreaseAngle"/>
+        <Property name="PlanarCreaseTolerance"/>
       </PropertyGroup>
       <PropertyGroup label="Dihedral data term">
         <Property name="DihedralMu"/>
@@ -258,6 +291,16 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PlanarCreases" label="Planar Creases" command="SetPlanarCreases"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM+G: creases of at least 30 degrees between regions that are planar
+          at every tangent-plane scale are feature edges whatever the energy says. Not in the
+          paper (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
         number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>
@@ -320,6 +363,7 @@
         <Property name="SVMBeta"/>
         <Property name="SVMLambda"/>
         <Property name="SVMSigma"/>
+        <Property name="PlanarCreases"/>
         <Property name="DihedralMu"/>
         <Property name="DihedralBeta"/>
         <Property name="DihedralLambda"/>

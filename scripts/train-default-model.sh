@@ -11,10 +11,10 @@
 #                         clean and one noisy copy), of which the meshes of
 #                         the first TRAINED_PARTS parts (rp0000, rp0001, ...;
 #                         default 105, the shipped model's) are used
-#   build/realcad-train   with TRAIN_REAL_CAD=1: the real CAD models that may
-#                         be trained on (../shared/cad, voron0_/voron2_
-#                         files; scripts/cad_models.py --split train); the
-#                         shipped model does not use them
+#   build/realcad-train   with TRAIN_REAL_CAD=1 (the shipped model's): the
+#                         real CAD models that may be trained on
+#                         (../shared/cad, voron0_/voron2_ files;
+#                         scripts/cad_models.py --split train)
 # Nothing of the evaluation sets (the project's 19 hand-made parts, the
 # evaluation-only real models) is used. Features: the invariant set (the
 # Edge Feature Vector's default). The cross-validation folds are whole
@@ -23,7 +23,9 @@
 # Features are cached in each data folder's features/. Environment:
 # FEATURELINES (the CLI, default build/bin/featurelines),
 # FEATURELINES_THREADS (default 2), TRAINING_PARTS (parts generated,
-# default 520), TRAINED_PARTS (default 105), TRAIN_REAL_CAD (default 0).
+# default 520), TRAINED_PARTS (default 105), TRAIN_REAL_CAD (default 1).
+# One bias for every mesh (--no-context-calibration): on held-out random
+# parts the bias per mesh-context bin lowered the clean mean F1 (docs/svm.md).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$here/Data/featurelines-default.model}
@@ -44,7 +46,7 @@ if [ ! -f "$random/manifest.tsv" ]; then
     --jobs "$threads"
 fi
 dirs=("$random")
-if [ "${TRAIN_REAL_CAD:-0}" = 1 ] && [ -d "$cad" ]; then
+if [ "${TRAIN_REAL_CAD:-1}" = 1 ] && [ -d "$cad" ]; then
   if [ ! -f "$real/manifest.tsv" ]; then
     /usr/bin/python3 "$here/scripts/cad_models.py" --split train --out "$real" --jobs "$threads"
   fi
@@ -70,5 +72,6 @@ exec "$cli" train --out "$out" "$list" \
   --samples-per-mesh 600 --feature-weight 9 \
   --log2c 1:5:2 --log2g -7:-3:2 \
   --search-samples 12000 --training-samples 30000 --max-support-vectors 3000 \
+  --no-context-calibration \
   --seed 1 --threads "$threads" \
   --grid-csv "$here/build/default-model-grid.csv"

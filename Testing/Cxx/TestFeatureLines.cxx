@@ -5,6 +5,7 @@
 #include "flMeshEdges.h"
 #include "flTestMeshes.h"
 #include "flThreshold.h"
+#include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
@@ -582,4 +583,77 @@ TEST(FeatureLines, SvmMethodsSameAsTheCli)
   std::printf("fandisk, svm-graphcut (paper parameters): %zu local feature edges kept, %zu added "
               "(borders included)\n",
     kept, added);
+}
+
+TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
+{
+  // The fandisk with the shipped model: its creases between planar faces
+  // that the energy leaves out come back (F1 0.882 -> 0.907 when measured),
+  // the rest of the labelling is the energy's.
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
+  ASSERT_TRUE(input) << error;
+  std::map<bool, std::vector<double>> labels, truth;
+  std::map<bool, double> forced;
+  for (bool planar : { true, false })
+  {
+    vtkNew<vtkFeatureLines> filter;
+    filter->SetInputData(input);
+    filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+    filter->SetPlanarCreases(planar);
+    vtkNew<vtkEdgeGroundTruth> groundTruth;
+    groundTruth->SetInputConnection(filter->GetOutputPort());
+    groundTruth->SetFileName(test::dataFile("fandisk.edges").c_str());
+    ASSERT_EQ(test::updateAndCaptureError(groundTruth), "");
+    vtkPolyData* out = groundTruth->GetOutput();
+    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", labels[planar]));
+    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth[planar]));
+    forced[planar] = out->GetFieldData()->GetArray("PlanarCreaseEdges")->GetComponent(0, 0);
+    // The rule's edges by hand: dihedral >= 30, tangent-plane angles within
+    // 1 degree of it at every scale; each is labelled.
+    std::vector<double> dihedral;
+    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+    vtkDataArray* tpa = out->GetCellData()->GetArray("TangentPlaneAngle");
+    ASSERT_NE(tpa, nullptr);
+    int rule = 0;
+    for (vtkIdType e = 0; e < tpa->GetNumberOfTuples(); ++e)
+    {
+      bool planarCrease = dihedral[e] >= 30.0;
+      for (int k = 0; k < tpa->GetNumberOfComponents(); ++k)
+      {
+        planarCrease = planarCrease && std::abs(tpa->GetComponent(e, k) - dihedral[e]) <= 1.0 &&
+                       std::abs(tpa->GetComponent(e, k) - tpa->GetComponent(e, 0)) <= 1.0;
+      }
+      rule += planarCrease;
+      if (planar && planarCrease)
+      {
+        EXPECT_NE(labels[planar][e], 0.0) << "edge " << e;
+      }
+    }
+    if (planar)
+    {
+      EXPECT_EQ(forced[planar], rule);
+    }
+  }
+  EXPECT_GT(forced[true], 100.0);
+  EXPECT_EQ(forced[false], 0.0);
+  auto f1 = [&](bool planar)
+  {
+    double tp = 0, fp = 0, fn = 0;
+    for (std::size_t e = 0; e < labels[planar].size(); ++e)
+    {
+      const bool l = labels[planar][e] != 0.0, t = truth[planar][e] != 0.0;
+      tp += l && t;
+      fp += l && !t;
+      fn += !l && t;
+    }
+    return 2 * tp / (2 * tp + fp + fn);
+  };
+  for (std::size_t e = 0; e < labels[false].size(); ++e)
+  {
+    // Only additions: the energy's feature edges stay.
+    EXPECT_TRUE(labels[false][e] == 0.0 || labels[true][e] != 0.0) << "edge " << e;
+  }
+  EXPECT_GT(f1(true), f1(false) + 0.01);
 }

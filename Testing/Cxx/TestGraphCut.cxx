@@ -858,3 +858,61 @@ TEST(GraphCutEdgeLabeler, ClearErrors)
   filter->SetInputData(vtkNew<vtkPolyData>());
   EXPECT_NE(test::updateAndCaptureError(filter), "");
 }
+
+TEST(GraphCut, PlanarCreasesByHand)
+{
+  // Three scales per edge. 0: a 45-degree crease, planar at every scale;
+  // 1: 29 degrees (below 30); 2: the angles spread by 3 degrees (a curved
+  // region); 3: the first scale 2 degrees off the dihedral angle; 4: 30
+  // degrees less a rounding error; 5: flat.
+  const std::vector<double> dihedral = { 45.0, 29.0, 45.0, 45.0, 30.0 - 1e-9, 0.0 };
+  const std::vector<double> tpa = { 45.2, 44.9, 45.5, 29.0, 29.0, 29.0, 45.0, 46.0, 48.0, 43.0,
+    43.0, 43.0, 30.0, 30.0, 30.0, 0.0, 0.0, 0.0 };
+  EXPECT_EQ(planarCreases(dihedral, tpa, 3), (std::vector<std::uint8_t>{ 1, 0, 0, 0, 1, 0 }));
+  // A looser tolerance takes the spread and the offset ones; a lower angle
+  // the 29-degree one.
+  EXPECT_EQ(
+    planarCreases(dihedral, tpa, 3, 30.0, 3.0), (std::vector<std::uint8_t>{ 1, 0, 1, 1, 1, 0 }));
+  EXPECT_EQ(planarCreases(dihedral, tpa, 3, 20.0), (std::vector<std::uint8_t>{ 1, 1, 0, 0, 1, 0 }));
+  // No scales, or sizes that do not match: no edge.
+  EXPECT_EQ(planarCreases(dihedral, {}, 0), std::vector<std::uint8_t>(6, 0));
+  EXPECT_EQ(planarCreases(dihedral, tpa, 2), std::vector<std::uint8_t>(6, 0));
+}
+
+TEST(GraphCut, ForcedFeaturesOverrideTheSvmTermOnly)
+{
+  // A clean crease whose decision values all say "normal": the energy
+  // labels nothing, the forced edges are labelled, and the energy reported
+  // is that of the returned labels.
+  const test::NoisyCrease crease = test::noisyCrease(10, 50.0, 0.0, 3);
+  std::vector<double> d(crease.edges.size(), -2.0);
+  GraphCutInput in = creaseInput(crease, d);
+  const auto p = GraphCutParameters::paperDefaults(GraphCutDataTerm::SVM);
+  const GraphCutResult plain = solveGraphCut(in, p);
+  in.forcedFeatures.assign(in.size(), 0);
+  std::size_t forced = 0;
+  for (std::size_t e = 0; e < in.size(); ++e)
+  {
+    if (crease.crease[e] && e % 2 == 0)
+    {
+      in.forcedFeatures[e] = 1;
+      ++forced;
+    }
+  }
+  ASSERT_GT(forced, 3u);
+  const GraphCutResult r = solveGraphCut(in, p);
+  ASSERT_EQ(r.error, "");
+  for (std::size_t e = 0; e < in.size(); ++e)
+  {
+    const bool border = crease.edges.types[e] != InteriorEdge;
+    EXPECT_EQ(r.labels[e], in.forcedFeatures[e] || plain.labels[e] ? 1 : 0) << "edge " << e;
+    if (!border && !in.forcedFeatures[e])
+    {
+      EXPECT_EQ(r.labels[e], 0) << "edge " << e;
+    }
+  }
+  EXPECT_NEAR(r.energy, graphCutEnergy(in, p, r.labels), 1e-9 * std::abs(r.energy) + 1e-12);
+  // The dihedral term ignores them.
+  const auto q = GraphCutParameters::paperDefaults(GraphCutDataTerm::Dihedral);
+  EXPECT_EQ(solveGraphCut(in, q).labels, solveGraphCut(creaseInput(crease, d), q).labels);
+}

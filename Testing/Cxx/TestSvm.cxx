@@ -875,7 +875,9 @@ TEST(SvmCli, TrainDetectAndEvaluate)
     EXPECT_EQ(label[e] != 0.0, d[e] > -0.5 || type[e] != 0.0) << "edge " << e;
     positives += label[e] != 0.0;
   }
-  EXPECT_GT(positives, 300u);
+  // Between a quarter and twice the bracket's 592 ground-truth edges (236
+  // with the calibration weighted by each mesh's class ratio).
+  EXPECT_GT(positives, 150u);
   EXPECT_LT(positives, d.size() / 5);
 }
 

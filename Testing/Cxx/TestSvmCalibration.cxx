@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -103,6 +104,62 @@ TEST(SvmCalibration, BestF1BiasByHand)
   EXPECT_DOUBLE_EQ(bestF1Bias({ 0.5, 0.25 }, { 1, 1 }), 0.0);
   EXPECT_DOUBLE_EQ(bestF1Bias({}, {}), 0.0);
   EXPECT_DOUBLE_EQ(bestF1Bias({ 0.2, -0.4 }, { 0, 0 }), 0.0);
+}
+
+TEST(SvmCalibration, WeightedBestF1BiasCountsEachValueItsWeight)
+{
+  // Weight 3 on the normal value 1 is the same as three copies of it.
+  const std::vector<double> d = { 3, 2, 1, 0, -1 };
+  const std::vector<std::uint8_t> l = { 1, 1, 0, 1, 0 };
+  EXPECT_DOUBLE_EQ(bestF1Bias(d, l, { 1, 1, 3, 1, 1 }),
+    bestF1Bias({ 3, 2, 1, 1, 1, 0, -1 }, { 1, 1, 0, 0, 0, 1, 0 }));
+  // There the cut moves above the heavy normal value: b = -1.5.
+  EXPECT_DOUBLE_EQ(bestF1Bias(d, l, { 1, 1, 3, 1, 1 }), -1.5);
+  // Equal weights: the unweighted answer.
+  EXPECT_DOUBLE_EQ(bestF1Bias(d, l, { 2, 2, 2, 2, 2 }), bestF1Bias(d, l));
+}
+
+TEST(SvmCalibration, SampleWeightsKeepEachMeshsClassRatio)
+{
+  // A clean mesh: 900 identical flat normal edges, 100 distinct ones, 50
+  // feature edges. Duplicate removal leaves 101 normal samples of 151, a
+  // feature share of 1/3 instead of 1/21; the weights give back 1/21, and
+  // the samples of each mesh weigh 1 together.
+  SvmTrainingParameters params;
+  params.samplesPerMesh = 0;
+  SvmSampleSet set;
+  set.featureCount = 1;
+  std::vector<double> f;
+  std::vector<std::uint8_t> l;
+  for (int k = 0; k < 1050; ++k)
+  {
+    f.push_back(k < 900 ? 0.0 : k < 1000 ? 0.001 * k : 10.0 + k);
+    l.push_back(k < 1000 ? 0 : 1);
+  }
+  std::string error;
+  ASSERT_TRUE(addMeshSamples(set, f, l, 0, params, error)) << error;
+  // A second mesh, subsampled: 600 of its 2000 edges, a tenth feature edges.
+  params.samplesPerMesh = 600;
+  std::vector<double> g;
+  std::vector<std::uint8_t> m;
+  for (int k = 0; k < 2000; ++k)
+  {
+    g.push_back(0.5 * k);
+    m.push_back(k % 10 == 0 ? 1 : 0);
+  }
+  ASSERT_TRUE(addMeshSamples(set, g, m, 1, params, error)) << error;
+  ASSERT_EQ(set.weights.size(), set.size());
+  EXPECT_EQ(set.size(), 151u + 600u);
+  std::array<double, 2> total{ 0, 0 }, feature{ 0, 0 };
+  for (std::size_t i = 0; i < set.size(); ++i)
+  {
+    total[set.groups[i]] += set.weights[i];
+    feature[set.groups[i]] += set.labels[i] ? set.weights[i] : 0.0;
+  }
+  EXPECT_NEAR(total[0], 1.0, 1e-12);
+  EXPECT_NEAR(total[1], 1.0, 1e-12);
+  EXPECT_NEAR(feature[0], 50.0 / 1050.0, 1e-12);
+  EXPECT_NEAR(feature[1], 0.1, 1e-12);
 }
 
 TEST(SvmCalibration, ShiftsTheDecisionFunctionByTheCalibratedBias)

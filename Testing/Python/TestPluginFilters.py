@@ -170,7 +170,7 @@ efv_names = [efv_array.GetComponentName(i) for i in range(efv_array.GetNumberOfC
 check(efv_names[:4] == ["dihedral_deg", "opposite_vertex_normals_deg",
                         "max_dihedral_at_vertices_deg", "normal_variation_deg"]
       and efv_names[4] == "tpa_02_rg_deg" and efv_names[12] == "tpa_18_rg_deg"
-      and efv_names[13] == "kmin_01_rg_kr" and efv_names[42] == "saliency_12_rg_kr"
+      and efv_names[13] == "kmin_01_rg_abs_kr" and efv_names[42] == "saliency_12_rg_abs_kr"
       and efv_names[43] == "mesh_median_dihedral_deg",
       "degree features are named in the documented order")
 efv_values = vtk_to_numpy(efv_array)
@@ -201,8 +201,8 @@ check(paper_array.GetNumberOfComponents() == 43,
 paper_names = [paper_array.GetComponentName(i) for i in range(43)]
 check(paper_names[:4] == ["cos_dihedral", "cos_opposite_vertex_normals",
                           "min_cos_dihedral_at_vertices", "normal_variation"]
-      and paper_names[4] == "cos_tpa_02_rg" and paper_names[13] == "kmin_01_rg_kr"
-      and paper_names[42] == "saliency_12_rg_kr",
+      and paper_names[4] == "cos_tpa_02_rg" and paper_names[13] == "kmin_01_rg_abs_kr"
+      and paper_names[42] == "saliency_12_rg_abs_kr",
       "cosine features are named in the documented order")
 paper_values = vtk_to_numpy(paper_array)
 check(np.allclose(paper_values[:, 0], np.cos(np.radians(efv_dihedral)), atol=1e-9),
@@ -224,6 +224,7 @@ efv.CurvatureScales = [1, 5, 9, 13, 17]
 efv.ScaleFreeCurvature = 0
 efv.CurvatureBallArea = "Mesh area in the ball"
 efv.CurvatureMinimumRadiusFactor = 3
+efv.AbsoluteCurvatures = 0
 paper_array = servermanager.Fetch(efv).GetCellData().GetArray("EdgeFeatures")
 paper_names = [paper_array.GetComponentName(i) for i in range(paper_array.GetNumberOfComponents())]
 check(len(paper_names) == 43 and paper_names[4] == "cos_tpa_04" and paper_names[13] == "kmin_01"
