@@ -12,7 +12,7 @@ are defined at scales relative to the part (docs/features.md).
 
   /usr/bin/python3 scripts/resolution-benchmark.py \\
       [--parts bracket,slotted_plate] [--edges 12000,45000,120000,240000] \\
-      [--noise 0.25] [--out build/resolution] [--markdown FILE]
+      [--noise 0.25] [--out build/resolution] [--sweep-values 200] [--markdown FILE]
 
 Prints one row per mesh and method, then the spread (max - min) of each
 method's F1 over the densities.  See docs/benchmarks.md.
@@ -66,12 +66,13 @@ def mesh_worker(job):
     print(json.dumps(rows))
 
 
-def evaluate(cli, mesh, method, threads):
+def evaluate(cli, mesh, method, threads, sweep_values=200):
     """F1, AUC and seconds printed by `featurelines evaluate`."""
     t0 = time.time()
     p = subprocess.run([cli, "evaluate", mesh + ".off", "--truth",
                         mesh + ".edges", "--method", method,
-                        "--threads", str(threads)],
+                        "--threads", str(threads),
+                        "--sweep-values", str(sweep_values)],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True)
     if p.returncode != 0:
@@ -97,6 +98,8 @@ def main(argv=None):
         "FEATURELINES", os.path.join(HERE, "..", "build", "bin",
                                      "featurelines")))
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--sweep-values", type=int, default=200,
+                    help="values of the graph-cut methods' ROC sweeps (AUC)")
     ap.add_argument("--markdown", help="also write the table to this file")
     ap.add_argument("--mesh-only", action="store_true",
                     help="only make the meshes (kept in --out for later runs)")
@@ -135,7 +138,7 @@ def main(argv=None):
     spread = {}
     for m in meshes:
         path = os.path.join(a.out, m["name"])
-        r = {label: evaluate(a.cli, path, method, a.threads)
+        r = {label: evaluate(a.cli, path, method, a.threads, a.sweep_values)
              for label, method in METHODS}
         lines.append("| %s | %g | %d | %d | %d | %s | %.4f | %.1f |" % (
             m["part"], m["noise"], m["triangles"], m["edges"],
