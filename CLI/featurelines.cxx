@@ -66,8 +66,9 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
   svm-graphcut the svm method's d(e), then the graph cut with the SVM data term
                ("SVM+G"): --bias B added to d(e), --model FILE, and --mu, --beta,
                --lambda, --sigma (default 0.1, 0, 15, 10); creases of >= 30 degrees
-               between planar regions at every tangent-plane scale are feature
-               edges (--no-planar-creases: the energy alone; docs/graph-cut.md)
+               between planar regions at every tangent-plane scale, and isolated
+               ones of >= 10 degrees, are feature edges (--no-planar-creases: the
+               energy alone; docs/graph-cut.md)
 border and non-manifold edges are always feature edges.
 )";
 

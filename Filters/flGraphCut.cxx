@@ -805,21 +805,38 @@ std::string GraphCutSolver::sweepThetaTrue(
 
 std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegrees,
   const std::vector<double>& tangentPlaneAngles, std::size_t scales, double minimumAngle,
-  double tolerance)
+  double tolerance, const std::vector<double>& bending, std::size_t bendingScales)
 {
   std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
   if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales)
   {
     return out;
   }
+  const bool withBending = bendingScales > 0 && bending.size() == out.size() * bendingScales;
   for (std::size_t e = 0; e < out.size(); ++e)
   {
+    const double dihedral = dihedralDegrees[e];
     const double* tpa = tangentPlaneAngles.data() + e * scales;
     const auto [low, high] = std::minmax_element(tpa, tpa + scales);
-    out[e] = dihedralDegrees[e] >= minimumAngle - ThresholdAngleTolerance &&
-                 *high - *low <= tolerance && std::abs(tpa[0] - dihedralDegrees[e]) <= tolerance
-               ? 1
-               : 0;
+    if (!(*high - *low <= tolerance && std::abs(tpa[0] - dihedral) <= tolerance))
+    {
+      continue;
+    }
+    if (dihedral >= minimumAngle - ThresholdAngleTolerance)
+    {
+      out[e] = 1;
+    }
+    else if (withBending && dihedral >= ShallowCreaseAngle)
+    {
+      const double crease =
+        2.0 * (dihedral * 3.14159265358979323846 / 180.0) / 3.14159265358979323846; // 2 beta / pi
+      const double* b = bending.data() + e * bendingScales;
+      out[e] =
+        std::all_of(b, b + bendingScales,
+          [&](double v) { return std::abs(v - crease) <= ShallowCreaseBendingTolerance * crease; })
+          ? 1
+          : 0;
+    }
   }
   return out;
 }

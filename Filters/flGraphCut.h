@@ -115,6 +115,10 @@ FEATURELINESFILTERS_EXPORT std::string checkGraphCutInput(
 /// Default angle and tolerance of fl::planarCreases, degrees.
 constexpr double DefaultPlanarCreaseAngle = 30.0;
 constexpr double DefaultPlanarCreaseTolerance = 1.0;
+/// Shallow planar creases (fl::planarCreases with bending): smallest
+/// dihedral angle, degrees, and relative tolerance of the bending.
+constexpr double ShallowCreaseAngle = 10.0;
+constexpr double ShallowCreaseBendingTolerance = 0.1;
 
 /// The edges that are creases of at least minimumAngle between planar
 /// regions at every scale (not in the paper; docs/graph-cut.md): dihedral
@@ -122,10 +126,19 @@ constexpr double DefaultPlanarCreaseTolerance = 1.0;
 /// tangent-plane angles of all scales within tolerance of each other and
 /// the first within tolerance of the dihedral angle. tangentPlaneAngles is
 /// row-major, edges x scales, degrees; scales == 0 gives no edge.
+/// With bending (row-major, edges x bendingScales: max(|Kmin r|, |Kmax r|)
+/// of each curvature ball, the scale-free curvatures of docs/features.md),
+/// an edge of at least ShallowCreaseAngle that meets the tangent-plane
+/// condition is one too when every ball bends as one straight crease of
+/// its angle beta alone would, 2 beta / pi within
+/// ShallowCreaseBendingTolerance of it: an isolated crease between planes,
+/// which neither a curved surface (the bending grows with the ball) nor
+/// noise imitates.
 FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
   const std::vector<double>& dihedralDegrees, const std::vector<double>& tangentPlaneAngles,
   std::size_t scales, double minimumAngle = DefaultPlanarCreaseAngle,
-  double tolerance = DefaultPlanarCreaseTolerance);
+  double tolerance = DefaultPlanarCreaseTolerance, const std::vector<double>& bending = {},
+  std::size_t bendingScales = 0);
 
 /// Ed(0) and Ed(1) of one edge.
 struct UnaryEnergy

@@ -140,7 +140,8 @@ public:
 
   ///@{
   /// SVM_GRAPHCUT: creases of at least 30 degrees between planar regions at
-  /// every tangent-plane scale are feature edges whatever the energy says
+  /// every tangent-plane scale, and isolated ones of at least 10 degrees,
+  /// are feature edges whatever the energy says
   /// (vtkGraphCutEdgeLabeler::PlanarCreases; default on).
   vtkSetMacro(PlanarCreases, bool);
   vtkGetMacro(PlanarCreases, bool);

@@ -6,7 +6,9 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkGraphCutEdgeLabeler);
 
@@ -77,7 +79,45 @@ std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
       values[static_cast<std::size_t>(e) * scales + k] = tpa->GetComponent(e, static_cast<int>(k));
     }
   }
-  return fl::planarCreases(dihedralDegrees, values, scales, angle, tolerance);
+  // The scale-free bending of each curvature ball, max(|Kmin r|, |Kmax r|),
+  // from the edge features when they have it (names kmin_S..._kr and
+  // kmax_S..._kr): the shallow planar creases.
+  std::vector<std::array<int, 2>> pairs; // kmin, kmax components
+  vtkDataArray* features = lines->GetCellData()->GetArray("EdgeFeatures");
+  if (features != nullptr && features->GetNumberOfTuples() == n)
+  {
+    for (int c = 0; c < features->GetNumberOfComponents(); ++c)
+    {
+      const char* name = features->GetComponentName(c);
+      const std::string kmax = name ? name : "";
+      if (kmax.rfind("kmax_", 0) != 0 || kmax.rfind("kmax_minus", 0) == 0 || kmax.size() < 3 ||
+          kmax.compare(kmax.size() - 3, 3, "_kr") != 0)
+      {
+        continue;
+      }
+      const std::string kmin = "kmin_" + kmax.substr(5);
+      for (int d = 0; d < features->GetNumberOfComponents(); ++d)
+      {
+        const char* other = features->GetComponentName(d);
+        if (other && kmin == other)
+        {
+          pairs.push_back({ d, c });
+        }
+      }
+    }
+  }
+  std::vector<double> bending(pairs.empty() ? 0 : dihedralDegrees.size() * pairs.size());
+  for (vtkIdType e = 0; e < n && !pairs.empty(); ++e)
+  {
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+      bending[static_cast<std::size_t>(e) * pairs.size() + k] =
+        std::max(std::abs(features->GetComponent(e, pairs[k][0])),
+          std::abs(features->GetComponent(e, pairs[k][1])));
+    }
+  }
+  return fl::planarCreases(
+    dihedralDegrees, values, scales, angle, tolerance, bending, pairs.size());
 }
 
 fl::GraphCutParameters vtkGraphCutEdgeLabeler::GetGraphCutParameters() const

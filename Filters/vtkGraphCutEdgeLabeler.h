@@ -35,8 +35,10 @@
  * angles (the `TangentPlaneAngle` array of the edge features) agree with it
  * within PlanarCreaseTolerance at every scale are feature edges whatever
  * the energy says: creases between planar regions, which the threshold
- * finds and a model can miss where creases crowd (docs/graph-cut.md).
- * Field data `PlanarCreaseEdges` counts them.
+ * finds and a model can miss where creases crowd (docs/graph-cut.md); and
+ * shallow ones, of fl::ShallowCreaseAngle (10 degrees) or more, whose
+ * curvature balls (the scale-free kmin/kmax of `EdgeFeatures`) bend as that
+ * crease alone would. Field data `PlanarCreaseEdges` counts them.
  */
 #ifndef vtkGraphCutEdgeLabeler_h
 #define vtkGraphCutEdgeLabeler_h

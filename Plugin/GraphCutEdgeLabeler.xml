@@ -78,7 +78,8 @@
         <Documentation>SVM data term: edges of at least Planar Crease Angle between regions
           that are planar at every tangent-plane scale (the TangentPlaneAngle array agrees with
           the dihedral angle within Planar Crease Tolerance) are feature edges whatever the
-          energy says. Not in the paper (docs/graph-cut.md).</Documentation>
+          energy says; so are isolated ones of at least 10 degrees whose curvature balls bend
+          as the crease alone. Not in the paper (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
         </Hints>
@@ -295,8 +296,9 @@
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>SVM+G: creases of at least 30 degrees between regions that are planar
-          at every tangent-plane scale are feature edges whatever the energy says. Not in the
-          paper (docs/graph-cut.md).</Documentation>
+          at every tangent-plane scale, and isolated ones of at least 10 degrees whose
+          curvature balls bend as the crease alone, are feature edges whatever the energy
+          says. Not in the paper (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>

@@ -24,9 +24,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <string>
 
 using namespace fl;
 
@@ -588,7 +590,7 @@ TEST(FeatureLines, SvmMethodsSameAsTheCli)
 TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
 {
   // The fandisk with the shipped model: its creases between planar faces
-  // that the energy leaves out come back (F1 0.882 -> 0.907 when measured),
+  // that the energy leaves out come back (F1 0.882 -> 0.923 when measured),
   // the rest of the labelling is the energy's.
   std::string error;
   vtkSmartPointer<vtkPolyData> input =
@@ -616,15 +618,48 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
     vtkDataArray* tpa = out->GetCellData()->GetArray("TangentPlaneAngle");
     ASSERT_NE(tpa, nullptr);
-    int rule = 0;
+    // The shallow ones: >= 10 degrees and every curvature ball bending as
+    // the crease alone, max(|kmin r|, |kmax r|) within 10 % of 2 beta / pi.
+    vtkDataArray* features = out->GetCellData()->GetArray("EdgeFeatures");
+    ASSERT_NE(features, nullptr);
+    std::vector<std::array<int, 2>> balls;
+    for (const char* scale : { "01", "03", "06", "09", "12" })
+    {
+      std::array<int, 2> ball{ -1, -1 };
+      for (int c = 0; c < features->GetNumberOfComponents(); ++c)
+      {
+        const std::string name = features->GetComponentName(c);
+        for (int m = 0; m < 2; ++m)
+        {
+          if (name == std::string(m ? "kmax_" : "kmin_") + scale + "_rg_abs_kr")
+          {
+            ball[m] = c;
+          }
+        }
+      }
+      ASSERT_GE(ball[0], 0);
+      ASSERT_GE(ball[1], 0);
+      balls.push_back(ball);
+    }
+    int rule = 0, shallow = 0;
     for (vtkIdType e = 0; e < tpa->GetNumberOfTuples(); ++e)
     {
-      bool planarCrease = dihedral[e] >= 30.0;
+      bool flat = true;
       for (int k = 0; k < tpa->GetNumberOfComponents(); ++k)
       {
-        planarCrease = planarCrease && std::abs(tpa->GetComponent(e, k) - dihedral[e]) <= 1.0 &&
-                       std::abs(tpa->GetComponent(e, k) - tpa->GetComponent(e, 0)) <= 1.0;
+        flat = flat && std::abs(tpa->GetComponent(e, k) - dihedral[e]) <= 1.0 &&
+               std::abs(tpa->GetComponent(e, k) - tpa->GetComponent(e, 0)) <= 1.0;
       }
+      bool alone = dihedral[e] >= 10.0;
+      const double crease = 2.0 * dihedral[e] / 180.0;
+      for (const auto& ball : balls)
+      {
+        const double bending = std::max(std::abs(features->GetComponent(e, ball[0])),
+          std::abs(features->GetComponent(e, ball[1])));
+        alone = alone && std::abs(bending - crease) <= 0.1 * crease;
+      }
+      const bool planarCrease = flat && (dihedral[e] >= 30.0 || alone);
+      shallow += flat && dihedral[e] < 30.0 && alone;
       rule += planarCrease;
       if (planar && planarCrease)
       {
@@ -634,6 +669,7 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
     if (planar)
     {
       EXPECT_EQ(forced[planar], rule);
+      EXPECT_GT(shallow, 0);
     }
   }
   EXPECT_GT(forced[true], 100.0);
@@ -655,5 +691,45 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
     // Only additions: the energy's feature edges stay.
     EXPECT_TRUE(labels[false][e] == 0.0 || labels[true][e] != 0.0) << "edge " << e;
   }
-  EXPECT_GT(f1(true), f1(false) + 0.01);
+  EXPECT_GT(f1(true), f1(false) + 0.02);
+}
+
+TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
+{
+  // The main job's mesh: its 12-degree crease across the base plate is
+  // a shallow planar crease; with it the default's F1 is 0.993 (0.961
+  // without, every crease of 30 degrees or more found either way).
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile("bracket.off"), error);
+  ASSERT_TRUE(input) << error;
+  vtkNew<vtkFeatureLines> filter;
+  filter->SetInputData(input);
+  filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  vtkNew<vtkEdgeGroundTruth> groundTruth;
+  groundTruth->SetInputConnection(filter->GetOutputPort());
+  groundTruth->SetFileName(test::dataFile("bracket.edges").c_str());
+  ASSERT_EQ(test::updateAndCaptureError(groundTruth), "");
+  std::vector<double> label, truth, dihedral;
+  vtkPolyData* out = groundTruth->GetOutput();
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+  int shallowTruth = 0, shallowFound = 0;
+  double tp = 0, fp = 0, fn = 0;
+  for (std::size_t e = 0; e < label.size(); ++e)
+  {
+    const bool l = label[e] != 0.0, t = truth[e] != 0.0;
+    tp += l && t;
+    fp += l && !t;
+    fn += !l && t;
+    if (t && dihedral[e] < 20.0)
+    {
+      ++shallowTruth;
+      shallowFound += l;
+    }
+  }
+  EXPECT_GT(shallowTruth, 20);
+  EXPECT_GE(shallowFound, shallowTruth * 4 / 5); // 18 of 21 when measured
+  EXPECT_GT(2 * tp / (2 * tp + fp + fn), 0.985);
 }

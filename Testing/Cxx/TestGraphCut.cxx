@@ -874,6 +874,16 @@ TEST(GraphCut, PlanarCreasesByHand)
   EXPECT_EQ(
     planarCreases(dihedral, tpa, 3, 30.0, 3.0), (std::vector<std::uint8_t>{ 1, 0, 1, 1, 1, 0 }));
   EXPECT_EQ(planarCreases(dihedral, tpa, 3, 20.0), (std::vector<std::uint8_t>{ 1, 1, 0, 0, 1, 0 }));
+  // Shallow: a 12-degree crease planar at every scale counts when each of
+  // its two balls bends as the crease alone (2 beta / pi = 0.1333), within
+  // 10 %; one that bends more in the larger ball (a curved surface) and
+  // one below 10 degrees do not.
+  const std::vector<double> shallow = { 12.0, 12.0, 8.0 };
+  const std::vector<double> shallowTpa = { 12.0, 12.2, 12.0, 12.0, 8.0, 8.0 };
+  const std::vector<double> bending = { 0.134, 0.128, 0.134, 0.2, 0.089, 0.089 };
+  EXPECT_EQ(planarCreases(shallow, shallowTpa, 2, 30.0, 1.0, bending, 2),
+    (std::vector<std::uint8_t>{ 1, 0, 0 }));
+  EXPECT_EQ(planarCreases(shallow, shallowTpa, 2), std::vector<std::uint8_t>(3, 0));
   // No scales, or sizes that do not match: no edge.
   EXPECT_EQ(planarCreases(dihedral, {}, 0), std::vector<std::uint8_t>(6, 0));
   EXPECT_EQ(planarCreases(dihedral, tpa, 2), std::vector<std::uint8_t>(6, 0));
