@@ -828,8 +828,7 @@ std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegre
     }
     else if (withBending && dihedral >= ShallowCreaseAngle)
     {
-      const double crease =
-        2.0 * (dihedral * 3.14159265358979323846 / 180.0) / 3.14159265358979323846; // 2 beta / pi
+      const double crease = dihedral / 90.0; // 2 beta / pi, beta in radians
       const double* b = bending.data() + e * bendingScales;
       out[e] =
         std::all_of(b, b + bendingScales,

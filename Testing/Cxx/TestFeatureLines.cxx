@@ -3,6 +3,7 @@
 // Lines filter: output modes, the same output as the CLI, errors.
 #include "flFeatureLineChains.h"
 #include "flMeshEdges.h"
+#include "flROC.h"
 #include "flTestMeshes.h"
 #include "flThreshold.h"
 #include "vtkEdgeGroundTruth.h"
@@ -197,6 +198,45 @@ double sumOf(vtkPolyData* data, const char* name)
   std::vector<double> values;
   EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(data, name, values)) << name;
   return std::accumulate(values.begin(), values.end(), 0.0);
+}
+/// The Feature Lines filter's default method (all edges) on a Data mesh,
+/// with the GroundTruth array of its NAME.edges; null after a failure.
+vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool planarCreases)
+{
+  std::string error;
+  vtkSmartPointer<vtkPolyData> input =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile(name + ".off"), error);
+  if (!input)
+  {
+    ADD_FAILURE() << error;
+    return nullptr;
+  }
+  vtkNew<vtkFeatureLines> filter;
+  filter->SetInputData(input);
+  filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  filter->SetPlanarCreases(planarCreases);
+  vtkNew<vtkEdgeGroundTruth> groundTruth;
+  groundTruth->SetInputConnection(filter->GetOutputPort());
+  groundTruth->SetFileName(test::dataFile(name + ".edges").c_str());
+  error = test::updateAndCaptureError(groundTruth);
+  if (!error.empty())
+  {
+    ADD_FAILURE() << error;
+    return nullptr;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(groundTruth->GetOutput());
+  return out;
+}
+
+/// F1 of 0/1 labels against 0/1 ground truth (edge arrays as doubles).
+double f1Of(const std::vector<double>& labels, const std::vector<double>& truth)
+{
+  std::vector<std::uint8_t> predicted(labels.size()), expected(truth.size());
+  std::transform(
+    labels.begin(), labels.end(), predicted.begin(), [](double v) { return v != 0.0; });
+  std::transform(truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
+  return scoreLabels(predicted, expected).f1;
 }
 } // namespace
 
@@ -592,23 +632,12 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
   // The fandisk with the shipped model: its creases between planar faces
   // that the energy leaves out come back (F1 0.882 -> 0.923 when measured),
   // the rest of the labelling is the energy's.
-  std::string error;
-  vtkSmartPointer<vtkPolyData> input =
-    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
-  ASSERT_TRUE(input) << error;
   std::map<bool, std::vector<double>> labels, truth;
   std::map<bool, double> forced;
   for (bool planar : { true, false })
   {
-    vtkNew<vtkFeatureLines> filter;
-    filter->SetInputData(input);
-    filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
-    filter->SetPlanarCreases(planar);
-    vtkNew<vtkEdgeGroundTruth> groundTruth;
-    groundTruth->SetInputConnection(filter->GetOutputPort());
-    groundTruth->SetFileName(test::dataFile("fandisk.edges").c_str());
-    ASSERT_EQ(test::updateAndCaptureError(groundTruth), "");
-    vtkPolyData* out = groundTruth->GetOutput();
+    vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("fandisk", planar);
+    ASSERT_TRUE(out);
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", labels[planar]));
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth[planar]));
     forced[planar] = out->GetFieldData()->GetArray("PlanarCreaseEdges")->GetComponent(0, 0);
@@ -674,24 +703,12 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
   }
   EXPECT_GT(forced[true], 100.0);
   EXPECT_EQ(forced[false], 0.0);
-  auto f1 = [&](bool planar)
-  {
-    double tp = 0, fp = 0, fn = 0;
-    for (std::size_t e = 0; e < labels[planar].size(); ++e)
-    {
-      const bool l = labels[planar][e] != 0.0, t = truth[planar][e] != 0.0;
-      tp += l && t;
-      fp += l && !t;
-      fn += !l && t;
-    }
-    return 2 * tp / (2 * tp + fp + fn);
-  };
   for (std::size_t e = 0; e < labels[false].size(); ++e)
   {
     // Only additions: the energy's feature edges stay.
     EXPECT_TRUE(labels[false][e] == 0.0 || labels[true][e] != 0.0) << "edge " << e;
   }
-  EXPECT_GT(f1(true), f1(false) + 0.02);
+  EXPECT_GT(f1Of(labels[true], truth[true]), f1Of(labels[false], truth[false]) + 0.02);
 }
 
 TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
@@ -699,37 +716,22 @@ TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
   // The main job's mesh: its 12-degree crease across the base plate is
   // a shallow planar crease; with it the default's F1 is 0.993 (0.961
   // without, every crease of 30 degrees or more found either way).
-  std::string error;
-  vtkSmartPointer<vtkPolyData> input =
-    vtkFeatureLinesIO::ReadMesh(test::dataFile("bracket.off"), error);
-  ASSERT_TRUE(input) << error;
-  vtkNew<vtkFeatureLines> filter;
-  filter->SetInputData(input);
-  filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
-  vtkNew<vtkEdgeGroundTruth> groundTruth;
-  groundTruth->SetInputConnection(filter->GetOutputPort());
-  groundTruth->SetFileName(test::dataFile("bracket.edges").c_str());
-  ASSERT_EQ(test::updateAndCaptureError(groundTruth), "");
+  vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("bracket", true);
+  ASSERT_TRUE(out);
   std::vector<double> label, truth, dihedral;
-  vtkPolyData* out = groundTruth->GetOutput();
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
   int shallowTruth = 0, shallowFound = 0;
-  double tp = 0, fp = 0, fn = 0;
   for (std::size_t e = 0; e < label.size(); ++e)
   {
-    const bool l = label[e] != 0.0, t = truth[e] != 0.0;
-    tp += l && t;
-    fp += l && !t;
-    fn += !l && t;
-    if (t && dihedral[e] < 20.0)
+    if (truth[e] != 0.0 && dihedral[e] < 20.0)
     {
       ++shallowTruth;
-      shallowFound += l;
+      shallowFound += label[e] != 0.0;
     }
   }
   EXPECT_GT(shallowTruth, 20);
   EXPECT_GE(shallowFound, shallowTruth * 4 / 5); // 18 of 21 when measured
-  EXPECT_GT(2 * tp / (2 * tp + fp + fn), 0.985);
+  EXPECT_GT(f1Of(label, truth), 0.985);
 }
