@@ -29,10 +29,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
+#include <sys/resource.h>
 
 using namespace fl::cli;
 
@@ -69,6 +71,9 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
                between planar regions at every tangent-plane scale, and isolated
                ones of >= 10 degrees, are feature edges (--no-planar-creases: the
                energy alone; docs/graph-cut.md)
+  svm, svm-graphcut: --exact-features computes the tangent-plane angles over every
+               triangle of their spheres (default: a fixed sample of the large ones,
+               docs/tangent-plane-angle.md)
 border and non-manifold edges are always feature edges.
 )";
 
@@ -85,6 +90,9 @@ std::string defaultMethod()
 
 /// The graph-cut methods run through vtkFeatureLines, the one-shot filter, so
 /// that its output is the CLI's by construction.
+/// Stage timings of the last graph-cut run, for detect --timings.
+std::vector<vtkFeatureLines::StageTiming> LastStageTimings;
+
 vtkSmartPointer<vtkPolyData> runFeatureLines(
   vtkPolyData* mesh, const Arguments& args, const std::string& method)
 {
@@ -112,8 +120,10 @@ vtkSmartPointer<vtkPolyData> runFeatureLines(
     f->SetDihedralLambda(args.number("--lambda", f->GetDihedralLambda()));
     f->SetDihedralSigma(args.number("--sigma", f->GetDihedralSigma()));
   }
+  f->SetExactFeatures(args.has("--exact-features"));
   f->SetInputData(mesh);
   runAlgorithm(f, method);
+  LastStageTimings = f->GetStageTimings();
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->ShallowCopy(f->GetOutput());
   return result;
@@ -150,6 +160,10 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
       // The features first (edge lines that have them already are used as they are).
       auto features = vtkSmartPointer<vtkEdgeFeatureVector>::New();
       features->MatchModel(f->GetModelFileName());
+      if (args.has("--exact-features"))
+      {
+        features->SetTangentPlaneSampleBudget(0);
+      }
       features->SetInputData(mesh);
       runAlgorithm(features, "features");
       auto lines = vtkSmartPointer<vtkPolyData>::New();
@@ -178,22 +192,79 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
   return result;
 }
 
+/// Wall and process CPU time of the steps of detect (--timings).
+class StageClock
+{
+public:
+  void lap(const char* name)
+  {
+    const auto wall = std::chrono::steady_clock::now();
+    const std::clock_t cpu = std::clock();
+    this->Laps.push_back({ name, std::chrono::duration<double>(wall - this->Wall).count(),
+      static_cast<double>(cpu - this->Cpu) / CLOCKS_PER_SEC });
+    this->Wall = wall;
+    this->Cpu = cpu;
+  }
+
+  /// One line per step, the method's stages (graph-cut methods) under it,
+  /// then the total and the peak resident memory of the process.
+  void print(const std::vector<vtkFeatureLines::StageTiming>& stages) const
+  {
+    std::printf("%-20s %9s %9s\n", "step", "wall s", "CPU s");
+    double wall = 0.0, cpu = 0.0;
+    for (const vtkFeatureLines::StageTiming& lap : this->Laps)
+    {
+      std::printf("%-20s %9.3f %9.3f\n", lap.Name.c_str(), lap.WallSeconds, lap.CpuSeconds);
+      wall += lap.WallSeconds;
+      cpu += lap.CpuSeconds;
+      if (lap.Name == "method")
+      {
+        for (const vtkFeatureLines::StageTiming& stage : stages)
+        {
+          if (stage.CpuSeconds > 0.0)
+          {
+            std::printf(
+              "  %-18s %9.3f %9.3f\n", stage.Name.c_str(), stage.WallSeconds, stage.CpuSeconds);
+          }
+          else
+          {
+            std::printf("  %-18s %9.3f\n", stage.Name.c_str(), stage.WallSeconds);
+          }
+        }
+      }
+    }
+    std::printf("%-20s %9.3f %9.3f\n", "total", wall, cpu);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("peak RSS %.1f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
+  }
+
+private:
+  std::vector<vtkFeatureLines::StageTiming> Laps;
+  std::chrono::steady_clock::time_point Wall = std::chrono::steady_clock::now();
+  std::clock_t Cpu = std::clock();
+};
+
 int detect(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
   values.insert({ "-o", "--output" });
-  const Arguments args(argv, values, { "--all-edges", "--polylines", "--no-planar-creases" });
+  const Arguments args(argv, values,
+    { "--all-edges", "--polylines", "--no-planar-creases", "--exact-features", "--timings" });
   if (args.help())
   {
     std::printf(
       "usage: featurelines detect IN -o OUT.vtp [--method NAME] [--all-edges | --polylines]\n"
-      "                           [method options] [--threads N]\n\n"
+      "                           [method options] [--threads N] [--timings]\n\n"
       "Writes the feature edges of mesh IN as edge lines (docs/edge-lines-schema.md):\n"
       "the mesh's points and one line per feature edge (every edge with --all-edges)\n"
       "with DihedralAngle, EdgeType, FeatureScore and FeatureEdge cell arrays.\n"
       "--polylines writes the feature lines as polylines instead: chains of feature\n"
       "edges split at ends, junctions and corners (turning angle > --corner-angle DEG,\n"
-      "default 60), with FeatureLineId and FeatureLineLength.\n\n%s",
+      "default 60), with FeatureLineId and FeatureLineLength.\n"
+      "--timings prints the wall and CPU seconds of each step (read, the method and,\n"
+      "for the graph-cut methods, its stages and feature groups, write) and the\n"
+      "peak memory of the process.\n\n%s",
       MethodOptionsHelp);
     return 0;
   }
@@ -204,11 +275,15 @@ int detect(const std::vector<std::string>& argv)
     throw UsageError("missing -o OUT");
   }
   setThreads(args);
-  vtkSmartPointer<vtkPolyData> edges = runMethod(readMesh(in), args);
   if (args.has("--all-edges") && args.has("--polylines"))
   {
     throw UsageError("--all-edges and --polylines exclude each other");
   }
+  StageClock clock;
+  vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  clock.lap("read");
+  vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args);
+  clock.lap("method");
   vtkSmartPointer<vtkPolyData> result =
     args.has("--all-edges") ? edges : vtkEdgeLinesAlgorithm::ExtractFeatureEdges(edges);
   if (args.has("--polylines"))
@@ -222,6 +297,7 @@ int detect(const std::vector<std::string>& argv)
     }
   }
   writePolyData(result, out);
+  clock.lap("write");
   std::vector<double> labels;
   vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", labels);
   std::size_t features = 0;
@@ -231,6 +307,10 @@ int detect(const std::vector<std::string>& argv)
   }
   std::printf(
     "%s: %zu edges, %zu feature edges -> %s\n", in.c_str(), labels.size(), features, out.c_str());
+  if (args.has("--timings"))
+  {
+    clock.print(LastStageTimings);
+  }
   return 0;
 }
 
@@ -255,7 +335,7 @@ int evaluate(const std::vector<std::string>& argv)
 {
   std::set<std::string> values = MethodValueOptions;
   values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values", "--sweep" });
-  const Arguments args(argv, values, { "--no-planar-creases" });
+  const Arguments args(argv, values, { "--no-planar-creases", "--exact-features" });
   if (args.help())
   {
     std::printf("usage: featurelines evaluate IN --truth IN.edges [--method NAME]\n"

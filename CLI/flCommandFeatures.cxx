@@ -48,6 +48,10 @@ options:
   --min-radius-factor F   radius at least F x the shortest edge of the edge's
                           two triangles (2; 0: no minimum)
   --no-retest             do not test rejected triangles again at the end
+  --sample-budget K       spheres holding more than about K triangles grow over
+                          a fixed sample of them (default: the set's, 512 for
+                          invariant, 0 for the others; 0: every triangle)
+  --exact-features        the same as --sample-budget 0
   --threads N             worker threads (0 or absent: all cores)
 )";
 
@@ -161,6 +165,19 @@ vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
   filter->SetAcceptanceAngle(options->GetAcceptanceAngle());
   filter->SetTangentPlaneMinimumRadiusFactor(options->GetMinimumRadiusFactor());
   filter->SetRetestRejected(options->GetRetestRejected());
+  if (args.has("--exact-features"))
+  {
+    filter->SetTangentPlaneSampleBudget(0);
+  }
+  else if (args.has("--sample-budget"))
+  {
+    const long long budget = args.integer("--sample-budget", 0);
+    if (budget < 0 || budget > VTK_INT_MAX)
+    {
+      throw UsageError("--sample-budget must be a whole number >= 0");
+    }
+    filter->SetTangentPlaneSampleBudget(static_cast<int>(budget));
+  }
   return filter;
 }
 
@@ -204,8 +221,8 @@ int featuresCommand(const std::vector<std::string>& argv)
 {
   const Arguments args(argv,
     { "-o", "--output", "--scales", "--reference", "--acceptance", "--min-radius-factor",
-      "--threads", "--features" },
-    { "--no-retest" });
+      "--threads", "--features", "--sample-budget" },
+    { "--no-retest", "--exact-features" });
   if (args.help())
   {
     std::fputs(FeaturesUsage, stdout);

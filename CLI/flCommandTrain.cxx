@@ -68,6 +68,8 @@ options:
                             as |Kmin| <= |Kmax| (default: the set's; docs/features.md)
   --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
                             (with --features paper: the paper's 43 features)
+  --exact-features          tangent-plane angles over every triangle of the spheres
+                            (default: the set's sample budget; docs/tangent-plane-angle.md)
   --cache DIR               keep each mesh's features in DIR and reuse them
   --grid-csv FILE           write the grid search (AUC, SVs per point) as CSV
   --threads N               worker threads (0 or absent: all cores)
@@ -203,10 +205,12 @@ struct FeatureOptions
   bool meshContext = true;
   /// The set's own unless --curvatures.
   bool absoluteCurvatures = false;
+  /// The set's own; 0 with --exact-features.
+  int sampleBudget = 0;
 
   FeatureOptions() = default;
-  FeatureOptions(
-    int featureSet, const std::string& angles, bool noMeshContext, const std::string& curvatures)
+  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext,
+    const std::string& curvatures, bool exactFeatures)
     : set(featureSet)
   {
     vtkNew<vtkEdgeFeatureVector> features;
@@ -217,6 +221,7 @@ struct FeatureOptions
     this->meshContext = features->GetMeshContext() && !noMeshContext;
     this->absoluteCurvatures =
       curvatures.empty() ? features->GetAbsoluteCurvatures() != 0 : curvatures == "absolute";
+    this->sampleBudget = exactFeatures ? 0 : features->GetTangentPlaneSampleBudget();
   }
 
   void apply(vtkEdgeFeatureVector* features) const
@@ -225,6 +230,7 @@ struct FeatureOptions
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
     features->SetAbsoluteCurvatures(this->absoluteCurvatures);
+    features->SetTangentPlaneSampleBudget(this->sampleBudget);
   }
 };
 
@@ -265,6 +271,10 @@ std::string cacheFile(
     {
       key << '\n' << name;
     }
+  }
+  if (options.sampleBudget != 0)
+  {
+    key << '\n' << "sample budget " << options.sampleBudget; // exact keys stay the older ones
   }
   std::uint64_t h = 1469598103934665603ULL; // FNV-1a
   for (unsigned char c : key.str())
@@ -349,7 +359,8 @@ int trainCommand(const std::vector<std::string>& argv)
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures" },
-    { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration" });
+    { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration",
+      "--exact-features" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -411,8 +422,8 @@ int trainCommand(const std::vector<std::string>& argv)
   {
     throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
   }
-  const FeatureOptions featureOptions(
-    featureSetOption(args), angles, args.has("--no-mesh-context"), curvatures);
+  const FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
+    curvatures, args.has("--exact-features"));
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

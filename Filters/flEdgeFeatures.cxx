@@ -256,6 +256,10 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // ones (docs/features.md, "Scale reference").
     p.tangentPlane.reference = ScaleReference::GyrationRadius;
     p.tangentPlane.scales = { 2, 4, 6, 8, 10, 12, 14, 16, 18 };
+    // The spheres hold a fixed sample beyond about 512 triangles: the cost
+    // per edge then grows with the log of the resolution, not linearly
+    // (docs/tangent-plane-angle.md, "Sampled spheres").
+    p.tangentPlane.sampleBudget = DefaultTangentPlaneSampleBudget;
     p.curvatureScales = { 1, 3, 6, 9, 12 };
     p.scaleFreeCurvature = true;
     // Over pi r^2 and without a minimum radius, K r of a straight crease of

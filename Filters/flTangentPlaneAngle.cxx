@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,80 @@ constexpr double Pi = 3.14159265358979323846;
 constexpr double ToDegrees = 180.0 / Pi;
 /// The first scale a candidate belongs to is stored in a byte.
 constexpr std::size_t MaximumScales = 255;
+/// Sampling keys are 32 bits; the sparsest sample keeps 2^-24 of them.
+constexpr int MaximumSamplingLevel = 24;
+
+/// The finalizer of splitmix64: a bijection of 64-bit words that mixes
+/// every input bit into every output bit.
+std::uint64_t mixBits(std::uint64_t x)
+{
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t quantized(double x, double steps)
+{
+  return static_cast<std::uint64_t>(std::llround(std::min(std::abs(x) * steps, 9.0e18)));
+}
+
+/// The sampling key of every triangle: a hash of what does not change under
+/// a rigid motion, a uniform scaling, renumbering or reorientation, namely
+/// its barycentre's distance to the area centroid and its sorted squared
+/// edge lengths, in units of the radius of gyration, rounded to 2^-30 and
+/// 2^-40 of them (a rounding error of the coordinates moves a triangle
+/// across a step with a probability of about 1e-4 at most).
+std::vector<std::uint32_t> samplingKeys(const TriangleMesh& mesh, const TriangleGeometry& geometry)
+{
+  double area = 0.0;
+  Vec3 weighted = Vec3::Zero();
+  for (std::size_t t = 0; t < geometry.areas.size(); ++t)
+  {
+    area += geometry.areas[t];
+    weighted += geometry.areas[t] * geometry.barycentres[t];
+  }
+  const Vec3 centroid = area > 0.0 ? Vec3(weighted / area) : Vec3::Zero();
+  double unit = surfaceGyrationRadius(mesh);
+  unit = unit > 0.0 ? unit : 1.0;
+  std::vector<std::uint32_t> keys(mesh.triangles.size());
+  for (std::size_t t = 0; t < keys.size(); ++t)
+  {
+    const Triangle& tri = mesh.triangles[t];
+    std::array<double, 3> lengths2;
+    for (int k = 0; k < 3; ++k)
+    {
+      lengths2[k] = (mesh.points[tri[(k + 1) % 3]] - mesh.points[tri[k]]).squaredNorm();
+    }
+    std::sort(lengths2.begin(), lengths2.end());
+    std::uint64_t h =
+      mixBits(quantized((geometry.barycentres[t] - centroid).norm() / unit, 0x1p30));
+    for (double l2 : lengths2)
+    {
+      h = mixBits(h ^ quantized(l2 / (unit * unit), 0x1p40));
+    }
+    keys[t] = static_cast<std::uint32_t>(h >> 32);
+  }
+  return keys;
+}
+
+/// Total area over the number of triangles of non-zero area: the mean
+/// number of triangles per unit area is its inverse (the median would
+/// overstate it on CAD exports, whose few large planar triangles hold most
+/// of the area).
+double meanPositiveArea(const TriangleGeometry& geometry)
+{
+  double total = 0.0;
+  std::size_t count = 0;
+  for (double a : geometry.areas)
+  {
+    if (a > 0.0)
+    {
+      total += a;
+      ++count;
+    }
+  }
+  return count > 0 ? total / static_cast<double>(count) : 0.0;
+}
 
 /// Uniform grid over the barycentres of the triangles with a non-zero area,
 /// in compressed rows (cell offsets + ids in cell order), built once. Cells
@@ -28,7 +103,12 @@ constexpr std::size_t MaximumScales = 255;
 class BarycentreGrid
 {
 public:
-  BarycentreGrid(const TriangleGeometry& geometry, double cellSize)
+  /// Indexes the triangles of non-zero area whose sampling key is below
+  /// keyLimit (all of them with an empty keys vector).
+  BarycentreGrid(const TriangleGeometry& geometry, double cellSize,
+    const std::vector<std::uint32_t>& keys = {}, std::uint64_t keyLimit = 0)
+    : Keys(keys)
+    , KeyLimit(keyLimit)
   {
     const std::size_t n = geometry.barycentres.size();
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -36,7 +116,7 @@ public:
     std::size_t indexed = 0;
     for (std::size_t t = 0; t < n; ++t)
     {
-      if (geometry.areas[t] > 0.0)
+      if (this->indexes(geometry, t))
       {
         lo = lo.cwiseMin(geometry.barycentres[t]);
         hi = hi.cwiseMax(geometry.barycentres[t]);
@@ -83,6 +163,11 @@ public:
   }
 
 private:
+  bool indexes(const TriangleGeometry& geometry, std::size_t t) const
+  {
+    return geometry.areas[t] > 0.0 && (this->Keys.empty() || this->Keys[t] < this->KeyLimit);
+  }
+
   /// Cells of about cellSize, but never many more cells than triangles, so
   /// that a tiny radius on a large mesh cannot blow up the memory.
   void chooseDimensions(const Vec3& size, double cellSize, std::size_t indexed)
@@ -115,7 +200,7 @@ private:
     this->Start.assign(cells + 1, 0);
     for (std::size_t t = 0; t < n; ++t)
     {
-      if (geometry.areas[t] > 0.0)
+      if (this->indexes(geometry, t))
       {
         cellOf[t] = this->cellIndex(geometry.barycentres[t]);
         ++this->Start[cellOf[t] + 1];
@@ -153,6 +238,8 @@ private:
            this->cellCoordinate(p[0], 0);
   }
 
+  const std::vector<std::uint32_t>& Keys;
+  const std::uint64_t KeyLimit;
   Vec3 Origin = Vec3::Zero();
   double InverseCellSize = 1.0;
   std::array<int, 3> Dims = { 1, 1, 1 };
@@ -169,6 +256,7 @@ struct Candidate
   std::int32_t triangle;
   std::uint8_t side;       ///< 0: right (signed distance >= 0), 1: left
   std::uint8_t firstScale; ///< smallest scale whose sphere contains all three vertices
+  std::uint8_t level;      ///< sampling level of its ring: its area counts 2^level times
 
   bool operator<(const Candidate& o) const
   {
@@ -248,8 +336,11 @@ public:
     , Accepts{ CosAcceptance, CosAcceptance * CosAcceptance }
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
-    , Grid(geometry, gridCellSize(mesh, edges, this->Radii))
+    , Budget(parameters.sampleBudget)
+    , Keys(this->Budget > 0 ? samplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
+    , MeanArea(this->Budget > 0 ? meanPositiveArea(geometry) : 0.0)
   {
+    this->buildGrids(mesh, edges);
   }
 
   std::size_t numberOfScales() const { return this->Radii.size(); }
@@ -289,13 +380,46 @@ public:
   }
 
 private:
-  static double gridCellSize(
-    const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& radii)
+  /// The sampling level at this distance from the edge: the smallest l with
+  /// pi r^2 / (mean area 2^l) <= budget (at most MaximumSamplingLevel); 0
+  /// when exact.
+  int samplingLevelAt(double radius) const
   {
-    // Half the largest radius keeps the query box close to the sphere; the
-    // mean edge length keeps cells from being emptier than one triangle.
+    if (this->Budget == 0 || !(this->MeanArea > 0.0))
+    {
+      return 0;
+    }
+    const double ratio =
+      Pi * radius * radius / (this->MeanArea * static_cast<double>(this->Budget));
+    return ratio > 1.0
+             ? std::min(MaximumSamplingLevel, static_cast<int>(std::ceil(std::log2(ratio))))
+             : 0;
+  }
+
+  /// One grid per sampling level up to that of the largest nominal radius;
+  /// the grid of level l holds the triangles whose key is below 2^(32 - l).
+  void buildGrids(const TriangleMesh& mesh, const MeshEdges& edges)
+  {
     const double meanEdge = scaleReferenceLength(mesh, edges, ScaleReference::MeanEdgeLength);
-    return std::max(0.5 * radii.back(), meanEdge);
+    const double largest = this->Radii.back();
+    const int top = this->samplingLevelAt(largest);
+    this->Grids.reserve(static_cast<std::size_t>(top) + 1);
+    for (int level = 0; level <= top; ++level)
+    {
+      // The radius where this level's ring ends.
+      double reach = largest;
+      if (level < top)
+      {
+        this->RingEnds2.push_back(
+          std::ldexp(this->MeanArea * static_cast<double>(this->Budget), level) / Pi);
+        reach = std::min(reach, std::sqrt(this->RingEnds2.back()));
+      }
+      // Half that radius keeps the query box close to the sphere; the mean
+      // edge length (times the spacing of the sample) keeps cells from being
+      // emptier than one triangle.
+      const double cell = std::max(0.5 * reach, meanEdge * std::sqrt(std::ldexp(1.0, level)));
+      this->Grids.emplace_back(this->Geometry, cell, this->Keys, std::uint64_t(1) << (32 - level));
+    }
   }
 
   /// The plane through the edge that bisects its two triangles, oriented so
@@ -339,9 +463,36 @@ private:
     }
     const double largest2 = scratch.radii2.back();
     scratch.candidates.clear();
+    // Ring l of the sphere (between the radii where levels l - 1 and l end)
+    // is read from the sample of level l; the last ring reaches the largest
+    // sphere.
+    const int top = static_cast<int>(this->Grids.size()) - 1;
+    double inner2 = -1.0;
+    for (int level = 0; level <= top && inner2 < largest2; ++level)
+    {
+      const double outer2 = level == top ? largest2 : std::min(largest2, this->RingEnds2[level]);
+      this->collectRing(midpoint, planeNormal, seeds, level, inner2, outer2, scratch);
+      inner2 = outer2;
+    }
+    std::sort(scratch.candidates.begin(), scratch.candidates.end());
+    scratch.visits.resize(scratch.candidates.size());
+    for (std::size_t i = 0; i < scratch.candidates.size(); ++i)
+    {
+      const Candidate& c = scratch.candidates[i];
+      scratch.visits[i] = { this->Normals[c.triangle],
+        std::ldexp(this->Geometry.areas[c.triangle], c.level), c.side, c.firstScale };
+    }
+  }
+
+  /// Adds the triangles of the sample of this level whose three vertices
+  /// lie within sqrt(outer2) of the midpoint but not all within sqrt(inner2).
+  void collectRing(const Vec3& midpoint, const Vec3& planeNormal,
+    const std::array<std::int32_t, 2>& seeds, int level, double inner2, double outer2,
+    Scratch& scratch) const
+  {
     // A triangle with its three vertices in the sphere has its barycentre
     // there too, so the barycentre query misses no candidate.
-    this->Grid.forEachWithin(midpoint, std::sqrt(largest2),
+    this->Grids[level].forEachWithin(midpoint, std::sqrt(outer2),
       [&](std::int32_t t)
       {
         if (t == seeds[0] || t == seeds[1])
@@ -354,7 +505,7 @@ private:
         {
           far2 = std::max(far2, (this->Mesh.points[v] - midpoint).squaredNorm());
         }
-        if (far2 > largest2)
+        if (far2 > outer2 || far2 <= inner2)
         {
           return;
         }
@@ -365,16 +516,9 @@ private:
         }
         const double distance = planeNormal.dot(this->Geometry.barycentres[t] - midpoint);
         scratch.candidates.push_back(
-          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1), first });
+          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1), first,
+            static_cast<std::uint8_t>(level) });
       });
-    std::sort(scratch.candidates.begin(), scratch.candidates.end());
-    scratch.visits.resize(scratch.candidates.size());
-    for (std::size_t i = 0; i < scratch.candidates.size(); ++i)
-    {
-      const Candidate& c = scratch.candidates[i];
-      scratch.visits[i] = { this->Normals[c.triangle], this->Geometry.areas[c.triangle], c.side,
-        c.firstScale };
-    }
   }
 
   /// Region growing at every scale in one pass over the sorted candidates:
@@ -463,7 +607,12 @@ private:
   const Acceptance Accepts;
   const double MinimumRadiusFactor;
   const bool Retest;
-  const BarycentreGrid Grid;
+  const std::size_t Budget;
+  const std::vector<std::uint32_t> Keys; ///< empty when exact
+  const double MeanArea;
+  std::vector<BarycentreGrid> Grids; ///< [sampling level]
+  /// Squared radius where the ring of each level but the last ends.
+  std::vector<double> RingEnds2;
 };
 
 void checkInputs(const TriangleMesh& mesh, const MeshEdges& edges, const TriangleGeometry& geometry)

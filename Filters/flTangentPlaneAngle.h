@@ -35,6 +35,12 @@ enum class ScaleReference
 /// 0 when the total area is 0.
 FEATURELINESFILTERS_EXPORT double surfaceGyrationRadius(const TriangleMesh& mesh);
 
+/// The sample budget of the default (invariant) feature set: the smallest
+/// power of two that kept the default method within 0.002 AUC and 0.005 F1
+/// of the exact estimator on the evaluation meshes it samples
+/// (docs/tangent-plane-angle.md, "Sampled spheres").
+constexpr std::size_t DefaultTangentPlaneSampleBudget = 512;
+
 struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
 {
   /// Sphere radii: % of the reference; for MeanEdgeLength, multiples of the
@@ -49,6 +55,18 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
   double minimumRadiusFactor = 2.0;
   /// Test every rejected candidate once more against the final region normal.
   bool retestRejected = true;
+  /// 0: every triangle in the sphere takes part (the reference, quadratic in
+  /// the resolution at fixed relative scales). Otherwise the sphere is read
+  /// in rings: every triangle out to the radius r0 where a flat disc holds
+  /// this many triangles of the mean area (pi r0^2 = budget x mean area),
+  /// then, out to r0 2^(l/2), a fixed sample of rate 2^-l of them, each
+  /// weighted by its area x 2^l: about budget / 2 candidates per ring, so
+  /// the cost per edge grows with the log of the resolution
+  /// (docs/tangent-plane-angle.md, "Sampled spheres"). The samples are
+  /// nested and drawn by a hash of each triangle's shape and place relative
+  /// to the part, so they do not change with a rigid motion, a uniform
+  /// scaling, renumbering or the orientation.
+  std::size_t sampleBudget = 0;
 };
 
 /// Length in mesh units that the scales refer to (smallest bbox side, bbox

@@ -77,6 +77,7 @@ void vtkEdgeFeatureVector::SetFeatureSet(int set)
   this->AcceptanceAngle = p.tangentPlane.acceptanceAngle;
   this->TangentPlaneMinimumRadiusFactor = p.tangentPlane.minimumRadiusFactor;
   this->RetestRejected = p.tangentPlane.retestRejected ? 1 : 0;
+  this->TangentPlaneSampleBudget = static_cast<int>(p.tangentPlane.sampleBudget);
   this->CurvatureMinimumRadiusFactor = p.curvature.minimumRadiusFactor;
   this->AbsoluteCurvatures = p.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
   this->SaliencyScaleFactor = p.saliency.scaleFactor;
@@ -187,6 +188,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TangentPlaneMinimumRadiusFactor: " << this->TangentPlaneMinimumRadiusFactor
      << "\n";
   os << indent << "RetestRejected: " << this->RetestRejected << "\n";
+  os << indent << "TangentPlaneSampleBudget: " << this->TangentPlaneSampleBudget << "\n";
   os << indent << "CurvatureMinimumRadiusFactor: " << this->CurvatureMinimumRadiusFactor << "\n";
   os << indent << "AbsoluteCurvatures: " << this->AbsoluteCurvatures << "\n";
   os << indent << "SaliencyScaleFactor: " << this->SaliencyScaleFactor << "\n";
@@ -255,6 +257,7 @@ bool vtkEdgeFeatureVector::GetParameters(
   parameters.tangentPlane.acceptanceAngle = this->AcceptanceAngle;
   parameters.tangentPlane.minimumRadiusFactor = this->TangentPlaneMinimumRadiusFactor;
   parameters.tangentPlane.retestRejected = this->RetestRejected != 0;
+  parameters.tangentPlane.sampleBudget = static_cast<std::size_t>(this->TangentPlaneSampleBudget);
   parameters.curvatureScales = this->CurvatureScales;
   parameters.curvature.minimumRadiusFactor = this->CurvatureMinimumRadiusFactor;
   parameters.curvature.sign =
@@ -336,6 +339,8 @@ int vtkEdgeFeatureVector::RequestData(
     output, "TangentPlaneAngleMinimumRadiusFactor", parameters.tangentPlane.minimumRadiusFactor);
   AddParameter(
     output, "TangentPlaneAngleRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
+  AddParameter(output, "TangentPlaneAngleSampleBudget",
+    static_cast<double>(parameters.tangentPlane.sampleBudget));
 
   vtkNew<vtkIntArray> version;
   version->SetName("EdgeFeaturesVersion");
@@ -352,6 +357,8 @@ int vtkEdgeFeatureVector::RequestData(
     parameters.tangentPlane.minimumRadiusFactor);
   AddParameter(
     output, "EdgeFeaturesRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesTangentPlaneSampleBudget",
+    static_cast<double>(parameters.tangentPlane.sampleBudget));
   AddParameter(
     output, "EdgeFeaturesCurvatureMinimumRadiusFactor", parameters.curvature.minimumRadiusFactor);
   AddParameter(output, "EdgeFeaturesAbsoluteCurvatures",

@@ -146,6 +146,16 @@ public:
   ///@}
 
   ///@{
+  /// Tangent-plane spheres that would hold more than about this many
+  /// triangles grow over a fixed sample of them
+  /// (fl::TangentPlaneAngleParameters::sampleBudget); 0: every triangle, the
+  /// exact estimator. Default 512 (the invariant set's; 0 for the paper and
+  /// degrees sets).
+  vtkSetClampMacro(TangentPlaneSampleBudget, int, 0, VTK_INT_MAX);
+  vtkGetMacro(TangentPlaneSampleBudget, int);
+  ///@}
+
+  ///@{
   /// The curvature ball at a vertex is at least this factor times its
   /// longest edge (default 3, see fl::CurvatureParameters).
   vtkSetMacro(CurvatureMinimumRadiusFactor, double);
@@ -228,6 +238,7 @@ protected:
   double AcceptanceAngle = 23.0;
   double TangentPlaneMinimumRadiusFactor = 2.0;
   vtkTypeBool RetestRejected = 1;
+  int TangentPlaneSampleBudget = 512; // fl::DefaultTangentPlaneSampleBudget
   double CurvatureMinimumRadiusFactor = 3.0;
   vtkTypeBool AbsoluteCurvatures = 0;
   double SaliencyScaleFactor = 0.5;

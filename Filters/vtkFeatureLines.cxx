@@ -25,7 +25,9 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 
 vtkStandardNewMacro(vtkFeatureLines);
 
@@ -113,6 +115,7 @@ void vtkFeatureLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SVMLambda: " << this->SVMLambda << "\n";
   os << indent << "SVMSigma: " << this->SVMSigma << "\n";
   os << indent << "PlanarCreases: " << this->PlanarCreases << "\n";
+  os << indent << "ExactFeatures: " << this->ExactFeatures << "\n";
   os << indent << "DihedralMu: " << this->DihedralMu << "\n";
   os << indent << "DihedralBeta: " << this->DihedralBeta << "\n";
   os << indent << "DihedralLambda: " << this->DihedralLambda << "\n";
@@ -155,7 +158,12 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   const unsigned long executiveTag =
     stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
   stage->SetInputDataObject(0, input);
+  const auto wallStart = std::chrono::steady_clock::now();
+  const std::clock_t cpuStart = std::clock();
   stage->Update();
+  this->StageTimings.push_back(
+    { name, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
+      static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC });
   stage->RemoveObserver(errorTag);
   stage->RemoveObserver(progressTag);
   stage->GetExecutive()->RemoveObserver(executiveTag);
@@ -203,11 +211,23 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunMethod(vtkPolyData* mesh)
     {
       vtkNew<vtkEdgeFeatureVector> features;
       features->MatchModel(this->ModelFileName);
+      if (this->ExactFeatures)
+      {
+        features->SetTangentPlaneSampleBudget(0);
+      }
       vtkSmartPointer<vtkPolyData> lines =
         this->RunStage(features, mesh, "edge features", 0.0, 0.7);
       if (!lines)
       {
         return nullptr;
+      }
+      const fl::EdgeFeatureTimings& groups = features->GetTimings();
+      for (const auto& group : { std::make_pair("  first four", groups.firstFour),
+             std::make_pair("  tangent plane", groups.tangentPlane),
+             std::make_pair("  curvature", groups.curvature),
+             std::make_pair("  saliency", groups.saliency) })
+      {
+        this->StageTimings.push_back({ group.first, group.second, 0.0 });
       }
       vtkNew<vtkSVMEdgeClassifier> svm;
       svm->SetModelFileName(this->ModelFileName);
@@ -337,6 +357,7 @@ int vtkFeatureLines::RequestData(
   // Stages see a shallow copy: they must not hold on to our input.
   vtkNew<vtkPolyData> mesh;
   mesh->ShallowCopy(input);
+  this->StageTimings.clear();
   vtkSmartPointer<vtkPolyData> edges = this->RunMethod(mesh);
   if (!edges)
   {

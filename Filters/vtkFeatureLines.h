@@ -40,6 +40,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkAlgorithm;
 
@@ -149,11 +150,38 @@ public:
   ///@}
 
   ///@{
+  /// SVM, SVM_GRAPHCUT: the model's features computed exactly (tangent-plane
+  /// spheres over every triangle, vtkEdgeFeatureVector::TangentPlaneSampleBudget
+  /// 0) instead of with the feature set's sample budget. Default off.
+  vtkSetMacro(ExactFeatures, bool);
+  vtkGetMacro(ExactFeatures, bool);
+  vtkBooleanMacro(ExactFeatures, bool);
+  ///@}
+
+  ///@{
   /// POLYLINES: a chain is split where it turns by more than CornerAngle
   /// degrees, [0, 180] (default fl::DefaultCornerAngleDegrees; 180 never).
   vtkSetMacro(CornerAngle, double);
   vtkGetMacro(CornerAngle, double);
   ///@}
+
+#ifndef __VTK_WRAP__
+  /// Wall and CPU seconds (process CPU time, all threads) of one stage of
+  /// the last run, for benchmarks (`featurelines detect --timings`).
+  struct StageTiming
+  {
+    std::string Name;
+    double WallSeconds = 0.0;
+    double CpuSeconds = 0.0;
+  };
+  /// The stages of the last run, in order ("edge features", "SVM", "graph
+  /// cut", ...); with the edge features, also one entry per feature group
+  /// ("  tangent plane", ...; wall seconds only, CPU 0).
+  const std::vector<StageTiming>& GetStageTimings() const
+  {
+    return this->StageTimings;
+  }
+#endif
 
   /// Turns edge lines with `FeatureEdge` into feature-line polylines (the
   /// POLYLINES output); false with error on bad input.
@@ -173,7 +201,11 @@ protected:
   double SVMMu, SVMBeta, SVMLambda, SVMSigma;
   double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
   bool PlanarCreases = true;
+  bool ExactFeatures = false;
   double CornerAngle;
+#ifndef __VTK_WRAP__
+  std::vector<StageTiming> StageTimings;
+#endif
 
 private:
   vtkFeatureLines(const vtkFeatureLines&) = delete;

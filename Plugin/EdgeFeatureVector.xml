@@ -75,6 +75,16 @@
         <Documentation>Test rejected triangles once more against the final region
           normals.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TangentPlaneSampleBudget" label="Tangent Plane Sample Budget"
+        command="SetTangentPlaneSampleBudget" number_of_elements="1" default_values="512"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Tangent-plane spheres that would hold more than about this many
+          triangles grow over a fixed, nested sample of those beyond that radius, each
+          weighted by the inverse of its sampling rate: the cost per edge grows with the
+          log of the resolution instead of linearly. 0: every triangle (the exact
+          estimator). Not in the paper (docs/tangent-plane-angle.md).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="CurvatureMinimumRadiusFactor"
         label="Curvature Minimum Radius Factor" command="SetCurvatureMinimumRadiusFactor"
         number_of_elements="1" default_values="0" panel_visibility="advanced">

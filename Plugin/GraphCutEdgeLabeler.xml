@@ -303,6 +303,16 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="ExactFeatures" label="Exact Features" command="SetExactFeatures"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM and SVM+G: compute the tangent-plane angles over every triangle of
+          their spheres instead of a fixed sample of the large ones (slower on large
+          meshes; docs/tangent-plane-angle.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
         number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0"/>
@@ -359,6 +369,7 @@
       <PropertyGroup label="SVM">
         <Property name="ModelFileName"/>
         <Property name="Bias"/>
+        <Property name="ExactFeatures"/>
       </PropertyGroup>
       <PropertyGroup label="Graph cut">
         <Property name="SVMMu"/>

@@ -252,13 +252,7 @@ void dataMeshes(const std::string& dir)
     std::string error;
     if (!std::filesystem::exists(truthFile) || !fl::readOFF(file.string(), soup, error))
       continue;
-    fl::TriangleMesh mesh;
-    mesh.points = soup.points;
-    for (std::size_t k = 0; k + 1 < soup.offsets.size(); ++k)
-      for (std::int64_t i = soup.offsets[k] + 1; i + 1 < soup.offsets[k + 1]; ++i)
-        mesh.triangles.push_back({ static_cast<std::int32_t>(soup.indices[soup.offsets[k]]),
-          static_cast<std::int32_t>(soup.indices[i]),
-          static_cast<std::int32_t>(soup.indices[i + 1]) });
+    fl::TriangleMesh mesh = fl::bench::trianglesOf(soup);
     fl::NoiseParameters noise;
     noise.seed = 3;
     noise.normalize = true;

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Time and peak memory of the 43-dimensional edge feature vector, by group.
-// Usage: BenchmarkEdgeFeatures MESH [threads=2] [all|no-tpa]
+// Usage: BenchmarkEdgeFeatures MESH [threads=2] [all|no-tpa] [paper|degrees|invariant]
+//                             [exact]
 //   MESH: an .off file, or box:N (closed box, N subdivisions per side:
 //   box:33 has 19,602 edges, box:289 about 1M triangles), or
 //   noisybox:N (the same with the paper's 0.5 % Gaussian vertex noise).
 //   no-tpa: the tangent-plane angle at one scale of 0.01 %, i.e. at its
 //   minimum radius (2 x the shortest edge of the two triangles), to measure
 //   the other groups on meshes where the 9 paper scales take too long.
+//   The feature set (default paper) and, with exact, the tangent-plane
+//   sample budget at 0 (the exact estimator; docs/tangent-plane-angle.md).
 #include "flBenchmark.h"
 #include "flEdgeFeatures.h"
 #include "flMeshIO.h"
@@ -41,23 +44,7 @@ bool loadMesh(const std::string& spec, fl::TriangleMesh& mesh)
     }
     return true;
   }
-  fl::PolygonSoup soup;
-  std::string error;
-  if (!fl::readOFF(spec, soup, error))
-  {
-    std::fprintf(stderr, "%s\n", error.c_str());
-    return false;
-  }
-  mesh.points = soup.points;
-  for (std::size_t k = 0; k + 1 < soup.offsets.size(); ++k)
-  {
-    for (std::int64_t i = soup.offsets[k] + 1; i + 1 < soup.offsets[k + 1]; ++i)
-    {
-      mesh.triangles.push_back({ static_cast<std::int32_t>(soup.indices[soup.offsets[k]]),
-        static_cast<std::int32_t>(soup.indices[i]),
-        static_cast<std::int32_t>(soup.indices[i + 1]) });
-    }
-  }
+  mesh = fl::bench::readOffOrExit(spec);
   return true;
 }
 } // namespace
@@ -66,8 +53,9 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(
-      stderr, "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2] [all|no-tpa]\n");
+    std::fprintf(stderr,
+      "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2] [all|no-tpa] "
+      "[paper|degrees|invariant] [exact]\n");
     return 2;
   }
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
@@ -88,8 +76,18 @@ int main(int argc, char* argv[])
   const long before = peakKilobytes();
 
   const auto start = std::chrono::steady_clock::now();
-  fl::EdgeFeatureParameters parameters;
   const bool noTpa = argc > 3 && std::string(argv[3]) == "no-tpa";
+  fl::EdgeFeatureSet set = fl::EdgeFeatureSet::Paper;
+  if (argc > 4 && !fl::parseEdgeFeatureSet(argv[4], set))
+  {
+    std::fprintf(stderr, "unknown feature set %s\n", argv[4]);
+    return 2;
+  }
+  fl::EdgeFeatureParameters parameters = fl::edgeFeatureSetParameters(set);
+  if (argc > 5 && std::string(argv[5]) == "exact")
+  {
+    parameters.tangentPlane.sampleBudget = 0;
+  }
   if (noTpa)
   {
     parameters.tangentPlane.scales = { 0.01 };

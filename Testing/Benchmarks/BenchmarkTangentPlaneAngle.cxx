@@ -139,24 +139,7 @@ int main(int argc, char* argv[])
   }
   if (!meshFile.empty())
   {
-    fl::PolygonSoup soup;
-    std::string error;
-    if (!fl::readOFF(meshFile, soup, error))
-    {
-      std::fprintf(stderr, "%s\n", error.c_str());
-      return 1;
-    }
-    fl::TriangleMesh mesh;
-    mesh.points = soup.points;
-    for (std::size_t k = 0; k + 1 < soup.offsets.size(); ++k)
-    {
-      for (std::int64_t i = soup.offsets[k] + 1; i + 1 < soup.offsets[k + 1]; ++i)
-      {
-        mesh.triangles.push_back({ static_cast<std::int32_t>(soup.indices[soup.offsets[k]]),
-          static_cast<std::int32_t>(soup.indices[i]),
-          static_cast<std::int32_t>(soup.indices[i + 1]) });
-      }
-    }
+    const fl::TriangleMesh mesh = fl::bench::readOffOrExit(meshFile);
     const Prepared p = prepare(mesh, true);
     report("file, smallest side", p, paper, 1, 1);
     report("file, smallest side", p, paper, 2, 1);

@@ -6,11 +6,13 @@
 #define flBenchmark_h
 
 #include "flMeshEdges.h"
+#include "flMeshIO.h"
 #include "flTriangleMesh.h"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <sys/resource.h>
 #include <utility>
 
@@ -48,6 +50,37 @@ inline double megabytes(long kilobytes)
 inline double peakMegabytes()
 {
   return megabytes(peakKilobytes());
+}
+
+/// The polygons of a soup fanned into triangles.
+inline TriangleMesh trianglesOf(const PolygonSoup& soup)
+{
+  TriangleMesh mesh;
+  mesh.points = soup.points;
+  for (std::size_t k = 0; k + 1 < soup.offsets.size(); ++k)
+  {
+    for (std::int64_t i = soup.offsets[k] + 1; i + 1 < soup.offsets[k + 1]; ++i)
+    {
+      mesh.triangles.push_back({ static_cast<std::int32_t>(soup.indices[soup.offsets[k]]),
+        static_cast<std::int32_t>(soup.indices[i]),
+        static_cast<std::int32_t>(soup.indices[i + 1]) });
+    }
+  }
+  return mesh;
+}
+
+/// The polygons of an OFF file, fanned into triangles; a file that cannot
+/// be read ends the benchmark (exit 1).
+inline TriangleMesh readOffOrExit(const std::string& path)
+{
+  PolygonSoup soup;
+  std::string error;
+  if (!readOFF(path, soup, error))
+  {
+    std::fprintf(stderr, "%s\n", error.c_str());
+    std::exit(1);
+  }
+  return trianglesOf(soup);
 }
 
 /// A mesh cleaned by prepareMesh, with its edges and triangle geometry.

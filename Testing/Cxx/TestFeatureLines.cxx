@@ -735,3 +735,48 @@ TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
   EXPECT_GE(shallowFound, shallowTruth * 4 / 5); // 18 of 21 when measured
   EXPECT_GT(f1Of(label, truth), 0.985);
 }
+
+TEST(FeatureLines, DetectReportsItsStagesAndRunsExact)
+{
+  // --timings: one line per step and stage, with numbers that add up.
+  const std::string mesh = test::dataFile("bracket.off");
+  std::string log;
+  ASSERT_EQ(
+    test::runCli("detect " + mesh + " -o " + test::tempFile("timed.vtp") + " --timings", log), 0)
+    << log;
+  const auto seconds = [&log](const std::string& step)
+  {
+    const std::size_t at = log.find("\n" + step + " ");
+    if (at == std::string::npos)
+    {
+      return -1.0;
+    }
+    return std::stod(log.substr(at + step.size() + 2));
+  };
+  for (const char* step : { "read", "method", "  edge features", "    tangent plane",
+         "    curvature", "  SVM", "  graph cut", "write", "total" })
+  {
+    EXPECT_GE(seconds(step), 0.0) << step << "\n" << log;
+  }
+  EXPECT_LE(seconds("    tangent plane"), seconds("  edge features") + 1e-3) << log;
+  EXPECT_LE(seconds("  edge features") + seconds("  SVM") + seconds("  graph cut"),
+    seconds("method") + 1e-3)
+    << log;
+  EXPECT_NEAR(seconds("read") + seconds("method") + seconds("write"), seconds("total"), 2e-3)
+    << log;
+  EXPECT_NE(log.find("peak RSS"), std::string::npos) << log;
+  // --exact-features: the bracket's spheres are below the sample budget,
+  // so the same feature edges.
+  std::string exactLog;
+  ASSERT_EQ(
+    test::runCli(
+      "detect " + mesh + " -o " + test::tempFile("exact.vtp") + " --exact-features", exactLog),
+    0)
+    << exactLog;
+  EXPECT_NE(exactLog.find("584 feature edges"), std::string::npos) << exactLog;
+  EXPECT_NE(log.find("584 feature edges"), std::string::npos) << log;
+  EXPECT_NE(test::runCli(
+              "features " + mesh + " -o " + test::tempFile("f.vtp") + " --sample-budget -3", log),
+    0);
+  EXPECT_NE(log.find("--sample-budget must be a whole number >= 0"), std::string::npos) << log;
+}

@@ -16,12 +16,14 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <queue>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -891,4 +893,117 @@ TEST(TangentPlaneAngle, CliFeaturesCommand)
   }
   EXPECT_NE(test::runCli("features " + in, log), 0);
   EXPECT_NE(log.find("missing -o"), std::string::npos) << log;
+}
+
+namespace
+{
+/// The default set's tangent-plane parameters with a given sample budget.
+TangentPlaneAngleParameters invariantParameters(std::size_t budget)
+{
+  TangentPlaneAngleParameters p;
+  p.reference = ScaleReference::GyrationRadius;
+  p.scales = { 2, 4, 6, 8, 10, 12, 14, 16, 18 };
+  p.sampleBudget = budget;
+  return p;
+}
+
+/// |sampled - exact| over every interior edge and scale.
+ErrorStats sampledErrors(const TangentPlaneAngles& sampled, const TangentPlaneAngles& exact,
+  const MeshEdges& edges, double& fractionOver5)
+{
+  ErrorStats errors;
+  std::size_t over = 0;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    if (edges.types[e] != InteriorEdge)
+    {
+      continue;
+    }
+    for (std::size_t s = 0; s < exact.numberOfScales; ++s)
+    {
+      const double d = std::abs(sampled.at(e, s) - exact.at(e, s));
+      errors.add(d);
+      over += d > 5.0;
+    }
+  }
+  fractionOver5 = static_cast<double>(over) / static_cast<double>(errors.count());
+  return errors;
+}
+} // namespace
+
+TEST(TangentPlaneAngle, SampledSpheresFollowTheExactEstimator)
+{
+  // The bracket (planar and cylindrical faces, creases of 12-90 degrees),
+  // clean and with 0.25 % noise, with a budget of 16 triangles: its larger
+  // spheres (up to ~75 triangles) are read from samples of 1/2 to 1/8
+  // beyond the first 16. The budget is far below the default so that the
+  // sampling is exercised on a small mesh; its errors are thus larger than
+  // the default's on large meshes (docs/tangent-plane-angle.md).
+  struct Case
+  {
+    double noise, meanError, over5, visits;
+  };
+  for (const Case& c : { Case{ 0.0, 0.6, 0.04, 0.6 }, Case{ 0.25, 3.0, 0.2, 0.6 } })
+  {
+    SCOPED_TRACE("noise " + std::to_string(c.noise) + " %");
+    TriangleMesh mesh = test::dataMesh("bracket.off");
+    if (c.noise > 0.0)
+    {
+      mesh = test::withNoise(mesh, c.noise);
+    }
+    const Prepared bracket(mesh);
+    const TangentPlaneAngles exact = bracket.estimate(invariantParameters(0));
+    const TangentPlaneAngles sampled = bracket.estimate(invariantParameters(16));
+    double over5 = 0.0;
+    const ErrorStats errors = sampledErrors(sampled, exact, bracket.edges, over5);
+    // Measured: clean mean 0.51 degrees, 3.4 % over 5 degrees; noisy 2.7
+    // degrees, 17 %; 0.53 and 0.55 of the exact estimator's candidate visits.
+    EXPECT_LT(errors.mean(), c.meanError);
+    EXPECT_LT(over5, c.over5);
+    EXPECT_LT(static_cast<double>(sampled.candidatesVisited),
+      c.visits * static_cast<double>(exact.candidatesVisited));
+    // A budget no sphere reaches changes nothing.
+    EXPECT_EQ(bracket.estimate(invariantParameters(100000)).degrees, exact.degrees);
+  }
+  // Planar faces: the samples carry the normals of the whole faces, so a
+  // box is exact at every budget (measured: 0.15 of the visits at 4).
+  const Prepared box(test::box(24, 3.0, 2.0, 1.0));
+  const TangentPlaneAngles exactBox = box.estimate(invariantParameters(0));
+  const TangentPlaneAngles sampledBox = box.estimate(invariantParameters(4));
+  EXPECT_LT(static_cast<double>(sampledBox.candidatesVisited),
+    0.3 * static_cast<double>(exactBox.candidatesVisited));
+  double over5 = 0.0;
+  EXPECT_LT(sampledErrors(sampledBox, exactBox, box.edges, over5).max(), 1e-9);
+}
+
+TEST(TangentPlaneAngle, SampledSpheresDoNotDependOnPoseUnitOrNumbering)
+{
+  // The sample is drawn by a hash of each triangle's shape and place in the
+  // part, not by its id: rotating, scaling, translating the bracket and
+  // renumbering its triangles (corners rotated too) keeps the same angles.
+  const TriangleMesh original = test::withNoise(test::dataMesh("bracket.off"), 0.1);
+  TriangleMesh moved = original;
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  for (Vec3& p : moved.points)
+  {
+    p = 1e3 * (rotation * p) + Vec3(5e4, -2e4, 1e4);
+  }
+  std::mt19937 rng(5);
+  std::shuffle(moved.triangles.begin(), moved.triangles.end(), rng);
+  for (Triangle& t : moved.triangles)
+  {
+    std::rotate(t.begin(), t.begin() + 1, t.end());
+  }
+  const Prepared a(original);
+  const Prepared b(moved);
+  ASSERT_EQ(a.edges.vertices, b.edges.vertices);
+  const TangentPlaneAngles ta = a.estimate(invariantParameters(16));
+  const TangentPlaneAngles tb = b.estimate(invariantParameters(16));
+  std::size_t different = 0;
+  for (std::size_t k = 0; k < ta.degrees.size(); ++k)
+  {
+    different += std::abs(ta.degrees[k] - tb.degrees[k]) > 1e-6;
+  }
+  EXPECT_LE(different, ta.degrees.size() / 1000) << different << " of " << ta.degrees.size();
 }

@@ -20,6 +20,8 @@ args = parser.parse_args()
 
 failures = []
 passes = []
+# fl::DefaultTangentPlaneSampleBudget (Filters/flTangentPlaneAngle.h).
+SAMPLE_BUDGET = 512
 
 
 def check(condition, message):
@@ -191,6 +193,20 @@ check(efv_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetV
       "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1")
 check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
       "EdgeFeaturesVersion is 1")
+# Tangent Plane Sample Budget: the default's spheres hold fewer triangles
+# than the budget on the bracket (exact); a budget of 8 samples them.
+check(efv.TangentPlaneSampleBudget == SAMPLE_BUDGET
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesTangentPlaneSampleBudget").GetValue(0)
+      == SAMPLE_BUDGET, "Tangent Plane Sample Budget %d by default, in the field data" % SAMPLE_BUDGET)
+efv.TangentPlaneSampleBudget = 0
+exact_tpa = vtk_to_numpy(servermanager.Fetch(efv).GetCellData().GetArray("TangentPlaneAngle"))
+efv.TangentPlaneSampleBudget = 8
+sampled_tpa = vtk_to_numpy(servermanager.Fetch(efv).GetCellData().GetArray("TangentPlaneAngle"))
+efv.TangentPlaneSampleBudget = SAMPLE_BUDGET
+check(np.array_equal(exact_tpa, efv_tpa) and not np.array_equal(sampled_tpa, efv_tpa)
+      and np.mean(np.abs(sampled_tpa - efv_tpa)) < 2.0,
+      "budget 0 == the default on the bracket; budget 8 samples (mean change %.3f degrees)"
+      % np.mean(np.abs(sampled_tpa - efv_tpa)))
 
 efv.AngleEncoding = "Cosine"
 efv.MeshContext = 0
@@ -396,6 +412,11 @@ check(np.all(sg_label[local_label]) and int(sg_label.sum()) >= int(local_label.s
 sg_one = FeatureLines(Input=reader, Method="svm-graphcut", ModelFile=model_file, OutputMode="All edges")
 check(np.array_equal(np.asarray(dsa.WrapDataObject(servermanager.Fetch(sg_one)).CellData["FeatureEdge"]).astype(bool),
                      sg_label), "Feature Lines (svm-graphcut) == the three-filter chain")
+check(sg_one.ExactFeatures == 0, "Feature Lines: Exact Features off by default")
+sg_exact = FeatureLines(Input=reader, Method="svm-graphcut", ModelFile=model_file,
+                        OutputMode="All edges", ExactFeatures=1)
+check(np.array_equal(np.asarray(dsa.WrapDataObject(servermanager.Fetch(sg_exact)).CellData["FeatureEdge"]).astype(bool),
+                     sg_label), "Feature Lines with Exact Features: the same edges on the bracket")
 
 # Graph Cut ROC's Extend Bias Sweep (Plugin/Evaluation.xml): off by default;
 # on, more biases than the paper's 40 here, and PaperAUC / PaperPartialAUC
