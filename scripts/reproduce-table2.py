@@ -140,6 +140,9 @@ def main():
     ap.add_argument("--angles", default="degrees", choices=["cosine", "degrees"],
                     help="encoding of the angle features of the trained models (train --angles; "
                     "default degrees, the shipped model's)")
+    ap.add_argument("--context-calibration", action="store_true",
+                    help="one bias per bin of the mesh context (train's default); without it "
+                         "one bias for every mesh, the shipped model's choice (docs/svm.md)")
     ap.add_argument("--no-mesh-context", action="store_true",
                     help="train without the mesh-context feature (train --no-mesh-context); "
                     "with --angles cosine: the paper's 43 features")
@@ -249,7 +252,8 @@ def main():
              "--samples-per-mesh", "5000", "--feature-weight", "9",
              "--search-samples", a.search_samples, "--training-samples", a.training_samples,
              "--seed", "1", "--threads", str(a.threads), "--angles", a.angles]
-            + (["--no-mesh-context"] if a.no_mesh_context else []))
+            + (["--no-mesh-context"] if a.no_mesh_context else [])
+            + ([] if a.context_calibration else ["--no-context-calibration"]))
         train_seconds[part] = time.time() - t1
         models[part] = model
         print("model without %-16s %6.1f s" % (part, train_seconds[part]), file=sys.stderr,
