@@ -305,6 +305,7 @@ def main():
                 max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
                 training_samples=a.training_samples, subset=a.subset, label=a.label,
                 angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
+                feature_set="invariant", context_calibration=a.context_calibration,
                 reused_models=a.reuse_models,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
@@ -413,9 +414,13 @@ def markdown(report, out_dir):
                 ", ".join("%g" % n for n in info["noise_levels"]), info["log2c"], info["log2g"],
                 info["training_samples"], info["sweep_values"], report["timing"]["total_seconds"]))
     L.append("")
-    L.append("SVM features: %s angles%s (docs/features.md). SVM+G bias sweep: %s."
-             % (info.get("angles", "cosine"),
+    L.append("SVM features: %s%s angles%s (docs/features.md)%s. SVM+G bias sweep: %s."
+             % ("the %s set (train's default), " % info["feature_set"]
+                if "feature_set" in info else "", info.get("angles", "cosine"),
                 ", with the mesh-context feature" if info.get("mesh_context") else "",
+                "" if "context_calibration" not in info else
+                (", one calibrated bias per bin of the mesh context" if info["context_calibration"]
+                 else ", one calibrated bias for every mesh"),
                 "the paper's [-2, 1] extended to every decision value (the paper-range areas "
                 "in the last column)" if info.get("sweep") == "extended" else "the paper's [-2, 1]"))
     L.append("")
