@@ -140,6 +140,8 @@ def main():
     ap.add_argument("--angles", default="degrees", choices=["cosine", "degrees"],
                     help="encoding of the angle features of the trained models (train --angles; "
                     "default degrees, the shipped model's)")
+    ap.add_argument("--curvatures", choices=["signed", "absolute"],
+                    help="train --curvatures (default: the set's, absolute)")
     ap.add_argument("--context-calibration", action="store_true",
                     help="one bias per bin of the mesh context (train's default); without it "
                          "one bias for every mesh, the shipped model's choice (docs/svm.md)")
@@ -253,7 +255,8 @@ def main():
              "--search-samples", a.search_samples, "--training-samples", a.training_samples,
              "--seed", "1", "--threads", str(a.threads), "--angles", a.angles]
             + (["--no-mesh-context"] if a.no_mesh_context else [])
-            + ([] if a.context_calibration else ["--no-context-calibration"]))
+            + ([] if a.context_calibration else ["--no-context-calibration"])
+            + (["--curvatures", a.curvatures] if a.curvatures else []))
         train_seconds[part] = time.time() - t1
         models[part] = model
         print("model without %-16s %6.1f s" % (part, train_seconds[part]), file=sys.stderr,
@@ -305,7 +308,9 @@ def main():
                 max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
                 training_samples=a.training_samples, subset=a.subset, label=a.label,
                 angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
-                feature_set="invariant", context_calibration=a.context_calibration,
+                feature_set="invariant" + (" with %s curvatures" % a.curvatures
+                                           if a.curvatures else ""),
+                context_calibration=a.context_calibration,
                 reused_models=a.reuse_models,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
