@@ -140,6 +140,8 @@ def main():
     ap.add_argument("--angles", default="degrees", choices=["cosine", "degrees"],
                     help="encoding of the angle features of the trained models (train --angles; "
                     "default degrees, the shipped model's)")
+    ap.add_argument("--features", default="invariant", choices=["invariant", "degrees", "paper"],
+                    help="train --features: the feature set of the fold models (invariant)")
     ap.add_argument("--curvatures", choices=["signed", "absolute"],
                     help="train --curvatures (default: the set's, absolute)")
     ap.add_argument("--context-calibration", action="store_true",
@@ -256,7 +258,8 @@ def main():
              "--seed", "1", "--threads", str(a.threads), "--angles", a.angles]
             + (["--no-mesh-context"] if a.no_mesh_context else [])
             + ([] if a.context_calibration else ["--no-context-calibration"])
-            + (["--curvatures", a.curvatures] if a.curvatures else []))
+            + (["--curvatures", a.curvatures] if a.curvatures else [])
+            + ["--features", a.features])
         train_seconds[part] = time.time() - t1
         models[part] = model
         print("model without %-16s %6.1f s" % (part, train_seconds[part]), file=sys.stderr,
@@ -308,8 +311,8 @@ def main():
                 max_fpr=a.max_fpr, sweep_values=a.sweep_values, log2c=a.log2c, log2g=a.log2g,
                 training_samples=a.training_samples, subset=a.subset, label=a.label,
                 angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
-                feature_set="invariant" + (" with %s curvatures" % a.curvatures
-                                           if a.curvatures else ""),
+                feature_set=a.features + (" with %s curvatures" % a.curvatures
+                                          if a.curvatures else ""),
                 context_calibration=a.context_calibration,
                 reused_models=a.reuse_models,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
@@ -420,7 +423,7 @@ def markdown(report, out_dir):
                 info["training_samples"], info["sweep_values"], report["timing"]["total_seconds"]))
     L.append("")
     L.append("SVM features: %s%s angles%s (docs/features.md)%s. SVM+G bias sweep: %s."
-             % ("the %s set (train's default), " % info["feature_set"]
+             % ("the %s set, " % info["feature_set"]
                 if "feature_set" in info else "", info.get("angles", "cosine"),
                 ", with the mesh-context feature" if info.get("mesh_context") else "",
                 "" if "context_calibration" not in info else
