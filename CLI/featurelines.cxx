@@ -6,6 +6,7 @@
 #include "flCommandTrain.h"
 
 #include "flParallel.h"
+#include "flStopwatch.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeClassificationROC.h"
@@ -29,7 +30,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -89,12 +89,10 @@ std::string defaultMethod()
 }
 
 /// The graph-cut methods run through vtkFeatureLines, the one-shot filter, so
-/// that its output is the CLI's by construction.
-/// Stage timings of the last graph-cut run, for detect --timings.
-std::vector<vtkFeatureLines::StageTiming> LastStageTimings;
-
-vtkSmartPointer<vtkPolyData> runFeatureLines(
-  vtkPolyData* mesh, const Arguments& args, const std::string& method)
+/// that its output is the CLI's by construction. stages, when given, gets
+/// the filter's stage timings.
+vtkSmartPointer<vtkPolyData> runFeatureLines(vtkPolyData* mesh, const Arguments& args,
+  const std::string& method, std::vector<vtkFeatureLines::StageTiming>* stages)
 {
   vtkNew<vtkFeatureLines> f;
   f->SetMethod(vtkFeatureLines::GetMethodFromName(method));
@@ -123,14 +121,19 @@ vtkSmartPointer<vtkPolyData> runFeatureLines(
   f->SetExactFeatures(args.has("--exact-features"));
   f->SetInputData(mesh);
   runAlgorithm(f, method);
-  LastStageTimings = f->GetStageTimings();
+  if (stages)
+  {
+    *stages = f->GetStageTimings();
+  }
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->ShallowCopy(f->GetOutput());
   return result;
 }
 
-/// Runs the chosen method on a mesh and returns every edge with its arrays.
-vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
+/// Runs the chosen method on a mesh and returns every edge with its arrays;
+/// stages, when given, gets the stage timings of the graph-cut methods.
+vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args,
+  std::vector<vtkFeatureLines::StageTiming>* stages = nullptr)
 {
   const std::string method = args.text("--method", defaultMethod());
   vtkSmartPointer<vtkEdgeLinesAlgorithm> filter;
@@ -178,7 +181,7 @@ vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args)
   }
   else if (method == "dihedral-graphcut" || method == "svm-graphcut")
   {
-    return runFeatureLines(mesh, args, method);
+    return runFeatureLines(mesh, args, method, stages);
   }
   else
   {
@@ -198,12 +201,8 @@ class StageClock
 public:
   void lap(const char* name)
   {
-    const auto wall = std::chrono::steady_clock::now();
-    const std::clock_t cpu = std::clock();
-    this->Laps.push_back({ name, std::chrono::duration<double>(wall - this->Wall).count(),
-      static_cast<double>(cpu - this->Cpu) / CLOCKS_PER_SEC });
-    this->Wall = wall;
-    this->Cpu = cpu;
+    this->Laps.push_back({ name, this->Watch.wallSeconds(), this->Watch.cpuSeconds() });
+    this->Watch.restart();
   }
 
   /// One line per step, the method's stages (graph-cut methods) under it,
@@ -241,8 +240,7 @@ public:
 
 private:
   std::vector<vtkFeatureLines::StageTiming> Laps;
-  std::chrono::steady_clock::time_point Wall = std::chrono::steady_clock::now();
-  std::clock_t Cpu = std::clock();
+  fl::Stopwatch Watch;
 };
 
 int detect(const std::vector<std::string>& argv)
@@ -282,7 +280,8 @@ int detect(const std::vector<std::string>& argv)
   StageClock clock;
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
   clock.lap("read");
-  vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args);
+  std::vector<vtkFeatureLines::StageTiming> stages;
+  vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args, &stages);
   clock.lap("method");
   vtkSmartPointer<vtkPolyData> result =
     args.has("--all-edges") ? edges : vtkEdgeLinesAlgorithm::ExtractFeatureEdges(edges);
@@ -309,7 +308,7 @@ int detect(const std::vector<std::string>& argv)
     "%s: %zu edges, %zu feature edges -> %s\n", in.c_str(), labels.size(), features, out.c_str());
   if (args.has("--timings"))
   {
-    clock.print(LastStageTimings);
+    clock.print(stages);
   }
   return 0;
 }

@@ -31,6 +31,7 @@ set(algorithm_headers
   flParallel.h
   flROC.h
   flSaliency.h
+  flStopwatch.h
   flSvmModel.h
   flSvmTraining.h
   flTangentPlaneAngle.h

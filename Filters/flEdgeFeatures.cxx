@@ -3,12 +3,11 @@
 
 #include "flBatchedFor.h"
 #include "flParallel.h"
+#include "flStopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -61,24 +60,6 @@ std::string scaleTag(double scale, ScaleReference reference)
   }
   return tag;
 }
-
-/// Wall and process CPU time (all threads) since the last restart.
-struct Stopwatch
-{
-  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-  std::clock_t cpu = std::clock();
-
-  void restart()
-  {
-    wall = std::chrono::steady_clock::now();
-    cpu = std::clock();
-  }
-  void addTo(double& wallSeconds, double& cpuSeconds) const
-  {
-    wallSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
-    cpuSeconds += static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC;
-  }
-};
 
 /// cos of an angle in degrees, exact at the conventional 0 and 180.
 double cosDegrees(double degrees)

@@ -2,6 +2,7 @@
 #include "vtkFeatureLines.h"
 
 #include "flFeatureLineChains.h"
+#include "flStopwatch.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeFeatureVector.h"
@@ -25,9 +26,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 
 vtkStandardNewMacro(vtkFeatureLines);
 
@@ -158,12 +157,9 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   const unsigned long executiveTag =
     stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
   stage->SetInputDataObject(0, input);
-  const auto wallStart = std::chrono::steady_clock::now();
-  const std::clock_t cpuStart = std::clock();
+  const fl::Stopwatch watch;
   stage->Update();
-  this->StageTimings.push_back(
-    { name, std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count(),
-      static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC });
+  this->StageTimings.push_back({ name, watch.wallSeconds(), watch.cpuSeconds() });
   stage->RemoveObserver(errorTag);
   stage->RemoveObserver(progressTag);
   stage->GetExecutive()->RemoveObserver(executiveTag);
