@@ -48,6 +48,8 @@ options:
   --folds K                 cross-validation folds of the grid search (5)
   --group-folds             folds of whole groups (meshes, or the list's GROUP)
   --samples-per-mesh N      at most N samples per mesh, class ratio kept (5000)
+  --creased-share S         draw that share of each mesh's samples from its edges
+                            of dihedral angle >= 10 degrees (default 0: one draw)
   --search-samples N        grid-search subsample of the training set (8000, 0 = all)
   --training-samples N      final-model subsample (20000, 0 = all)
   --max-support-vectors N   retrain on fewer samples above N SVs (3000, 0 = none)
@@ -358,7 +360,8 @@ int trainCommand(const std::vector<std::string>& argv)
   const Arguments args(argv,
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
-      "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures" },
+      "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures",
+      "--creased-share" },
     { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration",
       "--exact-features" });
   if (args.help())
@@ -389,6 +392,11 @@ int trainCommand(const std::vector<std::string>& argv)
     params.contextFeature.clear();
   }
   params.samplesPerMesh = countOption(args, "--samples-per-mesh", params.samplesPerMesh);
+  params.creasedShare = args.number("--creased-share", params.creasedShare);
+  if (!(params.creasedShare >= 0.0 && params.creasedShare <= 1.0))
+  {
+    throw UsageError("--creased-share must lie in [0, 1]");
+  }
   params.searchSamples = countOption(args, "--search-samples", params.searchSamples);
   params.trainingSamples = countOption(args, "--training-samples", params.trainingSamples);
   params.maxSupportVectors = countOption(args, "--max-support-vectors", params.maxSupportVectors);
@@ -478,7 +486,7 @@ int trainCommand(const std::vector<std::string>& argv)
       truth->SetInputData(lines);
       truth->SetFileName(item.truth.c_str());
       updateQuietly(truth, item.mesh + ": ground truth", {});
-      std::vector<double> values, truthValues;
+      std::vector<double> values, truthValues, dihedral;
       std::vector<std::string> meshNames;
       int meshVersion = 0;
       std::string error;
@@ -507,7 +515,12 @@ int trainCommand(const std::vector<std::string>& argv)
       }
       const auto group =
         groups.emplace(item.group, static_cast<std::int32_t>(groups.size())).first->second;
-      if (!addMeshSamples(set, values, labels, group, params, error))
+      if (!vtkEdgeLinesAlgorithm::GetEdgeArray(truth->GetOutput(), "DihedralAngle", dihedral) &&
+          params.creasedShare > 0.0)
+      {
+        throw UsageError(item.mesh + ": no DihedralAngle cell array for --creased-share");
+      }
+      if (!addMeshSamples(set, values, labels, group, params, error, dihedral))
       {
         throw UsageError(item.mesh + ": " + error);
       }
@@ -519,10 +532,10 @@ int trainCommand(const std::vector<std::string>& argv)
   std::printf("training set    %zu meshes (%zu groups), %zu edges (%zu feature edges)%s\n",
     set.meshes, groups.size(), set.edgesSeen, positiveEdges,
     cacheDir.empty() ? "" : (", " + std::to_string(cachedMeshes) + " from the cache").c_str());
-  std::printf("samples         %zu (%zu feature), %zu duplicates and %zu non-finite removed, "
-              "%zu beyond %zu per mesh\n",
-    set.size(), set.positives(), set.duplicatesRemoved, set.nonFiniteRemoved, set.subsampledAway,
-    params.samplesPerMesh);
+  std::printf("samples         %zu (%zu feature, %zu creased), %zu duplicates and %zu non-finite "
+              "removed, %zu beyond %zu per mesh\n",
+    set.size(), set.positives(), set.creasedSamples, set.duplicatesRemoved, set.nonFiniteRemoved,
+    set.subsampledAway, params.samplesPerMesh);
   std::fflush(stdout);
 
   SvmTrainingResult result;

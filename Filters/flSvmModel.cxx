@@ -590,9 +590,10 @@ bool readHeader(LineReader& reader, Header& header, std::string& error)
     "search_samples", "training_samples", "max_support_vectors", "seed", "grid_log2_c",
     "grid_log2_gamma", "auc_tolerance", "cv_auc", "training_meshes", "training_set_samples",
     "training_set_positives", "search_set_samples", "final_samples", "support_vectors",
-    "calibrated_bias", "context_feature", "context_knots", "context_biases" };
+    "calibrated_bias", "context_feature", "context_knots", "context_biases", "creased_share",
+    "creased_angle" };
   static const std::set<std::string> optional = { "calibrated_bias", "context_feature",
-    "context_knots", "context_biases" };
+    "context_knots", "context_biases", "creased_share", "creased_angle" };
   std::string line;
   bool first = true;
   while (true)
@@ -784,6 +785,8 @@ bool interpretHeader(const Header& header, const std::string& source, int& featu
       !v.count("final_samples", s.finalSamples) ||
       !v.count("support_vectors", parsed.supportVectors) ||
       (header.values.count("calibrated_bias") && !v.real("calibrated_bias", s.calibratedBias)) ||
+      (header.values.count("creased_share") && !v.real("creased_share", p.creasedShare)) ||
+      (header.values.count("creased_angle") && !v.real("creased_angle", p.creasedAngle)) ||
       !readContext(header, source, s, error))
   {
     return false;
@@ -1010,8 +1013,13 @@ void SvmModel::write(std::ostream& out) const
       << "feature_weight = " << num(p.featureWeight) << "\n"
       << "folds = " << p.folds << "\n"
       << "group_folds = " << (p.groupFolds ? 1 : 0) << "\n"
-      << "samples_per_mesh = " << p.samplesPerMesh << "\n"
-      << "search_samples = " << p.searchSamples << "\n"
+      << "samples_per_mesh = " << p.samplesPerMesh << "\n";
+  if (p.creasedShare > 0.0)
+  {
+    out << "creased_share = " << num(p.creasedShare) << "\n"
+        << "creased_angle = " << num(p.creasedAngle) << "\n";
+  }
+  out << "search_samples = " << p.searchSamples << "\n"
       << "training_samples = " << p.trainingSamples << "\n"
       << "max_support_vectors = " << p.maxSupportVectors << "\n"
       << "seed = " << p.seed << "\n"

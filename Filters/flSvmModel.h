@@ -51,6 +51,16 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingParameters
   bool groupFolds = false;
   /// At most this many samples per mesh, class ratio kept (the paper: 5000).
   std::size_t samplesPerMesh = 5000;
+  /// Share of each mesh's samples drawn from its creased edges (dihedral
+  /// angle >= creasedAngle, either class), the rest from the others; 0:
+  /// one draw over all edges (the paper's). Creased edges are rare (a few
+  /// % of a mesh) but hold every hard case (a 35-degree crease against a
+  /// 35-degree facet of a coarse cylinder), so a uniform draw gives the
+  /// SVM a few hundred of them in all. Needs the dihedral angles
+  /// (fl::addMeshSamples); the calibration weights undo the oversampling.
+  double creasedShare = 0.0;
+  /// Dihedral angle, degrees, from which an edge counts as creased.
+  double creasedAngle = 10.0;
   /// Stratified subsample of the training set used by the grid search (0 = all).
   std::size_t searchSamples = 8000;
   /// Stratified subsample on which the final model is trained (0 = all).

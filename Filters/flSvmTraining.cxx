@@ -123,6 +123,36 @@ std::vector<std::size_t> stratifiedSubset(const std::vector<std::size_t>& items,
   return chosen;
 }
 
+/// At most params.samplesPerMesh of the items: a share params.creasedShare
+/// of them from the creased items (dihedral angle >= params.creasedAngle),
+/// the rest from the others, each part with its ratio of labels kept; a
+/// part with too few items leaves its surplus to the other.
+std::vector<std::size_t> creasedSubset(const std::vector<std::size_t>& items,
+  const std::vector<std::uint8_t>& labels, const std::vector<double>& dihedralDegrees,
+  const SvmTrainingParameters& params, Random& random)
+{
+  const std::size_t k = params.samplesPerMesh;
+  if (k == 0 || k >= items.size())
+  {
+    return items;
+  }
+  std::vector<std::size_t> creased, flat;
+  for (std::size_t i : items)
+  {
+    (dihedralDegrees[i] >= params.creasedAngle ? creased : flat).push_back(i);
+  }
+  const double share = std::min(1.0, params.creasedShare);
+  std::size_t keepCreased =
+    std::min(creased.size(), static_cast<std::size_t>(std::llround(share * k)));
+  const std::size_t keepFlat = std::min(flat.size(), k - keepCreased);
+  keepCreased = std::min(creased.size(), k - keepFlat);
+  std::vector<std::size_t> chosen = stratifiedSubset(creased, labels, keepCreased, random);
+  const std::vector<std::size_t> chosenFlat = stratifiedSubset(flat, labels, keepFlat, random);
+  chosen.insert(chosen.end(), chosenFlat.begin(), chosenFlat.end());
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
 /// The first of every run of rows with the same label and features. With
 /// weights (one per row of the features, or null), keptWeights receives,
 /// for each kept row, the sum of the weights of the rows it stands for.
@@ -191,7 +221,7 @@ void quiet(const char*) {}
 
 bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
   const std::vector<std::uint8_t>& labels, std::int32_t group, const SvmTrainingParameters& params,
-  std::string& error)
+  std::string& error, const std::vector<double>& dihedralDegrees)
 {
   const std::size_t n = set.featureCount;
   if (n == 0)
@@ -199,20 +229,31 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
     error = "the sample set's featureCount is 0";
     return false;
   }
+  const std::string mesh = "mesh " + std::to_string(set.meshes + 1) + ": ";
   if (features.size() != labels.size() * n)
   {
-    error = "mesh " + std::to_string(set.meshes + 1) + ": " + std::to_string(features.size()) +
-            " feature values for " + std::to_string(labels.size()) + " edges and " +
-            std::to_string(n) + " features";
+    error = mesh + std::to_string(features.size()) + " feature values for " +
+            std::to_string(labels.size()) + " edges and " + std::to_string(n) + " features";
     return false;
   }
+  const bool stratified = params.creasedShare > 0.0;
+  if ((stratified || !dihedralDegrees.empty()) && dihedralDegrees.size() != labels.size())
+  {
+    error = mesh + "sampling by crease needs one dihedral angle per edge (" +
+            std::to_string(dihedralDegrees.size()) + " for " + std::to_string(labels.size()) +
+            " edges)";
+    return false;
+  }
+  // The stratum of an edge: 1 when creased (stratified sampling only).
+  auto stratum = [&](std::size_t e)
+  { return stratified && dihedralDegrees[e] >= params.creasedAngle ? 1 : 0; };
   std::vector<std::size_t> rows;
   rows.reserve(labels.size());
   for (std::size_t e = 0; e < labels.size(); ++e)
   {
     if (labels[e] > 1)
     {
-      error = "mesh " + std::to_string(set.meshes + 1) + ": labels must be 0 or 1";
+      error = mesh + "labels must be 0 or 1";
       return false;
     }
     const double* f = features.data() + e * n;
@@ -224,21 +265,23 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
   set.edgesSeen += labels.size();
   set.nonFiniteRemoved += labels.size() - rows.size();
   const std::size_t finite = rows.size();
-  std::array<double, 2> edgesOfClass{ 0.0, 0.0 }; // normal, feature
+  double edgesOf[2][2] = { { 0.0, 0.0 }, { 0.0, 0.0 } }; // [stratum][normal, feature]
   for (std::size_t e : rows)
   {
-    edgesOfClass[labels[e]] += 1.0;
+    edgesOf[stratum(e)][labels[e]] += 1.0;
   }
   rows = uniqueRows(features.data(), labels.data(), n, std::move(rows));
   set.duplicatesRemoved += finite - rows.size();
   Random random(params.seed, MeshSubsample, set.meshes);
   const std::size_t unique = rows.size();
-  rows = stratifiedSubset(rows, labels, params.samplesPerMesh, random);
+  rows = stratified ? creasedSubset(rows, labels, dihedralDegrees, params, random)
+                    : stratifiedSubset(rows, labels, params.samplesPerMesh, random);
   set.subsampledAway += unique - rows.size();
-  std::array<double, 2> samplesOfClass{ 0.0, 0.0 };
+  double samplesOf[2][2] = { { 0.0, 0.0 }, { 0.0, 0.0 } };
   for (std::size_t e : rows)
   {
-    samplesOfClass[labels[e]] += 1.0;
+    samplesOf[stratum(e)][labels[e]] += 1.0;
+    set.creasedSamples += !dihedralDegrees.empty() && dihedralDegrees[e] >= params.creasedAngle;
   }
   for (std::size_t e : rows)
   {
@@ -248,9 +291,11 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
     set.groups.push_back(group);
     // The share of the mesh's edges this sample stands for: duplicates and
     // subsampling change the class ratio (flat edges of a clean mesh are
-    // mostly duplicates), the weights restore it for the calibration.
+    // mostly duplicates) and the sampling by crease the ratio of creased
+    // edges; the weights restore both for the calibration.
+    const int s = stratum(e);
     set.weights.push_back(
-      edgesOfClass[labels[e]] / samplesOfClass[labels[e]] / static_cast<double>(finite));
+      edgesOf[s][labels[e]] / samplesOf[s][labels[e]] / static_cast<double>(finite));
   }
   ++set.meshes;
   return true;

@@ -34,6 +34,9 @@ struct FEATURELINESFILTERS_EXPORT SvmSampleSet
   std::size_t nonFiniteRemoved = 0;  ///< edges with a NaN or infinite feature
   std::size_t duplicatesRemoved = 0; ///< same features and label in one mesh
   std::size_t subsampledAway = 0;    ///< beyond samplesPerMesh
+  /// Samples of dihedral angle >= creasedAngle (counted when the dihedral
+  /// angles are given).
+  std::size_t creasedSamples = 0;
 
   std::size_t size() const { return labels.size(); }
   std::size_t positives() const;
@@ -43,10 +46,15 @@ struct FEATURELINESFILTERS_EXPORT SvmSampleSet
 /// labels 0/1): drops edges with a non-finite feature, removes duplicates
 /// (same features and label), and keeps at most params.samplesPerMesh of them
 /// chosen at random with the class ratio kept (seeded by params.seed and the
-/// mesh's position in the set). False with a message on inconsistent sizes.
+/// mesh's position in the set); with params.creasedShare > 0, that share of
+/// them from the edges whose dihedralDegrees (one per edge) is at least
+/// params.creasedAngle and the rest from the others (dihedralDegrees may be
+/// given without, for set.creasedSamples). False with a message on
+/// inconsistent sizes.
 FEATURELINESFILTERS_EXPORT bool addMeshSamples(SvmSampleSet& set,
   const std::vector<double>& features, const std::vector<std::uint8_t>& labels, std::int32_t group,
-  const SvmTrainingParameters& params, std::string& error);
+  const SvmTrainingParameters& params, std::string& error,
+  const std::vector<double>& dihedralDegrees = {});
 
 /// One point of the grid search.
 struct FEATURELINESFILTERS_EXPORT SvmGridPoint

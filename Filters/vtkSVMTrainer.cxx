@@ -38,6 +38,7 @@ void vtkSVMTrainer::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Folds: " << this->Folds << (this->GroupFolds ? " (groups)" : "") << "\n";
   os << indent << "SamplesPerMesh: " << this->SamplesPerMesh << "\n";
+  os << indent << "CreasedShare: " << this->CreasedShare << "\n";
   os << indent << "SearchSamples: " << this->SearchSamples << "\n";
   os << indent << "TrainingSamples: " << this->TrainingSamples << "\n";
   os << indent << "MaxSupportVectors: " << this->MaxSupportVectors << "\n";
@@ -138,6 +139,7 @@ int vtkSVMTrainer::RequestData(
   params.folds = this->Folds;
   params.groupFolds = this->GroupFolds;
   params.samplesPerMesh = static_cast<std::size_t>(this->SamplesPerMesh);
+  params.creasedShare = this->CreasedShare;
   params.searchSamples = static_cast<std::size_t>(this->SearchSamples);
   params.trainingSamples = static_cast<std::size_t>(this->TrainingSamples);
   params.maxSupportVectors = static_cast<std::size_t>(this->MaxSupportVectors);
@@ -187,8 +189,16 @@ int vtkSVMTrainer::RequestData(
       vtkErrorMacro(<< "input " << i << " has other features (names or version) than input 0");
       return 0;
     }
+    std::vector<double> dihedral;
+    if (!vtkEdgeLinesAlgorithm::GetEdgeArray(input, "DihedralAngle", dihedral) &&
+        params.creasedShare > 0.0)
+    {
+      vtkErrorMacro(<< "input " << i
+                    << ": no one-component 'DihedralAngle' cell array, which CreasedShare needs");
+      return 0;
+    }
     const std::vector<std::uint8_t> labels(truth.begin(), truth.end());
-    if (!fl::addMeshSamples(set, features, labels, i, params, error))
+    if (!fl::addMeshSamples(set, features, labels, i, params, error, dihedral))
     {
       vtkErrorMacro(<< "input " << i << ": " << error);
       return 0;

@@ -60,6 +60,14 @@ public:
   ///@}
 
   ///@{
+  /// Share of each mesh's samples drawn from its creased edges (dihedral
+  /// angle >= 10 degrees, either class; default 0: one draw over all
+  /// edges). Needs the inputs' DihedralAngle cell array (docs/svm.md).
+  vtkSetClampMacro(CreasedShare, double, 0.0, 1.0);
+  vtkGetMacro(CreasedShare, double);
+  ///@}
+
+  ///@{
   /// Support vector budget of the final model (default 3000, 0 = none).
   vtkSetMacro(MaxSupportVectors, int);
   vtkGetMacro(MaxSupportVectors, int);
@@ -119,6 +127,7 @@ protected:
   int Folds = 5;
   bool GroupFolds = false;
   int SamplesPerMesh = 5000;
+  double CreasedShare = 0.0;
   int SearchSamples = 8000;
   int TrainingSamples = 20000;
   int MaxSupportVectors = 3000;

@@ -100,6 +100,13 @@
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>At most this many samples per mesh, class ratio kept (0 = all).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CreasedShare" label="Creased Share"
+        command="SetCreasedShare" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Share of each mesh's samples drawn from its creased edges (dihedral
+          angle of at least 10 degrees, either class), the rest from the others; 0 draws once
+          over all edges. The creased edges hold the hard cases.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SearchSamples" label="Grid Search Samples"
         command="SetSearchSamples" number_of_elements="1" default_values="8000"
         panel_visibility="advanced">

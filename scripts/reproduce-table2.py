@@ -144,6 +144,9 @@ def main():
                     help="train --features: the feature set of the fold models (invariant)")
     ap.add_argument("--curvatures", choices=["signed", "absolute"],
                     help="train --curvatures (default: the set's, absolute)")
+    ap.add_argument("--creased-share", default="0.5",
+                    help="train --creased-share: share of each mesh's samples drawn from its "
+                         "edges of >= 10 degrees (default 0.5, the shipped model's; 0: one draw)")
     ap.add_argument("--context-calibration", action="store_true",
                     help="one bias per bin of the mesh context (train's default); without it "
                          "one bias for every mesh, the shipped model's choice (docs/svm.md)")
@@ -255,7 +258,8 @@ def main():
              "--group-folds", "--folds", "3", "--log2c", a.log2c, "--log2g", a.log2g,
              "--samples-per-mesh", "5000", "--feature-weight", "9",
              "--search-samples", a.search_samples, "--training-samples", a.training_samples,
-             "--seed", "1", "--threads", str(a.threads), "--angles", a.angles]
+             "--seed", "1", "--threads", str(a.threads), "--angles", a.angles,
+             "--creased-share", a.creased_share]
             + (["--no-mesh-context"] if a.no_mesh_context else [])
             + ([] if a.context_calibration else ["--no-context-calibration"])
             + (["--curvatures", a.curvatures] if a.curvatures else [])
@@ -313,7 +317,7 @@ def main():
                 angles=a.angles, mesh_context=not a.no_mesh_context, sweep=a.sweep,
                 feature_set=a.features + (" with %s curvatures" % a.curvatures
                                           if a.curvatures else ""),
-                context_calibration=a.context_calibration,
+                context_calibration=a.context_calibration, creased_share=a.creased_share,
                 reused_models=a.reuse_models,
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
@@ -428,7 +432,10 @@ def markdown(report, out_dir):
                 ", with the mesh-context feature" if info.get("mesh_context") else "",
                 "" if "context_calibration" not in info else
                 (", one calibrated bias per bin of the mesh context" if info["context_calibration"]
-                 else ", one calibrated bias for every mesh"),
+                 else ", one calibrated bias for every mesh")
+                + ("" if float(info.get("creased_share", 0)) == 0 else
+                   ", %s of each mesh's samples drawn from its edges of >= 10 degrees"
+                   % info["creased_share"]),
                 "the paper's [-2, 1] extended to every decision value (the paper-range areas "
                 "in the last column)" if info.get("sweep") == "extended" else "the paper's [-2, 1]"))
     L.append("")

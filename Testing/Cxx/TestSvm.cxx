@@ -299,6 +299,77 @@ TEST(SvmTraining, MeshSamplesDuplicatesCapAndClassRatio)
   EXPECT_NE(error.find("feature values for"), std::string::npos) << error;
 }
 
+TEST(SvmTraining, MeshSamplesByCrease)
+{
+  // 900 flat edges (dihedral < 10 degrees, 1 % features) and 100 creased
+  // ones (60 % features), all distinct.
+  SvmTrainingParameters params = smallParameters();
+  params.samplesPerMesh = 100;
+  Problem p = makeProblem(1000, 12, true, 0.0, 1.0, 0.0);
+  std::vector<double> dihedral(1000);
+  for (std::size_t e = 0; e < 1000; ++e)
+  {
+    const bool creased = e % 10 == 0;
+    dihedral[e] = creased ? 20.0 + static_cast<double>(e % 70) : static_cast<double>(e % 9);
+    p.labels[e] = creased ? (e % 50 < 30 ? 1 : 0) : (e % 100 == 1 ? 1 : 0);
+  }
+  auto creasedAmong = [&](const SvmSampleSet& set, double& weight)
+  {
+    std::size_t count = 0;
+    weight = 0.0;
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+      // Feature 0 of makeProblem's rows is distinct: find the edge by it.
+      for (std::size_t e = 0; e < 1000; ++e)
+      {
+        if (p.features[e * Features] == set.features[i * Features] && dihedral[e] >= 10.0)
+        {
+          ++count;
+          weight += set.weights[i];
+          break;
+        }
+      }
+    }
+    return count;
+  };
+  std::string error;
+  SvmSampleSet uniform;
+  uniform.featureCount = Features;
+  ASSERT_TRUE(addMeshSamples(uniform, p.features, p.labels, 0, params, error, dihedral)) << error;
+  double weight = 0.0;
+  EXPECT_NEAR(static_cast<double>(creasedAmong(uniform, weight)), 10.0, 6.0);
+
+  params.creasedShare = 0.5;
+  SvmSampleSet byCrease;
+  byCrease.featureCount = Features;
+  ASSERT_TRUE(addMeshSamples(byCrease, p.features, p.labels, 0, params, error, dihedral)) << error;
+  ASSERT_EQ(byCrease.size(), 100u);
+  EXPECT_EQ(creasedAmong(byCrease, weight), 50u);
+  // The weights undo the oversampling: the creased samples stand for the
+  // tenth of the edges that they are, the samples for the whole mesh.
+  EXPECT_NEAR(weight, 0.1, 1e-12);
+  double total = 0.0;
+  for (double w : byCrease.weights)
+  {
+    total += w;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // Creased: 30 of the 50 are features (the stratum's 60 %); flat: 1 %.
+  EXPECT_EQ(byCrease.positives(), 30u + 1u);
+
+  // A share larger than the creased edges can fill leaves the rest to the
+  // flat ones; the dihedral angles are required.
+  params.samplesPerMesh = 400;
+  params.creasedShare = 1.0;
+  SvmSampleSet all;
+  all.featureCount = Features;
+  ASSERT_TRUE(addMeshSamples(all, p.features, p.labels, 0, params, error, dihedral)) << error;
+  EXPECT_EQ(all.size(), 400u);
+  EXPECT_EQ(creasedAmong(all, weight), 100u);
+  EXPECT_FALSE(addMeshSamples(all, p.features, p.labels, 1, params, error));
+  EXPECT_NE(error.find("dihedral angle per edge"), std::string::npos) << error;
+}
+
 TEST(SvmTraining, RejectsUntrainableSets)
 {
   Problem onlyNormal = makeProblem(50, 3, false, 0.0, 1.0, 0.0);
@@ -797,6 +868,14 @@ double printedValue(const std::string& output, const std::string& label)
   }
   return std::strtod(output.c_str() + at + 1 + label.size(), nullptr);
 }
+
+/// The number right after the first occurrence of text in output; NaN
+/// when there is none.
+double numberAfter(const std::string& output, const std::string& text)
+{
+  const std::size_t at = output.find(text);
+  return at == std::string::npos ? NAN : std::strtod(output.c_str() + at + text.size(), nullptr);
+}
 } // namespace
 
 TEST(SvmCli, TrainDetectAndEvaluate)
@@ -842,6 +921,32 @@ TEST(SvmCli, TrainDetectAndEvaluate)
   ASSERT_EQ(test::runCli(train, output), 0) << output;
   EXPECT_NE(output.find("2 from the cache"), std::string::npos) << output;
   EXPECT_EQ(readText(model), first);
+  // Sampling by crease: with 100 samples a mesh, half from the edges of at
+  // least 10 degrees (a uniform draw gives about their share of the edges),
+  // recorded in the model.
+  const std::string creasedModel = dir + "/creased.model";
+  const std::string capped = " --samples-per-mesh 100 --folds 3 --log2c 1:1:2 --log2g -3:-3:2";
+  ASSERT_EQ(
+    test::runCli("train --out " + creasedModel + " " + list + " --cache " + cache + capped, output),
+    0)
+    << output;
+  const double uniformCreased = numberAfter(output, "feature, ");
+  ASSERT_EQ(test::runCli("train --out " + creasedModel + " " + list + " --cache " + cache + capped +
+                           " --creased-share 0.5",
+              output),
+    0)
+    << output;
+  EXPECT_EQ(numberAfter(output, "\nsamples"), 200.0) << output;
+  EXPECT_EQ(numberAfter(output, "feature, "), 100.0) << output;
+  EXPECT_LT(uniformCreased, 60.0) << output;
+  SvmModel creased;
+  ASSERT_TRUE(SvmModel::load(creasedModel, creased, error)) << error;
+  EXPECT_EQ(creased.parameters().creasedShare, 0.5);
+  EXPECT_EQ(creased.parameters().creasedAngle, 10.0);
+  EXPECT_EQ(loaded.parameters().creasedShare, 0.0);
+  EXPECT_NE(
+    test::runCli("train --out " + creasedModel + " " + list + " --creased-share 2", output), 0);
+  EXPECT_NE(output.find("--creased-share must lie in [0, 1]"), std::string::npos) << output;
 
   // The unseen bracket: a model of two boxes ranks its edges far better than
   // chance (0.5) or a flipped sign (1 - AUC); about 0.89 here (the shipped

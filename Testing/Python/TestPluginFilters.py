@@ -120,6 +120,13 @@ check(grid.GetNumberOfRows() == 4, "SVM Trainer's table has one row per grid poi
       % grid.GetNumberOfRows())
 cv_auc = grid.GetFieldData().GetArray("CrossValidatedAUC").GetValue(0)
 check(0.9 < cv_auc <= 1.0, "cross-validated AUC of the trained model %.4f" % cv_auc)
+creased_file = os.path.join(args.temp, "pvpython-svm-creased.model")
+creased = SVMTrainer(Input=training, OutputFile=creased_file, Folds=3, SamplesPerMesh=100,
+                     CreasedShare=0.5, Log2CRange=[1, 1, 2], Log2GammaRange=[-3, -3, 2])
+creased.UpdatePipeline()
+creased_header = open(creased_file).read() if os.path.exists(creased_file) else ""
+check("creased_share = 0.5\n" in creased_header and "training_set_samples = 200\n" in creased_header,
+      "SVM Trainer's Creased Share is recorded in the model")
 bracket_features = EdgeFeatureVector(Input=reader)
 classifier = SVMEdgeClassifier(Input=bracket_features, ModelFile=model_file, Bias=-0.25)
 svm = dsa.WrapDataObject(servermanager.Fetch(classifier))
