@@ -40,8 +40,8 @@ a list file (.txt or .list) with one training mesh a line:
 A MESH that already has an EdgeFeatures cell array (the edge lines of
 'featurelines features' or of --cache) is used as it is; otherwise its
 features are computed with the default parameters of the Edge Feature
-Vector (the invariant set), or as --features, --angles and
---no-mesh-context say.
+Vector (the invariant set), or as --features, --angles, --no-mesh-context
+and --parallel-crease say.
 
 options:
   --out MODEL               the model file to write (required)
@@ -70,6 +70,7 @@ options:
                             as |Kmin| <= |Kmax| (default: the set's; docs/features.md)
   --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
                             (with --features paper: the paper's 43 features)
+  --parallel-crease         add the feature parallel_crease_deg (docs/features.md)
   --exact-features          tangent-plane angles over every triangle of the spheres
                             (default: the set's sample budget; docs/tangent-plane-angle.md)
   --cache DIR               keep each mesh's features in DIR and reuse them
@@ -205,13 +206,15 @@ struct FeatureOptions
   /// The set's own encoding and context unless --angles / --no-mesh-context.
   int angleEncoding = vtkEdgeFeatureVector::ANGLES_DEGREES;
   bool meshContext = true;
+  /// Off unless --parallel-crease (in no set).
+  bool parallelCrease = false;
   /// The set's own unless --curvatures.
   bool absoluteCurvatures = false;
   /// The set's own; 0 with --exact-features.
   int sampleBudget = 0;
 
   FeatureOptions() = default;
-  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext,
+  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext, bool parallel,
     const std::string& curvatures, bool exactFeatures)
     : set(featureSet)
   {
@@ -221,6 +224,7 @@ struct FeatureOptions
                           : angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
                                                 : vtkEdgeFeatureVector::ANGLES_COSINE;
     this->meshContext = features->GetMeshContext() && !noMeshContext;
+    this->parallelCrease = parallel;
     this->absoluteCurvatures =
       curvatures.empty() ? features->GetAbsoluteCurvatures() != 0 : curvatures == "absolute";
     this->sampleBudget = exactFeatures ? 0 : features->GetTangentPlaneSampleBudget();
@@ -231,6 +235,7 @@ struct FeatureOptions
     features->SetFeatureSet(this->set);
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
+    features->SetParallelCrease(this->parallelCrease);
     features->SetAbsoluteCurvatures(this->absoluteCurvatures);
     features->SetTangentPlaneSampleBudget(this->sampleBudget);
   }
@@ -362,8 +367,8 @@ int trainCommand(const std::vector<std::string>& argv)
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures",
       "--creased-share" },
-    { "--group-folds", "--no-mesh-context", "--no-calibration", "--no-context-calibration",
-      "--exact-features" });
+    { "--group-folds", "--no-mesh-context", "--parallel-crease", "--no-calibration",
+      "--no-context-calibration", "--exact-features" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -431,7 +436,7 @@ int trainCommand(const std::vector<std::string>& argv)
     throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
   }
   const FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
-    curvatures, args.has("--exact-features"));
+    args.has("--parallel-crease"), curvatures, args.has("--exact-features"));
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

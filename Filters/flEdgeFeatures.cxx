@@ -98,6 +98,52 @@ double medianInteriorDihedral(const MeshEdges& edges, const std::vector<double>&
   return *middle;
 }
 
+/// EdgeFeatureParameters::parallelCrease of every edge: the largest
+/// dihedral angle among the edges at the opposite vertices that do not
+/// touch the edge and make at most 45 degrees with it.
+std::vector<double> parallelCreaseAngles(
+  const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& dihedral)
+{
+  const double cos45 = std::sqrt(0.5);
+  std::vector<double> out(edges.size(), 180.0);
+  parallelFor(0, edges.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        if (edges.types[e] != InteriorEdge)
+        {
+          continue;
+        }
+        const std::int32_t a = edges.vertices[e][0];
+        const std::int32_t b = edges.vertices[e][1];
+        const Vec3 direction = mesh.points[b] - mesh.points[a];
+        double largest = 0.0;
+        for (int k = 0; k < 2; ++k)
+        {
+          const std::int32_t c = edges.opposite(e, k);
+          for (std::int32_t i = edges.vertexOffsets[c]; i < edges.vertexOffsets[c + 1]; ++i)
+          {
+            const std::int32_t f = edges.vertexEdges[i];
+            const std::int32_t x = edges.vertices[f][0];
+            const std::int32_t y = edges.vertices[f][1];
+            if (x == a || x == b || y == a || y == b || !(dihedral[f] > largest))
+            {
+              continue;
+            }
+            const Vec3 other = mesh.points[y] - mesh.points[x];
+            if (std::abs(other.dot(direction)) >= cos45 * other.norm() * direction.norm())
+            {
+              largest = dihedral[f];
+            }
+          }
+        }
+        out[e] = largest;
+      }
+    });
+  return out;
+}
+
 /// The angle in degrees of a cosine, clamped to [-1, 1].
 double acosDegrees(double c)
 {
@@ -117,6 +163,8 @@ const char* edgeFeatureGroupName(EdgeFeatureGroup group)
       return "curvature";
     case EdgeFeatureGroup::Saliency:
       return "saliency";
+    case EdgeFeatureGroup::ParallelCrease:
+      return "parallel crease";
     case EdgeFeatureGroup::MeshContext:
       return "mesh context";
   }
@@ -185,6 +233,10 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
   for (double s : parameters.curvatureScales)
   {
     names.push_back("saliency_" + scaleTag(s, reference) + curvatureSuffix + saliencySuffix);
+  }
+  if (parameters.parallelCrease)
+  {
+    names.emplace_back("parallel_crease_deg");
   }
   if (parameters.meshContext)
   {
@@ -255,6 +307,8 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // both (signed, concave creases among crowded features were missed:
     // docs/features.md, "Invariant features").
     p.curvature.sign = CurvatureSign::Absolute;
+    // Not the parallel crease: it lowered the noisy F1 of held-out models
+    // and did not raise the clean one (docs/features.md, "Parallel crease").
   }
   return p;
 }
@@ -267,6 +321,10 @@ std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& par
   groups.insert(groups.end(), NumberOfCurvatureMeasures * parameters.curvatureScales.size(),
     EdgeFeatureGroup::Curvature);
   groups.insert(groups.end(), parameters.curvatureScales.size(), EdgeFeatureGroup::Saliency);
+  if (parameters.parallelCrease)
+  {
+    groups.push_back(EdgeFeatureGroup::ParallelCrease);
+  }
   if (parameters.meshContext)
   {
     groups.push_back(EdgeFeatureGroup::MeshContext);
@@ -434,6 +492,15 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         }
       }
     });
+  if (parameters.parallelCrease)
+  {
+    const std::size_t column = nf - (parameters.meshContext ? 2 : 1);
+    const std::vector<double> parallel = parallelCreaseAngles(mesh, edges, out.dihedralAngles);
+    for (std::size_t e = 0; e < ne; ++e)
+    {
+      out.values[e * nf + column] = parallel[e];
+    }
+  }
   watch.addTo(out.timings.firstFour, out.cpuTimings.firstFour);
   report(0.02);
 

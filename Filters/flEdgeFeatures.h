@@ -26,11 +26,12 @@ constexpr int EdgeFeatureVersion = 1;
 /// The four groups of the vector, in the order they appear in it.
 enum class EdgeFeatureGroup
 {
-  FirstFour,    ///< cos dihedral, opposite vertex normals, min cos dihedral, normal variation
-  TangentPlane, ///< cos of the tangent-plane angle, one per scale
-  Curvature,    ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
-  Saliency,     ///< centre-surround measure, one per curvature scale
-  MeshContext   ///< one value per mesh (EdgeFeatureParameters::meshContext)
+  FirstFour,      ///< cos dihedral, opposite vertex normals, min cos dihedral, normal variation
+  TangentPlane,   ///< cos of the tangent-plane angle, one per scale
+  Curvature,      ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
+  Saliency,       ///< centre-surround measure, one per curvature scale
+  ParallelCrease, ///< EdgeFeatureParameters::parallelCrease
+  MeshContext     ///< one value per mesh (EdgeFeatureParameters::meshContext)
 };
 
 /// "first four", "tangent plane", "curvature", "saliency".
@@ -78,6 +79,16 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// 20-degree edge stands out on this mesh (not in the paper;
   /// docs/features.md, "Mesh context").
   bool meshContext = false;
+  /// Add parallel_crease_deg (before the mesh context): the largest
+  /// dihedral angle, degrees, of the edges at the two opposite vertices
+  /// that run within 45 degrees of the edge's direction without touching
+  /// it; 0 when there is none, 180 on border and non-manifold edges. A
+  /// crease between two smooth surfaces has no such neighbour (0 between
+  /// planes), a facet edge of a coarsely tessellated cylinder has the next
+  /// facet edge, of the same angle: the dihedral angle alone cannot tell
+  /// them apart (not in the paper; in no feature set: measured in
+  /// docs/features.md, "Parallel crease").
+  bool parallelCrease = false;
   /// Multiply every curvature by the radius of the ball it was measured in
   /// (Kmin r, Kmax r, Kmin Kmax r^2, ...) and compute the saliency on
   /// max(|Kmin| r, |Kmax| r): dimensionless values that do not change with
@@ -131,7 +142,8 @@ FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeat
 /// with SaliencyCurvature::Mean. With AngleEncoding::Degrees the first five
 /// kinds are dihedral_deg, opposite_vertex_normals_deg,
 /// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
-/// meshContext appends mesh_median_dihedral_deg. Names thus change with the scales, their
+/// parallelCrease appends parallel_crease_deg and meshContext then
+/// mesh_median_dihedral_deg. Names thus change with the scales, their
 /// reference and the variant of a measure, and a model refuses such
 /// features; the finer parameters (acceptance angle, minimum radii, ...) are
 /// recorded in the field data of vtkEdgeFeatureVector's output.
@@ -145,7 +157,7 @@ FEATURELINESFILTERS_EXPORT std::vector<EdgeFeatureGroup> edgeFeatureGroups(
 /// Wall time of each group (seconds), for the benchmark.
 struct FEATURELINESFILTERS_EXPORT EdgeFeatureTimings
 {
-  double firstFour = 0.0;
+  double firstFour = 0.0; ///< with the parallel crease
   double tangentPlane = 0.0;
   double curvature = 0.0; ///< normal-cycle tree and the per-vertex tensors
   double saliency = 0.0;

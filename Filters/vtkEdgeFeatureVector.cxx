@@ -85,6 +85,7 @@ void vtkEdgeFeatureVector::SetFeatureSet(int set)
     p.saliencyCurvature == fl::SaliencyCurvature::Mean ? SALIENCY_MEAN : SALIENCY_MAX_ABSOLUTE;
   this->AngleEncoding = p.angles == fl::AngleEncoding::Degrees ? ANGLES_DEGREES : ANGLES_COSINE;
   this->MeshContext = p.meshContext ? 1 : 0;
+  this->ParallelCrease = p.parallelCrease ? 1 : 0;
   this->ScaleFreeCurvature = p.scaleFreeCurvature ? 1 : 0;
   this->CurvatureBallArea =
     p.curvature.area == fl::BallArea::Disc ? BALL_AREA_DISC : BALL_AREA_MESH;
@@ -157,19 +158,24 @@ bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
       {
         for (auto sign : { fl::CurvatureSign::Signed, fl::CurvatureSign::Absolute })
         {
-          fl::EdgeFeatureParameters p =
-            fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
-          p.angles =
-            encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
-          p.meshContext = context;
-          p.curvature.sign = sign;
-          if (model.featureNames() == fl::edgeFeatureNames(p))
+          for (bool parallel : { true, false })
           {
-            this->SetFeatureSet(set);
-            this->SetAngleEncoding(encoding);
-            this->SetMeshContext(context ? 1 : 0);
-            this->SetAbsoluteCurvatures(sign == fl::CurvatureSign::Absolute ? 1 : 0);
-            return true;
+            fl::EdgeFeatureParameters p =
+              fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
+            p.angles =
+              encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
+            p.meshContext = context;
+            p.curvature.sign = sign;
+            p.parallelCrease = parallel;
+            if (model.featureNames() == fl::edgeFeatureNames(p))
+            {
+              this->SetFeatureSet(set);
+              this->SetAngleEncoding(encoding);
+              this->SetMeshContext(context ? 1 : 0);
+              this->SetAbsoluteCurvatures(sign == fl::CurvatureSign::Absolute ? 1 : 0);
+              this->SetParallelCrease(parallel ? 1 : 0);
+              return true;
+            }
           }
         }
       }
@@ -195,6 +201,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SaliencyCurvature: " << this->SaliencyCurvature << "\n";
   os << indent << "AngleEncoding: " << this->AngleEncoding << "\n";
   os << indent << "MeshContext: " << this->MeshContext << "\n";
+  os << indent << "ParallelCrease: " << this->ParallelCrease << "\n";
   os << indent << "ScaleFreeCurvature: " << this->ScaleFreeCurvature << "\n";
   os << indent << "CurvatureBallArea: " << this->CurvatureBallArea << "\n";
 }
@@ -250,6 +257,7 @@ bool vtkEdgeFeatureVector::GetParameters(
       return false;
   }
   parameters.meshContext = this->MeshContext != 0;
+  parameters.parallelCrease = this->ParallelCrease != 0;
   parameters.scaleFreeCurvature = this->ScaleFreeCurvature != 0;
   parameters.curvature.area =
     this->CurvatureBallArea == BALL_AREA_DISC ? fl::BallArea::Disc : fl::BallArea::Mesh;
@@ -370,6 +378,7 @@ int vtkEdgeFeatureVector::RequestData(
   AddParameter(output, "EdgeFeaturesAngleEncoding",
     std::string(parameters.angles == fl::AngleEncoding::Degrees ? "degrees" : "cosine"));
   AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesParallelCrease", parameters.parallelCrease ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesScaleFreeCurvature", parameters.scaleFreeCurvature ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesCurvatureBallArea",
     std::string(parameters.curvature.area == fl::BallArea::Disc ? "disc" : "mesh"));

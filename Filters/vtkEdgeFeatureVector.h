@@ -18,7 +18,7 @@
  * EdgeFeaturesRetestRejected, EdgeFeaturesCurvatureMinimumRadiusFactor,
  * EdgeFeaturesAbsoluteCurvatures, EdgeFeaturesSaliencyScaleFactor,
  * EdgeFeaturesSaliencyCurvature, EdgeFeaturesAngleEncoding,
- * EdgeFeaturesMeshContext; and the TangentPlaneAngle* field data of
+ * EdgeFeaturesMeshContext, EdgeFeaturesParallelCrease; and the TangentPlaneAngle* field data of
  * vtkTangentPlaneAngle, so that this output can stand in for that one's.
  *
  * Definitions and choices: docs/features.md.
@@ -211,6 +211,15 @@ public:
   vtkBooleanMacro(MeshContext, vtkTypeBool);
   ///@}
 
+  ///@{
+  /// Add the feature parallel_crease_deg before the mesh context
+  /// (fl::EdgeFeatureParameters::parallelCrease): off in every feature set
+  /// (docs/features.md, "Parallel crease").
+  vtkSetMacro(ParallelCrease, vtkTypeBool);
+  vtkGetMacro(ParallelCrease, vtkTypeBool);
+  vtkBooleanMacro(ParallelCrease, vtkTypeBool);
+  ///@}
+
   /// Sets the parameters to those a model file was trained with, when its
   /// feature names are those of a feature set (SetFeatureSet) or of the
   /// paper's or the degree set with the other angle encoding or mesh
@@ -245,6 +254,7 @@ protected:
   int SaliencyCurvature = SALIENCY_MAX_ABSOLUTE;
   int AngleEncoding = ANGLES_DEGREES;
   vtkTypeBool MeshContext = 1;
+  vtkTypeBool ParallelCrease = 0;
   vtkTypeBool ScaleFreeCurvature = 1;
   int CurvatureBallArea = BALL_AREA_DISC;
   fl::EdgeFeatureTimings Timings;

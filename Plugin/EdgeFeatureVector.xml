@@ -140,6 +140,15 @@
           default (the shipped model's); off with Angle Encoding Cosine gives the paper's
           43 features.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ParallelCrease" label="Parallel Crease" command="SetParallelCrease"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the feature parallel_crease_deg: the largest dihedral angle of
+          the edges at the two opposite vertices that run within 45 degrees of the edge
+          without touching it (0 when none). A crease between smooth surfaces has no such
+          neighbour, a facet edge of a coarsely tessellated cylinder has the next facet edge.
+          Off by default: it did not help the shipped model (docs/features.md).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CurvatureBallArea" label="Curvature Ball Area"
         command="SetCurvatureBallArea" number_of_elements="1" default_values="1"
         panel_visibility="advanced">

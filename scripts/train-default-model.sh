@@ -26,6 +26,8 @@
 # default 520), TRAINED_PARTS (default 105), TRAIN_REAL_CAD (default 1).
 # One bias for every mesh (--no-context-calibration): on held-out random
 # parts the bias per mesh-context bin lowered the clean mean F1 (docs/svm.md).
+# Half of each mesh's samples come from its edges of >= 10 degrees
+# (--creased-share 0.5), where the hard cases are (docs/svm.md).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$here/Data/featurelines-default.model}
@@ -69,7 +71,7 @@ done
 exec "$cli" train --out "$out" "$list" \
   --cache "$here/build/training-features" \
   --group-folds --folds 5 \
-  --samples-per-mesh 600 --feature-weight 9 \
+  --samples-per-mesh 600 --creased-share 0.5 --feature-weight 9 \
   --log2c 1:5:2 --log2g -7:-3:2 \
   --search-samples 12000 --training-samples 30000 --max-support-vectors 3000 \
   --no-context-calibration \

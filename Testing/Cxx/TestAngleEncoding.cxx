@@ -333,17 +333,19 @@ TEST(MeshContext, MedianOfTheInteriorDihedralAnglesOnEveryEdge)
   // fandisk (closed), against the sorted angles.
   const Prepared fandisk(test::dataMesh("fandisk.off"));
   const EdgeFeatures f = fandisk.features(filterDefaults());
-  EXPECT_EQ(f.at(0, 43), sortedMedian(interiorDihedralAngles(fandisk)));
-  EXPECT_EQ(f.at(fandisk.edges.size() - 1, 43), f.at(0, 43));
+  const std::size_t last = f.numberOfFeatures - 1;
+  EXPECT_EQ(f.names[last], "mesh_median_dihedral_deg");
+  EXPECT_EQ(f.at(0, last), sortedMedian(interiorDihedralAngles(fandisk)));
+  EXPECT_EQ(f.at(fandisk.edges.size() - 1, last), f.at(0, last));
 
   // A clean box: its faces are flat, so the median is 0; noise raises it.
   const Prepared box(test::box(8));
-  const double clean = box.features(filterDefaults()).at(0, 43);
+  const double clean = box.features(filterDefaults()).at(0, last);
   EXPECT_LT(clean, 1e-6);
   const Prepared noisy(test::withNoise(test::box(8), 0.5, 5));
   const EdgeFeatures n = noisy.features(filterDefaults());
-  EXPECT_EQ(n.at(0, 43), sortedMedian(interiorDihedralAngles(noisy)));
-  EXPECT_GT(n.at(0, 43), 1.0);
+  EXPECT_EQ(n.at(0, last), sortedMedian(interiorDihedralAngles(noisy)));
+  EXPECT_GT(n.at(0, last), 1.0);
 }
 
 TEST(AngleEncoding, OneAndTwoThreadsGiveTheSameNumbers)

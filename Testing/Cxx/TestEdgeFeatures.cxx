@@ -391,6 +391,97 @@ TEST(EdgeFeatures, CylinderCurvaturesAreOneOverRAndZero)
   EXPECT_GT(checked, 1000);
 }
 
+/// Open prism: a regular n-gon extruded along z in `layers` bands, each
+/// quad split by a diagonal: facet edges along z of dihedral 360 / n.
+TriangleMesh prism(int n, int layers)
+{
+  TriangleMesh mesh;
+  for (int j = 0; j <= layers; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * i / n;
+      mesh.points.push_back({ std::cos(a), std::sin(a), 4.0 * j / layers });
+    }
+  }
+  for (int j = 0; j < layers; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const std::int32_t p00 = j * n + i, p10 = j * n + (i + 1) % n;
+      const std::int32_t p01 = p00 + n, p11 = p10 + n;
+      mesh.triangles.push_back({ p00, p10, p11 });
+      mesh.triangles.push_back({ p00, p11, p01 });
+    }
+  }
+  return mesh;
+}
+
+TEST(EdgeFeatures, ParallelCreaseTellsACreaseFromACoarseCylinder)
+{
+  EdgeFeatureParameters parameters = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+  parameters.tangentPlane.scales = { 4 }; // not under test here
+  parameters.parallelCrease = true;
+  // A 30-degree crease between two planes: nothing parallel at the
+  // opposite vertices away from the border.
+  const Prepared crease(test::creasedPlane(16, 30.0, 0.0));
+  const EdgeFeatures c = crease.features(parameters);
+  ASSERT_EQ(c.names[c.numberOfFeatures - 2], "parallel_crease_deg");
+  const std::size_t k = column(c, "parallel_crease_deg");
+  int creases = 0;
+  for (std::size_t e = 0; e < crease.edges.size(); ++e)
+  {
+    const double y0 = std::min(crease.point(e, 0).y(), crease.point(e, 1).y());
+    const double y1 = std::max(crease.point(e, 0).y(), crease.point(e, 1).y());
+    if (crease.edges.types[e] != InteriorEdge)
+    {
+      EXPECT_EQ(c.at(e, k), 180.0);
+    }
+    else if (std::abs(c.dihedralAngles[e] - 30.0) < 1e-6 && y0 > 0.2 && y1 < 1.8)
+    {
+      ++creases;
+      EXPECT_EQ(c.at(e, k), 0.0) << "crease edge " << e;
+    }
+  }
+  EXPECT_GT(creases, 20);
+  // The facet edges of a 12-gon prism are 30-degree creases too, each with
+  // the next one at its opposite vertices: the feature reads 30 there.
+  const Prepared tube(prism(12, 10));
+  const EdgeFeatures t = tube.features(parameters);
+  int facets = 0;
+  for (std::size_t e = 0; e < tube.edges.size(); ++e)
+  {
+    if (tube.edges.types[e] == InteriorEdge && std::abs(t.dihedralAngles[e] - 30.0) < 1e-6)
+    {
+      ++facets;
+      EXPECT_NEAR(t.at(e, k), 30.0, 1e-6) << "facet edge " << e;
+    }
+  }
+  EXPECT_EQ(facets, 12 * 10);
+  // In its own group before the mesh context; in no feature set, and the
+  // other features do not change with it.
+  const std::vector<EdgeFeatureGroup> groups = edgeFeatureGroups(parameters);
+  ASSERT_EQ(groups.size(), t.numberOfFeatures);
+  EXPECT_EQ(groups[groups.size() - 2], EdgeFeatureGroup::ParallelCrease);
+  EXPECT_STREQ(edgeFeatureGroupName(groups[groups.size() - 2]), "parallel crease");
+  parameters.parallelCrease = false;
+  const EdgeFeatures without = tube.features(parameters);
+  ASSERT_EQ(without.numberOfFeatures, t.numberOfFeatures - 1);
+  for (std::size_t e = 0; e < tube.edges.size(); ++e)
+  {
+    for (std::size_t i = 0; i < without.numberOfFeatures; ++i)
+    {
+      ASSERT_EQ(without.at(e, i), t.at(e, i < k ? i : i + 1)) << e << " " << i;
+    }
+  }
+  for (EdgeFeatureSet set :
+    { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
+  {
+    const std::vector<std::string> names = edgeFeatureNames(edgeFeatureSetParameters(set));
+    EXPECT_EQ(std::count(names.begin(), names.end(), "parallel_crease_deg"), 0);
+  }
+}
+
 TEST(EdgeFeatures, SaliencyIsPositiveNextToACreaseAndZeroFarFromIt)
 {
   const Prepared p(test::creasedPlane(80, 60.0, 0.3));

@@ -200,6 +200,25 @@ check(efv_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetV
       "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1")
 check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
       "EdgeFeaturesVersion is 1")
+# Parallel Crease (off by default): one more component before the mesh
+# context. The bracket's creases lie between planes: most of its crease
+# edges (>= 60 degrees, interior) have no parallel crease at their opposite
+# vertices; border edges have 180.
+check(efv.ParallelCrease == 0
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesParallelCrease").GetValue(0) == 0,
+      "Parallel Crease off by default, EdgeFeaturesParallelCrease 0")
+parallel_data = servermanager.Fetch(EdgeFeatureVector(Input=reader, ParallelCrease=1))
+parallel_array = parallel_data.GetCellData().GetArray("EdgeFeatures")
+parallel_values = vtk_to_numpy(parallel_array)
+creases = (efv_type == 0) & (efv_dihedral >= 60)
+isolated = np.mean(parallel_values[creases, 43] == 0)
+check(parallel_array.GetNumberOfComponents() == 45
+      and parallel_array.GetComponentName(43) == "parallel_crease_deg"
+      and np.array_equal(parallel_values[:, 44], efv_values[:, 43])
+      and creases.sum() > 100 and isolated > 0.5
+      and np.all(parallel_values[efv_type != 0, 43] == 180),
+      "Parallel Crease: parallel_crease_deg 0 on %.0f %% of the bracket's creases, 180 on "
+      "borders" % (100 * isolated))
 # Tangent Plane Sample Budget: the default's spheres hold fewer triangles
 # than the budget on the bracket (exact); a budget of 8 samples them.
 check(efv.TangentPlaneSampleBudget == SAMPLE_BUDGET
