@@ -53,11 +53,12 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingParameters
   std::size_t samplesPerMesh = 5000;
   /// Share of each mesh's samples drawn from its creased edges (dihedral
   /// angle >= creasedAngle, either class), the rest from the others; 0:
-  /// one draw over all edges (the paper's). Creased edges are rare (a few
-  /// % of a mesh) but hold every hard case (a 35-degree crease against a
-  /// 35-degree facet of a coarse cylinder), so a uniform draw gives the
-  /// SVM a few hundred of them in all. Needs the dihedral angles
-  /// (fl::addMeshSamples); the calibration weights undo the oversampling.
+  /// one draw over all edges (the paper's). On a clean mesh the creased
+  /// edges are a few % of it but hold the hard cases (a 35-degree crease
+  /// against a 35-degree facet of a coarse cylinder); on a noisy one nearly
+  /// every edge is creased and the flat ones are rare: a fixed share
+  /// balances both. Needs the dihedral angles (fl::addMeshSamples); the
+  /// calibration weights undo the resampling.
   double creasedShare = 0.0;
   /// Dihedral angle, degrees, from which an edge counts as creased.
   double creasedAngle = 10.0;
