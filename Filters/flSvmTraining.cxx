@@ -123,6 +123,14 @@ std::vector<std::size_t> stratifiedSubset(const std::vector<std::size_t>& items,
   return chosen;
 }
 
+/// Whether edge e counts as creased for the sampling by crease (false
+/// without dihedral angles).
+bool isCreased(
+  const std::vector<double>& dihedralDegrees, std::size_t e, const SvmTrainingParameters& params)
+{
+  return !dihedralDegrees.empty() && dihedralDegrees[e] >= params.creasedAngle;
+}
+
 /// At most params.samplesPerMesh of the items: a share params.creasedShare
 /// of them from the creased items (dihedral angle >= params.creasedAngle),
 /// the rest from the others, each part with its ratio of labels kept; a
@@ -139,7 +147,7 @@ std::vector<std::size_t> creasedSubset(const std::vector<std::size_t>& items,
   std::vector<std::size_t> creased, flat;
   for (std::size_t i : items)
   {
-    (dihedralDegrees[i] >= params.creasedAngle ? creased : flat).push_back(i);
+    (isCreased(dihedralDegrees, i, params) ? creased : flat).push_back(i);
   }
   const double share = std::min(1.0, params.creasedShare);
   std::size_t keepCreased =
@@ -246,7 +254,7 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
   }
   // The stratum of an edge: 1 when creased (stratified sampling only).
   auto stratum = [&](std::size_t e)
-  { return stratified && dihedralDegrees[e] >= params.creasedAngle ? 1 : 0; };
+  { return stratified && isCreased(dihedralDegrees, e, params) ? 1 : 0; };
   std::vector<std::size_t> rows;
   rows.reserve(labels.size());
   for (std::size_t e = 0; e < labels.size(); ++e)
@@ -281,7 +289,7 @@ bool addMeshSamples(SvmSampleSet& set, const std::vector<double>& features,
   for (std::size_t e : rows)
   {
     samplesOf[stratum(e)][labels[e]] += 1.0;
-    set.creasedSamples += !dihedralDegrees.empty() && dihedralDegrees[e] >= params.creasedAngle;
+    set.creasedSamples += isCreased(dihedralDegrees, e, params);
   }
   for (std::size_t e : rows)
   {

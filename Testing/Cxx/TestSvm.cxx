@@ -333,16 +333,19 @@ TEST(SvmTraining, MeshSamplesByCrease)
     return count;
   };
   std::string error;
+  auto draw = [&](SvmSampleSet& set)
+  {
+    set.featureCount = Features;
+    return addMeshSamples(set, p.features, p.labels, 0, params, error, dihedral);
+  };
   SvmSampleSet uniform;
-  uniform.featureCount = Features;
-  ASSERT_TRUE(addMeshSamples(uniform, p.features, p.labels, 0, params, error, dihedral)) << error;
+  ASSERT_TRUE(draw(uniform)) << error;
   double weight = 0.0;
   EXPECT_NEAR(static_cast<double>(creasedAmong(uniform, weight)), 10.0, 6.0);
 
   params.creasedShare = 0.5;
   SvmSampleSet byCrease;
-  byCrease.featureCount = Features;
-  ASSERT_TRUE(addMeshSamples(byCrease, p.features, p.labels, 0, params, error, dihedral)) << error;
+  ASSERT_TRUE(draw(byCrease)) << error;
   ASSERT_EQ(byCrease.size(), 100u);
   EXPECT_EQ(creasedAmong(byCrease, weight), 50u);
   // The weights undo the oversampling: the creased samples stand for the
@@ -362,8 +365,7 @@ TEST(SvmTraining, MeshSamplesByCrease)
   params.samplesPerMesh = 400;
   params.creasedShare = 1.0;
   SvmSampleSet all;
-  all.featureCount = Features;
-  ASSERT_TRUE(addMeshSamples(all, p.features, p.labels, 0, params, error, dihedral)) << error;
+  ASSERT_TRUE(draw(all)) << error;
   EXPECT_EQ(all.size(), 400u);
   EXPECT_EQ(creasedAmong(all, weight), 100u);
   EXPECT_FALSE(addMeshSamples(all, p.features, p.labels, 1, params, error));
