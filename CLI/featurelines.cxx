@@ -5,6 +5,7 @@
 #include "flCommandLine.h"
 #include "flCommandTrain.h"
 
+#include "flAtomicFile.h"
 #include "flParallel.h"
 #include "flStopwatch.h"
 #include "vtkDihedralAngleThreshold.h"
@@ -272,6 +273,7 @@ int detect(const std::vector<std::string>& argv)
   {
     throw UsageError("missing -o OUT");
   }
+  refuseToOverwriteInputs(out, { in });
   setThreads(args);
   if (args.has("--all-edges") && args.has("--polylines"))
   {
@@ -315,19 +317,18 @@ int detect(const std::vector<std::string>& argv)
 
 void writeCurve(vtkTable* curve, const std::string& path)
 {
-  std::ofstream out(path);
-  if (!out)
-  {
-    throw UsageError("cannot write '" + path + "'");
-  }
-  out.precision(10);
-  out << "fpr,tpr,threshold\n";
-  for (vtkIdType i = 0; i < curve->GetNumberOfRows(); ++i)
-  {
-    out << curve->GetValueByName(i, "FPR").ToDouble() << ','
-        << curve->GetValueByName(i, "TPR").ToDouble() << ','
-        << curve->GetValueByName(i, "Threshold").ToDouble() << '\n';
-  }
+  writeTextFile(path,
+    [&](std::ostream& out)
+    {
+      out.precision(10);
+      out << "fpr,tpr,threshold\n";
+      for (vtkIdType i = 0; i < curve->GetNumberOfRows(); ++i)
+      {
+        out << curve->GetValueByName(i, "FPR").ToDouble() << ','
+            << curve->GetValueByName(i, "TPR").ToDouble() << ','
+            << curve->GetValueByName(i, "Threshold").ToDouble() << '\n';
+      }
+    });
 }
 
 int evaluate(const std::vector<std::string>& argv)
@@ -466,6 +467,7 @@ int noise(const std::vector<std::string>& argv)
   {
     throw UsageError("noise needs -o OUT and --sigma PCT");
   }
+  refuseToOverwriteInputs(out, { in });
   const double sigma = args.number("--sigma", 0.0);
   if (!(sigma >= 0.0 && sigma <= 100.0))
   {
@@ -509,6 +511,8 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "featurelines: error: unknown command '%s' (see --help)\n", argv[1]);
     return 2;
   }
+  // An interrupted command leaves no temporary file behind.
+  fl::removeTemporaryFilesOnSignals();
   try
   {
     return command->second(std::vector<std::string>(argv + 2, argv + argc));

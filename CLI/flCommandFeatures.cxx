@@ -234,6 +234,7 @@ int featuresCommand(const std::vector<std::string>& argv)
   {
     throw UsageError("missing -o OUT.vtp");
   }
+  refuseToOverwriteInputs(out, { in });
   setThreads(args);
   std::vector<Stage> stages = makeStages(args); // options checked before reading
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);

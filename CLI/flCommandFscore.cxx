@@ -357,24 +357,22 @@ int fscoreCommand(const std::vector<std::string>& argv)
 
   if (args.has("--csv"))
   {
-    const std::string path = args.text("--csv", "");
-    std::ofstream out(path);
-    if (!out)
-    {
-      throw UsageError("cannot write '" + path + "'");
-    }
-    out.precision(10);
-    out << "feature,group,clean" << (noisy ? ",noisy" : "") << "\n";
-    for (std::size_t i = 0; i < names.size(); ++i)
-    {
-      out << names[i] << ',' << (i < groups.size() ? fl::edgeFeatureGroupName(groups[i]) : "?")
-          << ',' << table[0][i];
-      if (noisy)
+    writeTextFile(args.text("--csv", ""),
+      [&](std::ostream& out)
       {
-        out << ',' << table[1][i];
-      }
-      out << '\n';
-    }
+        out.precision(10);
+        out << "feature,group,clean" << (noisy ? ",noisy" : "") << "\n";
+        for (std::size_t i = 0; i < names.size(); ++i)
+        {
+          out << names[i] << ',' << (i < groups.size() ? fl::edgeFeatureGroupName(groups[i]) : "?")
+              << ',' << table[0][i];
+          if (noisy)
+          {
+            out << ',' << table[1][i];
+          }
+          out << '\n';
+        }
+      });
   }
   return 0;
 }

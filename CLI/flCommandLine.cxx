@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flCommandLine.h"
 
+#include "flAtomicFile.h"
 #include "flEdgeFeatures.h"
 #include "flParallel.h"
 #include "vtkFeatureLinesIO.h"
@@ -12,6 +13,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <unistd.h>
 
 namespace fl::cli
@@ -139,6 +141,28 @@ void writePolyData(vtkPolyData* data, const std::string& path)
   if (!vtkFeatureLinesIO::WritePolyData(data, path, error))
   {
     throw UsageError(error);
+  }
+}
+
+void writeTextFile(const std::string& path, const std::function<void(std::ostream&)>& write)
+{
+  std::string error;
+  if (!fl::writeStreamAtomically(path, write, error))
+  {
+    throw UsageError(error);
+  }
+}
+
+void refuseToOverwriteInputs(const std::string& output, const std::vector<std::string>& inputs)
+{
+  for (const std::string& input : inputs)
+  {
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec) && !ec)
+    {
+      throw UsageError("the output '" + output + "' is the input '" + input +
+                       "': write the result to another file");
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -63,6 +64,15 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);
 
 /// Writes polydata by extension (.vtp inline binary, ...) or throws UsageError.
 void writePolyData(vtkPolyData* data, const std::string& path);
+
+/// Writes a text file through fl::writeStreamAtomically (a failure leaves the
+/// previous file or none) or throws UsageError.
+void writeTextFile(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// Throws UsageError when output names the same file as one of inputs (an
+/// existing file reached by any path: links, "./", ...), so that a command
+/// never overwrites what it reads.
+void refuseToOverwriteInputs(const std::string& output, const std::vector<std::string>& inputs);
 
 /// The single positional argument, or UsageError naming what was expected.
 std::string requireOne(const Arguments& args, const char* what);

@@ -344,19 +344,18 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 
 void writeGridCsv(const std::string& path, const SvmTrainingResult& result)
 {
-  std::ofstream out(path);
-  if (!out)
-  {
-    throw UsageError("cannot write '" + path + "'");
-  }
-  out.precision(10);
-  out << "log2c,log2gamma,auc,support_vectors,seconds,chosen\n";
-  for (std::size_t i = 0; i < result.grid.size(); ++i)
-  {
-    const SvmGridPoint& p = result.grid[i];
-    out << p.log2C << ',' << p.log2Gamma << ',' << p.auc << ',' << p.supportVectors << ','
-        << p.seconds << ',' << (i == result.chosen ? 1 : 0) << '\n';
-  }
+  writeTextFile(path,
+    [&](std::ostream& out)
+    {
+      out.precision(10);
+      out << "log2c,log2gamma,auc,support_vectors,seconds,chosen\n";
+      for (std::size_t i = 0; i < result.grid.size(); ++i)
+      {
+        const SvmGridPoint& p = result.grid[i];
+        out << p.log2C << ',' << p.log2Gamma << ',' << p.auc << ',' << p.supportVectors << ','
+            << p.seconds << ',' << (i == result.chosen ? 1 : 0) << '\n';
+      }
+    });
 }
 } // namespace
 
@@ -383,6 +382,7 @@ int trainCommand(const std::vector<std::string>& argv)
   {
     throw UsageError("no training mesh given (see --help)");
   }
+  refuseToOverwriteInputs(out, args.positional());
   SvmTrainingParameters params;
   const long long folds = args.integer("--folds", params.folds);
   if (folds < 2 || folds > 100)

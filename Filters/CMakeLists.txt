@@ -1,5 +1,6 @@
 # Plain algorithm classes (namespace fl, no VTK types in their interfaces).
 set(algorithm_sources
+  flAtomicFile.cxx
   flBoxTree.cxx
   flCurvature.cxx
   flEdgeFeatures.cxx
@@ -18,6 +19,7 @@ set(algorithm_sources
   flThreshold.cxx
   flTriangleMesh.cxx)
 set(algorithm_headers
+  flAtomicFile.h
   flBatchedFor.h
   flBoxTree.h
   flCurvature.h

@@ -547,7 +547,8 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
       {
         for (std::size_t v = begin; v < end; ++v)
         {
-          const double unit = parameters.scaleFreeCurvature ? k.radius[v] : 1.0;
+          // Frame curvature = input curvature / frameScale.
+          const double unit = parameters.scaleFreeCurvature ? k.radius[v] : parameters.frameScale;
           const double kmin = unit * k.kmin[v], kmax = unit * k.kmax[v];
           double* m = &perVertex[v * NumberOfCurvatureMeasures];
           m[0] = kmin;

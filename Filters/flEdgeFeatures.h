@@ -96,6 +96,11 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// and resolution (about 2 beta / pi for a straight crease of angle beta
   /// through the ball) instead of growing as 1 / r. The names get "_kr".
   bool scaleFreeCurvature = false;
+  /// Not a choice but a fact about the mesh: the scale of its
+  /// fl::CoordinateFrame when its points were moved there (the filters do).
+  /// Curvatures per unit length (scaleFreeCurvature off) are then reported
+  /// per unit length of the input, as if computed on its own coordinates.
+  double frameScale = 1.0;
 };
 
 /// The feature sets a model can be trained on.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flGroundTruth.h"
 
+#include "flAtomicFile.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -93,29 +95,23 @@ bool writeGroundTruth(const std::string& path, const MeshEdges& edges,
   const std::vector<std::uint8_t>& labels, const std::vector<std::string>& header,
   std::string& error)
 {
-  std::ofstream out(path);
-  if (!out)
-  {
-    error = "cannot write ground-truth file '" + path + "'";
-    return false;
-  }
-  for (const std::string& line : header)
-  {
-    out << "# " << line << '\n';
-  }
-  for (std::size_t e = 0; e < edges.size(); ++e)
-  {
-    if (labels[e])
+  return writeStreamAtomically(
+    path,
+    [&](std::ostream& out)
     {
-      out << edges.vertices[e][0] << ' ' << edges.vertices[e][1] << '\n';
-    }
-  }
-  if (!out)
-  {
-    error = "error while writing '" + path + "'";
-    return false;
-  }
-  return true;
+      for (const std::string& line : header)
+      {
+        out << "# " << line << '\n';
+      }
+      for (std::size_t e = 0; e < edges.size(); ++e)
+      {
+        if (labels[e])
+        {
+          out << edges.vertices[e][0] << ' ' << edges.vertices[e][1] << '\n';
+        }
+      }
+    },
+    error);
 }
 
 } // namespace fl

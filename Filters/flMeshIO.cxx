@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flMeshIO.h"
 
+#include "flAtomicFile.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -222,7 +224,9 @@ bool readOBJ(const std::string& path, PolygonSoup& soup, std::string& error)
   return true;
 }
 
-bool writeOFF(const std::string& path, const TriangleMesh& mesh, std::string& error)
+namespace
+{
+bool writeOFFNow(const std::string& path, const TriangleMesh& mesh, std::string& error)
 {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f)
@@ -246,6 +250,16 @@ bool writeOFF(const std::string& path, const TriangleMesh& mesh, std::string& er
     return false;
   }
   return true;
+}
+} // namespace
+
+bool writeOFF(const std::string& path, const TriangleMesh& mesh, std::string& error)
+{
+  return writeAtomically(
+    path,
+    [&](const std::string& temporary, std::string& message)
+    { return writeOFFNow(temporary, mesh, message); },
+    error);
 }
 
 } // namespace fl

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flSvmModel.h"
 
+#include "flAtomicFile.h"
+
 #include "flParallel.h"
 
 #include <Eigen/Core>
@@ -1139,32 +1141,9 @@ bool SvmModel::save(const std::string& path, std::string& error) const
     error = "cannot save an invalid SVM model: " + invalid;
     return false;
   }
-  // Written beside the target and renamed, so that a failed write never
-  // leaves a truncated model where a good one was.
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out)
-    {
-      error = "cannot write the model file '" + path + "'";
-      return false;
-    }
-    this->write(out);
-    out.flush();
-    if (!out)
-    {
-      error = "error while writing the model file '" + path + "'";
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    error = "cannot replace the model file '" + path + "'";
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  // A failed write never leaves a truncated model where a good one was.
+  return writeStreamAtomically(
+    path, [&](std::ostream& out) { this->write(out); }, error);
 }
 
 bool SvmModel::load(const std::string& path, SvmModel& model, std::string& error)

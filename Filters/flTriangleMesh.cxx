@@ -32,6 +32,70 @@ BoundingBox TriangleMesh::boundingBox() const
   return box;
 }
 
+CoordinateFrame frameOf(const BoundingBox& box)
+{
+  CoordinateFrame frame;
+  // Halves first: max - min overflows for a box wider than DBL_MAX.
+  const Vec3 halfMin = 0.5 * box.min;
+  const Vec3 halfMax = 0.5 * box.max;
+  const double halfExtent = (halfMax - halfMin).maxCoeff();
+  if (!(halfExtent > 0.0) || !std::isfinite(halfExtent))
+  {
+    return frame;
+  }
+  frame.centre = halfMin + halfMax;
+  int exponent = 0;
+  std::frexp(halfExtent, &exponent); // halfExtent = m * 2^exponent, m in [0.5, 1)
+  // 2^1023 is the largest power of two: a box of subnormal size is scaled
+  // as far as doubles allow.
+  frame.scale = std::ldexp(1.0, std::min(-exponent, 1023));
+  return frame;
+}
+
+BoundingBox finiteBoundingBox(const std::vector<Vec3>& points)
+{
+  BoundingBox box;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  box.min = Vec3::Constant(inf);
+  box.max = Vec3::Constant(-inf);
+  for (const Vec3& p : points)
+  {
+    if (p.allFinite())
+    {
+      box.min = box.min.cwiseMin(p);
+      box.max = box.max.cwiseMax(p);
+    }
+  }
+  if (!box.min.allFinite())
+  {
+    box.min = box.max = Vec3::Zero();
+  }
+  return box;
+}
+
+void moveToFrame(std::vector<Vec3>& points, const CoordinateFrame& frame)
+{
+  const Vec3 centre = frame.centre;
+  const double s = frame.scale;
+  // Shrinking: scale first (exact), so that p - centre cannot overflow.
+  // Growing: translate first, so that p * s cannot overflow for a small part
+  // far from the origin.
+  const bool shrink = s < 1.0;
+  const Vec3 scaledCentre = centre * s;
+  parallelFor(0, points.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        Vec3& p = points[i];
+        if (p.allFinite())
+        {
+          p = shrink ? Vec3(p * s - scaledCentre) : Vec3((p - centre) * s);
+        }
+      }
+    });
+}
+
 TriangleGeometry computeTriangleGeometry(const TriangleMesh& mesh)
 {
   const std::size_t n = mesh.triangles.size();
@@ -39,20 +103,22 @@ TriangleGeometry computeTriangleGeometry(const TriangleMesh& mesh)
   g.normals.resize(n);
   g.areas.resize(n);
   g.barycentres.resize(n);
-  parallelFor(0, n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
+  parallelFor(0, n,
+    [&](std::size_t begin, std::size_t end)
     {
-      const Triangle& t = mesh.triangles[i];
-      const Vec3& a = mesh.points[t[0]];
-      const Vec3& b = mesh.points[t[1]];
-      const Vec3& c = mesh.points[t[2]];
-      const Vec3 cross = (b - a).cross(c - a);
-      const double norm = cross.norm();
-      g.areas[i] = 0.5 * norm;
-      g.normals[i] = norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
-      g.barycentres[i] = (a + b + c) / 3.0;
-    }
-  });
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const Triangle& t = mesh.triangles[i];
+        const Vec3& a = mesh.points[t[0]];
+        const Vec3& b = mesh.points[t[1]];
+        const Vec3& c = mesh.points[t[2]];
+        const Vec3 cross = (b - a).cross(c - a);
+        const double norm = cross.norm();
+        g.areas[i] = 0.5 * norm;
+        g.normals[i] = norm > 0.0 ? Vec3(cross / norm) : Vec3::Zero();
+        g.barycentres[i] = (a + b + c) / 3.0;
+      }
+    });
   return g;
 }
 
@@ -149,13 +215,18 @@ bool hasRepeatedVertex(const Triangle& t)
 }
 } // namespace
 
-MeshDiagnostics prepareMesh(TriangleMesh& mesh)
+MeshDiagnostics prepareMesh(TriangleMesh& mesh, bool moveToOwnFrame)
 {
   MeshDiagnostics d;
   d.error = checkFatal(mesh);
   if (!d.error.empty())
   {
     return d;
+  }
+  if (moveToOwnFrame)
+  {
+    d.frame = frameOf(mesh.boundingBox());
+    moveToFrame(mesh.points, d.frame);
   }
   d.mergedPoints = mergeCoincidentPoints(mesh);
 

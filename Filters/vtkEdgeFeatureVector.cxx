@@ -296,6 +296,7 @@ int vtkEdgeFeatureVector::RequestData(
   }
   this->UpdateProgress(0.05);
   this->ScaleReferenceLength(data, parameters.tangentPlane.reference);
+  parameters.frameScale = data.Frame.scale;
   fl::EdgeFeatures features;
   if (!this->RunReportingErrors(output,
         [&]
@@ -337,11 +338,13 @@ int vtkEdgeFeatureVector::RequestData(
   // The same field data as vtkTangentPlaneAngle's, so that this output can
   // stand in for it.
   addVectorParameter(output, "TangentPlaneAngleScales", parameters.tangentPlane.scales);
-  addVectorParameter(output, "TangentPlaneAngleRadii",
-    fl::scaleRadii(parameters.tangentPlane, features.referenceLength));
+  // Lengths in the input's unit, not in the frame the features were computed in.
+  const double referenceLength = data.Frame.toInputLength(features.referenceLength);
+  addVectorParameter(
+    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters.tangentPlane, referenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", features.referenceLength);
+  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
   AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
   AddParameter(
     output, "TangentPlaneAngleMinimumRadiusFactor", parameters.tangentPlane.minimumRadiusFactor);
@@ -356,10 +359,15 @@ int vtkEdgeFeatureVector::RequestData(
   output->GetFieldData()->AddArray(version);
   addVectorParameter(output, "EdgeFeaturesTangentPlaneScales", parameters.tangentPlane.scales);
   addVectorParameter(output, "EdgeFeaturesCurvatureScales", parameters.curvatureScales);
-  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", features.curvatureRadii);
+  std::vector<double> curvatureRadii = features.curvatureRadii;
+  for (double& r : curvatureRadii)
+  {
+    r = data.Frame.toInputLength(r);
+  }
+  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", curvatureRadii);
   AddParameter(output, "EdgeFeaturesScaleReference",
     std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
-  AddParameter(output, "EdgeFeaturesReferenceLength", features.referenceLength);
+  AddParameter(output, "EdgeFeaturesReferenceLength", referenceLength);
   AddParameter(output, "EdgeFeaturesAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
   AddParameter(output, "EdgeFeaturesTangentPlaneMinimumRadiusFactor",
     parameters.tangentPlane.minimumRadiusFactor);

@@ -125,8 +125,8 @@ void vtkEdgeLinesAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
-  vtkPolyData* input, fl::TriangleMesh& mesh, std::string& error, std::string& warning)
+bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(vtkPolyData* input, fl::TriangleMesh& mesh,
+  std::string& error, std::string& warning, fl::CoordinateFrame* frame)
 {
   mesh = fl::TriangleMesh();
   if (input == nullptr || input->GetNumberOfPoints() == 0)
@@ -179,11 +179,15 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
     error = "the input has no polygons or triangle strips (a triangle mesh is needed)";
     return false;
   }
-  const fl::MeshDiagnostics diagnostics = fl::prepareMesh(mesh);
+  const fl::MeshDiagnostics diagnostics = fl::prepareMesh(mesh, frame != nullptr);
   if (!diagnostics.error.empty())
   {
     error = diagnostics.error;
     return false;
+  }
+  if (frame != nullptr)
+  {
+    *frame = diagnostics.frame;
   }
   warning = fl::describeCleaning(diagnostics);
   if (shortCells > 0)
@@ -192,6 +196,23 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
                " polygons with fewer than 3 points ignored";
   }
   return true;
+}
+
+std::vector<fl::Vec3> vtkEdgeLinesAlgorithm::ReadPointsInOwnFrame(
+  vtkPolyData* polyData, fl::CoordinateFrame* frame)
+{
+  std::vector<fl::Vec3> points(static_cast<std::size_t>(polyData->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < polyData->GetNumberOfPoints(); ++i)
+  {
+    polyData->GetPoint(i, points[static_cast<std::size_t>(i)].data());
+  }
+  const fl::CoordinateFrame own = fl::frameOf(fl::finiteBoundingBox(points));
+  fl::moveToFrame(points, own);
+  if (frame != nullptr)
+  {
+    *frame = own;
+  }
+  return points;
 }
 
 bool vtkEdgeLinesAlgorithm::IsEdgeLines(vtkPolyData* polyData)
@@ -253,6 +274,8 @@ bool readEdgeLines(vtkPolyData* input, vtkEdgeLinesInput& data, std::string& err
   std::vector<std::uint8_t> typeBytes(types.begin(), types.end());
   data.Edges = fl::buildEdgesFromSegments(static_cast<std::size_t>(input->GetNumberOfPoints()),
     std::move(segments), std::move(typeBytes));
+  // The points, for the stages that measure angles between edges.
+  data.Mesh.points = vtkEdgeLinesAlgorithm::ReadPointsInOwnFrame(input, &data.Frame);
   data.HasMesh = false;
   return true;
 }
@@ -277,7 +300,7 @@ bool vtkEdgeLinesAlgorithm::ReadInput(vtkPolyData* input, bool requireMesh, vtkE
     }
     return readEdgeLines(input, data, error);
   }
-  if (!ConvertToTriangleMesh(input, data.Mesh, error, warning))
+  if (!ConvertToTriangleMesh(input, data.Mesh, error, warning, &data.Frame))
   {
     return false;
   }

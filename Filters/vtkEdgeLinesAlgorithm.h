@@ -35,6 +35,10 @@ struct FEATURELINESFILTERS_EXPORT vtkEdgeLinesInput
   fl::TriangleGeometry Geometry;
   fl::MeshEdges Edges;
   std::vector<double> DihedralAngles; ///< degrees
+  /// Where Mesh.points are (fl::CoordinateFrame): the points of both a mesh
+  /// and edge lines are in the input's own frame; lengths written back to
+  /// the user go through Frame.toInputLength.
+  fl::CoordinateFrame Frame;
 };
 
 class FEATURELINESFILTERS_EXPORT vtkEdgeLinesAlgorithm : public vtkPolyDataAlgorithm
@@ -44,10 +48,18 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Triangulates the polygons and strips of input into a cleaned mesh
-  /// (fl::prepareMesh). On failure returns false and sets error; warning gets
-  /// a summary of what cleaning did (empty if nothing).
-  static bool ConvertToTriangleMesh(
-    vtkPolyData* input, fl::TriangleMesh& mesh, std::string& error, std::string& warning);
+  /// (fl::prepareMesh). With frame, the points are moved into the input's
+  /// own frame (fl::CoordinateFrame, returned there), as every filter
+  /// computes; without, they keep the input's coordinates. On failure returns
+  /// false and sets error; warning gets a summary of what cleaning did (empty
+  /// if nothing).
+  static bool ConvertToTriangleMesh(vtkPolyData* input, fl::TriangleMesh& mesh, std::string& error,
+    std::string& warning, fl::CoordinateFrame* frame = nullptr);
+
+  /// The points of polyData moved into their own frame (fl::moveToFrame of
+  /// the finite points' bounding box), for computations on edge lines.
+  static std::vector<fl::Vec3> ReadPointsInOwnFrame(
+    vtkPolyData* polyData, fl::CoordinateFrame* frame = nullptr);
 
   /// Reads the whole input: mesh, edges, geometry and dihedral angles, or
   /// edge lines when the input has no polygon and requireMesh is false.

@@ -283,11 +283,9 @@ bool vtkFeatureLines::MakePolylines(
       edges.push_back({ static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[1]) });
     }
   }
-  std::vector<fl::Vec3> points(static_cast<std::size_t>(edgeLines->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < edgeLines->GetNumberOfPoints(); ++i)
-  {
-    edgeLines->GetPoint(i, points[i].data());
-  }
+  fl::CoordinateFrame frame;
+  const std::vector<fl::Vec3> points =
+    vtkEdgeLinesAlgorithm::ReadPointsInOwnFrame(edgeLines, &frame);
   std::vector<std::uint8_t> isFeature(labels.size());
   for (std::size_t e = 0; e < labels.size(); ++e)
   {
@@ -320,7 +318,7 @@ bool vtkFeatureLines::MakePolylines(
       polylines->InsertCellPoint(v);
     }
     ids->InsertNextValue(static_cast<int>(c));
-    lengths->InsertNextValue(chain.length);
+    lengths->InsertNextValue(frame.toInputLength(chain.length));
     edgeCounts->InsertNextValue(static_cast<int>(chain.edges.size()));
     closed->InsertNextValue(chain.closed ? 1 : 0);
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFeatureLinesIO.h"
 
+#include "flAtomicFile.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -230,10 +232,11 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLinesIO::ReadMesh(
   return data;
 }
 
-bool vtkFeatureLinesIO::WritePolyData(
-  vtkPolyData* data, const std::string& path, std::string& error)
+namespace
 {
-  const std::string ext = Extension(path);
+bool writeByExtension(
+  vtkPolyData* data, const std::string& path, const std::string& ext, std::string& error)
+{
   if (ext == "vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -260,6 +263,23 @@ bool vtkFeatureLinesIO::WritePolyData(
     vtkNew<vtkSTLWriter> writer;
     return writeWith(writer.Get(), data, path, error);
   }
-  error = "'" + path + "': unknown output format (use .vtp, .vtk, .off, .ply or .stl)";
   return false;
+}
+} // namespace
+
+bool vtkFeatureLinesIO::WritePolyData(
+  vtkPolyData* data, const std::string& path, std::string& error)
+{
+  const std::string ext = Extension(path);
+  if (ext != "vtp" && ext != "vtk" && ext != "off" && ext != "ply" && ext != "stl")
+  {
+    error = "'" + path + "': unknown output format (use .vtp, .vtk, .off, .ply or .stl)";
+    return false;
+  }
+  // Never a half-written file where the previous result was.
+  return fl::writeAtomically(
+    path,
+    [&](const std::string& temporary, std::string& message)
+    { return writeByExtension(data, temporary, ext, message); },
+    error);
 }

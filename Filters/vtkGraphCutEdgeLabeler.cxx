@@ -183,15 +183,6 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
     return false;
   }
   this->UpdateProgress(0.1);
-  if (!data.HasMesh)
-  {
-    // Edge lines: only the points are needed, for the turning angles.
-    data.Mesh.points.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      input->GetPoint(i, data.Mesh.points[i].data());
-    }
-  }
   graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
   if (svm && this->PlanarCreases)

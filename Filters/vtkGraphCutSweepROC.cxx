@@ -158,11 +158,6 @@ int vtkGraphCutSweepROC::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  data.Mesh.points.resize(static_cast<std::size_t>(input->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    input->GetPoint(i, data.Mesh.points[static_cast<std::size_t>(i)].data());
-  }
   fl::GraphCutInput graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
   double planar = 0.0, planarAngle = 0.0, planarTolerance = 0.0;

@@ -190,10 +190,13 @@ int vtkTangentPlaneAngle::RequestData(
   output->GetCellData()->AddArray(makeAngleArray(angles, parameters));
   output->GetCellData()->SetActiveScalars("TangentPlaneAngle");
   addVectorParameter(output, "TangentPlaneAngleScales", parameters.scales);
-  addVectorParameter(output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, referenceLength));
+  // Lengths in the input's unit, not in the frame the angles were computed in.
+  const double inputReferenceLength = data.Frame.toInputLength(referenceLength);
+  addVectorParameter(
+    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, inputReferenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
+  AddParameter(output, "TangentPlaneAngleReferenceLength", inputReferenceLength);
   AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.acceptanceAngle);
   AddParameter(output, "TangentPlaneAngleMinimumRadiusFactor", parameters.minimumRadiusFactor);
   AddParameter(output, "TangentPlaneAngleRetestRejected", parameters.retestRejected ? 1.0 : 0.0);

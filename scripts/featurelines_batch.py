@@ -27,9 +27,11 @@ once every rank is done. Without --symmetric only rank 0 runs the script and
 does every mesh. See docs/paraview.md.
 """
 import argparse
+import contextlib
 import csv
 import glob
 import os
+import signal
 import sys
 import time
 
@@ -87,6 +89,24 @@ def count_feature_edges(lines):
     return int((vtk_to_numpy(array) != 0).sum())
 
 
+@contextlib.contextmanager
+def atomic_output(path):
+    """Yields a temporary name in path's folder; renames it to path on success.
+
+    On an error or an interrupt the temporary file is removed, so path is
+    either the previous file or none, never half written.
+    """
+    folder, name = os.path.split(path)
+    stem, extension = os.path.splitext(name)
+    temporary = os.path.join(folder, ".%s.part-%d%s" % (stem, os.getpid(), extension))
+    try:
+        yield temporary
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
 def run_one(path, filter_name, properties, out_dir):
     """Reads path, runs the filter on it, writes OUT/NAME.vtp; returns a CSV row."""
     reader = make_reader(path)
@@ -120,12 +140,14 @@ def run_one(path, filter_name, properties, out_dir):
     result = vtkPolyData()
     result.ShallowCopy(lines)
     name = os.path.splitext(os.path.basename(path))[0]
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(os.path.join(out_dir, name + ".vtp"))
-    writer.SetInputData(result)
-    writer.SetDataModeToBinary()  # inline: this ParaView cannot read appended data back
-    if writer.Write() != 1:
-        raise RuntimeError("cannot write " + writer.GetFileName())
+    target = os.path.join(out_dir, name + ".vtp")
+    with atomic_output(target) as temporary:
+        writer = vtkXMLPolyDataWriter()
+        writer.SetFileName(temporary)
+        writer.SetInputData(result)
+        writer.SetDataModeToBinary()  # inline: this ParaView cannot read appended data back
+        if writer.Write() != 1:
+            raise RuntimeError("cannot write " + target)
     Delete(algorithm)
     Delete(reader)
     return {"mesh": os.path.basename(path), "edges": result.GetNumberOfCells(),
@@ -144,6 +166,9 @@ def main():
                         help="filter property (repeatable)")
     parser.add_argument("--csv", default="summary.csv", help="summary file name in --output")
     args = parser.parse_args()
+
+    # SIGTERM unwinds like Ctrl-C, so that atomic_output removes its temporary file.
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
 
     controller = vtkMultiProcessController.GetGlobalController()
     rank = controller.GetLocalProcessId() if controller else 0
@@ -199,10 +224,11 @@ def main():
                 merged.extend(csv.DictReader(f, fieldnames=fields))
             os.remove(name)
         merged.sort(key=lambda row: row["mesh"])
-        with open(os.path.join(args.output, args.csv), "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=fields)
-            writer.writeheader()
-            writer.writerows(merged)
+        with atomic_output(os.path.join(args.output, args.csv)) as temporary:
+            with open(temporary, "w", newline="") as f:
+                writer = csv.DictWriter(f, fieldnames=fields)
+                writer.writeheader()
+                writer.writerows(merged)
         print("featurelines_batch: wrote %d results and %s (%d failed)"
               % (len(merged), os.path.join(args.output, args.csv), len(meshes) - len(merged)),
               flush=True)

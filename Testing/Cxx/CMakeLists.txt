@@ -1,6 +1,8 @@
 include(GoogleTest)
 set(test_sources
+  TestAtomicFile.cxx
   TestBadInput.cxx
+  TestDeterminism.cxx
   TestGroundTruth.cxx
   TestMeshIO.cxx
   TestNoise.cxx

@@ -56,11 +56,6 @@ struct Prepared : test::PreparedMesh
     : PreparedMesh(std::move(m), true)
   {
   }
-
-  EdgeFeatures features(const EdgeFeatureParameters& p) const
-  {
-    return computeEdgeFeatures(mesh, edges, geometry, p);
-  }
 };
 
 EdgeFeatureParameters variant(AngleEncoding angles, bool meshContext)

@@ -4,6 +4,7 @@
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLines.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <fstream>
 
@@ -203,6 +205,91 @@ TEST(BadInput, DuplicatePointsAreMergedForTopology)
   EXPECT_EQ(out->GetNumberOfPoints(), static_cast<vtkIdType>(soup.points.size()));
   EXPECT_EQ(out->GetNumberOfLines(), static_cast<vtkIdType>(3 * box.triangles.size() / 2));
   EXPECT_EQ(countFeatures(out), 24u);
+}
+
+TEST(BadInput, FrameOfExtremeBoxesIsFiniteAndOfUnitSize)
+{
+  for (double size : { DBL_MAX, 1e300, 1.0, 1e-300, 1e-310 })
+  {
+    std::vector<Vec3> points = { Vec3::Constant(-size), Vec3::Constant(size),
+      Vec3(size, -size, 0.5 * size) };
+    const CoordinateFrame frame = frameOf(finiteBoundingBox(points));
+    moveToFrame(points, frame);
+    EXPECT_TRUE(std::isfinite(frame.scale) && frame.scale > 0.0) << size;
+    EXPECT_EQ(std::log2(frame.scale), std::round(std::log2(frame.scale))) << "a power of two";
+    double halfExtent = 0.0;
+    for (const Vec3& p : points)
+    {
+      ASSERT_TRUE(p.allFinite()) << size;
+      halfExtent = std::max(halfExtent, p.cwiseAbs().maxCoeff());
+    }
+    // [0.5, 1) up to the one rounding of the subnormal 1e-310.
+    EXPECT_GE(halfExtent, size < DBL_MIN ? 1e-13 : 0.5) << size;
+    EXPECT_LT(halfExtent, 1.0) << size;
+    EXPECT_DOUBLE_EQ(frame.toInputLength(2.0 * halfExtent), 2.0 * size) << size;
+  }
+}
+
+namespace
+{
+/// The default method's output on mesh; error gets its error.
+vtkSmartPointer<vtkPolyData> runDefault(vtkPolyData* mesh, std::string& error)
+{
+  vtkNew<vtkFeatureLines> filter;
+  filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  filter->SetInputData(mesh);
+  error = test::updateAndCaptureError(filter);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(filter->GetOutput());
+  return out;
+}
+
+bool allFinite(vtkPolyData* edges, const char* name)
+{
+  vtkDataArray* a = edges->GetCellData()->GetArray(name);
+  for (vtkIdType c = 0; a && c < a->GetNumberOfTuples(); ++c)
+  {
+    if (!std::isfinite(a->GetComponent(c, 0)))
+    {
+      return false;
+    }
+  }
+  return a != nullptr && a->GetNumberOfTuples() > 0;
+}
+} // namespace
+
+TEST(BadInput, CoordinatesNearTheLargestDoubleGiveTheUnitResult)
+{
+  const TriangleMesh unit = test::box(3);
+  std::string error;
+  auto reference = runDefault(test::toPolyData(unit), error);
+  ASSERT_TRUE(error.empty()) << error;
+  TriangleMesh huge = unit;
+  for (Vec3& p : huge.points)
+  {
+    p = 1.7e308 * (2.0 * p - Vec3::Ones()); // from -1.7e308 to 1.7e308
+  }
+  auto out = runDefault(test::toPolyData(huge), error);
+  ASSERT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(allFinite(out, "DihedralAngle"));
+  EXPECT_TRUE(allFinite(out, "FeatureScore"));
+  EXPECT_EQ(countFeatures(out), countFeatures(reference));
+  EXPECT_EQ(countFeatures(out), 36u);
+}
+
+TEST(BadInput, OneVertexAt1e308IsAGeometryNotAnOverflow)
+{
+  // Was: "1 edges have a NaN or infinite dihedral angle" from the graph cut.
+  auto mesh = test::toPolyData(test::box(2));
+  mesh->GetPoints()->SetPoint(0, 1e308, 0, 0);
+  std::string error;
+  auto out = runDefault(mesh, error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(allFinite(out, "DihedralAngle"));
+  EXPECT_TRUE(allFinite(out, "FeatureScore"));
+  auto threshold = runThreshold(mesh, error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(allFinite(threshold, "DihedralAngle"));
 }
 
 TEST(BadInput, EdgeLinesWithoutArrays)

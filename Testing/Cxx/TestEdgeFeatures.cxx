@@ -38,11 +38,6 @@ struct Prepared : test::PreparedMesh
 {
   using PreparedMesh::PreparedMesh;
 
-  EdgeFeatures features(const EdgeFeatureParameters& p = {}) const
-  {
-    return computeEdgeFeatures(mesh, edges, geometry, p);
-  }
-
   const Vec3& point(std::size_t e, int k) const { return mesh.points[edges.vertices[e][k]]; }
 };
 

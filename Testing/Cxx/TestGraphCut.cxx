@@ -783,11 +783,14 @@ TEST(GraphCutEdgeLabeler, DihedralTermOnMeshAndEdgeLines)
   EXPECT_EQ(cellLabels(out), expected.labels);
   EXPECT_NE(
     vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("FeatureEdge")), nullptr);
-  std::vector<double> score;
+  std::vector<double> score, dihedral;
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureScore", score));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
   for (std::size_t e = 0; e < score.size(); ++e)
   {
-    EXPECT_EQ(score[e], crease.dihedralDegrees[e]); // the DihedralAngle array itself
+    EXPECT_EQ(score[e], dihedral[e]); // the DihedralAngle array itself
+    // Computed in the mesh's own frame: equal up to rounding.
+    EXPECT_NEAR(dihedral[e], crease.dihedralDegrees[e], 1e-9);
   }
   EXPECT_NEAR(fieldValue(out, "GraphCutEnergy"), expected.energy, 1e-9 * std::abs(expected.energy));
   EXPECT_EQ(fieldText(out, "Method"), "dihedral-graphcut");

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Invariance of every detection method (the default with the shipped model
 // included) under what does not change a surface: reversed triangles (all,
-// per part, at random), rotation, translation, uniform scaling from 1e-4 to
-// 1e4, renumbering of points and triangles; the scale reference (radius of
+// per part, at random), rotation, translation (also by 1e9), uniform scaling
+// from 1e-300 to 1e300, renumbering of points and triangles; the scale reference (radius of
 // gyration) on thin plates and long bars. docs/features.md, "Invariance".
 #include "flGroundTruth.h"
 #include "flMeshEdges.h"
@@ -188,7 +188,8 @@ Eigen::Matrix3d randomRotation(unsigned seed)
 
 /// Every transformation of the issue, applied to mesh; parts lists the
 /// triangle ranges of the parts (for the per-part reversal).
-std::vector<Transformed> transformations(const TriangleMesh& mesh, std::size_t firstPartEnd)
+std::vector<Transformed> transformations(
+  const TriangleMesh& mesh, std::size_t firstPartEnd, bool farFromOrigin)
 {
   const BoundingBox box = mesh.boundingBox();
   const Vec3 centre = 0.5 * (box.min + box.max);
@@ -209,7 +210,16 @@ std::vector<Transformed> transformations(const TriangleMesh& mesh, std::size_t f
     mapped("rotated", mesh, [&](const Vec3& p) { return Vec3(rotation * (p - centre) + centre); }));
   const Vec3 shift = Vec3(1000.0, -2000.0, 500.0) * size;
   out.push_back(mapped("translated", mesh, [&](const Vec3& p) { return Vec3(p + shift); }));
-  for (double factor : { 1e-4, 1e-2, 1e2, 1e4 })
+  // A millimetre part a million kilometres from the origin: every
+  // coordinate about 1e9, its details in the last digits.
+  if (farFromOrigin)
+  {
+    const Vec3 far = Vec3(1.0, -2.0, 0.5) * 1e9;
+    out.push_back(mapped("translated by 1e9", mesh, [&](const Vec3& p) { return Vec3(p + far); }));
+  }
+  // 1e-300 and 1e300: squared lengths and cross products underflow and
+  // overflow unless the geometry is computed in the mesh's own frame.
+  for (double factor : { 1e-300, 1e-4, 1e-2, 1e2, 1e4, 1e300 })
   {
     out.push_back(mapped("scaled by " + std::to_string(factor), mesh,
       [&](const Vec3& p) { return Vec3(factor * p); }));
@@ -223,9 +233,9 @@ const int Methods[] = { vtkFeatureLines::THRESHOLD, vtkFeatureLines::HYSTERESIS,
 
 /// Every method gives the same edges (or an F1 within 0.005 of the
 /// original's) on every transformed copy of part.
-void expectInvariant(const Labelled& part, std::size_t firstPartEnd)
+void expectInvariant(const Labelled& part, std::size_t firstPartEnd, bool farFromOrigin = true)
 {
-  const std::vector<Transformed> copies = transformations(part.mesh, firstPartEnd);
+  const std::vector<Transformed> copies = transformations(part.mesh, firstPartEnd, farFromOrigin);
   for (int method : Methods)
   {
     const EdgeSet reference = detect(part.mesh, method);
@@ -280,7 +290,10 @@ TEST(Invariance, TwoPartsReversedPerPart)
   const Labelled chamfer = dataPart("chamfer_box");
   const BoundingBox box = roof.mesh.boundingBox();
   const Labelled both = joined(roof, chamfer, Vec3(1.5 * box.size().x(), 0.0, 0.0));
-  expectInvariant(both, roof.mesh.triangles.size());
+  // Not translated by 1e9: the roof's creases are exactly 20 degrees, the
+  // hysteresis's low threshold, and rounding its coordinates to 1e9 (a
+  // precision of 1.2e-7 there) breaks those ties before any code runs.
+  expectInvariant(both, roof.mesh.triangles.size(), false);
 }
 
 TEST(Invariance, OrientOutwardGivesOneOrientationForEveryWinding)
@@ -291,7 +304,7 @@ TEST(Invariance, OrientOutwardGivesOneOrientationForEveryWinding)
   prepareMesh(outward);
   MeshEdges edges = buildMeshEdges(outward);
   orientOutward(outward, edges);
-  for (const Transformed& copy : transformations(roof.mesh, roof.mesh.triangles.size() / 2))
+  for (const Transformed& copy : transformations(roof.mesh, roof.mesh.triangles.size() / 2, false))
   {
     if (copy.name == "renumbered" || copy.name.rfind("scaled", 0) == 0 || copy.name == "rotated" ||
         copy.name == "translated")

@@ -38,8 +38,8 @@ struct Prepared : test::PreparedMesh
 {
   std::vector<double> dihedral;
 
-  explicit Prepared(TriangleMesh m)
-    : PreparedMesh(std::move(m))
+  explicit Prepared(TriangleMesh m, bool asFilters = false)
+    : PreparedMesh(std::move(m), asFilters)
     , dihedral(computeDihedralAngles(edges, geometry))
   {
   }
@@ -851,7 +851,7 @@ TEST(TangentPlaneAngle, CliFeaturesCommand)
   vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
   ASSERT_NE(lines, nullptr) << error;
   // The estimator run here with the same options gives the same numbers.
-  const Prepared p(mesh);
+  const Prepared p(mesh, true);
   TangentPlaneAngleParameters parameters;
   parameters.scales = { 3, 10, 25 };
   parameters.reference = ScaleReference::Diagonal;

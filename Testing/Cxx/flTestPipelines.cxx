@@ -19,17 +19,24 @@
 namespace fl::test
 {
 
-PreparedMesh::PreparedMesh(TriangleMesh m, bool orient)
+PreparedMesh::PreparedMesh(TriangleMesh m, bool asFilters)
   : mesh(std::move(m))
 {
-  const MeshDiagnostics d = prepareMesh(mesh);
+  const MeshDiagnostics d = prepareMesh(mesh, asFilters);
   EXPECT_TRUE(d.error.empty()) << d.error;
+  frame = d.frame;
   edges = buildMeshEdges(mesh);
-  if (orient)
+  if (asFilters)
   {
     orientOutward(mesh, edges);
   }
   geometry = computeTriangleGeometry(mesh);
+}
+
+EdgeFeatures PreparedMesh::features(EdgeFeatureParameters parameters) const
+{
+  parameters.frameScale = frame.scale;
+  return computeEdgeFeatures(mesh, edges, geometry, parameters);
 }
 
 TriangleMesh dataMesh(const std::string& name)

@@ -5,6 +5,7 @@
 #ifndef flTestPipelines_h
 #define flTestPipelines_h
 
+#include "flEdgeFeatures.h"
 #include "flMeshEdges.h"
 #include "flTestMeshes.h"
 
@@ -18,15 +19,21 @@ namespace fl::test
 
 /// A mesh cleaned by prepareMesh (a test failure when it reports an
 /// error), with its edges and triangle geometry: what the fl algorithms
-/// take. With orient, also oriented by orientOutward, as the filters orient
-/// every mesh (to compare with a filter's output).
+/// take. With asFilters, prepared as the filters prepare every mesh (to
+/// compare with a filter's output): moved into its own frame (frame) and
+/// oriented by orientOutward; without, in the coordinates it was given.
 struct PreparedMesh
 {
   TriangleMesh mesh;
   MeshEdges edges;
   TriangleGeometry geometry;
+  CoordinateFrame frame;
 
-  explicit PreparedMesh(TriangleMesh m, bool orient = false);
+  explicit PreparedMesh(TriangleMesh m, bool asFilters = false);
+
+  /// computeEdgeFeatures on this mesh, its curvatures per unit length of
+  /// the mesh as given (EdgeFeatureParameters::frameScale), as the filter.
+  EdgeFeatures features(EdgeFeatureParameters parameters = {}) const;
 };
 
 /// A mesh of Data/ (any format the filters read) as the filters see it

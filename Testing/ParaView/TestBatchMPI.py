@@ -81,6 +81,9 @@ for name in names:
     a, b = os.path.join(serial_out, stem), os.path.join(mpi_out, stem)
     check(os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False),
           "%s identical in the serial and MPI runs" % stem)
+for folder in (serial_out, mpi_out):
+    leftovers = [f for f in os.listdir(folder) if f.startswith(".")]
+    check(not leftovers, "no temporary or per-rank file left in %s (%s)" % (folder, leftovers))
 total = sum(int(r["feature_edges"]) for r in serial_rows)
 check(total > 0 and all(int(r["feature_edges"]) >= 0 for r in serial_rows),
       "feature edges found (%d in all) and counted on every mesh" % total)
