@@ -8,10 +8,18 @@ paraview_add_plugin(FeatureLines
     INSTALL_EXPORT FeatureLinesTargets
     HEADERS_DESTINATION "${FEATURELINES_INSTALL_INCLUDE_DIR}"
     CMAKE_DESTINATION "${FEATURELINES_INSTALL_CMAKE_DIR}"
+  # One server-manager XML file per stage, named after its proxy.
   SERVER_MANAGER_XML
-    FeatureLines.xml
-    GraphCutEdgeLabeler.xml
-    EdgeFeatureVector.xml
-    SVM.xml
+    OFFReader.xml
+    MeshNoise.xml
+    DihedralAngleThreshold.xml
+    DihedralHysteresis.xml
     TangentPlaneAngle.xml
-    Evaluation.xml)
+    EdgeFeatureVector.xml
+    SVMEdgeClassifier.xml
+    SVMTrainer.xml
+    GraphCutEdgeLabeler.xml
+    FeatureLines.xml
+    EdgeGroundTruth.xml
+    EdgeClassificationROC.xml
+    GraphCutSweepROC.xml)

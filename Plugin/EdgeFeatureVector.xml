@@ -172,6 +172,32 @@
           by default (the shipped model's); off gives the paper's curvatures per unit
           length.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Scales">
+        <Property name="TangentPlaneScales"/>
+        <Property name="CurvatureScales"/>
+        <Property name="ScaleReference"/>
+      </PropertyGroup>
+      <PropertyGroup label="Tangent plane angle">
+        <Property name="AcceptanceAngle"/>
+        <Property name="TangentPlaneMinimumRadiusFactor"/>
+        <Property name="RetestRejected"/>
+        <Property name="TangentPlaneSampleBudget"/>
+      </PropertyGroup>
+      <PropertyGroup label="Curvature">
+        <Property name="CurvatureMinimumRadiusFactor"/>
+        <Property name="AbsoluteCurvatures"/>
+        <Property name="CurvatureBallArea"/>
+        <Property name="ScaleFreeCurvature"/>
+      </PropertyGroup>
+      <PropertyGroup label="Saliency">
+        <Property name="SaliencyScaleFactor"/>
+        <Property name="SaliencyCurvature"/>
+      </PropertyGroup>
+      <PropertyGroup label="Feature set">
+        <Property name="AngleEncoding"/>
+        <Property name="MeshContext"/>
+        <Property name="ParallelCrease"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Feature Lines"/>
       </Hints>

@@ -1,36 +1,16 @@
 <ServerManagerConfiguration>
-  <ProxyGroup name="sources">
-    <SourceProxy name="OFFReader" class="vtkOFFReader" label="OFF Reader">
-      <Documentation
-        short_help="Reads Object File Format (.off) meshes."
-        long_help="Reads OFF, COFF, NOFF and CNOFF meshes, keeping the file's vertex order.">
-        Reads an Object File Format (.off) mesh. Point i of the output is vertex i of
-        the file, so that ground-truth files (.edges) that name vertex ids stay valid.
-        Colours and normals in the file are ignored.
-      </Documentation>
-      <StringVectorProperty name="FileName" animateable="0" command="SetFileName"
-        number_of_elements="1" panel_visibility="never">
-        <FileListDomain name="files"/>
-        <Documentation>The .off file to read.</Documentation>
-      </StringVectorProperty>
-      <Hints>
-        <ReaderFactory extensions="off" file_description="Object File Format (FeatureLines)"/>
-      </Hints>
-    </SourceProxy>
-  </ProxyGroup>
-
   <ProxyGroup name="filters">
-    <SourceProxy name="DihedralAngleThreshold" class="vtkDihedralAngleThreshold"
-      label="Dihedral Angle Threshold">
+    <SourceProxy name="FeatureLines" class="vtkFeatureLines" label="Feature Lines">
       <Documentation
-        short_help="Feature edges where the dihedral angle is at least a threshold."
-        long_help="The classic baseline (the paper's thres. column): an edge is a feature edge when the angle between the normals of its two triangles is at least Feature Angle.">
-        Writes the edge lines of the input mesh (one line per mesh edge, the mesh's points)
-        with FeatureScore (the dihedral angle in degrees) and FeatureEdge (1 for a feature
-        edge). Border and non-manifold edges are always feature edges. With a feature
-        angle of 30 degrees it finds the same edges as ParaView's Feature Edges filter with
-        boundary, feature and non-manifold edges on. Sensitive to noise: see the Feature
-        Lines filter for noisy meshes.
+        short_help="Feature lines of a triangle mesh in one step."
+        long_help="Runs a whole detection method on a triangle mesh (the same as featurelines detect): dihedral threshold or hysteresis, the SVM on the edge features (those of its model), or the graph cut with the dihedral or SVM data term. Output: feature edges, all edges, or polylines.">
+        Runs a detection method on a triangle mesh, as featurelines detect --method does:
+        threshold, hysteresis, svm (edge features, tangent-plane angles and the SVM model),
+        dihedral-graphcut (dih+G) or svm-graphcut (SVM+G). The output holds the feature edges
+        (default), every edge with every array, or the feature lines as polylines: chains of
+        feature edges through vertices where exactly two of them meet, split at ends,
+        junctions and corners, with FeatureLineId, FeatureLineLength, FeatureLineEdges and
+        FeatureLineClosed cell arrays.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -40,162 +20,195 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>A triangle mesh (polygons are triangulated), or the edge lines of another Feature Lines filter.</Documentation>
+        <Documentation>A triangle mesh.</Documentation>
       </InputProperty>
+      <IntVectorProperty name="Method" label="Method" command="SetMethod"
+        number_of_elements="1" default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="threshold"/>
+          <Entry value="1" text="hysteresis"/>
+          <Entry value="2" text="svm"/>
+          <Entry value="3" text="dihedral-graphcut"/>
+          <Entry value="4" text="svm-graphcut"/>
+        </EnumerationDomain>
+        <Documentation>Detection method (the CLI's --method).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputMode" label="Output Mode" command="SetOutputMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Feature edges"/>
+          <Entry value="1" text="All edges"/>
+          <Entry value="2" text="Polylines"/>
+        </EnumerationDomain>
+        <Documentation>Feature edges only; every edge with every array; or the feature lines as polylines.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle"
         number_of_elements="1" default_values="30">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Smallest dihedral angle of a feature edge, in degrees.</Documentation>
+        <Documentation>threshold: dihedral angle (degrees) at or above which an edge is a feature edge.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="0"/>
+        </Hints>
       </DoubleVectorProperty>
-      <Hints>
-        <ShowInMenu category="Feature Lines"/>
-      </Hints>
-    </SourceProxy>
-
-    <SourceProxy name="DihedralHysteresis" class="vtkDihedralHysteresis"
-      label="Dihedral Hysteresis">
-      <Documentation
-        short_help="Feature edges by hysteresis thresholding of the dihedral angle."
-        long_help="The paper's Hys. column: edges at or above the high angle seed feature lines, which grow along edges at or above the low angle.">
-        Edges whose dihedral angle is at least High Angle seed feature lines, as do border and
-        non-manifold edges; a line grows through every edge that shares a vertex with a
-        feature edge and whose angle is at least Low Angle. Writes FeatureScore (the dihedral
-        angle in degrees) and FeatureEdge.
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>A triangle mesh, or the edge lines of another Feature Lines filter.</Documentation>
-      </InputProperty>
       <DoubleVectorProperty name="HighAngle" label="High Angle" command="SetHighAngle"
         number_of_elements="1" default_values="40">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angle (degrees) at or above which an edge seeds a feature line.</Documentation>
+        <Documentation>hysteresis: dihedral angle (degrees) at or above which an edge seeds a feature line.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LowAngle" label="Low Angle" command="SetLowAngle"
         number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angle (degrees) at or above which a feature line grows; at most High Angle.</Documentation>
-      </DoubleVectorProperty>
-      <Hints>
-        <ShowInMenu category="Feature Lines"/>
-      </Hints>
-    </SourceProxy>
-
-    <SourceProxy name="MeshNoise" class="vtkMeshNoise" label="Mesh Noise">
-      <Documentation
-        short_help="Adds Gaussian noise to vertex positions (the paper's protocol)."
-        long_help="Moves every vertex by Gaussian noise whose standard deviation is a percentage of the largest bounding-box side, after an optional normalisation.">
-        The paper's noise protocol: optionally scale the mesh so that its largest
-        bounding-box side is 1 (centred at the origin), then add independent Gaussian noise to
-        each vertex coordinate, with standard deviation Sigma percent of the largest side.
-        Cells and vertex order are unchanged. The same seed gives the same result.
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>The mesh to perturb.</Documentation>
-      </InputProperty>
-      <DoubleVectorProperty name="Sigma" label="Sigma (%)" command="SetSigma"
-        number_of_elements="1" default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Standard deviation, in percent of the largest bounding-box side (0.5 in the paper).</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1"
-        panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0"/>
-        <Documentation>Seed of the random numbers.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="Normalize" command="SetNormalize" number_of_elements="1"
-        default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>Scale the mesh to a largest side of 1 before adding noise, as in the paper.</Documentation>
-      </IntVectorProperty>
-      <Hints>
-        <ShowInMenu category="Feature Lines"/>
-      </Hints>
-    </SourceProxy>
-
-    <SourceProxy name="EdgeGroundTruth" class="vtkEdgeGroundTruth" label="Edge Ground Truth">
-      <Documentation
-        short_help="Adds the GroundTruth array read from a .edges file."
-        long_help="Reads a ground-truth file (one feature edge a line as two 0-based vertex ids) into a GroundTruth cell array of the edge lines.">
-        Writes the edge lines of the input with a GroundTruth cell array: 1 for the edges listed
-        in the .edges file, 0 elsewhere. Every listed pair must be an edge of the mesh.
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <Documentation>A triangle mesh, or the edge lines of another Feature Lines filter.</Documentation>
-      </InputProperty>
-      <StringVectorProperty name="FileName" label="Ground Truth File" command="SetFileName"
-        number_of_elements="1">
-        <FileListDomain name="files"/>
+        <Documentation>hysteresis: dihedral angle (degrees) at or above which a feature line grows.</Documentation>
         <Hints>
-          <FileChooser extensions="edges" file_description="FeatureLines ground truth"/>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="1"/>
         </Hints>
-        <Documentation>The .edges file: one feature edge a line as two 0-based vertex ids.</Documentation>
-      </StringVectorProperty>
-      <Hints>
-        <ShowInMenu category="Feature Lines"/>
-      </Hints>
-    </SourceProxy>
-
-    <SourceProxy name="EdgeClassificationROC" class="vtkEdgeClassificationROC"
-      label="Edge Classification ROC">
-      <Documentation
-        short_help="ROC curve and AUC of an edge score against the ground truth."
-        long_help="Compares a per-edge score (higher = more likely a feature) with the GroundTruth array: writes the ROC curve as a table and the AUC, the partial AUC and F1 figures as field data.">
-        Input: edge lines with a score array (FeatureScore by default) and GroundTruth (see
-        Edge Ground Truth). Output: a table with FPR, TPR and Threshold, one row per distinct
-        score, shown in a line chart. Its field data holds AUC, PartialAUC (area over FPR in
-        [0, Max FPR] divided by Max FPR, so that 1 is perfect), BestF1 and its threshold, and,
-        when the input has FeatureEdge, the Precision, Recall and F1 of that labelling.
-      </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
-        </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1"/>
-        <Documentation>Edge lines with a score array and GroundTruth.</Documentation>
-      </InputProperty>
-      <StringVectorProperty name="ScoreArrayName" label="Score Array" command="SetScoreArrayName"
-        number_of_elements="1" default_values="FeatureScore">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
-          <RequiredProperties>
-            <Property name="Input" function="Input"/>
-          </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The per-edge score: higher means more likely a feature edge.</Documentation>
-      </StringVectorProperty>
-      <DoubleVectorProperty name="MaxFPR" label="Max FPR" command="SetMaxFPR"
-        number_of_elements="1" default_values="0.01">
-        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
-        <Documentation>Upper end of the false-positive-rate interval of the partial AUC.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="ModelFileName" label="Model File" command="SetModelFileName"
+        number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>svm and svm-graphcut: the SVM model file; empty for the shipped default model.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Bias" label="Bias" command="SetBias"
+        number_of_elements="1" default_values="0">
+        <Documentation>svm: d(e) greater than Bias is a feature edge. svm-graphcut: added to every decision value in the data term.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMMu" label="SVM Mu" command="SetSVMMu"
+        number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term (equation 1) with the SVM data term; the paper uses 0.1. Must be >= 0: a negative weight makes the energy non-submodular.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMBeta" label="SVM Beta" command="SetSVMBeta"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges (equation 3) with the SVM data term; the paper uses 0. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMLambda" label="SVM Lambda" command="SetSVMLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda of equation 4 with the SVM data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SVMSigma" label="SVM Sigma" command="SetSVMSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma of equation 4 with the SVM data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PlanarCreases" label="Planar Creases" command="SetPlanarCreases"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM+G: creases of at least 30 degrees between regions that are planar
+          at every tangent-plane scale, and isolated ones of at least 10 degrees whose
+          curvature balls bend as the crease alone, are feature edges whatever the energy
+          says. Not in the paper (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExactFeatures" label="Exact Features" command="SetExactFeatures"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM and SVM+G: compute the tangent-plane angles over every triangle of
+          their spheres instead of a fixed sample of the large ones (slower on large
+          meshes; docs/tangent-plane-angle.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="2 4"/>
+        </Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DihedralMu" label="Dihedral Mu" command="SetDihedralMu"
+        number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight mu of the pairwise term with the dihedral data term; the paper uses 2. Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralBeta" label="Dihedral Beta" command="SetDihedralBeta"
+        number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Reward beta for two adjacent normal edges with the dihedral data term (paper: 1e-3). Must be >= 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralLambda" label="Dihedral Lambda" command="SetDihedralLambda"
+        number_of_elements="1" default_values="15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Alignment tolerance lambda with the dihedral data term (paper: 15).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DihedralSigma" label="Dihedral Sigma" command="SetDihedralSigma"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Similarity tolerance sigma with the dihedral data term (paper: 10). Must be > 0.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThetaTrue" label="Theta True" command="SetThetaTrue"
+        number_of_elements="1" default_values="65">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angle (degrees) at which both labels of the dihedral data term (equation 5) cost the same.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="3"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerAngle" label="Corner Angle" command="SetCornerAngle"
+        number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Polylines: a line is split where it turns by more than this angle (degrees); 180 splits only at ends and junctions.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutputMode" values="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Dihedral baselines">
+        <Property name="FeatureAngle"/>
+        <Property name="HighAngle"/>
+        <Property name="LowAngle"/>
+      </PropertyGroup>
+      <PropertyGroup label="SVM">
+        <Property name="ModelFileName"/>
+        <Property name="Bias"/>
+        <Property name="ExactFeatures"/>
+      </PropertyGroup>
+      <PropertyGroup label="Graph cut">
+        <Property name="SVMMu"/>
+        <Property name="SVMBeta"/>
+        <Property name="SVMLambda"/>
+        <Property name="SVMSigma"/>
+        <Property name="PlanarCreases"/>
+        <Property name="DihedralMu"/>
+        <Property name="DihedralBeta"/>
+        <Property name="DihedralLambda"/>
+        <Property name="DihedralSigma"/>
+        <Property name="ThetaTrue"/>
+      </PropertyGroup>
+      <PropertyGroup label="Polylines">
+        <Property name="CornerAngle"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Feature Lines"/>
-        <View type="XYChartView"/>
-        <Plotable/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

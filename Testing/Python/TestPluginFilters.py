@@ -84,7 +84,7 @@ back = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[vtp]))
 check(back.GetNumberOfCells() == out.GetNumberOfCells(), "CLI .vtp reads back in ParaView")
 check(np.array_equal(back.CellData["FeatureEdge"], feature), "CLI and filter agree edge for edge")
 
-# SVM Trainer and SVM Edge Classifier (Plugin/SVM.xml): train on two Data
+# SVM Trainer and SVM Edge Classifier (Plugin/SVMTrainer.xml, Plugin/SVMEdgeClassifier.xml): train on two Data
 # meshes through paraview.simple, classify the bracket, check the arrays and
 # the AUC of d(e) computed here.
 def auc(score, truth):
@@ -343,7 +343,8 @@ fb = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[features
 check(np.array_equal(cell_array(fb, "TangentPlaneAngle"), cell_array(tm, "TangentPlaneAngle")),
       "featurelines features and the filter agree edge for edge")
 
-# Graph Cut Edge Labeler and Feature Lines (Plugin/GraphCutEdgeLabeler.xml):
+# Graph Cut Edge Labeler and Feature Lines (Plugin/GraphCutEdgeLabeler.xml,
+# Plugin/FeatureLines.xml):
 # the energy of equation (1) recomputed here from the output arrays equals
 # the GraphCutEnergy field; Feature Lines gives the labeler's labels, its
 # polylines cover the feature edges, and the CLI writes the same polylines.
@@ -444,7 +445,7 @@ sg_exact = FeatureLines(Input=reader, Method="svm-graphcut", ModelFile=model_fil
 check(np.array_equal(np.asarray(dsa.WrapDataObject(servermanager.Fetch(sg_exact)).CellData["FeatureEdge"]).astype(bool),
                      sg_label), "Feature Lines with Exact Features: the same edges on the bracket")
 
-# Graph Cut ROC's Extend Bias Sweep (Plugin/Evaluation.xml): off by default;
+# Graph Cut ROC's Extend Bias Sweep (Plugin/GraphCutSweepROC.xml): off by default;
 # on, more biases than the paper's 40 here, and PaperAUC / PaperPartialAUC
 # are the areas of the sweep without it.
 sg_truth = EdgeGroundTruth(Input=sg_one, GroundTruthFile=truth_file)
