@@ -30,9 +30,11 @@ add_library(FeatureLines::libsvm ALIAS FeatureLines_libsvm)
 option(FEATURELINES_BUILD_TESTING "Build the tests" ON)
 
 # Install layout (docs/building.md): the plugin and the module library in
-# FEATURELINES_INSTALL_PLUGIN_DIR, the headers in include/FeatureLines, the
-# CMake package (find_package(FeatureLines)) in lib/cmake/FeatureLines.
-set(FEATURELINES_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
+# FEATURELINES_INSTALL_PLUGIN_DIR (ParaView's plugin folder,
+# PARAVIEW_PLUGIN_SUBDIR of the library folder), the headers in
+# include/FeatureLines, the CMake package (find_package(FeatureLines)) in
+# lib/cmake/FeatureLines.
+set(FEATURELINES_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/FeatureLines")
 set(FEATURELINES_INSTALL_INCLUDE_DIR "${CMAKE_INSTALL_INCLUDEDIR}/FeatureLines")
 set(FEATURELINES_INSTALL_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/FeatureLines")
 
@@ -45,11 +47,10 @@ paraview_plugin_build(
   AUTOLOAD ${plugins}
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+  LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}")
 
 # Where the plugin library lands in the build tree (tests load it from there).
-set(FEATURELINES_PLUGIN_DIR
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
+set(FEATURELINES_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${FEATURELINES_INSTALL_PLUGIN_DIR}")
 
 add_subdirectory(CLI)
 add_subdirectory(CMake)

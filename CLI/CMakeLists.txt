@@ -11,5 +11,5 @@ target_link_libraries(featurelines PRIVATE
   VTK::CommonExecutionModel)
 # The module library is installed next to the plugin (see docs/building.md).
 set_target_properties(featurelines PROPERTIES
-  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/FeatureLines")
+  INSTALL_RPATH "$ORIGIN/../${FEATURELINES_INSTALL_PLUGIN_DIR}")
 install(TARGETS featurelines RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -13,15 +13,22 @@ if (NOT FEATURELINES_VTK_DIR)
   set(FEATURELINES_VTK_DIR "${ParaView_DIR}/vtk")
 endif ()
 set(FEATURELINES_VTK_VERSION "${VTK_VERSION}")
-# Every VTK module the library links (public and private), so that the
-# imported target's dependencies exist.
-get_property(_fl_depends GLOBAL PROPERTY "_vtk_module_FeatureLines::Filters_depends")
-get_property(_fl_private GLOBAL PROPERTY "_vtk_module_FeatureLines::Filters_private_depends")
+# Every VTK module the library links (public and private: the target's
+# LINK_LIBRARIES, a plain CMake property), so that the imported target's
+# dependencies exist.
+get_target_property(_fl_target FeatureLines::Filters ALIASED_TARGET)
+if (NOT _fl_target)
+  set(_fl_target FeatureLines::Filters)
+endif ()
+get_target_property(_fl_links "${_fl_target}" LINK_LIBRARIES)
 set(FEATURELINES_VTK_COMPONENTS)
-foreach (_fl_dep IN LISTS _fl_depends _fl_private)
-  if (_fl_dep MATCHES "^VTK::(.+)$")
-    list(APPEND FEATURELINES_VTK_COMPONENTS "${CMAKE_MATCH_1}")
-  endif ()
+foreach (_fl_dep IN LISTS _fl_links)
+  # Plain names or inside generator expressions ($<LINK_ONLY:VTK::...>).
+  string(REGEX MATCHALL "VTK::[A-Za-z0-9_]+" _fl_modules "${_fl_dep}")
+  foreach (_fl_module IN LISTS _fl_modules)
+    string(REPLACE "VTK::" "" _fl_module "${_fl_module}")
+    list(APPEND FEATURELINES_VTK_COMPONENTS "${_fl_module}")
+  endforeach ()
 endforeach ()
 list(REMOVE_DUPLICATES FEATURELINES_VTK_COMPONENTS)
 if (NOT FEATURELINES_VTK_COMPONENTS)

@@ -6,7 +6,8 @@
 # Tested by Testing/Install (CTest test Install.Package): install into a
 # temporary prefix, configure, build and run against it.
 cmake_minimum_required(VERSION 3.16)
-project(FeatureLinesExamples LANGUAGES C CXX)
+# C++ only: the package must not need the C language of its consumers.
+project(FeatureLinesExamples LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -10,6 +10,7 @@ add_test(NAME Install.Package
     "-DGENERATOR=${CMAKE_GENERATOR}"
     "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
     -DMIN_F1=0.8
+    "-DPLUGIN_INSTALL_DIR=${FEATURELINES_INSTALL_PLUGIN_DIR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/TestInstall.cmake")
 set_tests_properties(Install.Package PROPERTIES
   TIMEOUT 300 LABELS install

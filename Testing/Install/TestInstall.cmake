@@ -5,9 +5,12 @@
 # FeatureLinesConfig.cmake), and check the example's numbers against the
 # installed CLI's.
 #
+# The example project is C++ only (project(... LANGUAGES CXX)): the package
+# must configure without the C language.
+#
 # cmake -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DMESH= -DTRUTH= -DGENERATOR=
-#       [-DMAKE_PROGRAM=] -DMIN_F1= -P TestInstall.cmake
-foreach (var BUILD_DIR SOURCE_DIR WORK_DIR MESH TRUTH GENERATOR MIN_F1)
+#       [-DMAKE_PROGRAM=] -DMIN_F1= -DPLUGIN_INSTALL_DIR= -P TestInstall.cmake
+foreach (var BUILD_DIR SOURCE_DIR WORK_DIR MESH TRUTH GENERATOR MIN_F1 PLUGIN_INSTALL_DIR)
   if (NOT DEFINED ${var})
     message(FATAL_ERROR "TestInstall: ${var} is not set")
   endif ()
@@ -27,10 +30,27 @@ function (run_checked what)
   set(run_output "${out}" PARENT_SCOPE)
 endfunction ()
 
+# Sets out to capture group `group` of regex in text; fails, saying that
+# there is no `what`, when text does not match.
+function (expect_match out text regex group what)
+  if (NOT text MATCHES "${regex}")
+    message(FATAL_ERROR "TestInstall: no ${what}:\n${text}")
+  endif ()
+  set(${out} "${CMAKE_MATCH_${group}}" PARENT_SCOPE)
+endfunction ()
+
+# The two counts of a CLI detect line "MESH: N edges, M feature edges -> OUT".
+function (cli_counts edges detected text)
+  expect_match(e "${text}" ": ([0-9]+) edges, ([0-9]+) feature edges" 1 "counts in the CLI output")
+  expect_match(d "${text}" ": ([0-9]+) edges, ([0-9]+) feature edges" 2 "counts in the CLI output")
+  set(${edges} "${e}" PARENT_SCOPE)
+  set(${detected} "${d}" PARENT_SCOPE)
+endfunction ()
+
 # 1. Install.
 run_checked("cmake --install" "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
 
-set(plugin_dir "${prefix}/lib/paraview-5.11/plugins/FeatureLines")
+set(plugin_dir "${prefix}/${PLUGIN_INSTALL_DIR}")
 set(expected
   "${prefix}/bin/featurelines"
   "${plugin_dir}/FeatureLines.so"
@@ -63,13 +83,7 @@ endforeach ()
 # 2. The installed CLI runs from the prefix (its RPATH finds the module).
 run_checked("installed featurelines detect" "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
   "${prefix}/bin/featurelines" detect "${MESH}" -o "${WORK_DIR}/cli.vtp" --method threshold)
-set(cli_output "${run_output}")
-# "MESH: N edges, M feature edges -> OUT"
-if (NOT cli_output MATCHES ": ([0-9]+) edges, ([0-9]+) feature edges")
-  message(FATAL_ERROR "TestInstall: no counts in the CLI output:\n${cli_output}")
-endif ()
-set(cli_edges "${CMAKE_MATCH_1}")
-set(cli_detected "${CMAKE_MATCH_2}")
+cli_counts(cli_edges cli_detected "${run_output}")
 
 # 3. The example project against the installed package only.
 set(configure_args -S "${SOURCE_DIR}/Examples" -B "${example_build}" -G "${GENERATOR}"
@@ -82,6 +96,11 @@ run_checked("configure Examples" "${CMAKE_COMMAND}" ${configure_args})
 file(STRINGS "${example_build}/CMakeCache.txt" found_dir REGEX "^FeatureLines_DIR:")
 if (NOT found_dir STREQUAL "FeatureLines_DIR:PATH=${prefix}/lib/cmake/FeatureLines")
   message(FATAL_ERROR "TestInstall: Examples found the package elsewhere: ${found_dir}")
+endif ()
+# A C++-only consumer: no C compiler was looked for.
+file(STRINGS "${example_build}/CMakeCache.txt" c_compiler REGEX "^CMAKE_C_COMPILER:")
+if (c_compiler)
+  message(FATAL_ERROR "TestInstall: Examples enabled the C language (${c_compiler})")
 endif ()
 run_checked("build Examples" "${CMAKE_COMMAND}" --build "${example_build}" -j 2)
 
@@ -103,24 +122,19 @@ endif ()
 # 4. Its numbers: the same mesh as the CLI, the same threshold baseline, the
 #    same result as the CLI's one-shot method, and a graph cut that finds the
 #    part's feature lines.
-if (NOT example_output MATCHES "(^|\n)edges ([0-9]+)")
-  message(FATAL_ERROR "TestInstall: no edge count in the example output")
+expect_match(example_edges "${example_output}" "(^|\n)edges ([0-9]+)" 2
+  "edge count in the example output")
+if (NOT example_edges EQUAL cli_edges)
+  message(FATAL_ERROR "TestInstall: example edges ${example_edges} != CLI edges ${cli_edges}")
 endif ()
-if (NOT CMAKE_MATCH_2 EQUAL cli_edges)
-  message(FATAL_ERROR "TestInstall: example edges ${CMAKE_MATCH_2} != CLI edges ${cli_edges}")
-endif ()
-if (NOT example_output MATCHES "feature-edges threshold ([0-9]+)")
-  message(FATAL_ERROR "TestInstall: no threshold count in the example output")
-endif ()
-if (NOT CMAKE_MATCH_1 EQUAL cli_detected)
-  message(FATAL_ERROR "TestInstall: example threshold ${CMAKE_MATCH_1} != CLI threshold ${cli_detected}")
+expect_match(example_threshold "${example_output}" "feature-edges threshold ([0-9]+)" 1
+  "threshold count in the example output")
+if (NOT example_threshold EQUAL cli_detected)
+  message(FATAL_ERROR "TestInstall: example threshold ${example_threshold} != CLI threshold ${cli_detected}")
 endif ()
 # The composed pipeline equals the one-shot method of the CLI, edge count
 # for edge count.
-if (NOT example_output MATCHES "(^|\n)method ([a-z-]+)")
-  message(FATAL_ERROR "TestInstall: no method in the example output")
-endif ()
-set(method "${CMAKE_MATCH_2}")
+expect_match(method "${example_output}" "(^|\n)method ([a-z-]+)" 2 "method in the example output")
 if (method STREQUAL "dihedral-graphcut")
   set(stages "tangent-plane-angle" "graph-cut")
 else ()
@@ -131,23 +145,18 @@ foreach (stage IN LISTS stages)
     message(FATAL_ERROR "TestInstall: stage ${stage} of ${method} did not run")
   endif ()
 endforeach ()
-if (NOT example_output MATCHES "feature-edges graph-cut ([0-9]+)")
-  message(FATAL_ERROR "TestInstall: no graph-cut count in the example output")
-endif ()
-set(example_detected "${CMAKE_MATCH_1}")
+expect_match(example_detected "${example_output}" "feature-edges graph-cut ([0-9]+)" 1
+  "graph-cut count in the example output")
 run_checked("installed featurelines detect --method ${method}" "${CMAKE_COMMAND}" -E env
   --unset=LD_LIBRARY_PATH "${prefix}/bin/featurelines" detect "${MESH}" -o "${WORK_DIR}/cli-${method}.vtp"
   --method "${method}")
-if (NOT run_output MATCHES ": ([0-9]+) edges, ([0-9]+) feature edges")
-  message(FATAL_ERROR "TestInstall: no counts in the CLI output:\n${run_output}")
+cli_counts(method_edges method_detected "${run_output}")
+if (NOT method_detected EQUAL example_detected)
+  message(FATAL_ERROR "TestInstall: example ${method} ${example_detected} != CLI ${method_detected}")
 endif ()
-if (NOT CMAKE_MATCH_2 EQUAL example_detected)
-  message(FATAL_ERROR "TestInstall: example ${method} ${example_detected} != CLI ${CMAKE_MATCH_2}")
-endif ()
-if (NOT example_output MATCHES "f1 graph-cut ([0-9.]+)")
-  message(FATAL_ERROR "TestInstall: no graph-cut F1 in the example output")
-endif ()
-if (CMAKE_MATCH_1 LESS MIN_F1)
-  message(FATAL_ERROR "TestInstall: graph-cut F1 ${CMAKE_MATCH_1} < ${MIN_F1}")
+expect_match(example_f1 "${example_output}" "f1 graph-cut ([0-9.]+)" 1
+  "graph-cut F1 in the example output")
+if (example_f1 LESS MIN_F1)
+  message(FATAL_ERROR "TestInstall: graph-cut F1 ${example_f1} < ${MIN_F1}")
 endif ()
 message(STATUS "TestInstall: passed (prefix ${prefix})")
