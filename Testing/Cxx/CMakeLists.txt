@@ -1,4 +1,23 @@
 include(GoogleTest)
+# The shared test meshes (no GoogleTest), built once for the tests and the
+# benchmarks (Testing/Benchmarks), with the paths they read.
+add_library(FeatureLinesTestMeshes STATIC
+  flTestMeshes.cxx
+  flTestMeshesGraphCut.cxx
+  flTestMeshesTPA.cxx
+  flTestMeshesFeatures.cxx)
+target_include_directories(FeatureLinesTestMeshes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(FeatureLinesTestMeshes PUBLIC
+  FeatureLines::Filters
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel)
+target_compile_definitions(FeatureLinesTestMeshes PRIVATE
+  FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
+  FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
+  FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+add_dependencies(FeatureLinesTestMeshes featurelines)
+
 set(test_sources
   TestBadInput.cxx
   TestGroundTruth.cxx
@@ -17,13 +36,10 @@ set(test_sources
   TestGraphCutSweepROC.cxx
   TestThreshold.cxx
   TestInvariance.cxx
-  flTestMeshes.cxx
-  flTestPipelines.cxx
-  flTestMeshesGraphCut.cxx
-  flTestMeshesTPA.cxx
-  flTestMeshesFeatures.cxx)
+  flTestPipelines.cxx)
 add_executable(FeatureLinesTests ${test_sources})
 target_link_libraries(FeatureLinesTests PRIVATE
+  FeatureLinesTestMeshes
   FeatureLines::Filters
   FeatureLines::libsvm
   VTK::CommonCore
