@@ -5,6 +5,7 @@ set(algorithm_sources
   flEdgeFeatures.cxx
   flFeatureLineChains.cxx
   flGraphCut.cxx
+  flGraphCutSweep.cxx
   flGroundTruth.cxx
   flMeshEdges.cxx
   flMeshIO.cxx
@@ -24,7 +25,9 @@ set(algorithm_headers
   flEdgeFeatures.h
   flFeatureLineChains.h
   flGraphCut.h
+  flGraphCutSweep.h
   flGroundTruth.h
+  flMath.h
   flMeshEdges.h
   flMeshIO.h
   flNoise.h
@@ -59,7 +62,8 @@ set(classes
 vtk_module_add_module(FeatureLines::Filters
   CLASSES ${classes}
   SOURCES ${algorithm_sources}
-  HEADERS ${algorithm_headers})
+  HEADERS ${algorithm_headers}
+  PRIVATE_HEADERS vtkFeatureLinesAbort.h)
 vtk_module_link(FeatureLines::Filters
   PUBLIC Eigen3::Eigen
   PRIVATE FeatureLines::libsvm Boost::boost)

@@ -2,6 +2,7 @@
 #include "flCurvature.h"
 
 #include "flBatchedFor.h"
+#include "flMath.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -14,8 +15,6 @@ namespace fl
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 using Sums = std::array<double, 7>;
 
 /// Adds scale * d d^T to the tensor part of sum.
@@ -238,8 +237,8 @@ Eigen::Matrix3d NormalCycle::tensor(const Vec3& centre, double radius, BallArea 
 }
 
 VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalCycle& cycle,
-  double radius, const CurvatureParameters& parameters,
-  const std::function<void(double)>& progress, double first, double last)
+  double radius, const CurvatureParameters& parameters, const std::function<void(double)>& progress,
+  double first, double last)
 {
   const std::size_t n = mesh.points.size();
   VertexCurvatures out;
@@ -259,8 +258,8 @@ VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalC
         }
         const double r = std::max(radius, parameters.minimumRadiusFactor * longest[v]);
         const PrincipalCurvatures pc =
-          principalCurvatures(
-          cycle.tensor(mesh.points[v], r, parameters.area), parameters.sign, parameters.preserveTrace);
+          principalCurvatures(cycle.tensor(mesh.points[v], r, parameters.area), parameters.sign,
+            parameters.preserveTrace);
         out.kmin[v] = pc.kmin;
         out.kmax[v] = pc.kmax;
         out.radius[v] = r;

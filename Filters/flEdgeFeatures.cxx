@@ -2,6 +2,7 @@
 #include "flEdgeFeatures.h"
 
 #include "flBatchedFor.h"
+#include "flMath.h"
 #include "flParallel.h"
 #include "flStopwatch.h"
 
@@ -17,7 +18,6 @@ namespace fl
 
 namespace
 {
-constexpr double ToRadians = 3.14159265358979323846 / 180.0;
 
 /// Measures of the curvature group, in vector order within one scale.
 const char* const CurvatureMeasures[] = { "kmin", "kmax", "kgauss", "kmean", "kmax_minus_kmin" };
@@ -72,7 +72,7 @@ double cosDegrees(double degrees)
   {
     return 1.0;
   }
-  return std::cos(degrees * ToRadians);
+  return std::cos(degrees * RadiansPerDegree);
 }
 
 /// Median dihedral angle of the edges with two triangles (0 when none):
@@ -147,7 +147,7 @@ std::vector<double> parallelCreaseAngles(
 /// The angle in degrees of a cosine, clamped to [-1, 1].
 double acosDegrees(double c)
 {
-  return std::acos(std::max(-1.0, std::min(1.0, c))) / ToRadians;
+  return std::acos(std::max(-1.0, std::min(1.0, c))) / RadiansPerDegree;
 }
 } // namespace
 

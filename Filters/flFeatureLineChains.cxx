@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flFeatureLineChains.h"
 
+#include "flMath.h"
 #include "flMeshEdges.h"
 
 #include <cmath>
@@ -20,7 +21,7 @@ std::string chainFeatureLines(const std::vector<Vec3>& points,
     return "feature labels: " + std::to_string(isFeature.size()) + " values for " +
            std::to_string(nEdges) + " edges";
   }
-  if (!(cornerAngleRadians >= 0.0 && cornerAngleRadians <= 3.14159265358979323846))
+  if (!(cornerAngleRadians >= 0.0 && cornerAngleRadians <= Pi))
   {
     return "the corner angle must lie in [0, 180] degrees";
   }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flGraphCut.h"
 
+#include "flMath.h"
 #include "flParallel.h"
 #include "flThreshold.h"
 
@@ -22,8 +23,6 @@ namespace fl
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 /// The flow network: vertices 0 .. n-1 are the free edges, n the source and
 /// n + 1 the sink. 32-bit vertex and arc ids keep it small.
 using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
@@ -38,13 +37,13 @@ struct ReverseArcMap
   using value_type = Arc;
   using reference = Arc;
   using category = boost::readable_property_map_tag;
-  const std::uint32_t* targets;
+  const Graph* graph;
   const std::uint32_t* reverse;
 };
 
 inline Arc get(const ReverseArcMap& map, const Arc& arc)
 {
-  return Arc(map.targets[arc.idx], map.reverse[arc.idx]);
+  return Arc(boost::target(arc, *map.graph), map.reverse[get(boost::edge_index, *map.graph, arc)]);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start)
@@ -244,7 +243,7 @@ GraphCutInput makeGraphCutInput(const TriangleMesh& mesh, const MeshEdges& edges
     {
       for (std::size_t e = first; e < last; ++e)
       {
-        input.dihedralAngles[e] = dihedralDegrees[e] * (Pi / 180.0);
+        input.dihedralAngles[e] = dihedralDegrees[e] * RadiansPerDegree;
       }
     });
   input.svmDecision = std::move(svmDecision);
@@ -394,7 +393,10 @@ struct GraphCutSolver::Network
   bool OrderedPairs = true, FixBorderEdges = true;
   std::vector<std::int32_t> NodeOfEdge; ///< -1 for fixed edges
   std::size_t Nodes = 0;
-  Graph FlowGraph;
+  std::unique_ptr<Graph> FlowGraph;
+  /// First arc of each vertex's row (n + 3 entries): the rows as build laid
+  /// them out, which are the graph's own (its arcs keep build's order).
+  std::vector<std::uint32_t> RowStart;
   std::vector<std::uint32_t> Reverse;
   /// Capacities, also the max-flow's residual capacities: Boost's
   /// Boykov-Kolmogorov reads the capacity map only to initialise the
@@ -418,13 +420,12 @@ struct GraphCutSolver::Network
 
   std::uint32_t sourceVertex() const { return static_cast<std::uint32_t>(Nodes); }
   std::uint32_t sinkVertex() const { return static_cast<std::uint32_t>(Nodes + 1); }
-  std::vector<std::uint32_t>& rowStart() { return FlowGraph.m_forward.m_rowstart; }
-  std::vector<std::uint32_t>& targets() { return FlowGraph.m_forward.m_column; }
 
   void computeAlpha(const GraphCutInput& input, const GraphCutParameters& p);
   std::string build(const GraphCutInput& input, const GraphCutParameters& p);
   void numberNodes(const GraphCutInput& input, const GraphCutParameters& p);
-  void linkTerminals(std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& column);
+  void linkTerminals(const std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& sources,
+    std::vector<std::uint32_t>& column);
   void restoreCapacities(const GraphCutInput& input);
 };
 
@@ -472,9 +473,9 @@ void GraphCutSolver::Network::numberNodes(const GraphCutInput& input, const Grap
 /// Rows of node v: [v->sink, v->source, pair arcs...]; the source row lists
 /// source->v and the sink row sink->v, both in node order. The arc to the
 /// sink comes first because Boost's direct-path search looks it up by a
-/// linear scan of the row.
-void GraphCutSolver::Network::linkTerminals(
-  std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& column)
+/// linear scan of the row. sources[a] and column[a] are the ends of arc a.
+void GraphCutSolver::Network::linkTerminals(const std::vector<std::uint32_t>& start,
+  std::vector<std::uint32_t>& sources, std::vector<std::uint32_t>& column)
 {
   const std::uint32_t n = static_cast<std::uint32_t>(Nodes);
   const std::uint32_t sourceRow = start[n], sinkRow = start[n + 1];
@@ -486,6 +487,9 @@ void GraphCutSolver::Network::linkTerminals(
         const auto v = static_cast<std::uint32_t>(i);
         const std::uint32_t toSink = start[v], toSource = start[v] + 1;
         const std::uint32_t fromSource = sourceRow + v, fromSink = sinkRow + v;
+        sources[toSink] = sources[toSource] = v;
+        sources[fromSource] = n;
+        sources[fromSink] = n + 1;
         column[toSink] = n + 1;
         column[toSource] = n;
         column[fromSource] = v;
@@ -494,8 +498,6 @@ void GraphCutSolver::Network::linkTerminals(
         Reverse[fromSink] = toSink;
         Reverse[toSource] = fromSource;
         Reverse[fromSource] = toSource;
-        Capacity[toSource] = 0.0;
-        Capacity[fromSink] = 0.0;
       }
     });
 }
@@ -531,12 +533,16 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   start[n + 1] = start[n] + static_cast<std::uint32_t>(n);
   start[n + 2] = start[n + 1] + static_cast<std::uint32_t>(n);
 
-  std::vector<std::uint32_t> column;
+  // The arcs' ends (sources only to hand them to Boost, which takes the
+  // column over without copying it and keeps the arcs in this order), then
+  // the capacities: the peak stays below the network's final size.
+  FlowGraph.reset();
+  std::vector<std::uint32_t> sources, column;
+  sizeForLargePages(sources, arcs);
   sizeForLargePages(column, arcs);
   sizeForLargePages(Reverse, arcs);
-  sizeForLargePages(Capacity, arcs);
   PairUnary.assign(n, 0.0);
-  linkTerminals(start, column);
+  linkTerminals(start, sources, column);
 
   // Pair arcs, in pair order so that the sums below are deterministic.
   const double c = pairCount(p);
@@ -562,11 +568,10 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
     if (a >= 0 && b >= 0)
     {
       const std::uint32_t ab = fill[a]++, ba = fill[b]++;
-      column[ab] = static_cast<std::uint32_t>(b);
-      column[ba] = static_cast<std::uint32_t>(a);
+      sources[ab] = column[ba] = static_cast<std::uint32_t>(a);
+      sources[ba] = column[ab] = static_cast<std::uint32_t>(b);
       Reverse[ab] = ba;
       Reverse[ba] = ab;
-      Capacity[ab] = Capacity[ba] = -0.5 * (e00 + e11);
       PairUnary[a] += 0.5 * (e11 - e00);
       PairUnary[b] += 0.5 * (e11 - e00);
       PairConstant += e00;
@@ -581,26 +586,32 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
     }
   }
 
-  rowStart().swap(start);
-  targets().swap(column);
-  Predecessor.resize(n + 2);
-  Color.resize(n + 2);
-  Distance.resize(n + 2);
-  Built = true;
-  CapacitiesFresh = true;
+  // The arcs are sorted by source already: Boost's in-place histogram sort
+  // leaves them where they are.
+  FlowGraph = std::make_unique<Graph>(
+    boost::construct_inplace_from_sources_and_targets, sources, column, n + 2);
+  std::vector<std::uint32_t>().swap(sources);
+  RowStart.swap(start);
   Mu = p.mu;
   Beta = p.beta;
   OrderedPairs = p.orderedPairs;
   FixBorderEdges = p.fixBorderEdges;
+  sizeForLargePages(Capacity, arcs);
+  restoreCapacities(input);
+  Predecessor.resize(n + 2);
+  Color.resize(n + 2);
+  Distance.resize(n + 2);
+  Built = true;
   return {};
 }
 
 /// The pair capacities and the zero capacities of the terminal arcs' reverse
-/// arcs after a max-flow run, exactly as build wrote them (same pair order,
-/// same expressions). The terminal capacities are rewritten by every solve.
+/// arcs, written by build and again after every max-flow run (in pair order,
+/// so always the same values). The terminal capacities are rewritten by
+/// every solve.
 void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
 {
-  const std::vector<std::uint32_t>& start = rowStart();
+  const std::vector<std::uint32_t>& start = RowStart;
   const std::uint32_t sinkRow = start[Nodes + 1];
   parallelFor(0, Nodes,
     [&](std::size_t first, std::size_t last)
@@ -684,7 +695,7 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
     net.restoreCapacities(Input);
   }
   const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
-  const std::vector<std::uint32_t>& start = net.rowStart();
+  const std::vector<std::uint32_t>& start = net.RowStart;
   const std::uint32_t sourceRow = start[net.Nodes];
   // exp(|d|) must stay far from overflow, for every edge (fixed ones too:
   // their Ed(1) enters the energy).
@@ -726,12 +737,13 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
   result.maxFlow = 0.0;
   if (net.Nodes > 0)
   {
-    const auto arcIndex = get(boost::edge_index, net.FlowGraph);
-    const auto vertexIndex = get(boost::vertex_index, net.FlowGraph);
-    result.maxFlow = boost::boykov_kolmogorov_max_flow(net.FlowGraph,
+    Graph& graph = *net.FlowGraph;
+    const auto arcIndex = get(boost::edge_index, graph);
+    const auto vertexIndex = get(boost::vertex_index, graph);
+    result.maxFlow = boost::boykov_kolmogorov_max_flow(graph,
       boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
       boost::make_iterator_property_map(net.Capacity.begin(), arcIndex),
-      ReverseArcMap{ net.targets().data(), net.Reverse.data() },
+      ReverseArcMap{ &graph, net.Reverse.data() },
       boost::make_iterator_property_map(net.Predecessor.begin(), vertexIndex),
       boost::make_iterator_property_map(net.Color.begin(), vertexIndex),
       boost::make_iterator_property_map(net.Distance.begin(), vertexIndex), vertexIndex,
@@ -764,7 +776,7 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
   result.flowEnergy = unaryConstant + net.PairConstant + result.maxFlow;
   result.freeEdges = net.Nodes;
   result.fixedEdges = Input.size() - net.Nodes;
-  result.graphArcs = net.targets().size();
+  result.graphArcs = boost::num_edges(*net.FlowGraph);
   result.timings.energy = secondsSince(clock);
   return result;
 }
@@ -844,94 +856,6 @@ GraphCutResult solveGraphCut(const GraphCutInput& input, const GraphCutParameter
 {
   GraphCutSolver solver(input);
   return solver.solve(p);
-}
-
-std::vector<double> linearSweep(double first, double last, std::size_t count)
-{
-  std::vector<double> values(count);
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    values[i] = count == 1 ? first : first + (last - first) * static_cast<double>(i) / (count - 1);
-  }
-  return values;
-}
-
-std::vector<double> paperBiasSweep()
-{
-  return linearSweep(-2.0, 1.0, 200);
-}
-
-namespace
-{
-/// -d + 1e-9 at `count` distinct ranks of values sorted from the nearest to
-/// the sweep's window to the farthest (both ends included), spaced
-/// geometrically: rank k of count is about n^(k / (count - 1)) - 1, and at
-/// least one more than the previous. The values next to the window decide
-/// the curve at low FPR (on a clean mesh, its shallow creases just below
-/// the flat edges), so they get the resolution; evenly spaced ranks put
-/// hundreds of flat edges into each step there.
-void biasesAtRanks(
-  const std::vector<double>& nearestFirst, std::size_t count, std::vector<double>& out)
-{
-  const std::size_t n = nearestFirst.size();
-  if (n == 0 || count == 0)
-  {
-    return;
-  }
-  count = std::min(count, n);
-  std::size_t previous = 0;
-  for (std::size_t k = 0; k < count; ++k)
-  {
-    std::size_t rank = 0;
-    if (k > 0)
-    {
-      const double geometric =
-        std::pow(static_cast<double>(n), static_cast<double>(k) / static_cast<double>(count - 1));
-      rank = static_cast<std::size_t>(std::llround(geometric)) - 1;
-      rank = std::max(rank, previous + 1);    // distinct
-      rank = std::min(rank, n - (count - k)); // room for the rest
-    }
-    out.push_back(-nearestFirst[rank] + 1e-9);
-    previous = rank;
-  }
-}
-} // namespace
-
-std::vector<double> biasesBeyond(
-  const std::vector<double>& decision, double first, double last, std::size_t count)
-{
-  std::vector<double> below, above;
-  for (double d : decision)
-  {
-    if (d <= -last)
-    {
-      below.push_back(d);
-    }
-    else if (d > -first)
-    {
-      above.push_back(d);
-    }
-  }
-  std::sort(below.begin(), below.end(), std::greater<double>()); // nearest -last first
-  std::sort(above.begin(), above.end());                         // nearest -first first
-  const std::size_t total = below.size() + above.size();
-  std::vector<double> out;
-  if (total == 0 || count == 0)
-  {
-    return out;
-  }
-  std::size_t forAbove = above.empty() ? 0 : std::max<std::size_t>(1, count * above.size() / total);
-  forAbove = std::min(forAbove, below.empty() ? count : count - 1);
-  biasesAtRanks(below, std::min(below.size(), count - forAbove), out);
-  biasesAtRanks(above, std::min(above.size(), forAbove), out);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-std::vector<double> paperThetaTrueSweep()
-{
-  return linearSweep(0.0, Pi, 200);
 }
 
 } // namespace fl

@@ -22,6 +22,7 @@
 #ifndef flGraphCut_h
 #define flGraphCut_h
 
+#include "flMath.h"
 #include "flMeshEdges.h"
 
 #include <cstdint>
@@ -55,11 +56,11 @@ constexpr double MaxAbsDecision = 500.0;
 struct FEATURELINESFILTERS_EXPORT GraphCutParameters
 {
   GraphCutDataTerm dataTerm = GraphCutDataTerm::Dihedral;
-  double mu = 2.0;      ///< weight of the pairwise term, >= 0
-  double beta = 1e-3;   ///< Eh(0, 0), >= 0
-  double lambda = 15.0; ///< alignment tolerance of alpha, >= 0
-  double sigma = 10.0;  ///< similarity tolerance of alpha, > 0
-  double thetaTrue = DefaultThetaTrueDegrees * 3.14159265358979323846 / 180.0; ///< radians, [0, pi]
+  double mu = 2.0;                                       ///< weight of the pairwise term, >= 0
+  double beta = 1e-3;                                    ///< Eh(0, 0), >= 0
+  double lambda = 15.0;                                  ///< alignment tolerance of alpha, >= 0
+  double sigma = 10.0;                                   ///< similarity tolerance of alpha, > 0
+  double thetaTrue = toRadians(DefaultThetaTrueDegrees); ///< radians, [0, pi]
   double bias = 0.0; ///< added to every SVM decision value (SVM term only)
   /// Count each unordered pair of adjacent edges twice, as the paper's sum
   /// over ordered pairs does (equivalent to doubling mu). Default true.
@@ -222,26 +223,6 @@ private:
 /// One-shot: GraphCutSolver(input).solve(p).
 FEATURELINESFILTERS_EXPORT GraphCutResult solveGraphCut(
   const GraphCutInput& input, const GraphCutParameters& p);
-
-/// count values evenly spaced from first to last, both included.
-FEATURELINESFILTERS_EXPORT std::vector<double> linearSweep(
-  double first, double last, std::size_t count);
-
-/// Up to count biases that reach the decision values a bias sweep over
-/// [first, last] cannot separate: those below -last (labelled feature only
-/// when bias > -d) and above -first (labelled at every bias of the range).
-/// The values, -d + 1e-9 at ranks of each side's decision values sorted
-/// from the nearest to the range to the farthest, both ends included, spaced
-/// geometrically (dense next to the range, where the low-FPR part of the
-/// curve is decided), are shared between the two sides in proportion to
-/// their sizes (at least one for a side that is not empty); sorted,
-/// without repeats.
-FEATURELINESFILTERS_EXPORT std::vector<double> biasesBeyond(
-  const std::vector<double>& decision, double first, double last, std::size_t count);
-
-/// The paper's ROC sweeps: 200 biases in [-2, 1]; 200 theta_true in [0, pi].
-FEATURELINESFILTERS_EXPORT std::vector<double> paperBiasSweep();
-FEATURELINESFILTERS_EXPORT std::vector<double> paperThetaTrueSweep();
 
 } // namespace fl
 

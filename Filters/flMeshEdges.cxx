@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flMeshEdges.h"
+#include "flMath.h"
 
 #include "flParallel.h"
 
@@ -238,7 +239,6 @@ Vec3 orientedNormal(const MeshEdges& edges, const TriangleGeometry& geometry, st
 
 std::vector<double> computeDihedralAngles(const MeshEdges& edges, const TriangleGeometry& geometry)
 {
-  constexpr double toDegrees = 180.0 / 3.14159265358979323846;
   std::vector<double> angles(edges.size());
   parallelFor(0, edges.size(),
     [&](std::size_t begin, std::size_t end)
@@ -253,7 +253,7 @@ std::vector<double> computeDihedralAngles(const MeshEdges& edges, const Triangle
         const Vec3 n0 = orientedNormal(edges, geometry, e, 0);
         const Vec3 n1 = orientedNormal(edges, geometry, e, 1);
         const bool degenerate = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0;
-        angles[e] = degenerate ? 0.0 : angleBetween(n0, n1) * toDegrees;
+        angles[e] = degenerate ? 0.0 : angleBetween(n0, n1) * DegreesPerRadian;
       }
     });
   return angles;

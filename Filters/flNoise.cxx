@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flNoise.h"
+#include "flMath.h"
 
 #include <cmath>
 #include <limits>
@@ -27,7 +28,7 @@ double GaussianSource::next()
   }
   const double u2 = static_cast<double>(this->Engine() >> 11) * scale;
   const double radius = std::sqrt(-2.0 * std::log(u1));
-  const double angle = 2.0 * 3.14159265358979323846 * u2;
+  const double angle = 2.0 * Pi * u2;
   this->Spare = radius * std::sin(angle);
   this->HasSpare = true;
   return radius * std::cos(angle);

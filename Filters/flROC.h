@@ -48,6 +48,13 @@ struct FEATURELINESFILTERS_EXPORT BinaryScores
   double precision = 0.0; ///< 1 when nothing is predicted positive and nothing is positive
   double recall = 0.0;    ///< 1 when there is no positive
   double f1 = 0.0;
+  /// FP / (FP + TN), 0 when there is no negative (the TPR is the recall).
+  double falsePositiveRate() const
+  {
+    const std::size_t negatives = falsePositives + trueNegatives;
+    return negatives > 0 ? static_cast<double>(falsePositives) / static_cast<double>(negatives)
+                         : 0.0;
+  }
 };
 
 FEATURELINESFILTERS_EXPORT BinaryScores scoreLabels(

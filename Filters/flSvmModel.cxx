@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flSvmModel.h"
 
+#include "flBatchedFor.h"
 #include "flParallel.h"
 
 #include <Eigen/Core>
@@ -425,8 +426,8 @@ void SvmModel::decisionsSequential(
   }
 }
 
-std::vector<double> SvmModel::decisions(
-  const std::vector<double>& features, std::size_t* nonFinite) const
+std::vector<double> SvmModel::decisions(const std::vector<double>& features, std::size_t* nonFinite,
+  const std::function<void(double)>& progress) const
 {
   const std::size_t n = this->featureCount();
   const std::size_t rows = n ? features.size() / n : 0;
@@ -434,15 +435,18 @@ std::vector<double> SvmModel::decisions(
   const std::size_t blocks = (rows + BlockRows - 1) / BlockRows;
   std::vector<std::size_t> badPerBlock(blocks, 0); // counted at each chunk's first block
   // Chunks are whole blocks, so every block is computed the same way
-  // whatever the number of threads.
-  parallelFor(0, blocks,
+  // whatever the number of threads. Batches of 16 blocks (1024 rows, each
+  // against every support vector) let progress and an abort come through.
+  batchedParallelFor(
+    blocks,
     [&](std::size_t begin, std::size_t end)
     {
       const std::size_t first = begin * BlockRows;
       const std::size_t count = std::min(end * BlockRows, rows) - first;
       this->decisionsSequential(
         features.data() + first * n, count, out.data() + first, &badPerBlock[begin]);
-    });
+    },
+    progress, 0.0, 1.0, 20, 16);
   if (nonFinite)
   {
     *nonFinite = 0;

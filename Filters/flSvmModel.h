@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -185,8 +186,10 @@ public:
   /// d(e) of every row of features (row-major, rows x featureCount()), in
   /// parallel with fl::parallelFor; the same numbers for any thread count.
   /// nonFinite (optional) gets the number of non-finite feature values.
-  std::vector<double> decisions(
-    const std::vector<double>& features, std::size_t* nonFinite = nullptr) const;
+  /// progress (calling thread, between batches of rows) may throw
+  /// fl::Cancelled to stop.
+  std::vector<double> decisions(const std::vector<double>& features,
+    std::size_t* nonFinite = nullptr, const std::function<void(double)>& progress = {}) const;
 
   /// The same, on the calling thread only (for callers that are already
   /// parallel, like the grid search).

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <exception>
 #include <limits>
 #include <map>
 #include <memory>
@@ -651,18 +652,29 @@ bool runSearch(
   {
     pool.emplace_back(worker);
   }
+  // progress may throw (fl::Cancelled): no task starts after that, the
+  // running ones finish, and the exception leaves once every worker is joined.
+  std::exception_ptr stopped;
   {
     std::unique_lock<std::mutex> lock(mutex);
     std::size_t reported = 0;
-    while (done < total)
+    while (done < total && !stopped)
     {
       finished.wait(lock, [&] { return done != reported; });
       reported = done;
       lock.unlock();
       if (progress)
       {
-        progress(from + (to - from) * reported / total,
-          "grid search (" + std::to_string(reported) + "/" + std::to_string(total) + " fits)");
+        try
+        {
+          progress(from + (to - from) * reported / total,
+            "grid search (" + std::to_string(reported) + "/" + std::to_string(total) + " fits)");
+        }
+        catch (...)
+        {
+          stopped = std::current_exception();
+          next = total;
+        }
       }
       lock.lock();
     }
@@ -670,6 +682,10 @@ bool runSearch(
   for (std::thread& t : pool)
   {
     t.join();
+  }
+  if (stopped)
+  {
+    std::rethrow_exception(stopped);
   }
   for (std::size_t t = 0; t < total; ++t)
   {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTangentPlaneAngle.h"
+#include "flMath.h"
 
 #include "flParallel.h"
 
@@ -17,8 +18,6 @@ namespace fl
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-constexpr double ToDegrees = 180.0 / Pi;
 /// The first scale a candidate belongs to is stored in a byte.
 constexpr std::size_t MaximumScales = 255;
 /// Sampling keys are 32 bits; the sparsest sample keeps 2^-24 of them.
@@ -331,7 +330,7 @@ public:
     , Geometry(geometry)
     , Normals(consistentlyOrientedNormals(edges, geometry))
     , Radii(scaleRadii(parameters, scaleReferenceLength(mesh, edges, parameters.reference)))
-    , CosAcceptance(std::cos(parameters.acceptanceAngle / ToDegrees))
+    , CosAcceptance(std::cos(parameters.acceptanceAngle / DegreesPerRadian))
     , Accepts{ CosAcceptance, CosAcceptance * CosAcceptance }
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
@@ -369,8 +368,9 @@ public:
     if (!this->separatingPlane(b - a, midpoint, seeds, n0, n1, planeNormal))
     {
       ++scratch.degenerate;
-      const double dihedral =
-        n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0 ? 0.0 : angleBetween(n0, n1) * ToDegrees;
+      const double dihedral = n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0
+                                ? 0.0
+                                : angleBetween(n0, n1) * DegreesPerRadian;
       std::fill(out, out + nScales, dihedral);
       return;
     }
@@ -580,7 +580,7 @@ private:
     for (std::size_t s = 0; s < nScales; ++s)
     {
       out[s] = angleBetween(scratch.regions[2 * s].normal(), scratch.regions[2 * s + 1].normal()) *
-               ToDegrees;
+               DegreesPerRadian;
     }
   }
 

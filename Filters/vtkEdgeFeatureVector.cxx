@@ -2,6 +2,7 @@
 #include "vtkEdgeFeatureVector.h"
 
 #include "flSvmModel.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -295,13 +296,17 @@ int vtkEdgeFeatureVector::RequestData(
     return 0;
   }
   this->UpdateProgress(0.05);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   this->ScaleReferenceLength(data, parameters.tangentPlane.reference);
   fl::EdgeFeatures features;
   if (!this->RunReportingErrors(output,
         [&]
         {
           features = fl::computeEdgeFeatures(data.Mesh, data.Edges, data.Geometry, parameters,
-            [this](double fraction) { this->UpdateProgress(0.05 + 0.9 * fraction); });
+            vtkFeatureLinesAbort::Progress(this, 0.05, 0.95));
         }))
   {
     return 0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEdgeLinesAlgorithm.h"
 
+#include "flBatchedFor.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -407,6 +409,11 @@ bool vtkEdgeLinesAlgorithm::RunReportingErrors(
   {
     compute();
     return true;
+  }
+  catch (const fl::Cancelled&)
+  {
+    output->Initialize(); // aborted: no output, no error
+    return false;
   }
   catch (const std::exception& e)
   {

@@ -2,11 +2,13 @@
 #include "vtkFeatureLines.h"
 
 #include "flFeatureLineChains.h"
+#include "flMath.h"
 #include "flStopwatch.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeFeatureVector.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesAbort.h"
 #include "vtkGraphCutEdgeLabeler.h"
 #include "vtkSVMEdgeClassifier.h"
 
@@ -35,7 +37,6 @@ namespace
 const char* const MethodNames[] = { "threshold", "hysteresis", "svm", "dihedral-graphcut",
   "svm-graphcut" };
 const char* const OutputModeNames[] = { "feature edges", "all edges", "polylines" };
-constexpr double Pi = 3.14159265358979323846;
 
 /// What a stage reported while it ran.
 struct StageReport
@@ -144,11 +145,20 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&report);
   onProgress->SetCallback(
-    [](vtkObject*, unsigned long, void* client, void* data)
+    [](vtkObject* caller, unsigned long, void* client, void* data)
     {
       auto* r = static_cast<StageReport*>(client);
       const double fraction = data ? *static_cast<double*>(data) : 0.0;
-      r->owner->UpdateProgress(r->from + (r->to - r->from) * fraction);
+      // Aborting Feature Lines aborts the stage that is running; what the
+      // stage reports after that (its pipeline's final 1) is not progress.
+      if (!r->owner->GetAbortExecute())
+      {
+        r->owner->UpdateProgress(r->from + (r->to - r->from) * fraction);
+      }
+      if (r->owner->CheckAbort())
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
     });
   // The executive's "returned failure" repeats the stage's error: drop it.
   vtkNew<vtkCallbackCommand> ignore;
@@ -166,6 +176,10 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   if (!report.error.empty())
   {
     vtkErrorMacro(<< name << ": " << report.error);
+    return nullptr;
+  }
+  if (vtkFeatureLinesAbort::Requested(this, nullptr))
+  {
     return nullptr;
   }
   auto result = vtkSmartPointer<vtkPolyData>::New();
@@ -294,7 +308,8 @@ bool vtkFeatureLines::MakePolylines(
     isFeature[e] = labels[e] != 0.0;
   }
   std::vector<fl::FeatureLineChain> chains;
-  error = fl::chainFeatureLines(points, edges, isFeature, cornerAngleDegrees * Pi / 180.0, chains);
+  error =
+    fl::chainFeatureLines(points, edges, isFeature, fl::toRadians(cornerAngleDegrees), chains);
   if (!error.empty())
   {
     return false;
@@ -355,8 +370,9 @@ int vtkFeatureLines::RequestData(
   mesh->ShallowCopy(input);
   this->StageTimings.clear();
   vtkSmartPointer<vtkPolyData> edges = this->RunMethod(mesh);
-  if (!edges)
+  if (!edges || vtkFeatureLinesAbort::Requested(this, output))
   {
+    output->Initialize(); // an error, or aborted
     return 0;
   }
   switch (this->OutputMode)

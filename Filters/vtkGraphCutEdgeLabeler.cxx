@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGraphCutEdgeLabeler.h"
+#include "flMath.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkObjectFactory.h>
@@ -14,7 +16,6 @@ vtkStandardNewMacro(vtkGraphCutEdgeLabeler);
 
 namespace
 {
-constexpr double DegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 bool hasSurface(vtkPolyData* input)
 {
@@ -35,7 +36,7 @@ vtkGraphCutEdgeLabeler::vtkGraphCutEdgeLabeler()
   this->DihedralBeta = dihedral.beta;
   this->DihedralLambda = dihedral.lambda;
   this->DihedralSigma = dihedral.sigma;
-  this->ThetaTrue = dihedral.thetaTrue * DegreesPerRadian;
+  this->ThetaTrue = dihedral.thetaTrue * fl::DegreesPerRadian;
   this->OrderedPairs = dihedral.orderedPairs;
   this->FixBorderEdges = dihedral.fixBorderEdges;
 }
@@ -139,7 +140,7 @@ fl::GraphCutParameters vtkGraphCutEdgeLabeler::GetGraphCutParameters() const
     p.beta = this->DihedralBeta;
     p.lambda = this->DihedralLambda;
     p.sigma = this->DihedralSigma;
-    p.thetaTrue = this->ThetaTrue / DegreesPerRadian;
+    p.thetaTrue = this->ThetaTrue / fl::DegreesPerRadian;
   }
   p.orderedPairs = this->OrderedPairs;
   p.fixBorderEdges = this->FixBorderEdges;
@@ -219,7 +220,7 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
       degrees = graphInput.dihedralAngles;
       for (double& angle : degrees)
       {
-        angle *= DegreesPerRadian;
+        angle *= fl::DegreesPerRadian;
       }
     }
     AddEdgeArray(output, "FeatureScore", degrees);
@@ -245,7 +246,7 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
   }
   else
   {
-    AddParameter(output, "ThetaTrue", p.thetaTrue * DegreesPerRadian);
+    AddParameter(output, "ThetaTrue", p.thetaTrue * fl::DegreesPerRadian);
   }
   AddParameter(output, "OrderedPairs", p.orderedPairs ? 1.0 : 0.0);
   AddParameter(output, "FixBorderEdges", p.fixBorderEdges ? 1.0 : 0.0);
@@ -271,12 +272,16 @@ int vtkGraphCutEdgeLabeler::RequestData(
     return 0;
   }
   fl::GraphCutInput graphInput;
-  if (!this->BuildInput(input, output, graphInput))
+  if (!this->BuildInput(input, output, graphInput) || vtkFeatureLinesAbort::Requested(this, output))
   {
     output->Initialize();
     return 0;
   }
   this->UpdateProgress(0.3);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   const fl::GraphCutResult result = fl::solveGraphCut(graphInput, p);
   if (!result.error.empty())
   {
@@ -285,6 +290,10 @@ int vtkGraphCutEdgeLabeler::RequestData(
     return 0;
   }
   this->UpdateProgress(0.9);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   this->WriteResults(output, graphInput, p, result);
   this->UpdateProgress(1.0);
   return 1;

@@ -4,9 +4,11 @@
 #include "vtkGraphCutEdgeLabeler.h"
 
 #include "flGraphCut.h"
+#include "flGraphCutSweep.h"
 #include "flROC.h"
 #include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkAlgorithm.h>
@@ -21,17 +23,12 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <string>
 
 vtkStandardNewMacro(vtkGraphCutSweepROC);
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 void addText(vtkTable* table, const char* name, const std::string& value)
 {
   vtkNew<vtkStringArray> array;
@@ -58,21 +55,6 @@ std::string readText(vtkPolyData* input, const char* name)
   return array != nullptr && array->GetNumberOfValues() > 0 ? array->GetValue(0) : std::string();
 }
 
-/// FPR and TPR of labels against truth.
-void operatingPoint(const std::vector<std::uint8_t>& labels, const std::vector<std::uint8_t>& truth,
-  double& fpr, double& tpr)
-{
-  std::size_t tp = 0, fp = 0, positives = 0;
-  for (std::size_t e = 0; e < truth.size(); ++e)
-  {
-    positives += truth[e];
-    tp += labels[e] && truth[e];
-    fp += labels[e] && !truth[e];
-  }
-  const std::size_t negatives = truth.size() - positives;
-  tpr = positives > 0 ? static_cast<double>(tp) / static_cast<double>(positives) : 1.0;
-  fpr = negatives > 0 ? static_cast<double>(fp) / static_cast<double>(negatives) : 0.0;
-}
 } // namespace
 
 void vtkGraphCutSweepROC::PrintSelf(ostream& os, vtkIndent indent)
@@ -183,90 +165,50 @@ int vtkGraphCutSweepROC::RequestData(
   const std::vector<std::uint8_t> truth(truthValues.begin(), truthValues.end());
   this->UpdateProgress(0.05);
 
-  const auto count = static_cast<std::size_t>(this->NumberOfValues);
-  const double first = svm ? -2.0 : 0.0;
-  const double last = svm ? 1.0 : Pi;
-  const std::vector<double> paperValues = fl::linearSweep(first, last, count);
-  std::vector<double> values = paperValues;
-  const bool extended = svm && this->ExtendBiasSweep;
-  if (extended)
+  fl::GraphCutSweepOptions options;
+  options.values = static_cast<std::size_t>(this->NumberOfValues);
+  options.extendBias = this->ExtendBiasSweep != 0;
+  options.maxFpr = this->MaxFPR;
+  fl::GraphCutSweepRoc sweep;
+  if (vtkFeatureLinesAbort::Requested(this, output) ||
+      !vtkFeatureLinesAbort::Run(output,
+        [&]
+        {
+          sweep = fl::sweepGraphCutRoc(
+            graphInput, p, truth, options, vtkFeatureLinesAbort::Progress(this, 0.05, 0.95));
+        }))
   {
-    const std::vector<double> more =
-      fl::biasesBeyond(graphInput.svmDecision, first, last, count / 2);
-    values.insert(values.end(), more.begin(), more.end());
-    std::sort(values.begin(), values.end());
-  }
-  std::vector<double> fpr(values.size()), tpr(values.size()), parameter(values.size());
-  fl::BestF1 best;
-  best.threshold = values.front();
-  const auto start = std::chrono::steady_clock::now();
-  fl::GraphCutSolver solver(graphInput);
-  const fl::GraphCutSolver::SweepVisitor visit =
-    [&](std::size_t i, double value, const fl::GraphCutResult& result)
-  {
-    operatingPoint(result.labels, truth, fpr[i], tpr[i]);
-    parameter[i] = svm ? value : value * 180.0 / Pi;
-    const double f1 = fl::scoreLabels(result.labels, truth).f1;
-    if (f1 > best.f1)
-    {
-      best.f1 = f1;
-      best.threshold = parameter[i];
-    }
-    this->UpdateProgress(
-      0.05 + 0.9 * static_cast<double>(i + 1) / static_cast<double>(values.size()));
-  };
-  const std::string sweepError =
-    svm ? solver.sweepBias(p, values, visit) : solver.sweepThetaTrue(p, values, visit);
-  if (!sweepError.empty())
-  {
-    vtkErrorMacro(<< "graph cut: " << sweepError);
     return 0;
   }
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  const fl::RocCurve curve = fl::rocFromOperatingPoints(fpr, tpr, parameter);
-  std::size_t positives = 0;
-  for (std::uint8_t t : truth)
+  if (!sweep.error.empty())
   {
-    positives += t != 0;
+    vtkErrorMacro(<< "graph cut: " << sweep.error);
+    return 0;
   }
+
+  const fl::RocCurve& curve = sweep.curve;
   vtkEdgeClassificationROC::AddColumn(output, "FPR", curve.fpr);
   vtkEdgeClassificationROC::AddColumn(output, "TPR", curve.tpr);
   vtkEdgeClassificationROC::AddColumn(output, "Threshold", curve.threshold);
-  vtkEdgeClassificationROC::AddValue(output, "AUC", fl::rocArea(curve, 1.0));
-  vtkEdgeClassificationROC::AddValue(output, "PartialAUC", fl::rocArea(curve, this->MaxFPR));
+  vtkEdgeClassificationROC::AddValue(output, "AUC", sweep.auc);
+  vtkEdgeClassificationROC::AddValue(output, "PartialAUC", sweep.partialAuc);
   vtkEdgeClassificationROC::AddValue(output, "MaxFPR", this->MaxFPR);
-  vtkEdgeClassificationROC::AddValue(output, "Positives", static_cast<double>(positives));
+  vtkEdgeClassificationROC::AddValue(output, "Positives", static_cast<double>(curve.positives));
+  vtkEdgeClassificationROC::AddValue(output, "Negatives", static_cast<double>(curve.negatives));
+  addText(output, "SweepParameter", sweep.parameter);
+  vtkEdgeClassificationROC::AddValue(output, "SweepFirst", sweep.first);
+  vtkEdgeClassificationROC::AddValue(output, "SweepLast", sweep.last);
   vtkEdgeClassificationROC::AddValue(
-    output, "Negatives", static_cast<double>(truth.size() - positives));
-  addText(output, "SweepParameter", svm ? "Bias" : "ThetaTrue");
-  vtkEdgeClassificationROC::AddValue(output, "SweepFirst", svm ? values.front() : 0.0);
-  vtkEdgeClassificationROC::AddValue(output, "SweepLast", svm ? values.back() : 180.0);
-  vtkEdgeClassificationROC::AddValue(output, "SweepValues", static_cast<double>(values.size()));
-  if (extended)
+    output, "SweepValues", static_cast<double>(sweep.values.size()));
+  if (sweep.extended)
   {
-    // The paper's points alone: the same cuts at the paper's biases (by
-    // value, not by range: an added bias -d + 1e-9 for d just above -first
-    // falls inside [first, last]).
-    std::vector<double> pf, pt, pp;
-    for (std::size_t i = 0; i < values.size(); ++i)
-    {
-      if (std::binary_search(paperValues.begin(), paperValues.end(), values[i]))
-      {
-        pf.push_back(fpr[i]);
-        pt.push_back(tpr[i]);
-        pp.push_back(parameter[i]);
-      }
-    }
-    const fl::RocCurve paper = fl::rocFromOperatingPoints(pf, pt, pp);
-    vtkEdgeClassificationROC::AddValue(output, "PaperAUC", fl::rocArea(paper, 1.0));
-    vtkEdgeClassificationROC::AddValue(output, "PaperPartialAUC", fl::rocArea(paper, this->MaxFPR));
+    vtkEdgeClassificationROC::AddValue(output, "PaperAUC", sweep.paperAuc);
+    vtkEdgeClassificationROC::AddValue(output, "PaperPartialAUC", sweep.paperPartialAuc);
     vtkEdgeClassificationROC::AddValue(output, "ExtendedSweep", 1.0);
   }
-  vtkEdgeClassificationROC::AddValue(output, "BestF1", best.f1);
-  vtkEdgeClassificationROC::AddValue(output, "BestF1Threshold", best.threshold);
-  vtkEdgeClassificationROC::AddValue(output, "SweepSeconds", seconds);
+  vtkEdgeClassificationROC::AddValue(output, "BestF1", sweep.best.f1);
+  vtkEdgeClassificationROC::AddValue(output, "BestF1Threshold", sweep.best.threshold);
+  vtkEdgeClassificationROC::AddValue(output, "SweepSeconds", sweep.seconds);
   if (vtkEdgeLinesAlgorithm::GetEdgeArray(input, "FeatureEdge", predicted))
   {
     const std::vector<std::uint8_t> labels(predicted.begin(), predicted.end());
@@ -274,10 +216,8 @@ int vtkGraphCutSweepROC::RequestData(
     vtkEdgeClassificationROC::AddValue(output, "Precision", s.precision);
     vtkEdgeClassificationROC::AddValue(output, "Recall", s.recall);
     vtkEdgeClassificationROC::AddValue(output, "F1", s.f1);
-    double defaultFpr = 0.0, defaultTpr = 0.0;
-    operatingPoint(labels, truth, defaultFpr, defaultTpr);
-    vtkEdgeClassificationROC::AddValue(output, "DefaultFPR", defaultFpr);
-    vtkEdgeClassificationROC::AddValue(output, "DefaultTPR", defaultTpr);
+    vtkEdgeClassificationROC::AddValue(output, "DefaultFPR", s.falsePositiveRate());
+    vtkEdgeClassificationROC::AddValue(output, "DefaultTPR", s.recall);
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -2,6 +2,7 @@
 #include "vtkSVMEdgeClassifier.h"
 
 #include "flSvmModel.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -147,7 +148,17 @@ int vtkSVMEdgeClassifier::RequestData(
   }
   this->UpdateProgress(0.1);
   std::size_t nonFinite = 0;
-  const std::vector<double> decisions = this->Model->decisions(features, &nonFinite);
+  std::vector<double> decisions;
+  if (vtkFeatureLinesAbort::Requested(this, output) ||
+      !this->RunReportingErrors(output,
+        [&]
+        {
+          decisions = this->Model->decisions(
+            features, &nonFinite, vtkFeatureLinesAbort::Progress(this, 0.1, 0.9));
+        }))
+  {
+    return 0;
+  }
   if (nonFinite > 0)
   {
     vtkWarningMacro(<< nonFinite

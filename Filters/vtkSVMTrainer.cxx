@@ -3,6 +3,7 @@
 
 #include "flSvmTraining.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLinesAbort.h"
 #include "vtkSVMEdgeClassifier.h"
 
 #include <vtkAlgorithm.h>
@@ -204,12 +205,25 @@ int vtkSVMTrainer::RequestData(
       return 0;
     }
     this->UpdateProgress(0.05 * (i + 1) / inputs);
+    if (vtkFeatureLinesAbort::Requested(this, output))
+    {
+      return 0;
+    }
   }
 
   fl::SvmTrainingResult result;
   std::string error;
-  const bool trained = fl::trainSvm(set, names, version, params, result, error,
-    [this](double fraction, const std::string&) { this->UpdateProgress(0.05 + 0.9 * fraction); });
+  bool trained = false;
+  const std::function<void(double)> progress = vtkFeatureLinesAbort::Progress(this, 0.05, 0.95);
+  if (!vtkFeatureLinesAbort::Run(output,
+        [&]
+        {
+          trained = fl::trainSvm(set, names, version, params, result, error,
+            [&](double fraction, const std::string&) { progress(fraction); });
+        }))
+  {
+    return 0; // aborted: no model written
+  }
   if (!trained)
   {
     vtkErrorMacro(<< error);

@@ -2,6 +2,7 @@
 #include "vtkTangentPlaneAngle.h"
 
 #include "flTangentPlaneAngle.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -174,13 +175,17 @@ int vtkTangentPlaneAngle::RequestData(
     return 0;
   }
   this->UpdateProgress(0.1);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   const double referenceLength = this->ScaleReferenceLength(data, parameters.reference);
   fl::TangentPlaneAngles angles;
   if (!this->RunReportingErrors(output,
         [&]
         {
           angles = fl::estimateTangentPlaneAngles(data.Mesh, data.Edges, data.Geometry, parameters,
-            [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); });
+            vtkFeatureLinesAbort::Progress(this, 0.1, 1.0));
         }))
   {
     return 0;

@@ -14,6 +14,7 @@
 //                                         20000 rows drawn in the model's
 //                                         training range), 1 and 2 threads
 #include "flBenchmark.h"
+#include "flMath.h"
 #include "flParallel.h"
 #include "flSvmModel.h"
 #include "flSvmTraining.h"
@@ -80,8 +81,8 @@ SyntheticMesh syntheticMesh(std::size_t edges, unsigned seed)
     const double kind = u(random);
     const bool feature = kind < 0.025;
     const bool fillet = !feature && kind < 0.10;
-    const double theta = feature  ? (10.0 + 90.0 * u(random) * u(random)) * M_PI / 180.0
-                         : fillet ? (1.0 + 7.0 * u(random)) * M_PI / 180.0
+    const double theta = feature  ? fl::toRadians(10.0 + 90.0 * u(random) * u(random))
+                         : fillet ? fl::toRadians(1.0 + 7.0 * u(random))
                                   : 0.02 * std::abs(g(random));
     const double curvature = fillet ? 2.0 + 3.0 * u(random) : 0.3 * u(random);
     double f[Features];

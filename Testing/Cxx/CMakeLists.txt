@@ -1,4 +1,5 @@
 include(GoogleTest)
+
 # The shared test meshes (no GoogleTest), built once for the tests and the
 # benchmarks (Testing/Benchmarks), with the paths they read.
 add_library(FeatureLinesTestMeshes STATIC
@@ -19,6 +20,7 @@ target_compile_definitions(FeatureLinesTestMeshes PRIVATE
 add_dependencies(FeatureLinesTestMeshes featurelines)
 
 set(test_sources
+  TestAbort.cxx
   TestBadInput.cxx
   TestGroundTruth.cxx
   TestMeshIO.cxx
@@ -33,6 +35,7 @@ set(test_sources
   TestSvmCalibration.cxx
   TestFeatureLines.cxx
   TestGraphCut.cxx
+  TestGraphCutSweep.cxx
   TestGraphCutSweepROC.cxx
   TestThreshold.cxx
   TestInvariance.cxx

@@ -7,6 +7,8 @@
 // docs/evaluation.md, "Extended bias sweep".
 #include "flEdgeFeatures.h"
 #include "flGraphCut.h"
+#include "flGraphCutSweep.h"
+#include "flMath.h"
 #include "flMeshEdges.h"
 #include "flParallel.h"
 #include "flROC.h"
@@ -47,7 +49,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 /// Oriented as the filters orient it: these tests compare with them.
 struct Prepared : test::PreparedMesh

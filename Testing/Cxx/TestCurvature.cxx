@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Normal-cycle curvatures (flCurvature) and the saliency measure (flSaliency).
 #include "flCurvature.h"
+#include "flMath.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
 
@@ -214,7 +215,7 @@ TEST(Curvature, CreaseTensorByHand)
     }
   }
   ASSERT_LT((p.mesh.points[centre] - Vec3(0.0, 1.0, 0.0)).norm(), 1e-9);
-  const double r = 0.3, pi = 3.14159265358979323846;
+  const double r = 0.3, pi = fl::Pi;
   const Eigen::Matrix3d disc = cycle.tensor(p.mesh.points[centre], r, BallArea::Disc);
   const Eigen::Matrix3d mesh = cycle.tensor(p.mesh.points[centre], r, BallArea::Mesh);
   EXPECT_NEAR(std::abs(disc(1, 1)), (pi / 2.0) * 2.0 * r / (pi * r * r), 1e-9);

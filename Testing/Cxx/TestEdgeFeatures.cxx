@@ -3,6 +3,7 @@
 // the saliency measure (flSaliency) and the F-score ranking.
 #include "flEdgeFeatures.h"
 #include "flGroundTruth.h"
+#include "flMath.h"
 #include "flMeshIO.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
@@ -32,7 +33,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 struct Prepared : test::PreparedMesh
 {
@@ -400,7 +401,7 @@ TriangleMesh prism(int n, int layers)
   {
     for (int i = 0; i < n; ++i)
     {
-      const double a = 2.0 * 3.14159265358979323846 * i / n;
+      const double a = 2.0 * Pi * i / n;
       mesh.points.push_back({ std::cos(a), std::sin(a), 4.0 * j / layers });
     }
   }

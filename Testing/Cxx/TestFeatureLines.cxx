@@ -2,6 +2,7 @@
 // Feature-line polylines (fl::chainFeatureLines) and the one-shot Feature
 // Lines filter: output modes, the same output as the CLI, errors.
 #include "flFeatureLineChains.h"
+#include "flMath.h"
 #include "flMeshEdges.h"
 #include "flROC.h"
 #include "flTestMeshes.h"
@@ -35,7 +36,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 struct Graph
 {

@@ -3,6 +3,8 @@
 // energy bookkeeping, parameter checks, sweeps, and what the regulariser
 // does on a noisy crease, plus the vtkGraphCutEdgeLabeler filter.
 #include "flGraphCut.h"
+#include "flGraphCutSweep.h"
+#include "flMath.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesGraphCut.h"
@@ -30,7 +32,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 /// Equation 1 written out independently of the library (1 - cos T directly,
 /// every term spelled out), to check the library's energy.

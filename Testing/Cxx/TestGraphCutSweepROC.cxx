@@ -3,6 +3,8 @@
 // the cut over the paper's sweeps, checked against independent solves on a
 // real mesh (Data/fandisk with its ground truth, with the paper's noise).
 #include "flGraphCut.h"
+#include "flGraphCutSweep.h"
+#include "flMath.h"
 #include "flROC.h"
 #include "flTestMeshes.h"
 #include "flTestPipelines.h"
@@ -32,7 +34,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 vtkSmartPointer<vtkPolyData> noisyFandisk()
 {

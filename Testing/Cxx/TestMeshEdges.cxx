@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "flMath.h"
 #include "flMeshEdges.h"
 #include "flTestMeshes.h"
 
@@ -160,7 +161,7 @@ TEST(MeshEdges, DihedralAnglesOfBoxAndCrease)
       if (onCrease)
       {
         // Rising towards +z with outward normal +z: a concave fold.
-        EXPECT_NEAR(std::abs(signedDihedralAngle(folded, fe, g, e)), crease * M_PI / 180.0, 1e-9);
+        EXPECT_NEAR(std::abs(signedDihedralAngle(folded, fe, g, e)), fl::toRadians(crease), 1e-9);
       }
     }
   }
@@ -175,7 +176,7 @@ TEST(MeshEdges, SignedDihedralIsPositiveOnConvexBox)
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     const double beta = signedDihedralAngle(mesh, edges, g, e);
-    EXPECT_TRUE(std::abs(beta) < 1e-12 || std::abs(beta - M_PI / 2) < 1e-9) << beta;
+    EXPECT_TRUE(std::abs(beta) < 1e-12 || std::abs(beta - fl::Pi / 2) < 1e-9) << beta;
   }
 }
 
@@ -199,8 +200,8 @@ TEST(MeshEdges, AdjacencyAndTurningAngles)
 {
   // A straight chain along x through vertex 1 and a right angle through 3.
   EXPECT_NEAR(turningAngle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)), 0.0, 1e-12);
-  EXPECT_NEAR(turningAngle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)), M_PI / 2, 1e-12);
-  EXPECT_NEAR(turningAngle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0, 0)), M_PI, 1e-12);
+  EXPECT_NEAR(turningAngle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0)), fl::Pi / 2, 1e-12);
+  EXPECT_NEAR(turningAngle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0, 0)), fl::Pi, 1e-12);
 
   TriangleMesh mesh = test::box(2);
   prepareMesh(mesh);

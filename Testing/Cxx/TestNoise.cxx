@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "flMath.h"
 #include "flNoise.h"
 #include "flTestMeshes.h"
 #include "vtkMeshNoise.h"
@@ -89,5 +90,5 @@ TEST(Noise, FilterKeepsCellsAndMovesPoints)
     moved += std::sqrt(vtkMath::Distance2BetweenPoints(p, q));
   }
   // Mean length of a 3D Gaussian vector: sigma * sqrt(8 / pi).
-  EXPECT_NEAR(moved / out->GetNumberOfPoints(), 0.01 * std::sqrt(8.0 / M_PI), 0.003);
+  EXPECT_NEAR(moved / out->GetNumberOfPoints(), 0.01 * std::sqrt(8.0 / fl::Pi), 0.003);
 }

@@ -2,11 +2,13 @@
 // The SVM edge classifier: model file, training, sign convention, scaling,
 // the classifier and trainer filters.
 #include "flEdgeFeatures.h"
+#include "flMath.h"
 #include "flParallel.h"
 #include "flROC.h"
 #include "flSvmModel.h"
 #include "flSvmTraining.h"
 #include "flTestMeshes.h"
+#include "flTestPipelines.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeFeatureVector.h"
 #include "vtkFeatureLinesIO.h"
@@ -28,6 +30,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -682,7 +685,7 @@ vtkSmartPointer<vtkPolyData> fakeFeatureLines(
     border[e] = types[e] != 0;
     const double a = border[e] ? 180.0 : angles[e];
     truth[e] = !border[e] && angles[e] > CreaseDegrees / 2;
-    const double values[Features] = { std::cos(a * M_PI / 180.0), a / 180.0 + 0.01 * u(random), 5.0,
+    const double values[Features] = { std::cos(fl::toRadians(a)), a / 180.0 + 0.01 * u(random), 5.0,
       u(random) };
     features->SetTuple(static_cast<vtkIdType>(e), values);
   }
@@ -698,12 +701,11 @@ void addTruth(vtkPolyData* lines, const std::vector<std::uint8_t>& truth)
 {
   vtkEdgeLinesAlgorithm::AddEdgeArray(lines, "GroundTruth", truth);
 }
-} // namespace
 
-TEST(SvmClassifier, LabelsFakeEdgeFeatures)
+/// A trainer of three fake planes with their truth, 3 folds, writing to
+/// the test file modelName; returns its path.
+std::string fakeTrainer(vtkSVMTrainer* trainer, const char* modelName)
 {
-  // Train through the vtk trainer on three planes, classify a fourth.
-  vtkNew<vtkSVMTrainer> trainer;
   std::vector<std::uint8_t> truth, border;
   for (unsigned seed : { 1u, 2u, 3u })
   {
@@ -711,9 +713,36 @@ TEST(SvmClassifier, LabelsFakeEdgeFeatures)
     addTruth(lines, truth);
     trainer->AddInputDataObject(lines);
   }
-  const std::string path = test::tempFile("svm-trainer.model");
+  const std::string path = test::tempFile(modelName);
   trainer->SetOutputFileName(path.c_str());
   trainer->SetFolds(3);
+  return path;
+}
+} // namespace
+
+TEST(SvmTrainer, AbortStopsTheGridSearchAndWritesNoModel)
+{
+  vtkNew<vtkSVMTrainer> trainer;
+  const std::string path = fakeTrainer(trainer, "svm-aborted.model");
+  std::remove(path.c_str());
+  trainer->SetLog2CRange(0.0, 4.0, 1.0);
+  trainer->SetLog2GammaRange(-2.0, 0.0, 1.0);
+  // 0.05 once the samples are read, then one report per fit of the search.
+  const test::AbortedUpdate run = test::updateAborting(trainer, 0.06);
+  EXPECT_TRUE(run.aborted);
+  EXPECT_EQ(run.error, "");
+  EXPECT_LT(run.largest, 0.85);
+  EXPECT_EQ(run.reportsAfter, 0);
+  EXPECT_EQ(trainer->GetOutput()->GetNumberOfRows(), 0);
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+TEST(SvmClassifier, LabelsFakeEdgeFeatures)
+{
+  // Train through the vtk trainer on three planes, classify a fourth.
+  vtkNew<vtkSVMTrainer> trainer;
+  const std::string path = fakeTrainer(trainer, "svm-trainer.model");
+  std::vector<std::uint8_t> truth, border;
   trainer->SetGroupFolds(true);
   trainer->SetLog2CRange(0.0, 2.0, 2.0);
   trainer->SetLog2GammaRange(-2.0, 0.0, 1.0);

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "flMath.h"
 #include "flMeshEdges.h"
 #include "flMeshIO.h"
 #include "flParallel.h"
@@ -31,7 +32,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double ToDegrees = 180.0 / 3.14159265358979323846;
+constexpr double ToDegrees = fl::DegreesPerRadian;
 
 /// A prepared mesh with everything the estimator needs.
 struct Prepared : test::PreparedMesh

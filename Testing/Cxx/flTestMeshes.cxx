@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshes.h"
+#include "flMath.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -85,7 +86,7 @@ TriangleMesh creasedPlane(int n, double creaseDegrees, double jitter, unsigned s
   // points we snap back), then the x > 0 half rotated about the y axis.
   TriangleMesh mesh = jitteredGrid(2 * n, 2 * n, -1.0, 1.0, 2.0, jitter, seed);
   const double dx = 1.0 / n;
-  const double t = creaseDegrees * 3.14159265358979323846 / 180.0;
+  const double t = fl::toRadians(creaseDegrees);
   for (std::size_t k = 0; k < mesh.points.size(); ++k)
   {
     Vec3& p = mesh.points[k];

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshesFeatures.h"
+#include "flMath.h"
 
 #include <cmath>
 #include <map>
@@ -10,7 +11,7 @@ namespace fl::test
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 }
 
 TriangleMesh uvSphere(double radius, int rings, int segments)

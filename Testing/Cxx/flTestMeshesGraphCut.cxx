@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshesGraphCut.h"
+#include "flMath.h"
 
 #include "flNoise.h"
 #include "flTestMeshes.h"
@@ -12,7 +13,7 @@ namespace fl::test
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 /// Edges of a 3 x 3-point creased grid with noise, a few triangles removed.
 GraphCutInput randomMeshInput(std::mt19937& rng)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshesTPA.h"
+#include "flMath.h"
 
 #include "flNoise.h"
 #include "flTestMeshes.h"
@@ -13,7 +14,7 @@ namespace fl::test
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 /// Point at arc length u of the folded profile in the (x, z) plane: the x
 /// axis up to creases[0], then straight pieces turned by turnDegrees.

@@ -6,6 +6,9 @@
 #include "vtkFeatureLinesIO.h"
 #include "vtkGraphCutSweepROC.h"
 
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -14,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fl::test
@@ -93,6 +97,40 @@ double tableField(vtkTable* table, const char* name)
   vtkDataArray* array = table->GetFieldData()->GetArray(name);
   EXPECT_NE(array, nullptr) << name;
   return array ? array->GetComponent(0, 0) : std::nan("");
+}
+
+AbortedUpdate updateAborting(vtkAlgorithm* algorithm, double at)
+{
+  AbortedUpdate run;
+  run.at = at;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&run);
+  onProgress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void* data)
+    {
+      auto* r = static_cast<AbortedUpdate*>(client);
+      const double progress = *static_cast<double*>(data);
+      if (progress >= 1.0)
+      {
+        r->finished = true;
+        return;
+      }
+      r->largest = std::max(r->largest, progress);
+      if (r->aborted)
+      {
+        ++r->reportsAfter;
+      }
+      else if (progress >= r->at)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+        r->aborted = true;
+      }
+    });
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  run.error = updateAndCaptureError(algorithm);
+  algorithm->RemoveObserver(tag);
+  algorithm->SetAbortExecute(0);
+  return run;
 }
 
 } // namespace fl::test

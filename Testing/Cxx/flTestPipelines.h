@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkTable;
 
 namespace fl::test
@@ -46,6 +47,24 @@ vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool exten
 /// the first value of a field-data array (NaN when missing).
 std::vector<double> tableColumn(vtkTable* table, const char* name);
 double tableField(vtkTable* table, const char* name);
+
+/// What an update aborted by updateAborting reported.
+struct AbortedUpdate
+{
+  double at = 0.0;      ///< abort at the first progress report >= at
+  bool aborted = false; ///< it was reached
+  /// Largest progress reported below 1, and the reports below 1 after the
+  /// abort (the pipeline reports 1 once the algorithm returns, aborted or
+  /// not).
+  double largest = 0.0;
+  int reportsAfter = 0;
+  bool finished = false; ///< 1 was reported
+  std::string error;     ///< first error the algorithm reported
+};
+
+/// Updates algorithm and aborts it (SetAbortExecute(1), as ParaView's abort
+/// does) at its first progress report >= at; clears the flag afterwards.
+AbortedUpdate updateAborting(vtkAlgorithm* algorithm, double at);
 
 } // namespace fl::test
 
