@@ -19,7 +19,10 @@
  * input's field data, the dihedral angles from `DihedralAngle`, the SVM
  * decision values from `SVMDecision`, the turning angles from the points.
  * Only the flow network's terminal capacities change from one value to the
- * next (fl::GraphCutSolver sweeps).
+ * next (fl::GraphCutSolver sweeps). The sweep is fl::sweepGraphCutRoc
+ * (flGraphCutSweep.h); this filter reads its input and writes the table.
+ * It can be aborted between two values (CheckAbort): it then returns 0 with
+ * an empty table.
  *
  * Output: a vtkTable with `FPR`, `TPR` and `Threshold` (the swept value at
  * that point: the bias, or theta_true in degrees; +inf and -inf for
