@@ -394,9 +394,6 @@ struct GraphCutSolver::Network
   std::vector<std::int32_t> NodeOfEdge; ///< -1 for fixed edges
   std::size_t Nodes = 0;
   std::unique_ptr<Graph> FlowGraph;
-  /// First arc of each vertex's row (n + 3 entries): the rows as build laid
-  /// them out, which are the graph's own (its arcs keep build's order).
-  std::vector<std::uint32_t> RowStart;
   std::vector<std::uint32_t> Reverse;
   /// Capacities, also the max-flow's residual capacities: Boost's
   /// Boykov-Kolmogorov reads the capacity map only to initialise the
@@ -420,12 +417,21 @@ struct GraphCutSolver::Network
 
   std::uint32_t sourceVertex() const { return static_cast<std::uint32_t>(Nodes); }
   std::uint32_t sinkVertex() const { return static_cast<std::uint32_t>(Nodes + 1); }
+  /// Index of the first arc of vertex v's row (build's layout, which the
+  /// graph keeps), from the graph's public interface.
+  std::uint32_t rowStart(std::size_t v) const
+  {
+    const Graph& g = *FlowGraph;
+    return static_cast<std::uint32_t>(
+      get(boost::edge_index, g, *boost::out_edges(static_cast<std::uint32_t>(v), g).first));
+  }
 
   void computeAlpha(const GraphCutInput& input, const GraphCutParameters& p);
   std::string build(const GraphCutInput& input, const GraphCutParameters& p);
   void numberNodes(const GraphCutInput& input, const GraphCutParameters& p);
   void linkTerminals(const std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& sources,
     std::vector<std::uint32_t>& column);
+  void linkReverseArcs(const GraphCutInput& input);
   void restoreCapacities(const GraphCutInput& input);
 };
 
@@ -494,12 +500,48 @@ void GraphCutSolver::Network::linkTerminals(const std::vector<std::uint32_t>& st
         column[toSource] = n;
         column[fromSource] = v;
         column[fromSink] = v;
+      }
+    });
+}
+
+/// The reverse of every arc, in build's layout: the terminal arcs' by their
+/// rows, the pair arcs' in pair order.
+void GraphCutSolver::Network::linkReverseArcs(const GraphCutInput& input)
+{
+  if (Nodes == 0)
+  {
+    return;
+  }
+  const std::uint32_t sourceRow = rowStart(Nodes), sinkRow = rowStart(Nodes + 1);
+  parallelFor(0, Nodes,
+    [&](std::size_t first, std::size_t last)
+    {
+      for (std::size_t v = first; v < last; ++v)
+      {
+        const std::uint32_t toSink = rowStart(v), toSource = toSink + 1;
+        const auto fromSource = static_cast<std::uint32_t>(sourceRow + v),
+                   fromSink = static_cast<std::uint32_t>(sinkRow + v);
         Reverse[toSink] = fromSink;
         Reverse[fromSink] = toSink;
         Reverse[toSource] = fromSource;
         Reverse[fromSource] = toSource;
       }
     });
+  std::vector<std::uint32_t> fill(Nodes);
+  for (std::size_t v = 0; v < Nodes; ++v)
+  {
+    fill[v] = rowStart(v) + 2;
+  }
+  for (const auto& pair : input.adjacency.pairs)
+  {
+    const std::int32_t a = NodeOfEdge[pair[0]], b = NodeOfEdge[pair[1]];
+    if (a >= 0 && b >= 0)
+    {
+      const std::uint32_t ab = fill[a]++, ba = fill[b]++;
+      Reverse[ab] = ba;
+      Reverse[ba] = ab;
+    }
+  }
 }
 
 std::string GraphCutSolver::Network::build(const GraphCutInput& input, const GraphCutParameters& p)
@@ -533,14 +575,16 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
   start[n + 1] = start[n] + static_cast<std::uint32_t>(n);
   start[n + 2] = start[n + 1] + static_cast<std::uint32_t>(n);
 
-  // The arcs' ends (sources only to hand them to Boost, which takes the
-  // column over without copying it and keeps the arcs in this order), then
-  // the capacities: the peak stays below the network's final size.
+  // The arcs' ends. Boost's in-place constructor takes the column over
+  // without copying it and keeps the arcs in this order (they are sorted by
+  // source already); the sources it needs live in the buffer of the reverse
+  // arcs until then, and the capacities come last, so that the network
+  // needs no more memory while it is built than once it is.
   FlowGraph.reset();
-  std::vector<std::uint32_t> sources, column;
-  sizeForLargePages(sources, arcs);
+  std::vector<std::uint32_t> column;
   sizeForLargePages(column, arcs);
   sizeForLargePages(Reverse, arcs);
+  std::vector<std::uint32_t>& sources = Reverse;
   PairUnary.assign(n, 0.0);
   linkTerminals(start, sources, column);
 
@@ -570,8 +614,6 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
       const std::uint32_t ab = fill[a]++, ba = fill[b]++;
       sources[ab] = column[ba] = static_cast<std::uint32_t>(a);
       sources[ba] = column[ab] = static_cast<std::uint32_t>(b);
-      Reverse[ab] = ba;
-      Reverse[ba] = ab;
       PairUnary[a] += 0.5 * (e11 - e00);
       PairUnary[b] += 0.5 * (e11 - e00);
       PairConstant += e00;
@@ -586,12 +628,11 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
     }
   }
 
-  // The arcs are sorted by source already: Boost's in-place histogram sort
-  // leaves them where they are.
   FlowGraph = std::make_unique<Graph>(
     boost::construct_inplace_from_sources_and_targets, sources, column, n + 2);
-  std::vector<std::uint32_t>().swap(sources);
-  RowStart.swap(start);
+  std::vector<std::uint32_t>().swap(start); // the graph has its own
+  Reverse.resize(arcs);
+  linkReverseArcs(input);
   Mu = p.mu;
   Beta = p.beta;
   OrderedPairs = p.orderedPairs;
@@ -611,14 +652,13 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
 /// every solve.
 void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
 {
-  const std::vector<std::uint32_t>& start = RowStart;
-  const std::uint32_t sinkRow = start[Nodes + 1];
+  const std::uint32_t sinkRow = rowStart(Nodes + 1);
   parallelFor(0, Nodes,
     [&](std::size_t first, std::size_t last)
     {
       for (std::size_t v = first; v < last; ++v)
       {
-        Capacity[start[v] + 1] = 0.0;
+        Capacity[rowStart(v) + 1] = 0.0;
         Capacity[sinkRow + v] = 0.0;
       }
     });
@@ -627,7 +667,7 @@ void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
   std::vector<std::uint32_t> fill(Nodes);
   for (std::size_t v = 0; v < Nodes; ++v)
   {
-    fill[v] = start[v] + 2;
+    fill[v] = rowStart(v) + 2;
   }
   const auto& pairs = input.adjacency.pairs;
   for (std::size_t k = 0; k < pairs.size(); ++k)
@@ -695,8 +735,7 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
     net.restoreCapacities(Input);
   }
   const bool svm = p.dataTerm == GraphCutDataTerm::SVM;
-  const std::vector<std::uint32_t>& start = net.RowStart;
-  const std::uint32_t sourceRow = start[net.Nodes];
+  const std::uint32_t sourceRow = net.rowStart(net.Nodes);
   // exp(|d|) must stay far from overflow, for every edge (fixed ones too:
   // their Ed(1) enters the energy).
   std::atomic<std::size_t> overflows{ 0 };
@@ -717,7 +756,7 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
       }
       const double a = u.label1 - u.label0 + net.PairUnary[v];
       net.Capacity[sourceRow + v] = std::max(a, 0.0);
-      net.Capacity[start[v]] = std::max(-a, 0.0);
+      net.Capacity[net.rowStart(v)] = std::max(-a, 0.0);
       // Ed(0) + min(a, 0), written without the cancellation of
       // Ed(0) + Ed(1) - Ed(0) when a < 0.
       return a < 0.0 ? u.label1 + net.PairUnary[v] : u.label0;
