@@ -431,8 +431,7 @@ struct GraphCutSolver::Network
   void numberNodes(const GraphCutInput& input, const GraphCutParameters& p);
   void linkTerminals(const std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& sources,
     std::vector<std::uint32_t>& column);
-  void linkReverseArcs(const GraphCutInput& input);
-  void restoreCapacities(const GraphCutInput& input);
+  void restoreCapacities(const GraphCutInput& input, bool reverseArcs = false);
 };
 
 void GraphCutSolver::Network::computeAlpha(const GraphCutInput& input, const GraphCutParameters& p)
@@ -502,46 +501,6 @@ void GraphCutSolver::Network::linkTerminals(const std::vector<std::uint32_t>& st
         column[fromSink] = v;
       }
     });
-}
-
-/// The reverse of every arc, in build's layout: the terminal arcs' by their
-/// rows, the pair arcs' in pair order.
-void GraphCutSolver::Network::linkReverseArcs(const GraphCutInput& input)
-{
-  if (Nodes == 0)
-  {
-    return;
-  }
-  const std::uint32_t sourceRow = rowStart(Nodes), sinkRow = rowStart(Nodes + 1);
-  parallelFor(0, Nodes,
-    [&](std::size_t first, std::size_t last)
-    {
-      for (std::size_t v = first; v < last; ++v)
-      {
-        const std::uint32_t toSink = rowStart(v), toSource = toSink + 1;
-        const auto fromSource = static_cast<std::uint32_t>(sourceRow + v),
-                   fromSink = static_cast<std::uint32_t>(sinkRow + v);
-        Reverse[toSink] = fromSink;
-        Reverse[fromSink] = toSink;
-        Reverse[toSource] = fromSource;
-        Reverse[fromSource] = toSource;
-      }
-    });
-  std::vector<std::uint32_t> fill(Nodes);
-  for (std::size_t v = 0; v < Nodes; ++v)
-  {
-    fill[v] = rowStart(v) + 2;
-  }
-  for (const auto& pair : input.adjacency.pairs)
-  {
-    const std::int32_t a = NodeOfEdge[pair[0]], b = NodeOfEdge[pair[1]];
-    if (a >= 0 && b >= 0)
-    {
-      const std::uint32_t ab = fill[a]++, ba = fill[b]++;
-      Reverse[ab] = ba;
-      Reverse[ba] = ab;
-    }
-  }
 }
 
 std::string GraphCutSolver::Network::build(const GraphCutInput& input, const GraphCutParameters& p)
@@ -632,13 +591,12 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
     boost::construct_inplace_from_sources_and_targets, sources, column, n + 2);
   std::vector<std::uint32_t>().swap(start); // the graph has its own
   Reverse.resize(arcs);
-  linkReverseArcs(input);
   Mu = p.mu;
   Beta = p.beta;
   OrderedPairs = p.orderedPairs;
   FixBorderEdges = p.fixBorderEdges;
   sizeForLargePages(Capacity, arcs);
-  restoreCapacities(input);
+  restoreCapacities(input, true);
   Predecessor.resize(n + 2);
   Color.resize(n + 2);
   Distance.resize(n + 2);
@@ -648,18 +606,29 @@ std::string GraphCutSolver::Network::build(const GraphCutInput& input, const Gra
 
 /// The pair capacities and the zero capacities of the terminal arcs' reverse
 /// arcs, written by build and again after every max-flow run (in pair order,
-/// so always the same values). The terminal capacities are rewritten by
-/// every solve.
-void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
+/// so always the same values); the terminal capacities are rewritten by
+/// every solve. With reverseArcs (build), also the reverse of every arc:
+/// the terminal arcs' by their rows, the pair arcs' in pair order.
+void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input, bool reverseArcs)
 {
-  const std::uint32_t sinkRow = rowStart(Nodes + 1);
+  const std::uint32_t sourceRow = rowStart(Nodes), sinkRow = rowStart(Nodes + 1);
   parallelFor(0, Nodes,
     [&](std::size_t first, std::size_t last)
     {
       for (std::size_t v = first; v < last; ++v)
       {
-        Capacity[rowStart(v) + 1] = 0.0;
-        Capacity[sinkRow + v] = 0.0;
+        const std::uint32_t toSink = rowStart(v), toSource = toSink + 1;
+        const auto fromSource = static_cast<std::uint32_t>(sourceRow + v),
+                   fromSink = static_cast<std::uint32_t>(sinkRow + v);
+        Capacity[toSource] = 0.0;
+        Capacity[fromSink] = 0.0;
+        if (reverseArcs)
+        {
+          Reverse[toSink] = fromSink;
+          Reverse[fromSink] = toSink;
+          Reverse[toSource] = fromSource;
+          Reverse[fromSource] = toSource;
+        }
       }
     });
   const double c = OrderedPairs ? 2.0 : 1.0;
@@ -676,7 +645,13 @@ void GraphCutSolver::Network::restoreCapacities(const GraphCutInput& input)
     if (a >= 0 && b >= 0)
     {
       const double e11 = -Mu * c * Alpha[k];
-      Capacity[fill[a]++] = Capacity[fill[b]++] = -0.5 * (e00 + e11);
+      const std::uint32_t ab = fill[a]++, ba = fill[b]++;
+      Capacity[ab] = Capacity[ba] = -0.5 * (e00 + e11);
+      if (reverseArcs)
+      {
+        Reverse[ab] = ba;
+        Reverse[ba] = ab;
+      }
     }
   }
   CapacitiesFresh = true;
