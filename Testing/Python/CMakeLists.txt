@@ -15,6 +15,14 @@ foreach (name IN LISTS python_tests)
   set_tests_properties(Python.${name} PROPERTIES TIMEOUT 300 LABELS python)
 endforeach ()
 
+# The plugin's XML: one file per stage, documented properties, property
+# groups (plain Python, no ParaView needed).
+find_program(FEATURELINES_PLAIN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Python.PluginXml
+  COMMAND "${FEATURELINES_PLAIN_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginXml.py"
+    --plugin-source "${PROJECT_SOURCE_DIR}/Plugin")
+set_tests_properties(Python.PluginXml PROPERTIES TIMEOUT 60 LABELS python)
+
 # Data set generator (scripts/generate_dataset.py) on a tiny subset, run by
 # Debian's python3, which has gmsh and numpy (python3-gmsh, python3-numpy).
 find_program(FEATURELINES_GMSH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
