@@ -18,7 +18,6 @@ namespace fl
 
 namespace
 {
-
 /// Measures of the curvature group, in vector order within one scale.
 const char* const CurvatureMeasures[] = { "kmin", "kmax", "kgauss", "kmean", "kmax_minus_kmin" };
 constexpr std::size_t NumberOfCurvatureMeasures = 5;

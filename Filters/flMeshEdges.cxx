@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flMeshEdges.h"
-#include "flMath.h"
 
+#include "flMath.h"
 #include "flParallel.h"
 
 #include <algorithm>

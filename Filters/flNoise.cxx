@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flNoise.h"
+
 #include "flMath.h"
 
 #include <cmath>

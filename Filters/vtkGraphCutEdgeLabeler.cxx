@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGraphCutEdgeLabeler.h"
+
 #include "flMath.h"
 #include "vtkFeatureLinesAbort.h"
 
@@ -16,7 +17,6 @@ vtkStandardNewMacro(vtkGraphCutEdgeLabeler);
 
 namespace
 {
-
 bool hasSurface(vtkPolyData* input)
 {
   return input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshesFeatures.h"
+
 #include "flMath.h"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestMeshesTPA.h"
-#include "flMath.h"
 
+#include "flMath.h"
 #include "flNoise.h"
 #include "flTestMeshes.h"
 
