@@ -6,8 +6,10 @@
 
 #include "flTriangleMesh.h"
 
+#include <array>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace fl
@@ -82,7 +84,71 @@ public:
   /// Node ids such that every child comes before its parent.
   const std::vector<std::int32_t>& bottomUpOrder() const { return BottomUp; }
 
+  /// The ball query: depth first from the root, left child before right,
+  /// skipping every node whose box lies farther from centre than the ball of
+  /// squared radius r2, and handing item(i) every item of the leaves reached,
+  /// i its position in order() (in leaf order). The order of the calls
+  /// depends only on the tree and the ball, so sums over them are
+  /// reproducible.
+  template <class Item>
+  void forEachInBall(const Vec3& centre, double r2, Item&& item) const
+  {
+    this->visitBall(centre, r2, NoWholeNodes{}, item);
+  }
+
+  /// The same, but a node whose box lies entirely inside the ball is handed
+  /// whole(k), k its id, instead of being opened (for users that keep
+  /// aggregates per node).
+  template <class Whole, class Item>
+  void forEachInBall(const Vec3& centre, double r2, Whole&& whole, Item&& item) const
+  {
+    this->visitBall(centre, r2, whole, item);
+  }
+
 private:
+  struct NoWholeNodes
+  {
+  };
+
+  template <class Whole, class Item>
+  void visitBall(const Vec3& centre, double r2, Whole& whole, Item& item) const
+  {
+    if (this->Nodes.empty())
+    {
+      return;
+    }
+    std::array<std::int32_t, StackSize> stack;
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const std::int32_t k = stack[--top];
+      const Node& node = this->Nodes[k];
+      if (node.box.squaredDistance(centre) > r2)
+      {
+        continue;
+      }
+      if constexpr (!std::is_same_v<Whole, NoWholeNodes>)
+      {
+        if (node.box.squaredFarthest(centre) <= r2)
+        {
+          whole(k);
+          continue;
+        }
+      }
+      if (!node.isLeaf())
+      {
+        stack[top++] = node.right;
+        stack[top++] = node.left;
+        continue;
+      }
+      for (std::int32_t i = node.begin; i < node.end; ++i)
+      {
+        item(i);
+      }
+    }
+  }
+
   std::vector<Node> Nodes;
   std::vector<std::int32_t> Order;
   std::vector<std::int32_t> BottomUp;

@@ -184,30 +184,9 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
     return sum;
   }
   const double r2 = radius * radius;
-  const auto& nodes = Tree.nodes();
-  std::array<std::int32_t, BoxTree::StackSize> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const std::int32_t k = stack[--top];
-    const BoxTree::Node& node = nodes[k];
-    if (node.box.squaredDistance(centre) > r2)
-    {
-      continue;
-    }
-    if (node.box.squaredFarthest(centre) <= r2)
-    {
-      addSums(sum, NodeSums[k]);
-      continue;
-    }
-    if (!node.isLeaf())
-    {
-      stack[top++] = node.right;
-      stack[top++] = node.left;
-      continue;
-    }
-    for (std::int32_t i = node.begin; i < node.end; ++i)
+  Tree.forEachInBall(
+    centre, r2, [&](std::int32_t k) { addSums(sum, NodeSums[k]); },
+    [&](std::int32_t i)
     {
       const Segment& s = Segments[Tree.order()[i]];
       const double inside = clippedLength(s.a, s.b, centre, r2);
@@ -218,8 +197,7 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
         addScaledOuter(sum, d, s.beta * fraction / d.norm());
         sum[6] += s.area * fraction;
       }
-    }
-  }
+    });
   return sum;
 }
 

@@ -3,7 +3,6 @@
 
 #include "flBatchedFor.h"
 
-#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -21,8 +20,8 @@ std::string checkSaliencyParameters(const SaliencyParameters& p)
   return {};
 }
 
-GaussianMean::GaussianMean(
-  const std::vector<Vec3>& points, const std::vector<double>& values, const std::vector<char>& include)
+GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
+  const std::vector<char>& include)
 {
   std::vector<Vec3> kept;
   std::vector<Box3> boxes;
@@ -63,32 +62,16 @@ void GaussianMean::centreAndSurround(
   Sums inner, outer;
   if (!Tree.empty() && s > 0.0)
   {
-    const double innerCut2 = 4.0 * s * s;   // (2s)^2
-    const double outerCut2 = 16.0 * s * s;  // (4s)^2, the cut of G(., 2s)
+    const double innerCut2 = 4.0 * s * s;       // (2s)^2
+    const double outerCut2 = 16.0 * s * s;      // (4s)^2, the cut of G(., 2s)
     const double outerScale = -0.125 / (s * s); // -1 / (2 (2s)^2)
-    const auto& nodes = Tree.nodes();
-    std::array<std::int32_t, BoxTree::StackSize> stack;
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0)
-    {
-      const BoxTree::Node& node = nodes[stack[--top]];
-      if (node.box.squaredDistance(centre) > outerCut2)
-      {
-        continue;
-      }
-      if (!node.isLeaf())
-      {
-        stack[top++] = node.right;
-        stack[top++] = node.left;
-        continue;
-      }
-      for (std::int32_t i = node.begin; i < node.end; ++i)
+    Tree.forEachInBall(centre, outerCut2,
+      [&](std::int32_t i)
       {
         const double d2 = (Items[i].point - centre).squaredNorm();
         if (d2 > outerCut2)
         {
-          continue;
+          return;
         }
         const double wOuter = std::exp(outerScale * d2);
         outer.weights += wOuter;
@@ -101,8 +84,7 @@ void GaussianMean::centreAndSurround(
           inner.weights += wInner;
           inner.values += wInner * Items[i].value;
         }
-      }
-    }
+      });
   }
   centreMean = inner.mean();
   surroundMean = outer.mean();
