@@ -93,7 +93,8 @@ public:
   template <class Item>
   void forEachInBall(const Vec3& centre, double r2, Item&& item) const
   {
-    this->visitBall(centre, r2, NoWholeNodes{}, item);
+    NoWholeNodes none;
+    this->visitBall(centre, r2, none, item);
   }
 
   /// The same, but a node whose box lies entirely inside the ball is handed
