@@ -3,6 +3,7 @@ set(algorithm_sources
   flAtomicFile.cxx
   flBoxTree.cxx
   flCurvature.cxx
+  flDefaultModel.cxx
   flEdgeFeatures.cxx
   flFeatureLineChains.cxx
   flGraphCut.cxx
@@ -14,7 +15,9 @@ set(algorithm_sources
   flParallel.cxx
   flROC.cxx
   flSaliency.cxx
+  flSvmKernel.cxx
   flSvmModel.cxx
+  flSvmModelFile.cxx
   flSvmTraining.cxx
   flTangentPlaneAngle.cxx
   flThreshold.cxx
@@ -24,6 +27,7 @@ set(algorithm_headers
   flBatchedFor.h
   flBoxTree.h
   flCurvature.h
+  flDefaultModel.h
   flEdgeFeatures.h
   flFeatureLineChains.h
   flGraphCut.h
@@ -37,6 +41,7 @@ set(algorithm_headers
   flROC.h
   flSaliency.h
   flStopwatch.h
+  flSvmKernel.h
   flSvmModel.h
   flSvmTraining.h
   flTangentPlaneAngle.h
@@ -73,7 +78,7 @@ vtk_module_definitions(FeatureLines::Filters PRIVATE EIGEN_MPL2_ONLY)
 
 # The SVM model (docs/svm.md): the default model is looked up in the source
 # tree's Data/ from the build tree, and installed to DATADIR/featurelines.
-set_source_files_properties(flSvmModel.cxx PROPERTIES
+set_source_files_properties(flDefaultModel.cxx PROPERTIES
   COMPILE_DEFINITIONS "FEATURELINES_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 install(FILES "${PROJECT_SOURCE_DIR}/Data/featurelines-default.model"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/featurelines" OPTIONAL)

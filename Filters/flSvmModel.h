@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The SVM edge classifier: a two-class RBF C-SVC trained by libsvm, the
 // [-1, 1] scaling of its features, the feature list it was trained on and
-// how it was trained, in one text file (format in docs/svm.md).
+// how it was trained, in one text file (format in docs/svm.md). The model
+// is defined in flSvmModel.cxx, its kernel sum in flSvmKernel, its file
+// format in flSvmModelFile.cxx and the lookup of the shipped model in
+// flDefaultModel.
 #ifndef flSvmModel_h
 #define flSvmModel_h
 
 #include "FeatureLinesFiltersModule.h"
+#include "flDefaultModel.h" // the default model lookup, declared with the model for its users
+#include "flSvmKernel.h"
 
 #include <array>
 #include <cstddef>
@@ -121,29 +126,6 @@ struct FEATURELINESFILTERS_EXPORT SvmTrainingSummary
   std::size_t finalSamples = 0;    ///< samples the final model was trained on
 };
 
-/// A two-class libsvm RBF decision function, in scaled feature space:
-/// f(x) = sum_i coefficients[i] exp(-gamma |x - sv_i|^2) - rho, f > 0 meaning
-/// labels[0] (libsvm's convention: the first label is the first class met in
-/// the training data).
-struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
-{
-  double gamma = 0.0;
-  double rho = 0.0;
-  std::array<int, 2> labels = { 0, 0 };
-  std::array<std::size_t, 2> classSupportVectors = { 0, 0 };
-  std::vector<double> coefficients;   ///< one per support vector, libsvm's order
-  std::vector<double> supportVectors; ///< row-major, support vectors x features
-
-  std::size_t size() const { return coefficients.size(); }
-
-  /// f of every row of scaledRows (row-major, rows x features, already
-  /// scaled), libsvm's sign, on the calling thread. Rows are taken in
-  /// blocks of 64 from the first one, each block computed the same way
-  /// wherever it lies, so a caller that splits its rows at multiples of 64
-  /// gets the same numbers however it splits them.
-  void evaluate(const double* scaledRows, std::size_t rows, double* out) const;
-};
-
 class FEATURELINESFILTERS_EXPORT SvmModel
 {
 public:
@@ -219,19 +201,6 @@ private:
   void prepare();
   bool validateContext(std::string& error) const;
 };
-
-/// File name of the shipped default model.
-FEATURELINESFILTERS_EXPORT const char* defaultSvmModelFileName();
-
-/// The places searched for the default model, in order: $FEATURELINES_MODEL
-/// when set (and then only it), the install location relative to the
-/// FeatureLinesFilters library (LIBDIR/../share/featurelines/), the source
-/// tree's Data/ (a path compiled in, for the build tree).
-FEATURELINESFILTERS_EXPORT std::vector<std::string> defaultSvmModelCandidates();
-
-/// The first existing candidate, or false with a message listing where it
-/// looked.
-FEATURELINESFILTERS_EXPORT bool findDefaultSvmModel(std::string& path, std::string& error);
 
 } // namespace fl
 

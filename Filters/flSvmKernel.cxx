@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "flSvmKernel.h"
+
+#include <Eigen/Core>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+
+namespace fl
+{
+
+namespace
+{
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+#if defined(__SSE2__)
+/// exp(x) of two lanes with x <= 0 (the RBF kernel's range): Cody-Waite
+/// reduction by ln 2 and a degree-12 Taylor polynomial, within 4e-16 of
+/// std::exp, 0 below -708. Several times faster than std::exp (the
+/// exponentials are half the cost of prediction).
+inline __m128d expNonPositive(__m128d x)
+{
+  const __m128d lowest = _mm_set1_pd(-708.0);
+  const __m128d inRange = _mm_cmpge_pd(x, lowest);
+  x = _mm_max_pd(x, lowest);
+  const __m128i n32 = _mm_cvtpd_epi32(_mm_mul_pd(x, _mm_set1_pd(1.4426950408889634)));
+  const __m128d n = _mm_cvtepi32_pd(n32);
+  __m128d r = _mm_sub_pd(x, _mm_mul_pd(n, _mm_set1_pd(6.93145751953125e-1)));
+  r = _mm_sub_pd(r, _mm_mul_pd(n, _mm_set1_pd(1.42860682030941723212e-6)));
+  static constexpr double taylor[13] = { 1.0, 1.0, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 720,
+    1.0 / 5040, 1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600 };
+  __m128d p = _mm_set1_pd(taylor[12]);
+  for (int k = 11; k >= 0; --k)
+  {
+    p = _mm_add_pd(_mm_mul_pd(p, r), _mm_set1_pd(taylor[k]));
+  }
+  // 2^n built in the exponent bits: n + 1023 widened to 64 bits, shifted.
+  const __m128i biased = _mm_add_epi32(n32, _mm_set1_epi32(1023));
+  const __m128i bits = _mm_slli_epi64(_mm_unpacklo_epi32(biased, _mm_setzero_si128()), 52);
+  return _mm_and_pd(_mm_mul_pd(p, _mm_castsi128_pd(bits)), inRange);
+}
+#endif
+
+/// sum_s coefficients[s] exp(-gamma max(0, |x|^2 + |s|^2 - 2 dots[s])),
+/// always in the same order of operations (two interleaved partial sums).
+double kernelSum(const double* dots, const double* svNorms, const double* coefficients,
+  std::size_t m, double xNorm, double gamma)
+{
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d two = _mm_set1_pd(2.0);
+  const __m128d negGamma = _mm_set1_pd(-gamma);
+  const __m128d norm = _mm_set1_pd(xNorm);
+  __m128d sum = zero;
+  std::size_t s = 0;
+  for (; s + 2 <= m; s += 2)
+  {
+    const __m128d d2 = _mm_sub_pd(
+      _mm_add_pd(norm, _mm_loadu_pd(svNorms + s)), _mm_mul_pd(two, _mm_loadu_pd(dots + s)));
+    const __m128d k = expNonPositive(_mm_mul_pd(negGamma, _mm_max_pd(d2, zero)));
+    sum = _mm_add_pd(sum, _mm_mul_pd(_mm_loadu_pd(coefficients + s), k));
+  }
+  double lanes[2];
+  _mm_storeu_pd(lanes, sum);
+  double total = lanes[0] + lanes[1];
+  if (s < m) // the odd last one, through the same exp
+  {
+    const double d2 = std::max(0.0, xNorm + svNorms[s] - 2.0 * dots[s]);
+    _mm_storeu_pd(lanes, expNonPositive(_mm_set1_pd(-gamma * d2)));
+    total += coefficients[s] * lanes[0];
+  }
+  return total;
+#else
+  double total = 0.0;
+  for (std::size_t s = 0; s < m; ++s)
+  {
+    total += coefficients[s] * std::exp(-gamma * std::max(0.0, xNorm + svNorms[s] - 2.0 * dots[s]));
+  }
+  return total;
+#endif
+}
+} // namespace
+
+void SvmDecisionFunction::evaluate(const double* scaledRows, std::size_t rows, double* out) const
+{
+  const std::size_t m = this->size();
+  if (m == 0 || rows == 0)
+  {
+    std::fill(out, out + rows, -this->rho);
+    return;
+  }
+  const std::size_t n = this->supportVectors.size() / m;
+  const Eigen::Map<const RowMatrix> sv(
+    this->supportVectors.data(), static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
+  const Eigen::RowVectorXd svNorms = sv.rowwise().squaredNorm().transpose();
+  // One set of buffers for all the blocks of this call.
+  RowMatrix x(BlockRows, n);
+  RowMatrix kernel(BlockRows, m);
+  for (std::size_t first = 0; first < rows; first += BlockRows)
+  {
+    const std::size_t count = std::min(BlockRows, rows - first);
+    x.setZero();
+    std::copy(scaledRows + first * n, scaledRows + (first + count) * n, x.data());
+    // |x - s|^2 = |x|^2 + |s|^2 - 2 x.s with the dot products as one matrix
+    // product: the cost of prediction is there.
+    kernel.noalias() = x * sv.transpose();
+    for (std::size_t r = 0; r < count; ++r)
+    {
+      out[first + r] = kernelSum(kernel.row(r).data(), svNorms.data(), this->coefficients.data(), m,
+                         x.row(r).squaredNorm(), this->gamma) -
+                       this->rho;
+    }
+  }
+}
+
+} // namespace fl
