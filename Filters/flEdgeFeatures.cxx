@@ -148,6 +148,50 @@ double acosDegrees(double c)
 {
   return std::acos(std::max(-1.0, std::min(1.0, c))) / RadiansPerDegree;
 }
+
+/// Where each group's columns are in a row of EdgeFeatures::values, in
+/// vector order (the order of edgeFeatureNames and edgeFeatureGroups).
+struct ColumnLayout
+{
+  std::size_t firstFour = 0;      ///< NumberOfFirstFeatures columns
+  std::size_t tangentPlane = 0;   ///< one per tangent-plane scale
+  std::size_t curvature = 0;      ///< NumberOfCurvatureMeasures per curvature scale
+  std::size_t saliency = 0;       ///< one per curvature scale
+  std::size_t parallelCrease = 0; ///< when hasParallelCrease
+  std::size_t meshContext = 0;    ///< when hasMeshContext
+  bool hasParallelCrease = false;
+  bool hasMeshContext = false;
+  std::size_t count = 0; ///< columns in a row
+
+  /// Column of curvature measure c (CurvatureMeasures) at curvature scale s.
+  std::size_t curvatureColumn(std::size_t s, std::size_t c) const
+  {
+    return this->curvature + s * NumberOfCurvatureMeasures + c;
+  }
+};
+
+ColumnLayout columnLayout(const EdgeFeatureParameters& parameters)
+{
+  ColumnLayout layout;
+  layout.firstFour = 0;
+  layout.tangentPlane = layout.firstFour + NumberOfFirstFeatures;
+  layout.curvature = layout.tangentPlane + parameters.tangentPlane.scales.size();
+  layout.saliency =
+    layout.curvature + NumberOfCurvatureMeasures * parameters.curvatureScales.size();
+  std::size_t next = layout.saliency + parameters.curvatureScales.size();
+  layout.hasParallelCrease = parameters.parallelCrease;
+  if (layout.hasParallelCrease)
+  {
+    layout.parallelCrease = next++;
+  }
+  layout.hasMeshContext = parameters.meshContext;
+  if (layout.hasMeshContext)
+  {
+    layout.meshContext = next++;
+  }
+  layout.count = next;
+  return layout;
+}
 } // namespace
 
 const char* edgeFeatureGroupName(EdgeFeatureGroup group)
@@ -314,19 +358,23 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
 
 std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& parameters)
 {
-  std::vector<EdgeFeatureGroup> groups(NumberOfFirstFeatures, EdgeFeatureGroup::FirstFour);
-  groups.insert(
-    groups.end(), parameters.tangentPlane.scales.size(), EdgeFeatureGroup::TangentPlane);
-  groups.insert(groups.end(), NumberOfCurvatureMeasures * parameters.curvatureScales.size(),
-    EdgeFeatureGroup::Curvature);
-  groups.insert(groups.end(), parameters.curvatureScales.size(), EdgeFeatureGroup::Saliency);
-  if (parameters.parallelCrease)
+  const ColumnLayout layout = columnLayout(parameters);
+  std::vector<EdgeFeatureGroup> groups(layout.count, EdgeFeatureGroup::FirstFour);
+  std::fill(groups.begin() + static_cast<std::ptrdiff_t>(layout.tangentPlane),
+    groups.begin() + static_cast<std::ptrdiff_t>(layout.curvature), EdgeFeatureGroup::TangentPlane);
+  std::fill(groups.begin() + static_cast<std::ptrdiff_t>(layout.curvature),
+    groups.begin() + static_cast<std::ptrdiff_t>(layout.saliency), EdgeFeatureGroup::Curvature);
+  std::fill(groups.begin() + static_cast<std::ptrdiff_t>(layout.saliency),
+    groups.begin() +
+      static_cast<std::ptrdiff_t>(layout.saliency + parameters.curvatureScales.size()),
+    EdgeFeatureGroup::Saliency);
+  if (layout.hasParallelCrease)
   {
-    groups.push_back(EdgeFeatureGroup::ParallelCrease);
+    groups[layout.parallelCrease] = EdgeFeatureGroup::ParallelCrease;
   }
-  if (parameters.meshContext)
+  if (layout.hasMeshContext)
   {
-    groups.push_back(EdgeFeatureGroup::MeshContext);
+    groups[layout.meshContext] = EdgeFeatureGroup::MeshContext;
   }
   return groups;
 }
@@ -391,45 +439,19 @@ std::vector<double> normalVariation(const TriangleMesh& mesh, const MeshEdges& e
   return variation;
 }
 
-EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edges,
-  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
-  const std::function<void(double)>& progress)
+namespace
 {
-  const std::string problem = checkEdgeFeatureParameters(parameters);
-  if (!problem.empty())
-  {
-    throw std::invalid_argument(problem);
-  }
-  if (edges.vertexOffsets.size() != mesh.points.size() + 1 ||
-      edges.triangleEdges.size() != mesh.triangles.size() ||
-      geometry.normals.size() != mesh.triangles.size() ||
-      geometry.areas.size() != mesh.triangles.size())
-  {
-    throw std::invalid_argument("edges and triangle geometry do not belong to the mesh");
-  }
-  auto report = [&](double fraction)
-  {
-    if (progress)
-    {
-      progress(fraction);
-    }
-  };
+using Progress = std::function<void(double)>;
 
-  EdgeFeatures out;
-  out.names = edgeFeatureNames(parameters);
-  out.numberOfFeatures = out.names.size();
-  const std::size_t nf = out.numberOfFeatures;
+/// The first four (and the dihedral angles of out): cos dihedral, opposite
+/// vertex normals, min cos dihedral at the endpoints, normal variation.
+void addFirstFourColumns(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
+  const ColumnLayout& layout, EdgeFeatures& out)
+{
+  const std::size_t nf = layout.count;
   const std::size_t ne = edges.size();
-  const std::size_t nScalesTpa = parameters.tangentPlane.scales.size();
-  const std::size_t nScalesCurv = parameters.curvatureScales.size();
-  const std::size_t tpaOffset = NumberOfFirstFeatures;
-  const std::size_t curvatureOffset = tpaOffset + nScalesTpa;
-  const std::size_t saliencyOffset = curvatureOffset + NumberOfCurvatureMeasures * nScalesCurv;
-  out.values.assign(ne * nf, 0.0);
   const bool degrees = parameters.angles == AngleEncoding::Degrees;
-
-  // --- The first four.
-  Stopwatch watch;
   out.dihedralAngles = computeDihedralAngles(edges, geometry);
   std::vector<double> cosDihedral(ne);
   for (std::size_t e = 0; e < ne; ++e)
@@ -461,7 +483,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
     {
       for (std::size_t e = begin; e < end; ++e)
       {
-        double* row = &out.values[e * nf];
+        double* row = &out.values[e * nf + layout.firstFour];
         const std::int32_t a = edges.vertices[e][0];
         const std::int32_t b = edges.vertices[e][1];
         double opposite = -1.0;
@@ -491,75 +513,124 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
         }
       }
     });
-  if (parameters.parallelCrease)
-  {
-    const std::size_t column = nf - (parameters.meshContext ? 2 : 1);
-    const std::vector<double> parallel = parallelCreaseAngles(mesh, edges, out.dihedralAngles);
-    for (std::size_t e = 0; e < ne; ++e)
-    {
-      out.values[e * nf + column] = parallel[e];
-    }
-  }
-  watch.addTo(out.timings.firstFour, out.cpuTimings.firstFour);
-  report(0.02);
+}
 
-  // --- Tangent-plane angles.
-  watch.restart();
-  out.tangentPlaneAngles = estimateTangentPlaneAngles(mesh, edges, geometry,
-    parameters.tangentPlane, [&](double fraction) { report(0.02 + 0.68 * fraction); });
-  parallelFor(0, ne,
+/// EdgeFeatureParameters::parallelCrease, from out.dihedralAngles.
+void addParallelCreaseColumn(
+  const TriangleMesh& mesh, const MeshEdges& edges, const ColumnLayout& layout, EdgeFeatures& out)
+{
+  const std::vector<double> parallel = parallelCreaseAngles(mesh, edges, out.dihedralAngles);
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    out.values[e * layout.count + layout.parallelCrease] = parallel[e];
+  }
+}
+
+/// The tangent-plane angles (and out.tangentPlaneAngles), one column per
+/// scale; progress goes from 0 to 1.
+void addTangentPlaneColumns(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
+  const ColumnLayout& layout, EdgeFeatures& out, const Progress& progress)
+{
+  const std::size_t nf = layout.count;
+  const std::size_t nScales = parameters.tangentPlane.scales.size();
+  const bool degrees = parameters.angles == AngleEncoding::Degrees;
+  out.tangentPlaneAngles =
+    estimateTangentPlaneAngles(mesh, edges, geometry, parameters.tangentPlane, progress);
+  parallelFor(0, edges.size(),
     [&](std::size_t begin, std::size_t end)
     {
       for (std::size_t e = begin; e < end; ++e)
       {
-        for (std::size_t s = 0; s < nScalesTpa; ++s)
+        for (std::size_t s = 0; s < nScales; ++s)
         {
           const double angle = out.tangentPlaneAngles.at(e, s);
-          out.values[e * nf + tpaOffset + s] = degrees ? angle : cosDegrees(angle);
+          out.values[e * nf + layout.tangentPlane + s] = degrees ? angle : cosDegrees(angle);
         }
       }
     });
-  watch.addTo(out.timings.tangentPlane, out.cpuTimings.tangentPlane);
-  report(0.7);
+}
 
-  // --- Curvatures and saliency, per vertex once per scale.
+/// The curvature measures of every vertex at one scale (perVertex, vertex
+/// major, NumberOfCurvatureMeasures each) and the value the saliency is
+/// computed on (measure).
+void vertexCurvatureMeasures(const VertexCurvatures& k, const EdgeFeatureParameters& parameters,
+  std::vector<double>& perVertex, std::vector<double>& measure)
+{
+  parallelFor(0, measure.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        // Frame curvature = input curvature / frameScale.
+        const double unit = parameters.scaleFreeCurvature ? k.radius[v] : parameters.frameScale;
+        const double kmin = unit * k.kmin[v], kmax = unit * k.kmax[v];
+        double* m = &perVertex[v * NumberOfCurvatureMeasures];
+        m[0] = kmin;
+        m[1] = kmax;
+        m[2] = kmin * kmax;
+        m[3] = 0.5 * (kmin + kmax);
+        m[4] = kmax - kmin;
+        measure[v] = parameters.saliencyCurvature == SaliencyCurvature::Mean
+                       ? m[3]
+                       : std::max(std::abs(kmin), std::abs(kmax));
+      }
+    });
+}
+
+/// Per-edge means of the per-vertex curvature measures and saliency of
+/// curvature scale s.
+void addCurvatureAndSaliencyColumns(const MeshEdges& edges, const ColumnLayout& layout,
+  std::size_t s, const std::vector<double>& perVertex, const std::vector<double>& saliency,
+  EdgeFeatures& out)
+{
+  const std::size_t nf = layout.count;
+  parallelFor(0, edges.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        const std::int32_t a = edges.vertices[e][0];
+        const std::int32_t b = edges.vertices[e][1];
+        double* row = &out.values[e * nf];
+        for (std::size_t c = 0; c < NumberOfCurvatureMeasures; ++c)
+        {
+          row[layout.curvatureColumn(s, c)] = 0.5 * (perVertex[a * NumberOfCurvatureMeasures + c] +
+                                                      perVertex[b * NumberOfCurvatureMeasures + c]);
+        }
+        row[layout.saliency + s] = 0.5 * (saliency[a] + saliency[b]);
+      }
+    });
+}
+
+/// The curvature and saliency groups (and out.referenceLength,
+/// out.curvatureRadii), per vertex once per scale; progress from first to
+/// first + span.
+void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
+  const ColumnLayout& layout, EdgeFeatures& out, const Progress& report, double first, double span)
+{
   out.referenceLength = scaleReferenceLength(mesh, edges, parameters.tangentPlane.reference);
   {
     TangentPlaneAngleParameters scales = parameters.tangentPlane;
     scales.scales = parameters.curvatureScales;
     out.curvatureRadii = scaleRadii(scales, out.referenceLength);
   }
-  watch.restart();
+  Stopwatch watch;
   const NormalCycle cycle(mesh, edges, geometry);
   watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
+  const std::size_t np = mesh.points.size();
+  const std::size_t nScales = parameters.curvatureScales.size();
   std::vector<double> perVertex(np * NumberOfCurvatureMeasures);
   std::vector<double> measure(np);
-  const double step = 0.3 / static_cast<double>(nScalesCurv);
-  for (std::size_t s = 0; s < nScalesCurv; ++s)
+  const double step = span / static_cast<double>(nScales);
+  for (std::size_t s = 0; s < nScales; ++s)
   {
-    const double base = 0.7 + step * static_cast<double>(s);
+    const double base = first + step * static_cast<double>(s);
     watch.restart();
     const VertexCurvatures k = computeVertexCurvatures(
       mesh, cycle, out.curvatureRadii[s], parameters.curvature, report, base, base + 0.6 * step);
-    parallelFor(0, np,
-      [&](std::size_t begin, std::size_t end)
-      {
-        for (std::size_t v = begin; v < end; ++v)
-        {
-          // Frame curvature = input curvature / frameScale.
-          const double unit = parameters.scaleFreeCurvature ? k.radius[v] : parameters.frameScale;
-          const double kmin = unit * k.kmin[v], kmax = unit * k.kmax[v];
-          double* m = &perVertex[v * NumberOfCurvatureMeasures];
-          m[0] = kmin;
-          m[1] = kmax;
-          m[2] = kmin * kmax;
-          m[3] = 0.5 * (kmin + kmax);
-          m[4] = kmax - kmin;
-          measure[v] = parameters.saliencyCurvature == SaliencyCurvature::Mean
-                         ? m[3]
-                         : std::max(std::abs(kmin), std::abs(kmax));
-        }
-      });
+    vertexCurvatureMeasures(k, parameters, perVertex, measure);
     watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
 
     watch.restart();
@@ -568,32 +639,75 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
     watch.addTo(out.timings.saliency, out.cpuTimings.saliency);
 
     watch.restart();
-    parallelFor(0, ne,
-      [&](std::size_t begin, std::size_t end)
-      {
-        for (std::size_t e = begin; e < end; ++e)
-        {
-          const std::int32_t a = edges.vertices[e][0];
-          const std::int32_t b = edges.vertices[e][1];
-          double* row = &out.values[e * nf];
-          for (std::size_t c = 0; c < NumberOfCurvatureMeasures; ++c)
-          {
-            row[curvatureOffset + s * NumberOfCurvatureMeasures + c] =
-              0.5 * (perVertex[a * NumberOfCurvatureMeasures + c] +
-                      perVertex[b * NumberOfCurvatureMeasures + c]);
-          }
-          row[saliencyOffset + s] = 0.5 * (saliency[a] + saliency[b]);
-        }
-      });
+    addCurvatureAndSaliencyColumns(edges, layout, s, perVertex, saliency, out);
     watch.addTo(out.timings.assembly, out.cpuTimings.assembly);
   }
-  if (parameters.meshContext)
+}
+
+/// EdgeFeatureParameters::meshContext, from out.dihedralAngles.
+void addMeshContextColumn(const MeshEdges& edges, const ColumnLayout& layout, EdgeFeatures& out)
+{
+  const double median = medianInteriorDihedral(edges, out.dihedralAngles);
+  for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    const double median = medianInteriorDihedral(edges, out.dihedralAngles);
-    for (std::size_t e = 0; e < ne; ++e)
+    out.values[e * layout.count + layout.meshContext] = median;
+  }
+}
+} // namespace
+
+EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edges,
+  const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
+  const std::function<void(double)>& progress)
+{
+  const std::string problem = checkEdgeFeatureParameters(parameters);
+  if (!problem.empty())
+  {
+    throw std::invalid_argument(problem);
+  }
+  if (edges.vertexOffsets.size() != mesh.points.size() + 1 ||
+      edges.triangleEdges.size() != mesh.triangles.size() ||
+      geometry.normals.size() != mesh.triangles.size() ||
+      geometry.areas.size() != mesh.triangles.size())
+  {
+    throw std::invalid_argument("edges and triangle geometry do not belong to the mesh");
+  }
+  auto report = [&](double fraction)
+  {
+    if (progress)
     {
-      out.values[e * nf + nf - 1] = median;
+      progress(fraction);
     }
+  };
+
+  EdgeFeatures out;
+  out.names = edgeFeatureNames(parameters);
+  out.numberOfFeatures = out.names.size();
+  const ColumnLayout layout = columnLayout(parameters);
+  if (layout.count != out.numberOfFeatures)
+  {
+    throw std::logic_error("the feature names and the column layout disagree");
+  }
+  out.values.assign(edges.size() * layout.count, 0.0);
+
+  Stopwatch watch;
+  addFirstFourColumns(mesh, edges, geometry, parameters, layout, out);
+  if (layout.hasParallelCrease)
+  {
+    addParallelCreaseColumn(mesh, edges, layout, out);
+  }
+  watch.addTo(out.timings.firstFour, out.cpuTimings.firstFour);
+  report(0.02);
+
+  watch.restart();
+  addTangentPlaneColumns(mesh, edges, geometry, parameters, layout, out,
+    [&](double fraction) { report(0.02 + 0.68 * fraction); });
+  watch.addTo(out.timings.tangentPlane, out.cpuTimings.tangentPlane);
+  report(0.7);
+
+  addCurvatureAndSaliency(mesh, edges, geometry, parameters, layout, out, report, 0.7, 0.3);
+  if (layout.hasMeshContext)
+  {
+    addMeshContextColumn(edges, layout, out);
   }
   report(1.0);
   return out;
