@@ -33,7 +33,12 @@ set(test_sources
   TestEdgeFeatures.cxx
   TestAngleEncoding.cxx
   TestTangentPlaneAngle.cxx
-  TestSvm.cxx
+  TestSvmTraining.cxx
+  TestSvmModel.cxx
+  TestSvmModelFile.cxx
+  TestDefaultModel.cxx
+  TestSvmFilters.cxx
+  TestSvmCli.cxx
   TestSvmCalibration.cxx
   TestFeatureLines.cxx
   TestGraphCut.cxx
@@ -41,7 +46,8 @@ set(test_sources
   TestGraphCutSweepROC.cxx
   TestThreshold.cxx
   TestInvariance.cxx
-  flTestPipelines.cxx)
+  flTestPipelines.cxx
+  flTestSvm.cxx)
 add_executable(FeatureLinesTests ${test_sources})
 target_link_libraries(FeatureLinesTests PRIVATE
   FeatureLinesTestMeshes
