@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The paper's Table 2 reproduced (docs/results.md): thres., Hys., dih+G and SVM+G per mesh.
+"""The paper's Table 2 reproduced (docs/results.md, docs/results.csv): thres., Hys., dih+G and SVM+G.
 
   /usr/bin/python3 scripts/reproduce-table2.py [--dataset DIR] [--subset]
       [--parts a,b] [--variants coarse] [--out-dir docs] [--cli build/bin/featurelines]
@@ -12,15 +12,18 @@ meshes are evaluated with it only, so no model sees the part it is tested on.
 Every mesh is evaluated with `featurelines evaluate` for the four methods: the
 threshold and hysteresis ROC from the dihedral angle, the graph-cut ROC by the
 paper's sweeps (theta_true over [0, pi], SVM bias over [-2, 1], 200 values,
-the cut re-solved at each). Writes WORK/results.json, a Markdown report
-(tables per mesh: edges, feature edges, AUC over FPR in [0, 0.01] normalised
-and full AUC; precision, recall and F1 at each method's default operating
-point; time of each stage) and one ROC plot per noise level (matplotlib PNG).
+the cut re-solved at each). Writes WORK/results.json, OUT_DIR/results.csv
+(one row per mesh: edges, feature edges, AUC over FPR in [0, 0.01] normalised
+and full AUC, precision, recall and F1 at each method's default operating
+point, time of each stage), a one-page Markdown summary OUT_DIR/results.md
+(run, command, means per noise level, the claims checked) and one ROC plot
+per noise level (matplotlib PNG).
 --subset is a quick run: two parts, coarse meshes, a one-point training grid.
 """
 
 import argparse
 import concurrent.futures
+import csv
 import datetime
 import importlib.util
 import json
@@ -28,6 +31,7 @@ import math
 import os
 import platform
 import re
+import shlex
 import subprocess
 import sys
 import time
@@ -126,8 +130,9 @@ def main():
     ap.add_argument("--work", help="models, curves, results.json (default OUT_DIR/../build-table2 "
                     "or WORK)", default=None)
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "docs"),
-                    help="where results.md and images/ go (default docs/)")
-    ap.add_argument("--report", default="results.md", help="report file name in --out-dir")
+                    help="where results.md, results.csv and images/ go (default docs/)")
+    ap.add_argument("--report", default="results.md", help="summary file name in --out-dir (the "
+                    "per-mesh rows go to the same name with .csv)")
     ap.add_argument("--parts", help="comma-separated parts (default all; --subset: %s)"
                     % SUBSET_PARTS)
     ap.add_argument("--variants", help="comma-separated mesh variants (default all; --subset: "
@@ -188,8 +193,7 @@ def main():
         levels = [0.0] + report["info"]["noise_levels"]
         report["plots"] = plot_rocs(report["results"], levels, images, work,
                                     report["info"]["max_fpr"])
-        with open(os.path.join(a.out_dir, a.report), "w") as f:
-            f.write(markdown(report, a.out_dir))
+        write_report(report, a.out_dir, a.report)
         return
     noise_levels = [float(x) for x in a.noise.split(",") if x]
     levels = [0.0] + noise_levels
@@ -319,15 +323,13 @@ def main():
                                           if a.curvatures else ""),
                 context_calibration=a.context_calibration, creased_share=a.creased_share,
                 reused_models=a.reuse_models,
+                command=command_line(),
                 methods=[m[0] for m in METHODS], defaults=DEFAULTS)
     plots = plot_rocs(results, levels, images, work, a.max_fpr)
     report = dict(info=info, timing=timing, results=results, claims=claims, plots=plots)
     with open(os.path.join(work, "results.json"), "w") as f:
         json.dump(report, f, indent=1)
-    text = markdown(report, a.out_dir)
-    with open(os.path.join(a.out_dir, a.report), "w") as f:
-        f.write(text)
-    print(text)
+    print(write_report(report, a.out_dir, a.report))
 
 
 def check_claims(results, noise_levels):
@@ -408,13 +410,85 @@ def plot_rocs(results, levels, images, work, max_fpr):
     return written
 
 
-def markdown(report, out_dir):
+def command_line():
+    """This run's command, the script named relative to the repository when inside it."""
+    script = os.path.abspath(sys.argv[0])
+    if script.startswith(ROOT + os.sep):
+        script = os.path.relpath(script, ROOT)
+    return " ".join(shlex.quote(x) for x in [sys.executable, script] + sys.argv[1:])
+
+
+def csv_columns(labels, results):
+    """results.csv's columns: the mesh, then per method (named as the CLI's --method, with
+    underscores) its areas, default operating point and times; SVM+G's paper-range areas when
+    its sweep was extended."""
+    cols = ["name", "part", "variant", "noise_pct", "edges", "feature_edges", "training_seconds"]
+    for label, method, _ in METHODS:
+        if label in labels:
+            key = method.replace("-", "_")
+            cols += ["%s_%s" % (key, f) for f in CSV_FIELDS]
+    if any("paper_auc" in r["methods"].get("SVM+G", {}) for r in results):
+        cols += ["svm_graphcut_paper_pauc", "svm_graphcut_paper_auc"]
+    return cols
+
+
+# Per method: AUC over FPR in [0, max_fpr] / max_fpr, full AUC, the default operating point,
+# seconds of the method and of its ROC (or sweep).
+CSV_FIELDS = ["pauc", "auc", "precision", "recall", "f1", "method_seconds", "roc_seconds"]
+
+
+def csv_rows(results, columns):
+    """One row per mesh; empty cells where a mesh has no ROC (no feature edges)."""
+    methods = {m.replace("-", "_"): label for label, m, _ in METHODS}
+    rows = []
+    for r in results:
+        row = []
+        for c in columns:
+            if c in ("name", "part", "variant"):
+                row.append(r[c])
+            elif c == "noise_pct":
+                row.append("%g" % r["noise"])
+            elif c in ("edges", "feature_edges"):
+                row.append("%d" % r[c])
+            elif c == "training_seconds":
+                row.append("%.3f" % r["train_seconds"] if "train_seconds" in r else "")
+            else:
+                key, field = next((k, c[len(k) + 1:]) for k in methods if c.startswith(k + "_"))
+                m = r["methods"].get(methods[key], {})
+                fmt = "%.3f" if field.endswith("seconds") else "%.6f"
+                row.append(fmt % m[field] if field in m else "")
+        rows.append(row)
+    return rows
+
+
+def write_report(report, out_dir, name):
+    """OUT_DIR/NAME (the one-page summary) and the per-mesh rows beside it (NAME with .csv).
+    Returns the summary."""
+    csv_name = os.path.splitext(name)[0] + ".csv"
+    columns = csv_columns(report["info"]["methods"], report["results"])
+    with open(os.path.join(out_dir, csv_name), "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(columns)
+        w.writerows(csv_rows(report["results"], columns))
+    text = markdown(report, csv_name)
+    with open(os.path.join(out_dir, name), "w") as f:
+        f.write(text)
+    return text
+
+
+def markdown(report, csv_name="results.csv"):
+    """The one-page summary: the run, means per noise level, ROC plots, the claims."""
     info, results, claims = report["info"], report["results"], report["claims"]
     labels = info["methods"]
     L = []
     L.append("<!-- written by scripts/reproduce-table2.py; do not edit by hand -->")
+    L.append("# The paper's Table 2 reproduced")
+    L.append("")
     L.append("How the curves are traced, why the interval is FPR in [0, 0.01], and what the "
-             "figures mean: [evaluation.md](evaluation.md).")
+             "figures mean: [evaluation.md](evaluation.md). Every mesh's figures (edges, feature "
+             "edges, both AUCs, precision / recall / F1 at the default operating point, seconds "
+             "per stage), one row per mesh and noise level: [%s](%s) (columns below)."
+             % (csv_name, csv_name))
     L.append("")
     L.append("## Run")
     L.append("")
@@ -426,6 +500,11 @@ def markdown(report, out_dir):
                 ", ".join("%g" % n for n in info["noise_levels"]), info["log2c"], info["log2g"],
                 info["training_samples"], info["sweep_values"], report["timing"]["total_seconds"]))
     L.append("")
+    if info.get("command"):
+        L.append("Command:")
+        L.append("")
+        L.append("    " + info["command"])
+        L.append("")
     L.append("SVM features: %s%s angles%s (docs/features.md)%s. SVM+G bias sweep: %s."
              % ("the %s set, " % info["feature_set"]
                 if "feature_set" in info else "", info.get("angles", "cosine"),
@@ -438,79 +517,47 @@ def markdown(report, out_dir):
                    % info["creased_share"]),
                 "the paper's [-2, 1] extended to every decision value (the paper-range areas "
                 "in the last column)" if info.get("sweep") == "extended" else "the paper's [-2, 1]"))
+    levels = [l for l in [0.0] + info["noise_levels"]
+              if any(abs(r["noise"] - l) < 1e-9 for r in results)]
+    # (column, method, partial-AUC key, AUC key): the four methods, and the
+    # SVM+G areas of the paper's bias range alone when the sweep was extended.
+    columns = [(k, k, "pauc", "auc") for k in labels]
+    if any("paper_auc" in r["methods"].get("SVM+G", {}) for r in results):
+        columns.append(("SVM+G, bias in [-2, 1]", "SVM+G", "paper_pauc", "paper_auc"))
     L.append("")
-    L.append("## Table 2: AUC per mesh")
+    L.append("## Table 2: mean AUC per noise level")
     L.append("")
     L.append("Each cell: AUC over FPR in [0, %g] divided by %g (1 = perfect), then the full AUC, "
-             "both in %%. Meshes without feature edges have no ROC (-)." % (info["max_fpr"],
-                                                                       info["max_fpr"]))
-    for level in [0.0] + info["noise_levels"]:
-        at = [r for r in results if abs(r["noise"] - level) < 1e-9]
-        if not at:
-            continue
-        L.append("")
-        L.append("### %s" % level_name(level))
-        L.append("")
-        # (column, method, partial-AUC key, AUC key): the four methods, and the
-        # SVM+G areas of the paper's bias range alone when the sweep was extended.
-        columns = [(k, k, "pauc", "auc") for k in labels]
-        if any("paper_auc" in r["methods"].get("SVM+G", {}) for r in at):
-            columns.append(("SVM+G, bias in [-2, 1]", "SVM+G", "paper_pauc", "paper_auc"))
-        L.append("| mesh | #t.e. | #f.e. | " + " | ".join(c[0] for c in columns) + " |")
-        L.append("|---|---:|---:|" + "---:|" * len(columns))
-        for r in at:
-            cells = []
-            for _, k, pk, ak in columns:
-                m = r["methods"].get(k)
-                cells.append("%.1f / %.1f" % (100 * m[pk], 100 * m[ak]) if m else "-")
-            L.append("| %s | %d | %d | %s |" % (r["name"], r["edges"], r["feature_edges"],
-                                               " | ".join(cells)))
-        scored = [r for r in at if r["methods"]]
-        if scored:
-            L.append("| **mean** | %d | %d | %s |" % (
-                sum(r["edges"] for r in at), sum(r["feature_edges"] for r in at),
-                " | ".join("**%.1f / %.1f**" % (
-                    100 * sum(r["methods"][k][pk] for r in scored) / len(scored),
-                    100 * sum(r["methods"][k][ak] for r in scored) / len(scored))
-                    for _, k, pk, ak in columns)))
+             "both in %%, averaged over the meshes with feature edges (meshes without any have no "
+             "ROC and are left out, as in the paper); #t.e. and #f.e. are the level's edges and "
+             "feature edges." % (info["max_fpr"], info["max_fpr"]))
     L.append("")
-    L.append("## Default operating points: precision / recall / F1")
+    L.append("| noise | meshes (with f.e.) | #t.e. | #f.e. | " + " | ".join(c[0] for c in columns)
+             + " |")
+    L.append("|---|---:|---:|---:|" + "---:|" * len(columns))
+    for level in levels:
+        at = [r for r in results if abs(r["noise"] - level) < 1e-9]
+        scored = [r for r in at if r["methods"]]
+        L.append("| %s | %d (%d) | %d | %d | %s |" % (
+            level_name(level), len(at), len(scored), sum(r["edges"] for r in at),
+            sum(r["feature_edges"] for r in at), " | ".join(
+                "%.1f / %.1f" % (100 * sum(r["methods"][k][pk] for r in scored) / len(scored),
+                                 100 * sum(r["methods"][k][ak] for r in scored) / len(scored))
+                if scored else "-" for _, k, pk, ak in columns)))
+    L.append("")
+    L.append("## Default operating points: mean F1 per noise level")
     L.append("")
     L.append("What a user gets without tuning: " + "; ".join(
-        "%s %s" % (k, v) for k, v in info["defaults"].items()) + ".")
-    for level in [0.0] + info["noise_levels"]:
+        "%s %s" % (k, v) for k, v in info["defaults"].items()) + ". Means over the meshes "
+             "with feature edges; each mesh's precision, recall and F1 are in the CSV.")
+    L.append("")
+    L.append("| noise | " + " | ".join(labels) + " |")
+    L.append("|---|" + "---:|" * len(labels))
+    for level in levels:
         at = [r for r in results if abs(r["noise"] - level) < 1e-9 and r["methods"]]
-        if not at:
-            continue
-        L.append("")
-        L.append("### %s" % level_name(level))
-        L.append("")
-        L.append("| mesh | " + " | ".join(labels) + " |")
-        L.append("|---|" + "---:|" * len(labels))
-        for r in at:
-            L.append("| %s | %s |" % (r["name"], " | ".join(
-                "%.3f / %.3f / **%.3f**" % (r["methods"][k]["precision"],
-                                            r["methods"][k]["recall"], r["methods"][k]["f1"])
-                for k in labels)))
-        L.append("| **mean F1** | %s |" % " | ".join(
-            "**%.3f**" % (sum(r["methods"][k]["f1"] for r in at) / len(at)) for k in labels))
-    L.append("")
-    L.append("## Time per mesh and stage (seconds, wall clock)")
-    L.append("")
-    L.append("method = reading the mesh's edges and running the method (for SVM+G: the edge "
-             "features, the SVM and one graph cut); ROC = the score ROC, plus for dih+G and SVM+G "
-             "the sweep of %d graph cuts; training = the fold's model (shared by the part's "
-             "meshes)." % info["sweep_values"])
-    L.append("")
-    L.append("| mesh | edges | " + " | ".join("%s method | %s ROC" % (k, k) for k in labels)
-             + " | training |")
-    L.append("|---|---:|" + "---:|" * (2 * len(labels) + 1))
-    for r in results:
-        if not r["methods"]:
-            continue
-        L.append("| %s | %d | %s | %.1f |" % (r["name"], r["edges"], " | ".join(
-            "%.2f | %.2f" % (r["methods"][k]["method_seconds"], r["methods"][k]["roc_seconds"])
-            for k in labels), r["train_seconds"]))
+        if at:
+            L.append("| %s | %s |" % (level_name(level), " | ".join(
+                "%.3f" % (sum(r["methods"][k]["f1"] for r in at) / len(at)) for k in labels)))
     L.append("")
     L.append("## ROC curves")
     L.append("")
@@ -536,6 +583,24 @@ def markdown(report, out_dir):
                  "tied on %d" % (level, c["svmg_best_pauc"], c["meshes"],
                                  c["svmg_f1_beats_threshold"], c["meshes"],
                                  c.get("svmg_f1_ties_threshold", 0)))
+    L.append("")
+    L.append("## %s" % csv_name)
+    L.append("")
+    L.append("One row per mesh: `name`, `part`, `variant`, `noise_pct` (0 = clean), `edges`, "
+             "`feature_edges`, `training_seconds` (the fold's model, shared by the part's meshes), "
+             "then per method, named as `featurelines evaluate --method` with underscores "
+             "(%s): `_pauc` (AUC over FPR in [0, %g] divided by %g) and `_auc` (full AUC), both "
+             "as fractions; `_precision`, `_recall`, `_f1` at the default operating point; "
+             "`_method_seconds` (reading the mesh's edges and running the method; for SVM+G the "
+             "edge features, the SVM and one graph cut) and `_roc_seconds` (the score ROC, plus "
+             "for dih+G and SVM+G the sweep of %d graph cuts), wall clock.%s Meshes without "
+             "feature edges have empty method cells."
+             % (", ".join("%s = `%s`" % (label, m.replace("-", "_"))
+                          for label, m, _ in METHODS if label in labels),
+                info["max_fpr"], info["max_fpr"], info["sweep_values"],
+                " `svm_graphcut_paper_pauc`, `svm_graphcut_paper_auc`: SVM+G's areas from the "
+                "paper's biases [-2, 1] alone." if any(
+                    "paper_auc" in r["methods"].get("SVM+G", {}) for r in results) else ""))
     L.append("")
     return "\n".join(L)
 

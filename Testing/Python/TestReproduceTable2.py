@@ -1,10 +1,12 @@
-"""scripts/reproduce-table2.py --subset, run into the build tree (docs/results.md).
+"""scripts/reproduce-table2.py --subset, run into the build tree (docs/results.md, results.csv).
 
 Regenerates two parts (box, cut_cone; coarse meshes, clean and three noise
 levels), trains the two leave-one-part-out models on a one-point grid, runs
 the four methods with the paper's sweeps (shortened to 40 values) and checks
-the report: its sections and one table row per mesh and noise level, the
-four ROC plots (PNG), and numbers that would be wrong if the pipeline were:
+the CSV (one row per mesh and noise level, every figure equal to
+results.json's), the one-page summary (its sections, no per-mesh rows, the
+means per noise level equal to the CSV's), the four ROC plots (PNG), and
+numbers that would be wrong if the pipeline were:
   - every AUC, partial AUC, precision, recall and F1 in [0, 1];
   - the clean box (90-degree creases, flat faces) is separated perfectly by
     the dihedral threshold: full and partial AUC 1, default F1 1;
@@ -23,8 +25,10 @@ four ROC plots (PNG), and numbers that would be wrong if the pipeline were:
 """
 
 import argparse
+import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -111,14 +115,69 @@ for part in ["box", "cut_cone"]:
     check("mesh_median_dihedral_deg" in model and "dihedral_deg" in model,
           "model without %s lacks the degree features with mesh context" % part)
 
+# The per-mesh rows: docs/results.csv, one row per mesh with every figure of results.json.
+rows = list(csv.DictReader(open(os.path.join(out_dir, "results.csv"))))
+check(sorted(r["name"] for r in rows) == expected, "CSV meshes %s" % [r["name"] for r in rows])
+keys = {"thres.": "threshold", "Hys.": "hysteresis", "dih+G": "dihedral_graphcut",
+        "SVM+G": "svm_graphcut"}
+fields = ["pauc", "auc", "precision", "recall", "f1", "method_seconds", "roc_seconds"]
+header = rows[0].keys() if rows else []
+for column in (["name", "part", "variant", "noise_pct", "edges", "feature_edges",
+                "training_seconds", "svm_graphcut_paper_pauc", "svm_graphcut_paper_auc"]
+               + ["%s_%s" % (k, f) for k in keys.values() for f in fields]):
+    check(column in header, "CSV has no column %s" % column)
+for row in rows:
+    r = by_name.get(row["name"])
+    if r is None:
+        continue
+    check(int(row["edges"]) == r["edges"] and int(row["feature_edges"]) == r["feature_edges"]
+          and float(row["noise_pct"]) == r["noise"] and row["part"] == r["part"],
+          "CSV row %s: %s" % (row["name"], row))
+    check(abs(float(row["training_seconds"]) - r["train_seconds"]) < 1e-3,
+          "CSV %s training_seconds" % row["name"])
+    for label, key in keys.items():
+        for f in fields:
+            tolerance = 1e-3 if f.endswith("seconds") else 1e-6
+            check(abs(float(row["%s_%s" % (key, f)]) - r["methods"][label][f]) <= tolerance,
+                  "CSV %s %s_%s = %s, results.json %s" % (row["name"], key, f,
+                                                         row["%s_%s" % (key, f)],
+                                                         r["methods"][label][f]))
+    check(abs(float(row["svm_graphcut_paper_pauc"]) - r["methods"]["SVM+G"]["paper_pauc"]) <= 1e-6,
+          "CSV %s paper partial AUC" % row["name"])
+
+# The one-page summary: its sections, and per noise level the means of the CSV's rows.
 text = open(os.path.join(out_dir, "results.md")).read()
-for section in ["## Table 2: AUC per mesh", "### clean", "### noise 0.5 %",
-                "## Default operating points", "## Time per mesh and stage", "## ROC curves",
-                "## The issue's claims on this run", "SVM+G, bias in [-2, 1]"]:
-    check(section in text, "report has no '%s'" % section)
+for section in ["## Run", "Command:", "reproduce-table2.py", "## Table 2: mean AUC per noise level",
+                "## Default operating points: mean F1 per noise level", "## ROC curves",
+                "## The issue's claims on this run", "SVM+G, bias in [-2, 1]", "results.csv"]:
+    check(section in text, "summary has no '%s'" % section)
 for name in expected:
-    check(text.count("| %s |" % name) == 3, "report rows of %s: %d (AUC, P/R/F1, time)" % (
-        name, text.count("| %s |" % name)))
+    check("| %s |" % name not in text, "the summary has a per-mesh row (%s)" % name)
+check(len(text) < 8000, "summary of %d characters, not one page" % len(text))
+def numbers(line):
+    return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?", line.split("|", 2)[2])]
+
+
+# Printed to 0.1 % and 0.001 from the unrounded figures; the CSV has 6 decimals.
+for level, title in [(0.0, "clean"), (0.1, "noise 0.1 %"), (0.25, "noise 0.25 %"),
+                     (0.5, "noise 0.5 %")]:
+    at = [row for row in rows if abs(float(row["noise_pct"]) - level) < 1e-9]
+    lines = [l for l in text.splitlines() if l.startswith("| %s |" % title)]
+    check(len(lines) == 2, "summary rows of %s: %s" % (title, lines))
+    if len(lines) != 2 or not at:
+        continue
+    mean = lambda column: sum(float(row[column]) for row in at) / len(at)
+    want = [len(at), len(at), sum(int(row["edges"]) for row in at),
+            sum(int(row["feature_edges"]) for row in at)]
+    for k in list(keys.values()) + ["svm_graphcut_paper"]:
+        want += [100 * mean(k + "_pauc"), 100 * mean(k + "_auc")]
+    got = numbers(lines[0])
+    check(len(got) == len(want) and all(abs(g - w) <= 0.0501 for g, w in zip(got, want)),
+          "summary AUC row %s, from the CSV %s" % (lines[0], want))
+    want = [mean(k + "_f1") for k in keys.values()]
+    got = numbers(lines[1])
+    check(len(got) == len(want) and all(abs(g - w) <= 0.000501 for g, w in zip(got, want)),
+          "summary F1 row %s, from the CSV %s" % (lines[1], want))
 for png in ["roc-clean.png", "roc-noise0.1.png", "roc-noise0.25.png", "roc-noise0.5.png"]:
     path = os.path.join(out_dir, "images", png)
     ok = os.path.isfile(path) and open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
