@@ -38,7 +38,7 @@
 #include <sstream>
 
 using namespace fl;
-using namespace test;
+using namespace fl::test;
 
 namespace
 {

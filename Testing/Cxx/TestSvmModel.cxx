@@ -38,7 +38,7 @@
 #include <sstream>
 
 using namespace fl;
-using namespace test;
+using namespace fl::test;
 
 TEST(SvmModel, BatchDecisionsIdenticalForOneAndTwoThreads)
 {

@@ -39,7 +39,7 @@
 #include <sstream>
 
 using namespace fl;
-using namespace test;
+using namespace fl::test;
 
 TEST(SvmTraining, SeparatesASeparableSet)
 {

@@ -11,7 +11,7 @@
 
 using namespace fl;
 
-namespace test
+namespace fl::test
 {
 
 std::vector<std::string> featureNames(std::size_t n)
@@ -133,4 +133,4 @@ SvmModel withSwappedLabels(const SvmModel& model)
     model.parameters(), model.summary());
 }
 
-} // namespace test
+} // namespace fl::test

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace test
+namespace fl::test
 {
 constexpr std::size_t Features = 4;
 
@@ -31,13 +31,12 @@ struct Problem
 Problem makeProblem(std::size_t n, unsigned seed, bool featureFirst = true, double offset = 0.0,
   double scale = 1.0, double positiveRate = 0.25);
 
-fl::SvmTrainingParameters smallParameters();
+SvmTrainingParameters smallParameters();
 
-fl::SvmSampleSet sampleSet(
-  const std::vector<Problem>& meshes, const fl::SvmTrainingParameters& params);
+SvmSampleSet sampleSet(const std::vector<Problem>& meshes, const SvmTrainingParameters& params);
 
-fl::SvmTrainingResult train(const std::vector<Problem>& meshes,
-  const fl::SvmTrainingParameters& params = smallParameters(), int version = 3);
+SvmTrainingResult train(const std::vector<Problem>& meshes,
+  const SvmTrainingParameters& params = smallParameters(), int version = 3);
 
 double aucOf(const std::vector<double>& scores, const std::vector<std::uint8_t>& labels);
 
@@ -51,11 +50,11 @@ std::string replaceLine(
   const std::string& text, const std::string& prefix, const std::string& line);
 
 /// A model trained once on two small problems.
-const fl::SvmTrainingResult& sharedModel();
+const SvmTrainingResult& sharedModel();
 
 /// The same decision function with libsvm's other label order (as older
 /// libsvm versions and other tools write it): labels swapped, signs flipped.
-fl::SvmModel withSwappedLabels(const fl::SvmModel& model);
-} // namespace test
+SvmModel withSwappedLabels(const SvmModel& model);
+} // namespace fl::test
 
 #endif
