@@ -111,14 +111,6 @@ std::vector<double> interiorDihedralAngles(const Prepared& p)
   return interior;
 }
 
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void writeText(const std::string& path, const std::string& text)
 {
   std::ofstream out(path, std::ios::binary);
@@ -462,7 +454,7 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
 
 TEST(MatchModel, FalseAndNothingChangedForModelsItCannotMatch)
 {
-  const std::string text = readText(cosineModel());
+  const std::string text = test::fileText(cosineModel());
   ASSERT_NE(text.find(" cos_dihedral\n"), std::string::npos);
   const std::string corrupt = test::tempFile("angle-encoding-corrupt.model");
   writeText(corrupt, text.substr(0, text.size() / 2));

@@ -47,10 +47,7 @@ std::vector<std::string> folderEntries(const fs::path& folder)
 
 std::string contents(const fs::path& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return test::fileText(path.string());
 }
 } // namespace
 

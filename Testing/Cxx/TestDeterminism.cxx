@@ -13,14 +13,6 @@ using namespace fl;
 
 namespace
 {
-std::string fileBytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 class Determinism : public ::testing::TestWithParam<const char*>
 {
 };
@@ -42,7 +34,7 @@ TEST_P(Determinism, SameFileForAnyThreadCountAndRun)
                   output),
         0)
         << output;
-      const std::string bytes = fileBytes(out);
+      const std::string bytes = test::fileText(out);
       ASSERT_GT(bytes.size(), 1000u) << out;
       if (reference.empty())
       {

@@ -26,11 +26,6 @@ std::string writeText(const std::string& name, const std::string& text)
   return path;
 }
 
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 } // namespace
 
 TEST(MeshIO, OFFKeepsVertexOrderAndPolygons)
@@ -115,7 +110,7 @@ TEST(MeshIO, VtpIsInlineAndRoundTripsOnALargeMesh)
   const std::string path = test::tempFile("roundtrip.vtp");
   std::string error;
   ASSERT_TRUE(vtkFeatureLinesIO::WritePolyData(edges, path, error)) << error;
-  const std::string text = readText(path);
+  const std::string text = test::fileText(path);
   EXPECT_EQ(text.find("AppendedData"), std::string::npos);
   EXPECT_EQ(text.find("format=\"appended\""), std::string::npos);
 

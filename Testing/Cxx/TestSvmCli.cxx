@@ -42,14 +42,6 @@ using namespace fl::test;
 
 namespace
 {
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 double printedValue(const std::string& output, const std::string& label)
 {
   const std::size_t at = output.find("\n" + label);
@@ -108,10 +100,10 @@ TEST(SvmCli, TrainDetectAndEvaluate)
   EXPECT_NEAR(loaded.summary().crossValidatedAuc, printedValue(output, "CV AUC"), 1e-6);
   EXPECT_GT(loaded.summary().crossValidatedAuc, 0.9);
   // Again from the cache: the same model, byte for byte.
-  const std::string first = readText(model);
+  const std::string first = test::fileText(model);
   ASSERT_EQ(test::runCli(train, output), 0) << output;
   EXPECT_NE(output.find("2 from the cache"), std::string::npos) << output;
-  EXPECT_EQ(readText(model), first);
+  EXPECT_EQ(test::fileText(model), first);
   // Sampling by crease: with 100 samples a mesh, half from the edges of at
   // least 10 degrees (a uniform draw gives about their share of the edges),
   // recorded in the model.
@@ -218,7 +210,7 @@ TEST(SvmCli, ClearErrors)
   // (no variant of the features fits it: the default 44 are computed)
   EXPECT_NE(output.find("the model expects 4 features, got 44"), std::string::npos) << output;
   const std::string corrupt = dir + "/corrupt.model";
-  const std::string text = readText(small);
+  const std::string text = test::fileText(small);
   writeText(corrupt, text.substr(0, text.size() / 2));
   EXPECT_EQ(test::runCli(
               "detect " + mesh + " -o " + dir + "/o.vtp --method svm --model " + corrupt, output),

@@ -15,7 +15,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 namespace fl::test
 {
@@ -217,6 +219,14 @@ std::string dataFile(const std::string& name)
 std::string tempFile(const std::string& name)
 {
   return std::string(FEATURELINES_TEST_TEMP) + "/" + name;
+}
+
+std::string fileText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 int runCli(const std::string& arguments, std::string& output)

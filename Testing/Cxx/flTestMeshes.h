@@ -45,6 +45,9 @@ std::string updateAndCaptureError(vtkAlgorithm* algorithm);
 std::string dataFile(const std::string& name);
 std::string tempFile(const std::string& name);
 
+/// The whole content of a file, byte for byte ("" when it cannot be read).
+std::string fileText(const std::string& path);
+
 /// Runs the featurelines CLI with arguments; returns its exit code and puts
 /// stdout + stderr in output.
 int runCli(const std::string& arguments, std::string& output);
