@@ -19,6 +19,12 @@ namespace fl
 /// 1e-9 degrees for a part moved 1000 times its size away).
 constexpr double ThresholdAngleTolerance = 1e-6;
 
+/// Default feature angle of the threshold method, degrees (vtkFeatureEdges').
+constexpr double DefaultFeatureAngleDegrees = 30.0;
+/// Default seed (high) and growth (low) angles of the hysteresis, degrees.
+constexpr double DefaultHysteresisHighDegrees = 40.0;
+constexpr double DefaultHysteresisLowDegrees = 20.0;
+
 /// 1 where the dihedral angle (degrees) is at least angle (less
 /// ThresholdAngleTolerance), or the edge is a
 /// border or non-manifold edge; 0 elsewhere. Same rule as vtkFeatureEdges

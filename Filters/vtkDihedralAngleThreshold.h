@@ -12,6 +12,7 @@
 #ifndef vtkDihedralAngleThreshold_h
 #define vtkDihedralAngleThreshold_h
 
+#include "flThreshold.h"
 #include "vtkEdgeLinesAlgorithm.h"
 
 class FEATURELINESFILTERS_EXPORT vtkDihedralAngleThreshold : public vtkEdgeLinesAlgorithm
@@ -33,7 +34,7 @@ protected:
   ~vtkDihedralAngleThreshold() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double FeatureAngle = 30.0;
+  double FeatureAngle = fl::DefaultFeatureAngleDegrees;
 
 private:
   vtkDihedralAngleThreshold(const vtkDihedralAngleThreshold&) = delete;

@@ -11,6 +11,7 @@
 #ifndef vtkDihedralHysteresis_h
 #define vtkDihedralHysteresis_h
 
+#include "flThreshold.h"
 #include "vtkEdgeLinesAlgorithm.h"
 
 class FEATURELINESFILTERS_EXPORT vtkDihedralHysteresis : public vtkEdgeLinesAlgorithm
@@ -37,8 +38,8 @@ protected:
   ~vtkDihedralHysteresis() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double HighAngle = 40.0;
-  double LowAngle = 20.0;
+  double HighAngle = fl::DefaultHysteresisHighDegrees;
+  double LowAngle = fl::DefaultHysteresisLowDegrees;
 
 private:
   vtkDihedralHysteresis(const vtkDihedralHysteresis&) = delete;

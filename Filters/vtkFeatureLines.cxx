@@ -2,8 +2,10 @@
 #include "vtkFeatureLines.h"
 
 #include "flFeatureLineChains.h"
+#include "flGraphCut.h"
 #include "flMath.h"
 #include "flStopwatch.h"
+#include "flThreshold.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
 #include "vtkEdgeFeatureVector.h"
@@ -42,6 +44,7 @@ const char* const OutputModeNames[] = { "feature edges", "all edges", "polylines
 struct StageReport
 {
   std::string error;
+  std::vector<std::string> warnings;
   vtkFeatureLines* owner = nullptr;
   double from = 0.0, to = 1.0;
 };
@@ -73,23 +76,23 @@ int vtkFeatureLines::DefaultMethod()
 
 vtkFeatureLines::vtkFeatureLines()
 {
+  // The stages' defaults, from the fl algorithms they run.
   this->Method = DefaultMethod();
-  vtkNew<vtkDihedralAngleThreshold> threshold;
-  this->FeatureAngle = threshold->GetFeatureAngle();
-  vtkNew<vtkDihedralHysteresis> hysteresis;
-  this->HighAngle = hysteresis->GetHighAngle();
-  this->LowAngle = hysteresis->GetLowAngle();
-  vtkNew<vtkGraphCutEdgeLabeler> labeler;
-  this->SVMMu = labeler->GetSVMMu();
-  this->SVMBeta = labeler->GetSVMBeta();
-  this->SVMLambda = labeler->GetSVMLambda();
-  this->SVMSigma = labeler->GetSVMSigma();
-  this->DihedralMu = labeler->GetDihedralMu();
-  this->DihedralBeta = labeler->GetDihedralBeta();
-  this->DihedralLambda = labeler->GetDihedralLambda();
-  this->DihedralSigma = labeler->GetDihedralSigma();
-  this->ThetaTrue = labeler->GetThetaTrue();
-  this->Bias = labeler->GetBias();
+  this->FeatureAngle = fl::DefaultFeatureAngleDegrees;
+  this->HighAngle = fl::DefaultHysteresisHighDegrees;
+  this->LowAngle = fl::DefaultHysteresisLowDegrees;
+  const auto svm = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::SVM);
+  this->SVMMu = svm.mu;
+  this->SVMBeta = svm.beta;
+  this->SVMLambda = svm.lambda;
+  this->SVMSigma = svm.sigma;
+  this->Bias = svm.bias;
+  const auto dihedral = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::Dihedral);
+  this->DihedralMu = dihedral.mu;
+  this->DihedralBeta = dihedral.beta;
+  this->DihedralLambda = dihedral.lambda;
+  this->DihedralSigma = dihedral.sigma;
+  this->ThetaTrue = dihedral.thetaTrue * fl::DegreesPerRadian;
   this->CornerAngle = fl::DefaultCornerAngleDegrees;
 }
 
@@ -142,6 +145,25 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
         r->error = text ? static_cast<const char*>(text) : "failed";
       }
     });
+  // A stage's warnings become this filter's, without VTK's "file, line,
+  // class (address)" header.
+  vtkNew<vtkCallbackCommand> onWarning;
+  onWarning->SetClientData(&report);
+  onWarning->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      std::string text = data ? static_cast<const char*>(data) : "";
+      const std::size_t colon = text.find("): ");
+      if (colon != std::string::npos)
+      {
+        text = text.substr(colon + 3);
+      }
+      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+      {
+        text.pop_back();
+      }
+      static_cast<StageReport*>(client)->warnings.push_back(text);
+    });
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&report);
   onProgress->SetCallback(
@@ -163,6 +185,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   // The executive's "returned failure" repeats the stage's error: drop it.
   vtkNew<vtkCallbackCommand> ignore;
   const unsigned long errorTag = stage->AddObserver(vtkCommand::ErrorEvent, onError);
+  const unsigned long warningTag = stage->AddObserver(vtkCommand::WarningEvent, onWarning);
   const unsigned long progressTag = stage->AddObserver(vtkCommand::ProgressEvent, onProgress);
   const unsigned long executiveTag =
     stage->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
@@ -171,10 +194,27 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   stage->Update();
   this->StageTimings.push_back({ name, watch.wallSeconds(), watch.cpuSeconds() });
   stage->RemoveObserver(errorTag);
+  stage->RemoveObserver(warningTag);
   stage->RemoveObserver(progressTag);
   stage->GetExecutive()->RemoveObserver(executiveTag);
+  for (const std::string& warning : report.warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
   if (!report.error.empty())
   {
+    // The stage's error without VTK's header, as the stage worded it.
+    std::string bare = report.error;
+    const std::size_t colon = bare.find("): ");
+    if (colon != std::string::npos)
+    {
+      bare = bare.substr(colon + 3);
+    }
+    while (!bare.empty() && (bare.back() == '\n' || bare.back() == '\r'))
+    {
+      bare.pop_back();
+    }
+    this->StageError = bare;
     vtkErrorMacro(<< name << ": " << report.error);
     return nullptr;
   }
@@ -219,25 +259,29 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunMethod(vtkPolyData* mesh)
     case SVM:
     case SVM_GRAPHCUT:
     {
-      vtkNew<vtkEdgeFeatureVector> features;
-      features->MatchModel(this->ModelFileName);
-      if (this->ExactFeatures)
+      vtkSmartPointer<vtkPolyData> lines = mesh;
+      // Edge lines that carry their features already are used as they are.
+      if (mesh->GetCellData()->GetArray("EdgeFeatures") == nullptr)
       {
-        features->SetTangentPlaneSampleBudget(0);
-      }
-      vtkSmartPointer<vtkPolyData> lines =
-        this->RunStage(features, mesh, "edge features", 0.0, 0.7);
-      if (!lines)
-      {
-        return nullptr;
-      }
-      const fl::EdgeFeatureTimings& groups = features->GetTimings();
-      for (const auto& group : { std::make_pair("  first four", groups.firstFour),
-             std::make_pair("  tangent plane", groups.tangentPlane),
-             std::make_pair("  curvature", groups.curvature),
-             std::make_pair("  saliency", groups.saliency) })
-      {
-        this->StageTimings.push_back({ group.first, group.second, 0.0 });
+        vtkNew<vtkEdgeFeatureVector> features;
+        features->MatchModel(this->ModelFileName);
+        if (this->ExactFeatures)
+        {
+          features->SetTangentPlaneSampleBudget(0);
+        }
+        lines = this->RunStage(features, mesh, "edge features", 0.0, 0.7);
+        if (!lines)
+        {
+          return nullptr;
+        }
+        const fl::EdgeFeatureTimings& groups = features->GetTimings();
+        for (const auto& group : { std::make_pair("  first four", groups.firstFour),
+               std::make_pair("  tangent plane", groups.tangentPlane),
+               std::make_pair("  curvature", groups.curvature),
+               std::make_pair("  saliency", groups.saliency) })
+        {
+          this->StageTimings.push_back({ group.first, group.second, 0.0 });
+        }
       }
       vtkNew<vtkSVMEdgeClassifier> svm;
       svm->SetModelFileName(this->ModelFileName);
@@ -353,7 +397,13 @@ int vtkFeatureLines::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (input == nullptr || (input->GetNumberOfPolys() == 0 && input->GetNumberOfStrips() == 0))
+  // The threshold, hysteresis and SVM methods leave the checks of their
+  // input to their first stage, whose messages say what is wrong (empty,
+  // NaN coordinates, no polygons, ...); the graph cuts need a mesh here.
+  const bool graphCut = this->Method == DIHEDRAL_GRAPHCUT || this->Method == SVM_GRAPHCUT;
+  if (input == nullptr ||
+      (graphCut && input->GetNumberOfPolys() == 0 && input->GetNumberOfStrips() == 0 &&
+        !vtkEdgeLinesAlgorithm::IsEdgeLines(input)))
   {
     vtkErrorMacro(<< "Feature Lines needs a triangle mesh (polygons); the input has none");
     return 0;
@@ -367,11 +417,21 @@ int vtkFeatureLines::RequestData(
   vtkNew<vtkPolyData> mesh;
   mesh->ShallowCopy(input);
   this->StageTimings.clear();
+  this->StageError.clear();
+  this->NumberOfEdges = 0;
+  this->NumberOfFeatureEdges = 0;
   vtkSmartPointer<vtkPolyData> edges = this->RunMethod(mesh);
   if (!edges || vtkFeatureLinesAbort::Requested(this, output))
   {
     output->Initialize(); // an error, or aborted
     return 0;
+  }
+  std::vector<double> labels;
+  vtkEdgeLinesAlgorithm::GetEdgeArray(edges, "FeatureEdge", labels);
+  this->NumberOfEdges = static_cast<vtkIdType>(labels.size());
+  for (double label : labels)
+  {
+    this->NumberOfFeatureEdges += label != 0.0;
   }
   switch (this->OutputMode)
   {

@@ -28,6 +28,11 @@
  *   drawn with its first point repeated at the end).
  * Points are always the input's points, unchanged; field data records the
  * method's parameters as its stages write them.
+ *
+ * The input is a triangle mesh, or edge lines (docs/edge-lines-schema.md);
+ * the SVM methods use the EdgeFeatures array of edge lines that carry one
+ * as it is instead of computing the features. This filter is the one
+ * dispatcher of the methods: `featurelines detect` and `evaluate` run it.
  */
 #ifndef vtkFeatureLines_h
 #define vtkFeatureLines_h
@@ -181,6 +186,23 @@ public:
   {
     return this->StageTimings;
   }
+  /// When the last run failed in one of its stages, that stage's first error
+  /// without the stage's name (this filter's error says "stage: error");
+  /// empty otherwise.
+  const std::string& GetStageError() const
+  {
+    return this->StageError;
+  }
+  /// Edges, and feature edges among them, of the last run, whatever the
+  /// OutputMode (0 before a successful run).
+  vtkIdType GetNumberOfEdges() const
+  {
+    return this->NumberOfEdges;
+  }
+  vtkIdType GetNumberOfFeatureEdges() const
+  {
+    return this->NumberOfFeatureEdges;
+  }
 #endif
 
   /// Turns edge lines with `FeatureEdge` into feature-line polylines (the
@@ -205,7 +227,10 @@ protected:
   double CornerAngle;
 #ifndef __VTK_WRAP__
   std::vector<StageTiming> StageTimings;
+  std::string StageError;
 #endif
+  vtkIdType NumberOfEdges = 0;
+  vtkIdType NumberOfFeatureEdges = 0;
 
 private:
   vtkFeatureLines(const vtkFeatureLines&) = delete;
