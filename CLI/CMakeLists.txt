@@ -1,8 +1,11 @@
 add_executable(featurelines
   featurelines.cxx
+  flCommandDetect.cxx
+  flCommandEvaluate.cxx
   flCommandFeatures.cxx
   flCommandFscore.cxx
   flCommandLine.cxx
+  flCommandNoise.cxx
   flCommandTrain.cxx)
 target_link_libraries(featurelines PRIVATE
   FeatureLines::Filters

@@ -4,12 +4,10 @@
 #include "flCommandLine.h"
 #include "flTangentPlaneAngle.h"
 #include "vtkEdgeFeatureVector.h"
-#include "vtkEdgeLinesAlgorithm.h"
 #include "vtkTangentPlaneAngle.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -54,17 +52,6 @@ options:
   --exact-features        the same as --sample-budget 0
   --threads N             worker threads (0 or absent: all cores)
 )";
-
-/// One computation of the command: a filter from the mesh to edge lines and
-/// the cell arrays it contributes to the output. The output is the first
-/// stage's edge lines with the arrays (and field data) of the others added:
-/// every stage numbers the edges the same way (the schema's order).
-struct Stage
-{
-  std::string label;
-  vtkSmartPointer<vtkEdgeLinesAlgorithm> filter;
-  std::vector<std::string> arrays;
-};
 
 std::vector<double> parseScales(const std::string& text)
 {
@@ -181,40 +168,6 @@ vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
   return filter;
 }
 
-/// The stages, in order. To add a per-edge array, add a stage here (its
-/// options to the Arguments of featuresCommand and to FeaturesUsage). The
-/// feature vector stage writes TangentPlaneAngle too, so the angles are
-/// computed once.
-std::vector<Stage> makeStages(const Arguments& args)
-{
-  std::vector<Stage> stages;
-  stages.push_back(
-    { "features", featureVectorFilter(args), { "TangentPlaneAngle", "EdgeFeatures" } });
-  return stages;
-}
-
-/// Adds the listed cell arrays and all field data of from to into.
-void mergeInto(vtkPolyData* into, vtkPolyData* from, const Stage& stage)
-{
-  if (from->GetNumberOfCells() != into->GetNumberOfCells())
-  {
-    throw UsageError(stage.label + ": the edge lines do not match the first stage's");
-  }
-  for (const std::string& name : stage.arrays)
-  {
-    vtkDataArray* array = from->GetCellData()->GetArray(name.c_str());
-    if (array == nullptr)
-    {
-      throw UsageError(stage.label + " wrote no " + name + " array");
-    }
-    into->GetCellData()->AddArray(array);
-  }
-  vtkFieldData* fields = from->GetFieldData();
-  for (int i = 0; i < fields->GetNumberOfArrays(); ++i)
-  {
-    into->GetFieldData()->AddArray(fields->GetAbstractArray(i));
-  }
-}
 } // namespace
 
 int featuresCommand(const std::vector<std::string>& argv)
@@ -236,30 +189,21 @@ int featuresCommand(const std::vector<std::string>& argv)
   }
   refuseToOverwriteInputs(out, { in });
   setThreads(args);
-  std::vector<Stage> stages = makeStages(args); // options checked before reading
+  // Options checked before reading. The feature vector writes
+  // TangentPlaneAngle too, so the angles are computed once.
+  const vtkSmartPointer<vtkEdgeFeatureVector> filter = featureVectorFilter(args);
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
 
   const auto start = std::chrono::steady_clock::now();
-  vtkSmartPointer<vtkPolyData> result;
-  for (Stage& stage : stages)
+  filter->SetInputData(mesh);
+  runAlgorithm(filter, "features");
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(filter->GetOutput());
+  for (const char* name : { "TangentPlaneAngle", "EdgeFeatures" })
   {
-    stage.filter->SetInputData(mesh);
-    runAlgorithm(stage.filter, stage.label);
-    if (!result)
+    if (result->GetCellData()->GetArray(name) == nullptr)
     {
-      result = vtkSmartPointer<vtkPolyData>::New();
-      result->ShallowCopy(stage.filter->GetOutput());
-      for (const std::string& name : stage.arrays)
-      {
-        if (result->GetCellData()->GetArray(name.c_str()) == nullptr)
-        {
-          throw UsageError(stage.label + " wrote no " + name + " array");
-        }
-      }
-    }
-    else
-    {
-      mergeInto(result, stage.filter->GetOutput(), stage);
+      throw UsageError(std::string("features wrote no ") + name + " array");
     }
   }
   const double seconds =

@@ -4,6 +4,7 @@
 #include "flAtomicFile.h"
 #include "flEdgeFeatures.h"
 #include "flParallel.h"
+#include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
 
 #include <vtkAlgorithm.h>
@@ -309,6 +310,110 @@ void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label)
   ProgressBar bar(label);
   updateAlgorithm(algorithm, [&bar](double fraction) { bar.update(fraction); });
   bar.finish();
+}
+
+const char* const MethodOptionsHelp = R"(methods (--method NAME):
+  threshold    dihedral angle >= --angle DEG (default 30), like vtkFeatureEdges
+  hysteresis   seeds at >= --high DEG (default 40), grown along >= --low DEG (default 20)
+  svm          the paper's SVM on the edge features (the model's: the shipped one has
+               the 43 in degrees + mesh context): d(e) > --bias B (default 0),
+               model --model FILE (default: the shipped featurelines-default.model)
+  dihedral-graphcut  graph cut of the paper's energy with the dihedral data term
+               ("dih+G"): --theta-true DEG (default 65) and --mu, --beta, --lambda,
+               --sigma (default 2, 1e-3, 15, 10)
+  svm-graphcut the svm method's d(e), then the graph cut with the SVM data term
+               ("SVM+G"): --bias B added to d(e), --model FILE, and --mu, --beta,
+               --lambda, --sigma (default 0.1, 0, 15, 10); creases of >= 30 degrees
+               between planar regions at every tangent-plane scale, and isolated
+               ones of >= 10 degrees, are feature edges (--no-planar-creases: the
+               energy alone; docs/graph-cut.md)
+  svm, svm-graphcut: --exact-features computes the tangent-plane angles over every
+               triangle of their spheres (default: a fixed sample of the large ones,
+               docs/tangent-plane-angle.md)
+border and non-manifold edges are always feature edges.
+)";
+
+std::string methodOption(const Arguments& args)
+{
+  // One default for the CLI and the Feature Lines filter.
+  return args.text("--method", vtkFeatureLines::GetMethodName(vtkFeatureLines::DefaultMethod()));
+}
+
+// Options every method-running command accepts.
+std::set<std::string> methodValueOptions()
+{
+  return { "--method", "--angle", "--high", "--low", "--threads", "--theta-true", "--mu", "--beta",
+    "--lambda", "--sigma", "--corner-angle", "--model", "--bias" };
+}
+
+void configureMethod(vtkFeatureLines* filter, const Arguments& args)
+{
+  const std::string method = methodOption(args);
+  const int id = vtkFeatureLines::GetMethodFromName(method);
+  if (id < 0)
+  {
+    throw UsageError("unknown method '" + method +
+                     "' (threshold, hysteresis, svm, dihedral-graphcut, svm-graphcut)");
+  }
+  vtkFeatureLines* f = filter;
+  f->SetMethod(id);
+  f->SetFeatureAngle(args.number("--angle", f->GetFeatureAngle()));
+  f->SetHighAngle(args.number("--high", f->GetHighAngle()));
+  f->SetLowAngle(args.number("--low", f->GetLowAngle()));
+  if (args.has("--model"))
+  {
+    f->SetModelFileName(args.text("--model", "").c_str());
+  }
+  f->SetBias(args.number("--bias", f->GetBias()));
+  f->SetThetaTrue(args.number("--theta-true", f->GetThetaTrue()));
+  // --mu, --beta, --lambda and --sigma are the chosen graph cut's.
+  f->SetSVMMu(args.number("--mu", f->GetSVMMu()));
+  f->SetSVMBeta(args.number("--beta", f->GetSVMBeta()));
+  f->SetSVMLambda(args.number("--lambda", f->GetSVMLambda()));
+  f->SetSVMSigma(args.number("--sigma", f->GetSVMSigma()));
+  f->SetDihedralMu(args.number("--mu", f->GetDihedralMu()));
+  f->SetDihedralBeta(args.number("--beta", f->GetDihedralBeta()));
+  f->SetDihedralLambda(args.number("--lambda", f->GetDihedralLambda()));
+  f->SetDihedralSigma(args.number("--sigma", f->GetDihedralSigma()));
+  f->SetPlanarCreases(!args.has("--no-planar-creases"));
+  f->SetExactFeatures(args.has("--exact-features"));
+}
+
+void runMethod(vtkFeatureLines* filter, vtkPolyData* mesh, const std::string& label)
+{
+  filter->SetInputData(mesh);
+  try
+  {
+    runAlgorithm(filter, label);
+  }
+  catch (const UsageError&)
+  {
+    // The methods of one filter (and the SVM) word their errors as that
+    // filter does, the graph cuts with the name of the stage that failed.
+    const int method = filter->GetMethod();
+    if (method == vtkFeatureLines::DIHEDRAL_GRAPHCUT || method == vtkFeatureLines::SVM_GRAPHCUT ||
+        filter->GetStageError().empty())
+    {
+      throw;
+    }
+    throw UsageError(filter->GetStageError());
+  }
+}
+
+vtkSmartPointer<vtkPolyData> runMethod(
+  vtkPolyData* mesh, const Arguments& args, std::vector<vtkFeatureLines::StageTiming>* stages)
+{
+  vtkNew<vtkFeatureLines> filter;
+  configureMethod(filter, args);
+  filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  runMethod(filter, mesh, methodOption(args));
+  if (stages)
+  {
+    *stages = filter->GetStageTimings();
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->ShallowCopy(filter->GetOutput());
+  return result;
 }
 
 } // namespace fl::cli

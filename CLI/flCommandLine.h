@@ -3,6 +3,8 @@
 #ifndef flCommandLine_h
 #define flCommandLine_h
 
+#include "vtkFeatureLines.h"
+
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
 
@@ -84,6 +86,30 @@ void setThreads(const Arguments& args);
 /// invariant) as a vtkEdgeFeatureVector FEATURES_* value; UsageError for an
 /// unknown name.
 int featureSetOption(const Arguments& args);
+
+/// The methods' part of the --help of detect and evaluate.
+extern const char* const MethodOptionsHelp;
+
+/// The value options of every command that runs a method (--method, its
+/// parameters, --threads).
+std::set<std::string> methodValueOptions();
+
+/// The --method name; default vtkFeatureLines::DefaultMethod()'s.
+std::string methodOption(const Arguments& args);
+
+/// Sets a Feature Lines filter to --method and its options (every method's,
+/// the chosen one's apply); UsageError for an unknown method.
+void configureMethod(vtkFeatureLines* filter, const Arguments& args);
+
+/// Runs a configured Feature Lines filter on mesh with a progress bar
+/// labelled label; UsageError with the filter's error on failure.
+void runMethod(vtkFeatureLines* filter, vtkPolyData* mesh, const std::string& label);
+
+/// Runs --method with its options on a mesh (or on edge lines that carry
+/// EdgeFeatures already) and returns every edge with the method's arrays;
+/// stages, when given, gets the stage timings. UsageError on failure.
+vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args,
+  std::vector<vtkFeatureLines::StageTiming>* stages = nullptr);
 
 /// A command: its arguments after the command name; returns the exit code.
 using Command = int (*)(const std::vector<std::string>& args);
