@@ -472,11 +472,9 @@ int trainCommand(const std::vector<std::string>& argv)
 
   // Features and ground truth of every mesh, into the sample set.
   const auto start = std::chrono::steady_clock::now();
-  SvmSampleSet set;
-  std::vector<std::string> names;
-  int version = 0;
+  SvmSampleAssembler assembler(params);
   std::map<std::string, std::int32_t> groups;
-  std::size_t positiveEdges = 0, cachedMeshes = 0;
+  std::size_t cachedMeshes = 0;
   {
     ProgressBar bar("features of " + std::to_string(items.size()) + " meshes");
     for (std::size_t m = 0; m < items.size(); ++m)
@@ -500,42 +498,30 @@ int trainCommand(const std::vector<std::string>& argv)
       {
         throw UsageError(item.mesh + ": " + error);
       }
-      if (m == 0)
-      {
-        names = meshNames;
-        version = meshVersion;
-        set.featureCount = names.size();
-      }
-      else if (meshNames != names || meshVersion != version)
-      {
-        throw UsageError(item.mesh + ": its features (names or version " +
-                         std::to_string(meshVersion) + ") differ from those of " + items[0].mesh);
-      }
       vtkEdgeLinesAlgorithm::GetEdgeArray(truth->GetOutput(), "GroundTruth", truthValues);
-      std::vector<std::uint8_t> labels(truthValues.size());
-      for (std::size_t e = 0; e < labels.size(); ++e)
-      {
-        labels[e] = truthValues[e] != 0.0;
-        positiveEdges += labels[e];
-      }
+      vtkEdgeLinesAlgorithm::GetEdgeArray(truth->GetOutput(), "DihedralAngle", dihedral);
       const auto group =
         groups.emplace(item.group, static_cast<std::int32_t>(groups.size())).first->second;
-      if (!vtkEdgeLinesAlgorithm::GetEdgeArray(truth->GetOutput(), "DihedralAngle", dihedral) &&
-          params.creasedShare > 0.0)
+      switch (assembler.add(values, meshNames, meshVersion, truthValues, dihedral, group, error))
       {
-        throw UsageError(item.mesh + ": no DihedralAngle cell array for --creased-share");
-      }
-      if (!addMeshSamples(set, values, labels, group, params, error, dihedral))
-      {
-        throw UsageError(item.mesh + ": " + error);
+        case SvmSampleAssembler::Problem::None:
+          break;
+        case SvmSampleAssembler::Problem::OtherFeatures:
+          throw UsageError(item.mesh + ": its features (names or version " +
+                           std::to_string(meshVersion) + ") differ from those of " + items[0].mesh);
+        case SvmSampleAssembler::Problem::NoDihedralAngles:
+          throw UsageError(item.mesh + ": no DihedralAngle cell array for --creased-share");
+        case SvmSampleAssembler::Problem::Samples:
+          throw UsageError(item.mesh + ": " + error);
       }
       bar.update((m + 1.0) / n);
     }
     bar.finish();
   }
   const double featureSeconds = secondsSince(start);
+  const SvmSampleSet& set = assembler.samples();
   std::printf("training set    %zu meshes (%zu groups), %zu edges (%zu feature edges)%s\n",
-    set.meshes, groups.size(), set.edgesSeen, positiveEdges,
+    set.meshes, groups.size(), set.edgesSeen, assembler.positiveEdges(),
     cacheDir.empty() ? "" : (", " + std::to_string(cachedMeshes) + " from the cache").c_str());
   std::printf("samples         %zu (%zu feature, %zu creased), %zu duplicates and %zu non-finite "
               "removed, %zu beyond %zu per mesh\n",
@@ -548,8 +534,8 @@ int trainCommand(const std::vector<std::string>& argv)
   bool trained = false;
   {
     ProgressBar bar("training");
-    trained = trainSvm(set, names, version, params, result, error,
-      [&](double fraction, const std::string&) { bar.update(fraction); });
+    trained = trainSvm(set, assembler.featureNames(), assembler.featureVersion(), params, result,
+      error, [&](double fraction, const std::string&) { bar.update(fraction); });
     if (trained)
     {
       bar.finish();

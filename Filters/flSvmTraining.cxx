@@ -1069,4 +1069,37 @@ bool trainSvm(const SvmSampleSet& set, const std::vector<std::string>& featureNa
   return true;
 }
 
+SvmSampleAssembler::Problem SvmSampleAssembler::add(const std::vector<double>& features,
+  const std::vector<std::string>& names, int version, const std::vector<double>& truth,
+  const std::vector<double>& dihedralDegrees, std::int32_t group, std::string& error)
+{
+  if (this->Set.meshes == 0)
+  {
+    this->Names = names;
+    this->Version = version;
+    this->Set.featureCount = names.size();
+  }
+  else if (names != this->Names || version != this->Version)
+  {
+    return Problem::OtherFeatures;
+  }
+  if (dihedralDegrees.empty() && !truth.empty() && this->Params.creasedShare > 0.0)
+  {
+    return Problem::NoDihedralAngles;
+  }
+  std::vector<std::uint8_t> labels(truth.size());
+  std::size_t positives = 0;
+  for (std::size_t e = 0; e < labels.size(); ++e)
+  {
+    labels[e] = truth[e] != 0.0;
+    positives += labels[e];
+  }
+  if (!addMeshSamples(this->Set, features, labels, group, this->Params, error, dihedralDegrees))
+  {
+    return Problem::Samples;
+  }
+  this->PositiveEdges += positives;
+  return Problem::None;
+}
+
 } // namespace fl

@@ -56,6 +56,50 @@ FEATURELINESFILTERS_EXPORT bool addMeshSamples(SvmSampleSet& set,
   const SvmTrainingParameters& params, std::string& error,
   const std::vector<double>& dihedralDegrees = {});
 
+/// The sample set of `featurelines train` and vtkSVMTrainer, built mesh
+/// after mesh from what their edge lines carry: every mesh must have the
+/// first one's features (names and version); its truth (one value per edge,
+/// non-zero = feature edge) gives the labels; its dihedral angles (degrees,
+/// one per edge) are needed when params.creasedShare > 0. The samples go
+/// through addMeshSamples.
+class FEATURELINESFILTERS_EXPORT SvmSampleAssembler
+{
+public:
+  explicit SvmSampleAssembler(const SvmTrainingParameters& params)
+    : Params(params)
+  {
+  }
+
+  /// Why add refused a mesh; callers word it for their users.
+  enum class Problem
+  {
+    None,
+    OtherFeatures,    ///< names or version differ from the first mesh's
+    NoDihedralAngles, ///< none given while params.creasedShare > 0
+    Samples           ///< addMeshSamples failed: error says why
+  };
+
+  /// Adds one mesh's edges (features row-major, edges x names.size()) to
+  /// the set as group.
+  Problem add(const std::vector<double>& features, const std::vector<std::string>& names,
+    int version, const std::vector<double>& truth, const std::vector<double>& dihedralDegrees,
+    std::int32_t group, std::string& error);
+
+  const SvmSampleSet& samples() const { return this->Set; }
+  /// The features of the set (those of its first mesh).
+  const std::vector<std::string>& featureNames() const { return this->Names; }
+  int featureVersion() const { return this->Version; }
+  /// Feature edges of all meshes added, before sampling.
+  std::size_t positiveEdges() const { return this->PositiveEdges; }
+
+private:
+  SvmTrainingParameters Params;
+  SvmSampleSet Set;
+  std::vector<std::string> Names;
+  int Version = 0;
+  std::size_t PositiveEdges = 0;
+};
+
 /// One point of the grid search.
 struct FEATURELINESFILTERS_EXPORT SvmGridPoint
 {

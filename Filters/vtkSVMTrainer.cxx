@@ -157,13 +157,11 @@ int vtkSVMTrainer::RequestData(
     vtkErrorMacro(<< "no input: connect the edge lines of the training meshes");
     return 0;
   }
-  fl::SvmSampleSet set;
-  std::vector<std::string> names;
-  int version = 0;
+  fl::SvmSampleAssembler assembler(params);
   for (int i = 0; i < inputs; ++i)
   {
     vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
-    std::vector<double> features, truth;
+    std::vector<double> features, truth, dihedral;
     std::vector<std::string> inputNames;
     int inputVersion = 0;
     std::string error;
@@ -179,30 +177,21 @@ int vtkSVMTrainer::RequestData(
                        "vtkEdgeGroundTruth)");
       return 0;
     }
-    if (i == 0)
+    vtkEdgeLinesAlgorithm::GetEdgeArray(input, "DihedralAngle", dihedral);
+    switch (assembler.add(features, inputNames, inputVersion, truth, dihedral, i, error))
     {
-      names = inputNames;
-      version = inputVersion;
-      set.featureCount = names.size();
-    }
-    else if (inputNames != names || inputVersion != version)
-    {
-      vtkErrorMacro(<< "input " << i << " has other features (names or version) than input 0");
-      return 0;
-    }
-    std::vector<double> dihedral;
-    if (!vtkEdgeLinesAlgorithm::GetEdgeArray(input, "DihedralAngle", dihedral) &&
-        params.creasedShare > 0.0)
-    {
-      vtkErrorMacro(<< "input " << i
-                    << ": no one-component 'DihedralAngle' cell array, which CreasedShare needs");
-      return 0;
-    }
-    const std::vector<std::uint8_t> labels(truth.begin(), truth.end());
-    if (!fl::addMeshSamples(set, features, labels, i, params, error, dihedral))
-    {
-      vtkErrorMacro(<< "input " << i << ": " << error);
-      return 0;
+      case fl::SvmSampleAssembler::Problem::None:
+        break;
+      case fl::SvmSampleAssembler::Problem::OtherFeatures:
+        vtkErrorMacro(<< "input " << i << " has other features (names or version) than input 0");
+        return 0;
+      case fl::SvmSampleAssembler::Problem::NoDihedralAngles:
+        vtkErrorMacro(<< "input " << i
+                      << ": no one-component 'DihedralAngle' cell array, which CreasedShare needs");
+        return 0;
+      case fl::SvmSampleAssembler::Problem::Samples:
+        vtkErrorMacro(<< "input " << i << ": " << error);
+        return 0;
     }
     this->UpdateProgress(0.05 * (i + 1) / inputs);
     if (vtkFeatureLinesAbort::Requested(this, output))
@@ -218,7 +207,8 @@ int vtkSVMTrainer::RequestData(
   if (!vtkFeatureLinesAbort::Run(output,
         [&]
         {
-          trained = fl::trainSvm(set, names, version, params, result, error,
+          trained = fl::trainSvm(assembler.samples(), assembler.featureNames(),
+            assembler.featureVersion(), params, result, error,
             [&](double fraction, const std::string&) { progress(fraction); });
         }))
   {
