@@ -7,6 +7,7 @@
 #include "flROC.h"
 #include "flTestMeshes.h"
 #include "flThreshold.h"
+#include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLines.h"
@@ -21,6 +22,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
@@ -28,6 +30,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <string>
@@ -780,4 +784,117 @@ TEST(FeatureLines, DetectReportsItsStagesAndRunsExact)
               "features " + mesh + " -o " + test::tempFile("f.vtp") + " --sample-budget -3", log),
     0);
   EXPECT_NE(log.find("--sample-budget must be a whole number >= 0"), std::string::npos) << log;
+}
+
+namespace
+{
+/// The number of "name": in a flat JSON object; NaN when absent or null.
+double jsonNumber(const std::string& json, const std::string& name)
+{
+  const std::string key = "\"" + name + "\": ";
+  const std::size_t at = json.find(key);
+  if (at == std::string::npos || json.compare(at + key.size(), 4, "null") == 0)
+  {
+    return NAN;
+  }
+  return std::strtod(json.c_str() + at + key.size(), nullptr);
+}
+
+/// The number after the first line of text that starts with label.
+double textNumber(const std::string& text, const std::string& label)
+{
+  const std::size_t at = text.find("\n" + label);
+  return at == std::string::npos ? NAN : std::strtod(text.c_str() + at + 1 + label.size(), nullptr);
+}
+} // namespace
+
+TEST(FeatureLines, EvaluateJsonHasTheTextFigures)
+{
+  const std::string mesh = test::dataFile("fandisk.off");
+  const std::string truthFile = test::dataFile("fandisk.edges");
+  struct Case
+  {
+    std::string options;
+    bool graphCut;
+  };
+  for (const Case& c : { Case{ "--method threshold --angle 25", false },
+         Case{ "--method dihedral-graphcut --sweep-values 20 --max-fpr 0.05", true },
+         Case{ "--method svm-graphcut --sweep extended --sweep-values 12", true } })
+  {
+    const std::string command =
+      "evaluate " + mesh + " --truth " + truthFile + " --threads 1 " + c.options;
+    std::string text, json;
+    ASSERT_EQ(test::runCli(command, text), 0) << text;
+    ASSERT_EQ(test::runCli(command + " --json", json), 0) << json;
+    // One object on stdout, nothing else (the progress bars are on stderr,
+    // which runCli captures too: keep the object's line).
+    const std::size_t open = json.find("{\"mesh\": ");
+    ASSERT_NE(open, std::string::npos) << json;
+    json = json.substr(open, json.find('\n', open) - open);
+    ASSERT_EQ(json.back(), '}') << json;
+    EXPECT_NE(json.find("\"mesh\": \"" + mesh + "\""), std::string::npos) << json;
+    text = "\n" + text;
+    EXPECT_EQ(jsonNumber(json, "edges"), textNumber(text, "edges")) << c.options;
+    EXPECT_EQ(jsonNumber(json, "truth_feature_edges"), textNumber(text, "feature edges"));
+    for (const auto& figure : std::vector<std::pair<std::string, std::string>>{ { "auc", "AUC " },
+           { "precision", "precision" }, { "recall", "recall" }, { "f1", "F1 " },
+           { "best_f1", "best F1" } })
+    {
+      const double value = jsonNumber(json, figure.first);
+      EXPECT_NEAR(value, textNumber(text, figure.second), 5e-7) << c.options << " " << figure.first;
+      EXPECT_GT(value, 0.3) << c.options << " " << figure.first;
+    }
+    const double maxFpr = jsonNumber(json, "max_fpr");
+    char partialLabel[64];
+    std::snprintf(partialLabel, sizeof partialLabel, "AUC[0,%g]", maxFpr);
+    EXPECT_NEAR(jsonNumber(json, "partial_auc"), textNumber(text, partialLabel), 5e-7);
+    if (!c.graphCut)
+    {
+      // The figures are the ROC filter's on the method's edges.
+      vtkNew<vtkFeatureLines> filter;
+      std::string error;
+      filter->SetInputData(vtkFeatureLinesIO::ReadMesh(mesh, error));
+      filter->SetMethod(vtkFeatureLines::THRESHOLD);
+      filter->SetFeatureAngle(25.0);
+      filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+      vtkNew<vtkEdgeGroundTruth> truth;
+      truth->SetInputConnection(filter->GetOutputPort());
+      truth->SetFileName(truthFile.c_str());
+      vtkNew<vtkEdgeClassificationROC> roc;
+      roc->SetInputConnection(truth->GetOutputPort());
+      ASSERT_EQ(test::updateAndCaptureError(roc), "");
+      vtkFieldData* fd = roc->GetOutput()->GetFieldData();
+      EXPECT_EQ(jsonNumber(json, "auc"), fd->GetArray("AUC")->GetComponent(0, 0));
+      EXPECT_EQ(jsonNumber(json, "partial_auc"), fd->GetArray("PartialAUC")->GetComponent(0, 0));
+      EXPECT_EQ(jsonNumber(json, "f1"), fd->GetArray("F1")->GetComponent(0, 0));
+      EXPECT_EQ(
+        jsonNumber(json, "best_f1_threshold"), fd->GetArray("BestF1Threshold")->GetComponent(0, 0));
+      EXPECT_EQ(json.find("sweep_first"), std::string::npos) << json;
+      continue;
+    }
+    EXPECT_NEAR(jsonNumber(json, "score_auc"), textNumber(text, "score AUC"), 5e-7);
+    const bool svm = c.options.find("svm") != std::string::npos;
+    EXPECT_NE(json.find(std::string("\"sweep_parameter\": \"") + (svm ? "bias" : "theta-true")),
+      std::string::npos)
+      << json;
+    const std::size_t sweep = text.find("\nsweep ");
+    ASSERT_NE(sweep, std::string::npos) << text;
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "%s %g..%g, %.0f values", svm ? "bias" : "theta-true",
+      jsonNumber(json, "sweep_first"), jsonNumber(json, "sweep_last"),
+      jsonNumber(json, "sweep_values"));
+    EXPECT_NE(text.find(expected, sweep), std::string::npos) << expected << "\n" << text;
+    EXPECT_NEAR(jsonNumber(json, "default_fpr"), textNumber(text, "default FPR"),
+      1e-5 * std::max(1e-3, jsonNumber(json, "default_fpr")));
+    EXPECT_NEAR(jsonNumber(json, "default_tpr"), textNumber(text, "default TPR"), 1e-5);
+    if (svm)
+    {
+      EXPECT_NEAR(jsonNumber(json, "paper_auc"), textNumber(text, "paper AUC "), 5e-7);
+      EXPECT_GT(jsonNumber(json, "paper_auc"), 0.3);
+    }
+    else
+    {
+      EXPECT_EQ(json.find("paper_auc"), std::string::npos) << json;
+    }
+  }
 }

@@ -11,6 +11,7 @@
 #include "flTestPipelines.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeFeatureVector.h"
+#include "vtkEdgeGroundTruth.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkSVMEdgeClassifier.h"
 #include "vtkSVMTrainer.h"
@@ -1128,4 +1129,59 @@ TEST(SvmDefaultModel, FoundAndCreasesArePositive)
   EXPECT_GT(flat, 1000u);
   // Edges right next to a crease see it at the larger scales; the rest are normal.
   EXPECT_GT(static_cast<double>(flatNegative), 0.95 * flat) << flatNegative << " of " << flat;
+}
+
+TEST(SvmCli, TrainAndTheTrainerAssembleTheSameSamples)
+{
+  // Two Data meshes with their truth, a one-point grid: `featurelines train`
+  // and vtkSVMTrainer (on the Edge Feature Vector's and Edge Ground Truth's
+  // outputs) share fl::SvmSampleAssembler, so their samples, and so their
+  // model files, are the same.
+  const std::string dir = test::tempFile("svm-assembly");
+  std::filesystem::create_directories(dir);
+  const std::string cliModel = dir + "/cli.model";
+  const std::string trainerModel = dir + "/trainer.model";
+  const char* const meshes[] = { "chamfer_box", "roof_box" };
+  std::string output;
+  ASSERT_EQ(test::runCli("train --out " + cliModel + " " + test::dataFile("chamfer_box.off") + " " +
+                           test::dataFile("roof_box.off") +
+                           " --log2c 1:1:1 --log2g -3:-3:1 --samples-per-mesh 400 --threads 1",
+              output),
+    0)
+    << output;
+  vtkNew<vtkSVMTrainer> trainer;
+  std::size_t edges = 0;
+  for (const char* name : meshes)
+  {
+    std::string error;
+    vtkSmartPointer<vtkPolyData> mesh =
+      vtkFeatureLinesIO::ReadMesh(test::dataFile(std::string(name) + ".off"), error);
+    ASSERT_TRUE(mesh) << error;
+    vtkNew<vtkEdgeFeatureVector> features;
+    features->SetInputData(mesh);
+    vtkNew<vtkEdgeGroundTruth> truth;
+    truth->SetInputConnection(features->GetOutputPort());
+    truth->SetFileName(test::dataFile(std::string(name) + ".edges").c_str());
+    ASSERT_EQ(test::updateAndCaptureError(truth), "") << name;
+    vtkNew<vtkPolyData> lines;
+    lines->ShallowCopy(truth->GetOutput());
+    edges += static_cast<std::size_t>(lines->GetNumberOfCells());
+    trainer->AddInputDataObject(lines);
+  }
+  trainer->SetOutputFileName(trainerModel.c_str());
+  trainer->SetLog2CRange(1.0, 1.0, 1.0);
+  trainer->SetLog2GammaRange(-3.0, -3.0, 1.0);
+  trainer->SetSamplesPerMesh(400);
+  trainer->SetThreads(1);
+  ASSERT_EQ(test::updateAndCaptureError(trainer), "");
+  // The CLI's summary of the set it assembled: every edge offered.
+  EXPECT_NE(
+    output.find("2 meshes (2 groups), " + std::to_string(edges) + " edges"), std::string::npos)
+    << output;
+  const double samples =
+    trainer->GetOutput()->GetFieldData()->GetArray("TrainingSamples")->GetComponent(0, 0);
+  EXPECT_GT(samples, 100.0);
+  const std::string cliText = readText(cliModel);
+  ASSERT_FALSE(cliText.empty());
+  EXPECT_EQ(cliText, readText(trainerModel));
 }
