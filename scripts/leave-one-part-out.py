@@ -51,13 +51,16 @@ def model_header(path):
 
 
 def evaluate(cli, mesh, truth, method, threads):
-    cmd = [cli, "evaluate", mesh, "--truth", truth, "--threads", str(threads)] + method
+    cmd = [cli, "evaluate", mesh, "--truth", truth, "--threads", str(threads), "--json"] + method
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode != 0:
         raise RuntimeError("%s: %s" % (" ".join(cmd), out.stderr.strip().splitlines()[-1:]))
-    auc = re.search(r"^AUC\s+([0-9.eE+-]+)", out.stdout, re.M)
-    partial = re.search(r"^AUC\[0,[^\]]*\]\s+([0-9.eE+-]+)", out.stdout, re.M)
-    return float(auc.group(1)), float(partial.group(1))
+    j = json.loads(out.stdout)
+
+    # rounded as the text output prints them (NaN for null)
+    def printed(value):
+        return float("nan") if value is None else float("%.6f" % value)
+    return printed(j["auc"]), printed(j["partial_auc"])
 
 
 def mean(values):

@@ -27,7 +27,6 @@ import json
 import math
 import os
 import platform
-import re
 import subprocess
 import sys
 import time
@@ -63,33 +62,33 @@ def run(cmd):
     return out.stdout
 
 
-def number(pattern, text):
-    m = re.search(pattern, text, re.M)
-    if not m:
-        raise RuntimeError("no '%s' in the output:\n%s" % (pattern, text))
-    return float(m.group(1))
+def printed(value, fmt="%.6f"):
+    """A figure of `featurelines evaluate --json` as its text output rounds it
+    (the tables were made from those), NaN for null."""
+    return float("nan") if value is None else float(fmt % value)
 
 
 def evaluate(cli, off, truth, method, extra, curve, threads, sweep_values, max_fpr):
     cmd = [cli, "evaluate", off, "--truth", truth, "--method", method, "--threads", str(threads),
-           "--max-fpr", repr(max_fpr), "--curve", curve, "--sweep-values", str(sweep_values)]
-    text = run(cmd + extra)
-    r = dict(auc=number(r"^AUC\s+(\S+)", text),
-             pauc=number(r"^AUC\[0,[^\]]*\]\s+(\S+)", text),
-             precision=number(r"^precision\s+(\S+)", text),
-             recall=number(r"^recall\s+(\S+)", text),
-             f1=number(r"^F1\s+(\S+)", text),
-             method_seconds=number(r"^seconds\s+method (\S+),", text),
-             roc_seconds=number(r"^seconds\s+method \S+, ROC (\S+)", text))
+           "--max-fpr", repr(max_fpr), "--curve", curve, "--sweep-values", str(sweep_values),
+           "--json"]
+    j = json.loads(run(cmd + extra))
+    r = dict(auc=printed(j["auc"]),
+             pauc=printed(j["partial_auc"]),
+             precision=printed(j["precision"]),
+             recall=printed(j["recall"]),
+             f1=printed(j["f1"]),
+             method_seconds=printed(j["method_seconds"], "%.3f"),
+             roc_seconds=printed(j["roc_seconds"], "%.3f"))
     if method.endswith("graphcut"):
-        r["score_auc"] = number(r"^score AUC\s+(\S+)", text)
-    m = re.search(r"^sweep\s+\S+ (\S+)\.\.(\S+), (\d+) values", text, re.M)
-    if m:
-        r["sweep_first"], r["sweep_last"] = float(m.group(1)), float(m.group(2))
-        r["sweep_count"] = int(m.group(3))
-    if re.search(r"^paper AUC\s", text, re.M):
-        r["paper_auc"] = number(r"^paper AUC\s+(\S+)", text)
-        r["paper_pauc"] = number(r"^paper AUC\[0,[^\]]*\]\s+(\S+)", text)
+        r["score_auc"] = printed(j["score_auc"])
+    if "sweep_first" in j:
+        r["sweep_first"], r["sweep_last"] = printed(j["sweep_first"], "%g"), printed(
+            j["sweep_last"], "%g")
+        r["sweep_count"] = int(j["sweep_values"])
+    if "paper_auc" in j:
+        r["paper_auc"] = printed(j["paper_auc"])
+        r["paper_pauc"] = printed(j["paper_partial_auc"])
     return r
 
 

@@ -22,7 +22,6 @@ import argparse
 import json
 import os
 import platform
-import re
 import subprocess
 import sys
 import time
@@ -72,16 +71,15 @@ def evaluate(cli, mesh, method, threads, sweep_values=200):
     p = subprocess.run([cli, "evaluate", mesh + ".off", "--truth",
                         mesh + ".edges", "--method", method,
                         "--threads", str(threads),
-                        "--sweep-values", str(sweep_values)],
+                        "--sweep-values", str(sweep_values), "--json"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True)
     if p.returncode != 0:
         raise RuntimeError("%s %s: %s" % (mesh, method, p.stderr.strip()))
-    values = {}
-    for line in p.stdout.splitlines():
-        m = re.match(r"^(F1|AUC)\s+([-0-9.eE+naninf]+)", line)
-        if m:
-            values[m.group(1)] = float(m.group(2))
+    j = json.loads(p.stdout)
+    # rounded as the text output prints them (NaN for null)
+    values = {key: float("nan") if j[name] is None else float("%.6f" % j[name])
+              for key, name in (("F1", "f1"), ("AUC", "auc"))}
     values["seconds"] = time.time() - t0
     return values
 

@@ -22,6 +22,7 @@ numbers known from the construction of the parts:
 """
 
 import argparse
+import json
 import os
 import shutil
 import subprocess
@@ -181,13 +182,12 @@ check(rc == 0 and same, "a second run gives identical files")
 if args.cli:
     p = subprocess.run([args.cli, "evaluate", os.path.join(out, "box_coarse.off"),
                         "--truth", os.path.join(out, "box_coarse.edges"),
-                        "--method", "threshold", "--angle", "30"],
+                        "--method", "threshold", "--angle", "30", "--json"],
                        stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                        universal_newlines=True)
-    vals = dict(line.split(None, 1) for line in p.stdout.splitlines()
-                if line.strip() and len(line.split(None, 1)) == 2)
-    check(p.returncode == 0 and float(vals.get("precision", 0)) == 1.0
-          and float(vals.get("recall", 0)) == 1.0,
+    vals = json.loads(p.stdout) if p.returncode == 0 else {}
+    check(p.returncode == 0 and vals.get("precision") == 1.0
+          and vals.get("recall") == 1.0,
           "featurelines evaluate reads the box and its .edges: precision "
           "%s recall %s" % (vals.get("precision"), vals.get("recall")))
 

@@ -27,6 +27,7 @@ script were:
 import argparse
 import csv
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -126,8 +127,10 @@ def edges_of_off(path):
 
 
 def printed(text, key):
-    m = re.search(r"^%s\s+(\S+)" % re.escape(key), text, re.M)
-    return float(m.group(1)) if m else float("nan")
+    """A figure of `featurelines evaluate --json` by its label in the text output."""
+    name = {"F1": "f1", "AUC": "auc"}.get(key, "partial_auc" if key.startswith("AUC[") else key)
+    value = json.loads(text)[name]
+    return float("nan") if value is None else value
 
 
 for name, (dataset, level) in expected.items():
@@ -146,7 +149,7 @@ for name, (dataset, level) in expected.items():
         check(r["%s_f1" % m] != "", "%s: %s has an F1" % (name, m))
     # the threshold, as the CLI prints it
     text = run([a.cli, "evaluate", off, "--truth", truth, "--method", "threshold",
-                "--threads", "1"])
+                "--threads", "1", "--json"])
     for key, column in (("F1", "f1"), ("AUC", "auc"), ("AUC[0,0.01]", "pauc")):
         if column != "f1" and pairs == 0:
             check(r["threshold_" + column] == "", "%s: no %s without feature edges" % (name, key))
@@ -162,7 +165,7 @@ for column, method, extra in (("dihedral_graphcut", "dihedral-graphcut", []),
                               ("default", "svm-graphcut",
                                ["--model", model, "--sweep", "extended"])):
     text = run([a.cli, "evaluate", off, "--truth", truth, "--method", method, "--threads", "1",
-                "--sweep-values", "40"] + extra)
+                "--sweep-values", "40", "--json"] + extra)
     for key, field in (("F1", "f1"), ("AUC", "auc"), ("AUC[0,0.01]", "pauc")):
         check(abs(float(r["%s_%s" % (column, field)]) - printed(text, key)) < 1e-6,
               "fandisk_noise0.5: %s %s %s = the CLI's %s" % (

@@ -6,8 +6,8 @@ the table must have 202 rows (200 operating points and the two endpoints)
 with monotone FPR and TPR."""
 
 import argparse
+import json
 import os
-import re
 import subprocess
 import sys
 
@@ -34,12 +34,11 @@ table = sm.Fetch(roc)
 fd = table.GetFieldData()
 got = {k: fd.GetArray(k).GetValue(0) for k in ["AUC", "PartialAUC", "F1"]}
 
-out = subprocess.run([a.cli, "evaluate", os.path.join(a.data, "fandisk.off"), "--truth",
-                      os.path.join(a.data, "fandisk.edges"), "--method", "dihedral-graphcut"],
-                     capture_output=True, text=True, check=True).stdout
-want = {"AUC": float(re.search(r"^AUC\s+(\S+)", out, re.M).group(1)),
-        "PartialAUC": float(re.search(r"^AUC\[0,0.01\]\s+(\S+)", out, re.M).group(1)),
-        "F1": float(re.search(r"^F1\s+(\S+)", out, re.M).group(1))}
+out = json.loads(subprocess.run(
+    [a.cli, "evaluate", os.path.join(a.data, "fandisk.off"), "--truth",
+     os.path.join(a.data, "fandisk.edges"), "--method", "dihedral-graphcut", "--json"],
+    capture_output=True, text=True, check=True).stdout)
+want = {"AUC": out["auc"], "PartialAUC": out["partial_auc"], "F1": out["f1"]}
 failures = []
 for k in want:
     if abs(got[k] - want[k]) > 2e-6:
