@@ -1,12 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // featurelines: the command-line tool (see docs/cli.md).
-#include "flCommandDetect.h"
-#include "flCommandEvaluate.h"
-#include "flCommandFeatures.h"
-#include "flCommandFscore.h"
 #include "flCommandLine.h"
-#include "flCommandNoise.h"
-#include "flCommandTrain.h"
 
 #include "flAtomicFile.h"
 

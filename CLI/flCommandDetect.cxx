@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandDetect.h"
-
 #include "flCommandLine.h"
 #include "flStopwatch.h"
 #include "vtkFeatureLines.h"

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandEvaluate.h"
-
 #include "flCommandLine.h"
 #include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeGroundTruth.h"

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandFeatures.h"
-
 #include "flCommandLine.h"
 #include "flTangentPlaneAngle.h"
 #include "vtkEdgeFeatureVector.h"

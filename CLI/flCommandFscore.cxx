@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandFscore.h"
-
 #include "flCommandLine.h"
 #include "flEdgeFeatures.h"
 #include "vtkEdgeFeatureVector.h"

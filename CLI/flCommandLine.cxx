@@ -270,17 +270,8 @@ void updateAlgorithm(vtkAlgorithm* algorithm, const std::function<void(double)>&
     [](vtkObject*, unsigned long event, void* client, void* data)
     {
       auto* s = static_cast<RunState*>(client);
-      std::string text = data ? static_cast<const char*>(data) : "unknown error";
-      // VTK prefixes "ERROR: In file, line N\nclass (address): ": keep the message.
-      const std::size_t colon = text.find("): ");
-      if (colon != std::string::npos)
-      {
-        text = text.substr(colon + 3);
-      }
-      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-      {
-        text.pop_back();
-      }
+      const std::string text =
+        data ? vtkFeatureLines::GetMessageText(static_cast<const char*>(data)) : "unknown error";
       if (event == vtkCommand::ErrorEvent)
       {
         if (s->Error.empty())

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Argument parsing, error reporting and the progress bar of the CLI.
+// The commands of the CLI and what they share: argument parsing, error
+// reporting, the progress bar, mesh I/O and the --method options.
 #ifndef flCommandLine_h
 #define flCommandLine_h
 
@@ -110,6 +111,21 @@ void runMethod(vtkFeatureLines* filter, vtkPolyData* mesh, const std::string& la
 /// stages, when given, gets the stage timings. UsageError on failure.
 vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args,
   std::vector<vtkFeatureLines::StageTiming>* stages = nullptr);
+
+/// The commands, one flCommand<Name>.cxx each (see their --help and
+/// docs/cli.md); main (featurelines.cxx) maps their names to them.
+/// featurelines detect IN -o OUT.vtp [--method NAME] ...
+int detectCommand(const std::vector<std::string>& args);
+/// featurelines evaluate IN --truth IN.edges [--method NAME] [--json] ...
+int evaluateCommand(const std::vector<std::string>& args);
+/// featurelines features IN -o OUT.vtp [--scales LIST] [--reference NAME] ...
+int featuresCommand(const std::vector<std::string>& args);
+/// featurelines fscore MESH... [--truth T]... [--noise PCT] (docs/features.md)
+int fscoreCommand(const std::vector<std::string>& args);
+/// featurelines noise IN -o OUT --sigma PCT ...
+int noiseCommand(const std::vector<std::string>& args);
+/// featurelines train --out MODEL MESH... (docs/svm.md)
+int trainCommand(const std::vector<std::string>& args);
 
 /// A command: its arguments after the command name; returns the exit code.
 using Command = int (*)(const std::vector<std::string>& args);

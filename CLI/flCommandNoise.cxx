@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandNoise.h"
-
 #include "flCommandLine.h"
 #include "vtkMeshNoise.h"
 

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "flCommandTrain.h"
-
 #include "flCommandLine.h"
 #include "flEdgeFeatures.h"
 #include "flParallel.h"

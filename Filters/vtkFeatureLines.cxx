@@ -82,16 +82,18 @@ vtkFeatureLines::vtkFeatureLines()
   this->HighAngle = fl::DefaultHysteresisHighDegrees;
   this->LowAngle = fl::DefaultHysteresisLowDegrees;
   const auto svm = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::SVM);
-  this->SVMMu = svm.mu;
-  this->SVMBeta = svm.beta;
-  this->SVMLambda = svm.lambda;
-  this->SVMSigma = svm.sigma;
-  this->Bias = svm.bias;
   const auto dihedral = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::Dihedral);
-  this->DihedralMu = dihedral.mu;
-  this->DihedralBeta = dihedral.beta;
-  this->DihedralLambda = dihedral.lambda;
-  this->DihedralSigma = dihedral.sigma;
+  double* const terms[2][4] = { { &this->SVMMu, &this->SVMBeta, &this->SVMLambda, &this->SVMSigma },
+    { &this->DihedralMu, &this->DihedralBeta, &this->DihedralLambda, &this->DihedralSigma } };
+  for (int t = 0; t < 2; ++t)
+  {
+    const fl::GraphCutParameters& p = t == 0 ? svm : dihedral;
+    *terms[t][0] = p.mu;
+    *terms[t][1] = p.beta;
+    *terms[t][2] = p.lambda;
+    *terms[t][3] = p.sigma;
+  }
+  this->Bias = svm.bias;
   this->ThetaTrue = dihedral.thetaTrue * fl::DegreesPerRadian;
   this->CornerAngle = fl::DefaultCornerAngleDegrees;
 }
@@ -127,6 +129,21 @@ void vtkFeatureLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CornerAngle: " << this->CornerAngle << "\n";
 }
 
+std::string vtkFeatureLines::GetMessageText(const char* eventText)
+{
+  std::string text = eventText ? eventText : "";
+  const std::size_t colon = text.find("): ");
+  if (colon != std::string::npos)
+  {
+    text = text.substr(colon + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
 vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   vtkAlgorithm* stage, vtkPolyData* input, const char* name, double from, double to)
 {
@@ -152,17 +169,8 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   onWarning->SetCallback(
     [](vtkObject*, unsigned long, void* client, void* data)
     {
-      std::string text = data ? static_cast<const char*>(data) : "";
-      const std::size_t colon = text.find("): ");
-      if (colon != std::string::npos)
-      {
-        text = text.substr(colon + 3);
-      }
-      while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-      {
-        text.pop_back();
-      }
-      static_cast<StageReport*>(client)->warnings.push_back(text);
+      static_cast<StageReport*>(client)->warnings.push_back(
+        GetMessageText(static_cast<const char*>(data)));
     });
   vtkNew<vtkCallbackCommand> onProgress;
   onProgress->SetClientData(&report);
@@ -203,18 +211,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunStage(
   }
   if (!report.error.empty())
   {
-    // The stage's error without VTK's header, as the stage worded it.
-    std::string bare = report.error;
-    const std::size_t colon = bare.find("): ");
-    if (colon != std::string::npos)
-    {
-      bare = bare.substr(colon + 3);
-    }
-    while (!bare.empty() && (bare.back() == '\n' || bare.back() == '\r'))
-    {
-      bare.pop_back();
-    }
-    this->StageError = bare;
+    this->StageError = GetMessageText(report.error.c_str());
     vtkErrorMacro(<< name << ": " << report.error);
     return nullptr;
   }

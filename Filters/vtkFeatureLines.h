@@ -205,6 +205,11 @@ public:
   }
 #endif
 
+  /// The text of a VTK error or warning event (its call data) without VTK's
+  /// "In file, line N / class (address): " header and the trailing newlines:
+  /// the message as the filter worded it.
+  static std::string GetMessageText(const char* eventText);
+
   /// Turns edge lines with `FeatureEdge` into feature-line polylines (the
   /// POLYLINES output); false with error on bad input.
   static bool MakePolylines(
