@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Argument parsing, error reporting and the progress bar of the CLI.
+// The commands of the CLI and what they share: argument parsing, error
+// reporting, the progress bar, mesh I/O and the --method options.
 #ifndef flCommandLine_h
 #define flCommandLine_h
+
+#include "vtkFeatureLines.h"
 
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
@@ -84,6 +87,45 @@ void setThreads(const Arguments& args);
 /// invariant) as a vtkEdgeFeatureVector FEATURES_* value; UsageError for an
 /// unknown name.
 int featureSetOption(const Arguments& args);
+
+/// The methods' part of the --help of detect and evaluate.
+extern const char* const MethodOptionsHelp;
+
+/// The value options of every command that runs a method (--method, its
+/// parameters, --threads).
+std::set<std::string> methodValueOptions();
+
+/// The --method name; default vtkFeatureLines::DefaultMethod()'s.
+std::string methodOption(const Arguments& args);
+
+/// Sets a Feature Lines filter to --method and its options (every method's,
+/// the chosen one's apply); UsageError for an unknown method.
+void configureMethod(vtkFeatureLines* filter, const Arguments& args);
+
+/// Runs a configured Feature Lines filter on mesh with a progress bar
+/// labelled label; UsageError with the filter's error on failure.
+void runMethod(vtkFeatureLines* filter, vtkPolyData* mesh, const std::string& label);
+
+/// Runs --method with its options on a mesh (or on edge lines that carry
+/// EdgeFeatures already) and returns every edge with the method's arrays;
+/// stages, when given, gets the stage timings. UsageError on failure.
+vtkSmartPointer<vtkPolyData> runMethod(vtkPolyData* mesh, const Arguments& args,
+  std::vector<vtkFeatureLines::StageTiming>* stages = nullptr);
+
+/// The commands, one flCommand<Name>.cxx each (see their --help and
+/// docs/cli.md); main (featurelines.cxx) maps their names to them.
+/// featurelines detect IN -o OUT.vtp [--method NAME] ...
+int detectCommand(const std::vector<std::string>& args);
+/// featurelines evaluate IN --truth IN.edges [--method NAME] [--json] ...
+int evaluateCommand(const std::vector<std::string>& args);
+/// featurelines features IN -o OUT.vtp [--scales LIST] [--reference NAME] ...
+int featuresCommand(const std::vector<std::string>& args);
+/// featurelines fscore MESH... [--truth T]... [--noise PCT] (docs/features.md)
+int fscoreCommand(const std::vector<std::string>& args);
+/// featurelines noise IN -o OUT --sigma PCT ...
+int noiseCommand(const std::vector<std::string>& args);
+/// featurelines train --out MODEL MESH... (docs/svm.md)
+int trainCommand(const std::vector<std::string>& args);
 
 /// A command: its arguments after the command name; returns the exit code.
 using Command = int (*)(const std::vector<std::string>& args);
