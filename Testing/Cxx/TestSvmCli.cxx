@@ -275,7 +275,7 @@ TEST(SvmCli, TrainAndTheTrainerAssembleTheSameSamples)
   const double samples =
     trainer->GetOutput()->GetFieldData()->GetArray("TrainingSamples")->GetComponent(0, 0);
   EXPECT_GT(samples, 100.0);
-  const std::string cliText = readText(cliModel);
+  const std::string cliText = test::fileText(cliModel);
   ASSERT_FALSE(cliText.empty());
-  EXPECT_EQ(cliText, readText(trainerModel));
+  EXPECT_EQ(cliText, test::fileText(trainerModel));
 }
