@@ -279,6 +279,7 @@ int detect(const std::vector<std::string>& argv)
   }
   StageClock clock;
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  checkPipelineMemory(mesh, in, args.text("--method", defaultMethod()));
   clock.lap("read");
   std::vector<vtkFeatureLines::StageTiming> stages;
   vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args, &stages);
@@ -304,8 +305,8 @@ int detect(const std::vector<std::string>& argv)
   {
     features += l != 0.0;
   }
-  std::printf(
-    "%s: %zu edges, %zu feature edges -> %s\n", in.c_str(), labels.size(), features, out.c_str());
+  std::printf("%s: %zu edges, %zu feature edges -> %s\n", escapeControl(in).c_str(), labels.size(),
+    features, escapeControl(out).c_str());
   if (args.has("--timings"))
   {
     clock.print(stages);
@@ -376,6 +377,7 @@ int evaluate(const std::vector<std::string>& argv)
   }
   setThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  checkPipelineMemory(mesh, in, method);
   const auto methodStart = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args);
   const double methodSeconds =
@@ -408,7 +410,7 @@ int evaluate(const std::vector<std::string>& argv)
   }
   auto value = [&](const char* name)
   { return table->GetFieldData()->GetArray(name)->GetComponent(0, 0); };
-  std::printf("mesh            %s\n", in.c_str());
+  std::printf("mesh            %s\n", escapeControl(in).c_str());
   std::printf("method          %s\n", method.c_str());
   std::printf("edges           %lld\n", static_cast<long long>(edges->GetNumberOfCells()));
   std::printf("feature edges   %.0f (truth)\n", value("Positives"));
@@ -506,20 +508,21 @@ int main(int argc, char* argv[])
   const auto command = commands.find(argv[1]);
   if (command == commands.end())
   {
-    std::fprintf(stderr, "featurelines: error: unknown command '%s' (see --help)\n", argv[1]);
+    printDiagnostic("error", std::string("unknown command '") + argv[1] + "' (see --help)");
     return 2;
   }
   try
   {
     return command->second(std::vector<std::string>(argv + 2, argv + argc));
   }
-  catch (const UsageError& e)
+  catch (const std::bad_alloc&)
   {
-    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+    printDiagnostic("error",
+      "out of memory (" + std::to_string(availableMemoryBytes() / 1000000) + " MB available)");
   }
   catch (const std::exception& e)
   {
-    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+    printDiagnostic("error", e.what());
   }
   return 1;
 }

@@ -237,6 +237,7 @@ int featuresCommand(const std::vector<std::string>& argv)
   setThreads(args);
   std::vector<Stage> stages = makeStages(args); // options checked before reading
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  checkPipelineMemory(mesh, in, "features");
 
   const auto start = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkPolyData> result;
@@ -275,8 +276,9 @@ int featuresCommand(const std::vector<std::string>& argv)
       arrays += "[" + std::to_string(array->GetNumberOfComponents()) + "]";
     }
   }
-  std::printf("%s: %lld edges (%s) in %.2f s -> %s\n", in.c_str(),
-    static_cast<long long>(result->GetNumberOfCells()), arrays.c_str(), seconds, out.c_str());
+  std::printf("%s: %lld edges (%s) in %.2f s -> %s\n", escapeControl(in).c_str(),
+    static_cast<long long>(result->GetNumberOfCells()), arrays.c_str(), seconds,
+    escapeControl(out).c_str());
   return 0;
 }
 

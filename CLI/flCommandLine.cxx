@@ -10,8 +10,13 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace fl::cli
@@ -122,15 +127,128 @@ long long Arguments::integer(const std::string& name, long long fallback) const
   return v;
 }
 
+std::string escapeControl(const std::string& text)
+{
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text)
+  {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f)
+    {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
+      out += hex;
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void printDiagnostic(const char* kind, const std::string& message)
+{
+  std::fprintf(stderr, "featurelines: %s: %s\n", kind, escapeControl(message).c_str());
+}
+
+namespace
+{
+std::string megabytes(std::uint64_t bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f MB", static_cast<double>(bytes) / 1e6);
+  return text;
+}
+} // namespace
+
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path)
 {
   std::string error;
-  vtkSmartPointer<vtkPolyData> mesh = vtkFeatureLinesIO::ReadMesh(path, error);
+  vtkSmartPointer<vtkPolyData> mesh;
+  try
+  {
+    mesh = vtkFeatureLinesIO::ReadMesh(path, error);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    throw UsageError(path + ": not enough memory to read this mesh (a " +
+                     (ec ? std::string("file of unknown size") : megabytes(size) + " file") + ", " +
+                     megabytes(availableMemoryBytes()) + " available)");
+  }
   if (!mesh)
   {
     throw UsageError(error);
   }
   return mesh;
+}
+
+std::uint64_t estimatePipelineBytes(std::uint64_t triangles, const std::string& method)
+{
+  // Peak resident memory per triangle, rounded up, of detect --timings runs
+  // (docs/benchmarks.md): svm-graphcut 1.78 GB at 1.15M triangles, the
+  // graph cut 778 MB at 1M, the edge topology 207 MB at 1M.
+  std::uint64_t perTriangle = 300; // threshold, hysteresis
+  if (method == "svm" || method == "svm-graphcut" || method == "features")
+  {
+    perTriangle = 1600;
+  }
+  else if (method == "dihedral-graphcut")
+  {
+    perTriangle = 800;
+  }
+  return triangles * perTriangle;
+}
+
+std::uint64_t availableMemoryBytes()
+{
+  std::uint64_t available = UINT64_MAX;
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::uint64_t kilobytes = 0;
+  std::string unit;
+  while (meminfo >> key >> kilobytes >> unit)
+  {
+    if (key == "MemAvailable:")
+    {
+      available = kilobytes * 1024;
+      break;
+    }
+  }
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+  {
+    // What the address-space limit leaves beyond the process's current size.
+    std::ifstream statm("/proc/self/statm");
+    std::uint64_t pages = 0;
+    statm >> pages;
+    const std::uint64_t used = pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+    const std::uint64_t left = limit.rlim_cur > used ? limit.rlim_cur - used : 0;
+    available = std::min(available, left);
+  }
+  return available;
+}
+
+void checkPipelineMemory(vtkPolyData* mesh, const std::string& path, const std::string& method)
+{
+  const auto triangles = static_cast<std::uint64_t>(mesh->GetNumberOfPolys());
+  const std::uint64_t needed = estimatePipelineBytes(triangles, method);
+  const std::uint64_t available = availableMemoryBytes();
+  const std::string size = std::to_string(triangles) + " polygons, " +
+                           std::to_string(mesh->GetNumberOfPoints()) + " points";
+  if (needed > available)
+  {
+    throw UsageError(path + ": the mesh (" + size + ") needs about " + megabytes(needed) + " for " +
+                     method + ", more than the " + megabytes(available) + " available");
+  }
+  if (triangles >= LargeMeshTriangles)
+  {
+    printDiagnostic("note", path + ": " + size + ": " + method + " needs about " +
+                              megabytes(needed) + " (" + megabytes(available) + " available)");
+  }
 }
 
 void writePolyData(vtkPolyData* data, const std::string& path)
@@ -265,7 +383,7 @@ void updateAlgorithm(vtkAlgorithm* algorithm, const std::function<void(double)>&
       }
       else
       {
-        std::fprintf(stderr, "featurelines: warning: %s\n", text.c_str());
+        printDiagnostic("warning", text);
       }
     });
   algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);

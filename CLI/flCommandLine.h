@@ -6,6 +6,7 @@
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <set>
@@ -60,6 +61,32 @@ void runAlgorithm(vtkAlgorithm* algorithm, const std::string& label);
 
 /// Reads a mesh (any supported format) or throws UsageError.
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path);
+
+/// text with its control characters (bytes below 0x20, and 0x7f) written
+/// as \xNN, so that a file name cannot move the cursor or recolour the
+/// terminal when an error line prints it.
+std::string escapeControl(const std::string& text);
+
+/// Prints "featurelines: KIND: message" on stderr, control characters escaped.
+void printDiagnostic(const char* kind, const std::string& message);
+
+/// Memory the pipeline of a command needs for a mesh, from the peak resident
+/// memory measured per triangle (docs/reliability.md): what is the largest
+/// for method (threshold, hysteresis, dihedral-graphcut, svm, svm-graphcut;
+/// "features" for the features command).
+std::uint64_t estimatePipelineBytes(std::uint64_t triangles, const std::string& method);
+
+/// Memory this process can still obtain: the smaller of the system's
+/// MemAvailable and what its address-space limit (ulimit -v) leaves.
+std::uint64_t availableMemoryBytes();
+
+/// Meshes from this many triangles get the memory note before the pipeline.
+constexpr std::uint64_t LargeMeshTriangles = 500000;
+
+/// Before the expensive stages: prints the estimate on stderr for a large
+/// mesh, and throws UsageError naming the mesh's size when the estimate
+/// exceeds the available memory.
+void checkPipelineMemory(vtkPolyData* mesh, const std::string& path, const std::string& method);
 
 /// Writes polydata by extension (.vtp inline binary, ...) or throws UsageError.
 void writePolyData(vtkPolyData* data, const std::string& path);

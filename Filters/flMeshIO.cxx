@@ -35,6 +35,15 @@ std::string where(const std::string& path, std::size_t lineNo)
   return path + ":" + std::to_string(lineNo) + ": ";
 }
 
+/// Size of an open file in bytes (the stream is left at its start).
+std::uintmax_t streamSize(std::istream& in)
+{
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  return size > 0 ? static_cast<std::uintmax_t>(size) : 0;
+}
+
 bool checkIndex(std::int64_t id, std::size_t nPoints, const std::string& at, std::string& error)
 {
   if (id < 0 || static_cast<std::size_t>(id) >= nPoints)
@@ -56,6 +65,7 @@ bool readOFF(const std::string& path, PolygonSoup& soup, std::string& error)
     return false;
   }
   soup = PolygonSoup();
+  const std::uintmax_t fileSize = streamSize(in);
   std::string line;
   std::size_t lineNo = 0;
   if (!nextDataLine(in, line, lineNo))
@@ -87,6 +97,20 @@ bool readOFF(const std::string& path, PolygonSoup& soup, std::string& error)
   if (!(header >> nf) || nv < 0 || nf < 0)
   {
     error = where(path, lineNo) + "bad vertex and face counts";
+    return false;
+  }
+  // Before allocating anything: every vertex takes at least MinVertexBytes
+  // of the file ("0 0 0" and a line break) and every face MinFaceBytes
+  // ("3 0 1 2"), so counts the file cannot hold are refused here, not
+  // answered with a huge allocation.
+  const long double needed = static_cast<long double>(nv) * MinOFFVertexBytes +
+                             static_cast<long double>(nf) * MinOFFFaceBytes;
+  if (needed > static_cast<long double>(fileSize))
+  {
+    error = where(path, lineNo) + "the header's " + std::to_string(nv) + " vertices and " +
+            std::to_string(nf) + " faces need at least " +
+            std::to_string(static_cast<unsigned long long>(needed)) + " bytes; the file has " +
+            std::to_string(fileSize);
     return false;
   }
   soup.points.resize(static_cast<std::size_t>(nv));

@@ -21,9 +21,16 @@ struct FEATURELINESFILTERS_EXPORT PolygonSoup
   std::vector<std::int64_t> indices;
 };
 
+/// Fewest bytes an OFF vertex line ("0 0 0" and a line break) and face line
+/// ("3 0 1 2") take: header counts that the file's size cannot hold are
+/// refused before anything is allocated.
+constexpr int MinOFFVertexBytes = 6;
+constexpr int MinOFFFaceBytes = 7;
+
 /// OFF, COFF, NOFF, CNOFF (extra per-vertex and per-face values ignored).
-/// Errors name the file and line: bad header, counts that do not match,
-/// vertex ids out of range, fewer than 3 ids in a face.
+/// Errors name the file and line: bad header, counts that do not match or
+/// that the file is too small to hold, vertex ids out of range, fewer than
+/// 3 ids in a face.
 FEATURELINESFILTERS_EXPORT bool readOFF(
   const std::string& path, PolygonSoup& soup, std::string& error);
 

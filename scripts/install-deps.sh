@@ -19,6 +19,8 @@ PACKAGES=(
   libeigen3-dev libsvm-dev libboost-graph-dev
   # tests
   libgtest-dev libgmock-dev googletest xvfb xauth
+  # fuzz targets (libFuzzer, sanitizers) and readable sanitizer reports
+  clang libclang-rt-14-dev llvm
   # rendering under Xvfb (GUI and image tests): Mesa's software OpenGL
   libgl1-mesa-dri
   # data set generation (gmsh with OpenCASCADE) and plots

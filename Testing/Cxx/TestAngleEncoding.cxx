@@ -353,7 +353,7 @@ TEST(AngleEncoding, OneAndTwoThreadsGiveTheSameNumbers)
   const Prepared p(test::withNoise(test::creasedPlane(30, 45.0), 0.5, 5));
   initializeParallel(1);
   const EdgeFeatures one = p.features(filterDefaults());
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const EdgeFeatures two = p.features(filterDefaults());
   ASSERT_EQ(one.numberOfFeatures, 44u);
   ASSERT_EQ(one.values.size(), two.values.size());

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bad input: a correct result or a clear error, never a crash or garbage.
+#include "flMeshIO.h"
 #include "flTestMeshes.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -242,4 +244,48 @@ TEST(BadInput, CommandLineErrorsAreOneLine)
   EXPECT_EQ(test::runCli("detect --help", out), 0);
   EXPECT_NE(out.find("usage: featurelines detect"), std::string::npos);
   EXPECT_NE(test::runCli("detect x.off -o y.vtp --method hysteresis --high 10 --low 50", out), 0);
+}
+
+TEST(BadInput, CommandLineEscapesControlCharactersInFileNames)
+{
+  // A file name holding terminal escape sequences (clear screen, red, a
+  // carriage return that would hide the start of the line) is printed with
+  // them escaped.
+  const std::string dir = test::tempFile("");
+  std::string out;
+  EXPECT_NE(
+    test::runCli("detect \"$(printf '" + dir + "evil\\033[2J\\033[31m\\r.off')\" -o x.vtp", out),
+    0);
+  EXPECT_NE(out.find("featurelines: error: cannot open '"), std::string::npos) << out;
+  EXPECT_NE(out.find("evil\\x1b[2J\\x1b[31m\\x0d.off'"), std::string::npos) << out;
+  EXPECT_EQ(out.find('\033'), std::string::npos) << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  // The same for a file that exists but does not parse, and for the
+  // summary line of a run that succeeds.
+  const std::string bad = dir + "bad\tname\x7f.off";
+  std::ofstream(bad) << "OFF\n2 1 0\n0 0 0\n";
+  EXPECT_NE(test::runCli("detect '" + bad + "' -o x.vtp", out), 0);
+  EXPECT_NE(out.find("bad\\x09name\\x7f.off"), std::string::npos) << out;
+  const std::string good = dir + "good\x1b.off";
+  std::string error;
+  ASSERT_TRUE(writeOFF(good, test::box(2), error)) << error;
+  EXPECT_EQ(
+    test::runCli("detect '" + good + "' -o '" + dir + "good.vtp' --method threshold", out), 0)
+    << out;
+  EXPECT_NE(out.find("good\\x1b.off: 72 edges"), std::string::npos) << out;
+}
+
+TEST(BadInput, CommandLineRefusesCountsTheFileCannotHold)
+{
+  // It used to print "featurelines: error: std::bad_alloc".
+  const std::string huge = test::tempFile("huge-header.off");
+  std::ofstream(huge) << "OFF\n2000000000 1 0\n0 0 0\n";
+  std::string out;
+  EXPECT_EQ(test::runCli("detect " + huge + " -o x.vtp", out), 1);
+  EXPECT_NE(out.find("featurelines: error: " + huge +
+                     ":2: the header's 2000000000 vertices and 1 faces need at least"),
+    std::string::npos)
+    << out;
+  EXPECT_EQ(out.find("bad_alloc"), std::string::npos) << out;
 }

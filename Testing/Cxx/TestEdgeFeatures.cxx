@@ -531,7 +531,7 @@ TEST(EdgeFeatures, OneAndTwoThreadsGiveTheSameNumbers)
   const Prepared p(test::withNoise(test::creasedPlane(60, 45.0), 0.5, 5));
   initializeParallel(1);
   const EdgeFeatures one = p.features();
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const EdgeFeatures two = p.features();
   ASSERT_EQ(one.values.size(), two.values.size());
   std::size_t differences = 0;

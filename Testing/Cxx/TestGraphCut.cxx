@@ -444,7 +444,7 @@ TEST(GraphCut, SameResultWithOneAndTwoThreads)
   const GraphCutParameters p = GraphCutParameters::paperDefaults(GraphCutDataTerm::Dihedral);
   initializeParallel(1);
   const GraphCutResult one = solveGraphCut(in, p);
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const GraphCutResult two = solveGraphCut(in, p);
   EXPECT_EQ(one.labels, two.labels);
   EXPECT_EQ(one.energy, two.energy); // bit for bit
@@ -455,7 +455,7 @@ TEST(GraphCut, SameResultWithOneAndTwoThreads)
   const MeshEdges edges = buildMeshEdges(mesh);
   initializeParallel(1);
   const EdgeAdjacency a1 = computeEdgeAdjacency(mesh, edges);
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const EdgeAdjacency a2 = computeEdgeAdjacency(mesh, edges);
   EXPECT_EQ(a1.pairs, a2.pairs);
   EXPECT_EQ(a1.sharedVertex, a2.sharedVertex);

@@ -89,6 +89,30 @@ TEST(MeshIO, OFFErrorsNameFileAndLine)
   EXPECT_FALSE(readOFF(writeText("bad6.off", ""), soup, error));
 }
 
+TEST(MeshIO, OFFCountsAreCheckedAgainstTheFileSize)
+{
+  // The header claims 2e9 vertices: refused from the file size, before the
+  // reader allocates 48 GB (it used to end in std::bad_alloc).
+  PolygonSoup soup;
+  std::string error;
+  EXPECT_FALSE(
+    readOFF(writeText("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"), soup, error));
+  EXPECT_NE(error.find("huge.off:2: the header's 2000000000 vertices and 2000000000 faces need at "
+                       "least 26000000000 bytes; the file has 31"),
+    std::string::npos)
+    << error;
+  EXPECT_TRUE(soup.points.empty());
+  // One vertex too many for the bytes that follow.
+  EXPECT_FALSE(readOFF(writeText("tight.off", "OFF\n3 0 0\n0 0 0\n0 0 0\n"), soup, error));
+  EXPECT_NE(error.find("need at least"), std::string::npos) << error;
+  // The smallest lines still fit: "0 0 0" vertices, "3 0 1 2" faces, no
+  // final line break.
+  ASSERT_TRUE(
+    readOFF(writeText("small.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2"), soup, error))
+    << error;
+  EXPECT_EQ(soup.indices.size(), 3u);
+}
+
 TEST(MeshIO, OBJKeepsVertexOrder)
 {
   const std::string path =

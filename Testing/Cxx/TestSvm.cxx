@@ -523,7 +523,7 @@ TEST(SvmModel, BatchDecisionsIdenticalForOneAndTwoThreads)
   const Problem test = makeProblem(1000, 44); // not a multiple of the 64-row blocks
   fl::initializeParallel(1);
   const std::vector<double> one = model.decisions(test.features);
-  fl::initializeParallel(2);
+  fl::initializeParallel(fl::test::parallelThreads());
   const std::vector<double> two = model.decisions(test.features);
   fl::initializeParallel(0);
   EXPECT_EQ(one, two);

@@ -584,7 +584,7 @@ TEST(TangentPlaneAngle, SameResultWithOneAndTwoThreads)
   const TangentPlaneAngleParameters p = diagonalReference();
   initializeParallel(1);
   const TangentPlaneAngles one = noisy.estimate(p);
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const TangentPlaneAngles two = noisy.estimate(p);
   // With a progress callback the edges go in blocks: still the same numbers,
   // and every report comes from this thread, in increasing order, up to 1.

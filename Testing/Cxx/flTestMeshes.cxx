@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 namespace fl::test
@@ -215,6 +216,13 @@ std::string dataFile(const std::string& name)
 std::string tempFile(const std::string& name)
 {
   return std::string(FEATURELINES_TEST_TEMP) + "/" + name;
+}
+
+int parallelThreads()
+{
+  const char* value = std::getenv("FEATURELINES_TEST_THREADS");
+  const int threads = value ? std::atoi(value) : 0;
+  return threads > 0 ? threads : 2;
 }
 
 int runCli(const std::string& arguments, std::string& output)

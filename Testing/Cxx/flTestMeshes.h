@@ -45,6 +45,11 @@ std::string updateAndCaptureError(vtkAlgorithm* algorithm);
 std::string dataFile(const std::string& name);
 std::string tempFile(const std::string& name);
 
+/// Threads of the tests that compare one thread with several:
+/// $FEATURELINES_TEST_THREADS when set (the TSan script runs them with 2
+/// and 8, scripts/sanitize-tsan.sh), else 2.
+int parallelThreads();
+
 /// Runs the featurelines CLI with arguments; returns its exit code and puts
 /// stdout + stderr in output.
 int runCli(const std::string& arguments, std::string& output);

@@ -1,0 +1,21 @@
+# CTest smoke runs of the fuzz targets (docs/reliability.md), included by
+# Testing/CMakeLists.txt: when clang and its libFuzzer runtime are
+# installed, fuzz.build configures and builds the separate clang build of
+# Testing/Fuzz (scripts/fuzz.sh) and every target then runs 20 s on its
+# corpus, so that the targets keep building and stay clean.
+find_program(FEATURELINES_FUZZ_CXX NAMES clang++-14 clang++)
+file(GLOB fuzz_runtime "/usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a")
+if (FEATURELINES_FUZZ_CXX AND fuzz_runtime)
+  set(fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
+  set(fuzz_script "${PROJECT_SOURCE_DIR}/scripts/fuzz.sh")
+  add_test(NAME fuzz.build COMMAND bash "${fuzz_script}" build "${fuzz_dir}")
+  set_tests_properties(fuzz.build PROPERTIES FIXTURES_SETUP fuzz TIMEOUT 3600 LABELS fuzz)
+  foreach (target FuzzOFFReader FuzzEdgesReader FuzzSvmModel FuzzPipeline FuzzMeshReaders)
+    add_test(NAME fuzz.${target}
+      COMMAND bash "${fuzz_script}" run "${fuzz_dir}" ${target} -max_total_time=20)
+    set_tests_properties(fuzz.${target} PROPERTIES
+      FIXTURES_REQUIRED fuzz TIMEOUT 600 LABELS fuzz)
+  endforeach ()
+else ()
+  message(STATUS "FeatureLines: clang with libFuzzer not found, no fuzz smoke tests")
+endif ()
