@@ -7,6 +7,7 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
@@ -386,12 +387,18 @@ void updateAlgorithm(vtkAlgorithm* algorithm, const std::function<void(double)>&
         printDiagnostic("warning", text);
       }
     });
+  // The executive's "returned failure" (a multi-line dump of the request)
+  // repeats the algorithm's error: drop it, the error line says it.
+  vtkNew<vtkCallbackCommand> ignore;
   algorithm->AddObserver(vtkCommand::ProgressEvent, onProgress);
   algorithm->AddObserver(vtkCommand::ErrorEvent, onMessage);
   algorithm->AddObserver(vtkCommand::WarningEvent, onMessage);
+  const unsigned long executiveTag =
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
   algorithm->Update();
   algorithm->RemoveObserver(onProgress);
   algorithm->RemoveObserver(onMessage);
+  algorithm->GetExecutive()->RemoveObserver(executiveTag);
   if (!state.Error.empty())
   {
     throw UsageError(errorPrefix + state.Error);

@@ -289,3 +289,44 @@ TEST(BadInput, CommandLineRefusesCountsTheFileCannotHold)
     << out;
   EXPECT_EQ(out.find("bad_alloc"), std::string::npos) << out;
 }
+
+TEST(BadInput, CommandLineStatesTheMemoryOfLargeMeshes)
+{
+  // 12 x 205^2 = 504,300 triangles: above the 500,000 of the note.
+  const std::string path = test::tempFile("large-box.off");
+  std::string error;
+  ASSERT_TRUE(writeOFF(path, test::box(205), error)) << error;
+  std::string out;
+  ASSERT_EQ(
+    test::runCli(
+      "detect " + path + " -o " + test::tempFile("large-box.vtp") + " --method threshold", out),
+    0)
+    << out;
+  // 300 bytes a triangle for the threshold method.
+  EXPECT_NE(out.find("featurelines: note: " + path +
+                     ": 504300 polygons, 252152 points: threshold needs about 151 MB ("),
+    std::string::npos)
+    << out;
+  // With an address-space limit of 900 MB, less than the 807 MB that
+  // svm-graphcut needs (1600 bytes a triangle) is left once the program
+  // and its libraries are loaded: a clear error before the features.
+  EXPECT_EQ(test::runCli("detect " + path + " -o " + test::tempFile("large-box-svm.vtp"), out,
+              "ulimit -v 900000; "),
+    1)
+    << out;
+  EXPECT_NE(out.find("featurelines: error: " + path +
+                     ": the mesh (504300 polygons, 252152 points) needs about 807 MB for "
+                     "svm-graphcut, more than the "),
+    std::string::npos)
+    << out;
+  EXPECT_EQ(out.find("features"), std::string::npos) << out; // no stage started
+  // Below 500,000 triangles, no note.
+  const std::string small = test::tempFile("small-box.off");
+  ASSERT_TRUE(writeOFF(small, test::box(4), error)) << error;
+  ASSERT_EQ(
+    test::runCli(
+      "detect " + small + " -o " + test::tempFile("small-box.vtp") + " --method threshold", out),
+    0)
+    << out;
+  EXPECT_EQ(out.find("note"), std::string::npos) << out;
+}

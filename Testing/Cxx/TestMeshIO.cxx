@@ -113,6 +113,57 @@ TEST(MeshIO, OFFCountsAreCheckedAgainstTheFileSize)
   EXPECT_EQ(soup.indices.size(), 3u);
 }
 
+TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
+{
+  // Headers that claim 2e9 points or triangles in files of a few bytes: VTK's
+  // readers would allocate 24-48 GB first (binary STL then aborted the
+  // process); a truncated ASCII PLY made VTK's PLY reader abort on an
+  // assertion. Each is now one error naming the file, before any reader runs.
+  const auto expectError =
+    [](const std::string& name, const std::string& text, const std::string& expected)
+  {
+    const std::string path = test::tempFile(name);
+    std::ofstream(path, std::ios::binary) << text;
+    std::string error;
+    EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr) << name;
+    EXPECT_NE(error.find(path + ": " + expected), std::string::npos) << error;
+  };
+  std::string stl(80, ' ');
+  stl += std::string("\x00\x94\x35\x77", 4) + std::string(50, '\0'); // 2e9 triangles, 1 given
+  expectError(
+    "huge.stl", stl, "the header's 2000000000 triangles need at least 100000000084 bytes");
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n0 0 0\n";
+  expectError(
+    "huge.ply", ply, "the header's 2000000000 vertex, 1 face need 2000000001 lines of data");
+  const std::string shortPly = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 1\n"
+                               "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
+  expectError("short.ply", shortPly, "the header's 3 vertex, 1 face need 4 lines of data");
+  std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                          "property float x\nproperty float y\nproperty float z\nend_header\n";
+  binaryPly += std::string(4, '\0');
+  expectError("short-binary.ply", binaryPly, "the header's 3 vertex need at least");
+  expectError("huge.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 2000000000 float\n0 0 0\n",
+    "the header's 2000000000 points need at least 12000000000 bytes");
+  expectError("huge.vtp",
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece "
+    "NumberOfPoints=\"2000000000\" NumberOfPolys=\"1\"></Piece></PolyData></VTKFile>\n",
+    "the piece's NumberOfPoints 2000000000, NumberOfPolys 1 need at least 8000000001 bytes");
+  // A binary PLY that ends inside its data: the reader's warnings are an error.
+  std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
+                          "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n";
+  truncated += std::string(12, '\0') + std::string("\x03", 1);
+  const std::string path = test::tempFile("truncated.ply");
+  std::ofstream(path, std::ios::binary) << truncated;
+  std::string error;
+  EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr);
+  EXPECT_NE(error.find(path + ": "), std::string::npos) << error;
+}
+
 TEST(MeshIO, OBJKeepsVertexOrder)
 {
   const std::string path =

@@ -225,9 +225,10 @@ int parallelThreads()
   return threads > 0 ? threads : 2;
 }
 
-int runCli(const std::string& arguments, std::string& output)
+int runCli(const std::string& arguments, std::string& output, const std::string& shellPrefix)
 {
-  const std::string command = std::string("\"") + FEATURELINES_CLI + "\" " + arguments + " 2>&1";
+  const std::string command =
+    shellPrefix + std::string("\"") + FEATURELINES_CLI + "\" " + arguments + " 2>&1";
   output.clear();
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe)

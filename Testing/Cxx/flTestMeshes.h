@@ -51,8 +51,9 @@ std::string tempFile(const std::string& name);
 int parallelThreads();
 
 /// Runs the featurelines CLI with arguments; returns its exit code and puts
-/// stdout + stderr in output.
-int runCli(const std::string& arguments, std::string& output);
+/// stdout + stderr in output. shellPrefix, when given, is run by the same
+/// shell first (e.g. "ulimit -v 900000;").
+int runCli(const std::string& arguments, std::string& output, const std::string& shellPrefix = "");
 
 } // namespace fl::test
 
