@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flMeshIO.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -109,8 +110,8 @@ bool readOFF(const std::string& path, PolygonSoup& soup, std::string& error)
   {
     error = where(path, lineNo) + "the header's " + std::to_string(nv) + " vertices and " +
             std::to_string(nf) + " faces need at least " +
-            std::to_string(static_cast<unsigned long long>(needed)) + " bytes; the file has " +
-            std::to_string(fileSize);
+            std::to_string(static_cast<unsigned long long>(std::min(needed, 1e19L))) +
+            " bytes; the file has " + std::to_string(fileSize);
     return false;
   }
   soup.points.resize(static_cast<std::size_t>(nv));

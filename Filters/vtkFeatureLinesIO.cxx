@@ -19,6 +19,7 @@
 #include <vtkSTLWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
@@ -29,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkFeatureLinesIO);
 
@@ -160,16 +162,15 @@ std::string countError(
 }
 
 /// Binary STL: 84 bytes of header and count, 50 bytes a triangle. A file
-/// that starts like ASCII STL ("solid" then "facet" or "endsolid") is left
-/// to the reader.
+/// that VTK's reader takes for text (vtksys::SystemTools::DetectFileType,
+/// as vtkSTLReader decides) is left to it.
 bool checkSTL(const std::string& path, std::uintmax_t size, std::string& error)
 {
-  const std::string start = head(path, 512);
-  if (start.rfind("solid", 0) == 0 &&
-      (start.find("facet") != std::string::npos || start.find("endsolid") != std::string::npos))
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
   {
     return true;
   }
+  const std::string start = head(path, 84);
   if (size < 84)
   {
     error = path + ": not an STL file (binary STL has at least 84 bytes, this one " +
@@ -188,27 +189,95 @@ bool checkSTL(const std::string& path, std::uintmax_t size, std::string& error)
   return true;
 }
 
-/// PLY: the elements the header declares need at least one line each in
-/// ASCII, and their fixed-size properties (a list at least its count) in
-/// binary. VTK's PLY reader aborts the process on an ASCII file that ends
-/// early, so this is checked here first.
+/// PLY, walked through before VTK's reader sees it: that reader aborts the
+/// process on an ASCII file that ends early, dereferences a null pointer on
+/// a line with fewer values than its element has, and allocates whatever a
+/// list count says. Here every element instance must be in the file: in
+/// ASCII one line with all its values (a list's count, then that many), in
+/// binary its bytes (a list's count, then that many items).
+struct PlyProperty
+{
+  int size = 4;      ///< bytes of a scalar, or of a list's items
+  int countSize = 0; ///< bytes of a list's count; 0 for a scalar
+};
+
+struct PlyElement
+{
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+int plyTypeSize(const std::string& t)
+{
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+    return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+    return 2;
+  if (t == "double" || t == "float64")
+    return 8;
+  return 4;
+}
+
+/// One data line as VTK's PLY reader splits it (vtkPLY::get_words): at most
+/// 4095 bytes (the rest is the next line), words separated by spaces, tabs
+/// and carriage returns, and "vertex_index" replaced by "vertex_indices",
+/// which cuts the line there. false at the end of the file.
+bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
+{
+  std::string line;
+  int c = 0;
+  while (line.size() < 4095 && (c = in.get()) != EOF)
+  {
+    line += static_cast<char>(c);
+    if (c == '\n')
+    {
+      break;
+    }
+  }
+  if (line.empty())
+  {
+    return false;
+  }
+  const std::size_t renamed = line.find("vertex_index");
+  if (renamed != std::string::npos)
+  {
+    line = line.substr(0, renamed) + "vertex_indices";
+  }
+  words.clear();
+  std::string word;
+  for (const char ch : line)
+  {
+    if (ch == '\n')
+    {
+      break;
+    }
+    if (ch == ' ' || ch == '\t' || ch == '\r')
+    {
+      if (!word.empty())
+      {
+        words.push_back(word);
+      }
+      word.clear();
+    }
+    else
+    {
+      word += ch;
+    }
+  }
+  if (!word.empty())
+  {
+    words.push_back(word);
+  }
+  return true;
+}
+
 bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  bool ascii = false;
-  long double elements = 0.0L, minimumBytes = 0.0L, elementBytes = 0.0L, count = 0.0L;
-  std::string declared;
-  auto typeSize = [](const std::string& t) -> int
-  {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-      return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-      return 2;
-    if (t == "double" || t == "float64")
-      return 8;
-    return 4;
-  };
+  std::string format;
+  std::vector<PlyElement> elements;
   bool ended = false;
   for (int lineNo = 0; lineNo < 10000 && std::getline(in, line); ++lineNo)
   {
@@ -217,64 +286,134 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     words >> keyword;
     if (keyword == "format")
     {
-      std::string f;
-      words >> f;
-      ascii = f == "ascii";
+      words >> format;
     }
-    else if (keyword == "element" || keyword == "end_header")
+    else if (keyword == "element")
     {
-      minimumBytes += count * elementBytes;
-      elements += count;
-      count = 0.0L;
-      elementBytes = 0.0L;
-      if (keyword == "end_header")
-      {
-        ended = true;
-        break;
-      }
-      std::string name;
-      long long n = 0;
-      if (words >> name >> n && n > 0)
-      {
-        count = static_cast<long double>(n);
-        declared += (declared.empty() ? "" : ", ") + std::to_string(n) + " " + name;
-      }
+      PlyElement e;
+      words >> e.name >> e.count;
+      elements.push_back(e);
     }
-    else if (keyword == "property")
+    else if (keyword == "property" && !elements.empty())
     {
-      std::string type, countType;
+      std::string type, itemType;
       words >> type;
-      elementBytes += type == "list" ? ((words >> countType), typeSize(countType)) : typeSize(type);
+      PlyProperty p;
+      if (type == "list")
+      {
+        words >> type >> itemType;
+        p.countSize = plyTypeSize(type);
+        p.size = plyTypeSize(itemType);
+      }
+      else
+      {
+        p.size = plyTypeSize(type);
+      }
+      elements.back().properties.push_back(p);
+    }
+    else if (keyword == "end_header")
+    {
+      ended = true;
+      break;
     }
   }
   if (!ended)
   {
     return true; // the reader says what is wrong with the header
   }
+  const bool ascii = format == "ascii";
+  const bool bigEndian = format == "binary_big_endian";
   const std::streamoff bodyStart = in.tellg();
-  const std::uintmax_t body = bodyStart > 0 ? size - static_cast<std::uintmax_t>(bodyStart) : 0;
-  if (!ascii)
+  std::uintmax_t at = bodyStart > 0 ? static_cast<std::uintmax_t>(bodyStart) : size;
+  auto missing = [&](const PlyElement& e, long long k, const std::string& why)
   {
-    if (minimumBytes > body)
+    error = path + ": " + e.name + " " + std::to_string(k) + " of the header's " +
+            std::to_string(e.count) + ": " + why;
+    return false;
+  };
+  for (const PlyElement& e : elements)
+  {
+    if (e.count < 0)
     {
-      error = countError(path, "the header's " + declared, minimumBytes + bodyStart, size);
+      return true; // the reader reports it
+    }
+    // Before walking: the fewest bytes these instances take.
+    long double fixed = 0.0L;
+    for (const PlyProperty& p : e.properties)
+    {
+      fixed += ascii ? 2 : (p.countSize ? p.countSize : p.size);
+    }
+    if (fixed * e.count > static_cast<long double>(size))
+    {
+      error = countError(
+        path, "the header's " + std::to_string(e.count) + " " + e.name, fixed * e.count, size);
       return false;
     }
-    return true;
-  }
-  // ASCII: one element a line; count the lines that hold something.
-  long double lines = 0.0L;
-  while (std::getline(in, line) && lines < elements)
-  {
-    lines += line.find_first_not_of(" \t\r") != std::string::npos;
-  }
-  if (lines < elements)
-  {
-    error = path + ": the header's " + declared + " need " +
-            std::to_string(static_cast<unsigned long long>(elements)) +
-            " lines of data; the file has " +
-            std::to_string(static_cast<unsigned long long>(lines));
-    return false;
+    if (!ascii && e.properties.empty())
+    {
+      continue; // takes no bytes
+    }
+    for (long long k = 0; k < e.count; ++k)
+    {
+      if (ascii)
+      {
+        std::vector<std::string> words;
+        if (!plyAsciiLine(in, words))
+        {
+          return missing(e, k + 1, "the file ends before it");
+        }
+        std::size_t w = 0;
+        for (const PlyProperty& p : e.properties)
+        {
+          if (w >= words.size())
+          {
+            return missing(e, k + 1, "fewer values than its properties");
+          }
+          if (p.countSize)
+          {
+            const long long n = std::strtoll(words[w].c_str(), nullptr, 10);
+            if (n < 0 || static_cast<std::size_t>(n) > words.size() - w - 1)
+            {
+              return missing(e, k + 1, "fewer list values than its count");
+            }
+            w += static_cast<std::size_t>(n);
+          }
+          ++w;
+        }
+        continue;
+      }
+      for (const PlyProperty& p : e.properties)
+      {
+        if (!p.countSize)
+        {
+          at += p.size;
+          continue;
+        }
+        unsigned char raw[8] = {};
+        in.seekg(static_cast<std::streamoff>(at));
+        if (at + p.countSize > size || !in.read(reinterpret_cast<char*>(raw), p.countSize))
+        {
+          return missing(e, k + 1, "the file ends before it");
+        }
+        at += p.countSize;
+        std::uint64_t n = 0;
+        for (int i = 0; i < p.countSize; ++i)
+        {
+          n |= std::uint64_t(raw[bigEndian ? i : p.countSize - 1 - i])
+               << (8 * (p.countSize - 1 - i));
+        }
+        if (static_cast<long double>(n) * p.size > static_cast<long double>(size - at))
+        {
+          return missing(
+            e, k + 1, "a list of " + std::to_string(n) + " items, longer than the file");
+        }
+        at += n * p.size;
+      }
+      if (at > size)
+      {
+        return missing(e, k + 1, "the file ends before it");
+      }
+    }
   }
   return true;
 }

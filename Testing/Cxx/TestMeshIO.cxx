@@ -135,16 +135,15 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   const std::string ply = "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
                           "property float y\nproperty float z\nelement face 1\n"
                           "property list uchar int vertex_indices\nend_header\n0 0 0\n";
-  expectError(
-    "huge.ply", ply, "the header's 2000000000 vertex, 1 face need 2000000001 lines of data");
+  expectError("huge.ply", ply, "the header's 2000000000 vertex need at least 12000000000 bytes");
   const std::string shortPly = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                "property float y\nproperty float z\nelement face 1\n"
                                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
-  expectError("short.ply", shortPly, "the header's 3 vertex, 1 face need 4 lines of data");
+  expectError("short.ply", shortPly, "face 1 of the header's 1: the file ends before it");
   std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                           "property float x\nproperty float y\nproperty float z\nend_header\n";
   binaryPly += std::string(4, '\0');
-  expectError("short-binary.ply", binaryPly, "the header's 3 vertex need at least");
+  expectError("short-binary.ply", binaryPly, "vertex 1 of the header's 3: the file ends before it");
   expectError("huge.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 2000000000 float\n0 0 0\n",
     "the header's 2000000000 points need at least 12000000000 bytes");
@@ -152,6 +151,27 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece "
     "NumberOfPoints=\"2000000000\" NumberOfPolys=\"1\"></Piece></PolyData></VTKFile>\n",
     "the piece's NumberOfPoints 2000000000, NumberOfPolys 1 need at least 8000000001 bytes");
+  // A line with fewer values than its element has: VTK's reader read a null
+  // pointer (found by FuzzMeshReaders).
+  const std::string fewValues = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 1\n"
+                                "property list uchar int vertex_indices\nend_header\n1 0\n"
+                                "1 0 0\n0 1 0\n3 0 1 2\n";
+  expectError(
+    "few-values.ply", fewValues, "vertex 1 of the header's 3: fewer values than its properties");
+  // VTK's reader renames "vertex_index" to "vertex_indices" in every line,
+  // cutting the line there: this face then has 2 of its 3 ids, and the
+  // reader read past its list of words (the input FuzzMeshReaders found).
+  const std::string renamed = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                              "property float y\nproperty float z\nelement face 1\n"
+                              "property list uchar int vertex_indices\nend_header\n0 0 0\n"
+                              "1 0 0\n0 1 0\n3 2 0vertex_index 4\n";
+  expectError("renamed.ply", renamed, "face 1 of the header's 1: fewer list values than its count");
+  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement face 1\n"
+                         "property list int int vertex_indices\nend_header\n";
+  hugeList += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
+  expectError("huge-list.ply", hugeList,
+    "face 1 of the header's 1: a list of 2147483647 items, longer than the file");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"

@@ -196,18 +196,27 @@ struct SvmPipeline
   }
 };
 
+SvmPipeline* svm = nullptr;
+
 } // namespace
+
+/// Loads the shipped model once, before the runs (and their 1 s limit).
+extern "C" int LLVMFuzzerInitialize(int*, char***)
+{
+  fl::fuzz::silenceVtk();
+  fl::initializeParallel(1);
+  static SvmPipeline pipeline;
+  svm = &pipeline;
+  // One run on an octahedron reads the model into the classifier.
+  const std::uint8_t octahedron[] = { 4, 5, 80, 56, 56, 32, 56, 56, 56, 80, 56, 56, 32, 56, 56, 56,
+    80, 56, 56, 32, 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5 };
+  Decoder in(octahedron + 1, sizeof octahedron - 1);
+  pipeline.run(decodeMesh(in), false, true, true);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  static const bool initialized = []
-  {
-    fl::fuzz::silenceVtk();
-    fl::initializeParallel(1);
-    return true;
-  }();
-  (void)initialized;
-  static SvmPipeline svm;
   Decoder in(data, size);
   const std::uint8_t options = in.byte();
   vtkSmartPointer<vtkPolyData> mesh = decodeMesh(in);
@@ -225,6 +234,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     SvmPipeline::polylines(f->GetOutput());
     return 0;
   }
-  svm.run(mesh, (options & 8) != 0, method != 3, (options & 16) == 0);
+  svm->run(mesh, (options & 8) != 0, method != 3, (options & 16) == 0);
   return 0;
 }

@@ -2,6 +2,7 @@
 // The SVM model file reader (fl::SvmModel::read) on arbitrary bytes. A model
 // it accepts must be valid and usable: its decision on a vector of zeros, of
 // large values and of NaNs is computed (the sanitizers watch the reads).
+#include "flParallel.h"
 #include "flSvmModel.h"
 
 #include <cstdlib>
@@ -10,6 +11,12 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
+  static const bool initialized = []
+  {
+    fl::initializeParallel(1); // the parallel path, without a thread pool's cost per run
+    return true;
+  }();
+  (void)initialized;
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   fl::SvmModel model;
   std::string error;
