@@ -197,8 +197,10 @@ bool checkSTL(const std::string& path, std::uintmax_t size, std::string& error)
 /// binary its bytes (a list's count, then that many items).
 struct PlyProperty
 {
-  int size = 4;      ///< bytes of a scalar, or of a list's items
-  int countSize = 0; ///< bytes of a list's count; 0 for a scalar
+  int size = 4;           ///< bytes of a scalar, or of a list's items
+  int countSize = 0;      ///< bytes of a list's count; 0 for a scalar
+  bool vertexIds = false; ///< a face's vertex_indices: ids VTK's reader uses unchecked
+  bool isSigned = true;   ///< of the list's items
 };
 
 struct PlyElement
@@ -301,9 +303,13 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       PlyProperty p;
       if (type == "list")
       {
-        words >> type >> itemType;
+        std::string name;
+        words >> type >> itemType >> name;
         p.countSize = plyTypeSize(type);
         p.size = plyTypeSize(itemType);
+        p.vertexIds =
+          elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
+        p.isSigned = itemType[0] != 'u';
       }
       else
       {
@@ -325,6 +331,12 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   const bool bigEndian = format == "binary_big_endian";
   const std::streamoff bodyStart = in.tellg();
   std::uintmax_t at = bodyStart > 0 ? static_cast<std::uintmax_t>(bodyStart) : size;
+  long long vertices = 0;
+  for (const PlyElement& e : elements)
+  {
+    vertices = e.name == "vertex" ? e.count : vertices;
+  }
+  const auto badId = [&](long long id) { return id < 0 || id >= vertices; };
   auto missing = [&](const PlyElement& e, long long k, const std::string& why)
   {
     error = path + ": " + e.name + " " + std::to_string(k) + " of the header's " +
@@ -376,6 +388,13 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
             {
               return missing(e, k + 1, "fewer list values than its count");
             }
+            for (long long i = 1; p.vertexIds && i <= n; ++i)
+            {
+              if (badId(std::strtoll(words[w + i].c_str(), nullptr, 10)))
+              {
+                return missing(e, k + 1, "vertex id '" + words[w + i] + "' out of range");
+              }
+            }
             w += static_cast<std::size_t>(n);
           }
           ++w;
@@ -406,6 +425,25 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
         {
           return missing(
             e, k + 1, "a list of " + std::to_string(n) + " items, longer than the file");
+        }
+        for (std::uint64_t i = 0; p.vertexIds && i < n; ++i)
+        {
+          in.read(reinterpret_cast<char*>(raw), p.size);
+          std::uint64_t v = 0;
+          for (int b = 0; b < p.size; ++b)
+          {
+            v |= std::uint64_t(raw[bigEndian ? b : p.size - 1 - b]) << (8 * (p.size - 1 - b));
+          }
+          const int bits = 8 * p.size;
+          long long id = static_cast<long long>(v);
+          if (p.isSigned && bits < 64 && (v >> (bits - 1)) != 0)
+          {
+            id -= 1LL << bits; // negative
+          }
+          if (badId(id))
+          {
+            return missing(e, k + 1, "vertex id " + std::to_string(id) + " out of range");
+          }
         }
         at += n * p.size;
       }

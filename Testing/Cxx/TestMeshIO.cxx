@@ -172,6 +172,20 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   hugeList += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
   expectError("huge-list.ply", hugeList,
     "face 1 of the header's 1: a list of 2147483647 items, longer than the file");
+  // Face vertex ids past the vertices: VTK's reader used them unchecked and
+  // read outside its points (FuzzMeshReaders found a binary file whose
+  // face 1 read id 196608 of 6 vertices).
+  std::string badIds = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                       "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                       "property list uchar int vertex_indices\nend_header\n";
+  badIds += std::string(36, '\0') + std::string("\x03\x00\x00\x00\x00\x00\x00\x03\x00", 9) +
+            std::string("\x02\x00\x00\x00", 4);
+  expectError("bad-ids.ply", badIds, "face 1 of the header's 1: vertex id 196608 out of range");
+  expectError("bad-ids-ascii.ply",
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n",
+    "face 1 of the header's 1: vertex id '-2' out of range");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
