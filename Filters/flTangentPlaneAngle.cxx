@@ -178,7 +178,10 @@ private:
       double cells = 1.0;
       for (int k = 0; k < 3; ++k)
       {
-        this->Dims[k] = std::max(1, static_cast<int>(std::ceil(size[k] / h)));
+        // Clamped before the conversion: on extreme extents the ratio can
+        // exceed any int, or be NaN (an infinite extent over an infinite h).
+        const double ratio = std::ceil(size[k] / h);
+        this->Dims[k] = ratio > 1.0 ? static_cast<int>(std::min(ratio, 1e9)) : 1;
         cells *= this->Dims[k];
       }
       if (cells <= maxCells)
@@ -226,7 +229,8 @@ private:
   int cellCoordinate(double x, int k) const
   {
     const double c = std::floor((x - this->Origin[k]) * this->InverseCellSize);
-    return static_cast<int>(std::min<double>(std::max(c, 0.0), this->Dims[k] - 1));
+    // NaN (an infinite extent) goes to cell 0, like values below the grid.
+    return c > 0.0 ? static_cast<int>(std::min<double>(c, this->Dims[k] - 1)) : 0;
   }
 
   std::size_t cellIndex(const Vec3& p) const

@@ -29,6 +29,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -241,6 +242,11 @@ bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
   {
     return false;
   }
+  const std::size_t nul = line.find('\0');
+  if (nul != std::string::npos)
+  {
+    line.resize(nul); // the reader's C strings end there
+  }
   const std::size_t renamed = line.find("vertex_index");
   if (renamed != std::string::npos)
   {
@@ -283,6 +289,7 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   bool ended = false;
   for (int lineNo = 0; lineNo < 10000 && std::getline(in, line); ++lineNo)
   {
+    line.resize(std::strlen(line.c_str())); // the reader's C strings end at a NUL
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -301,6 +308,14 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       std::string type, itemType;
       words >> type;
       PlyProperty p;
+      // The types VTK's reader knows; any other makes it abort on an assertion.
+      static const std::set<std::string> known = { "char", "uchar", "uint8", "short", "ushort",
+        "int", "int32", "uint", "float", "float32", "double" };
+      const auto unknown = [&](const std::string& t)
+      {
+        error = path + ": PLY property type '" + t + "' is not one VTK's reader reads";
+        return false;
+      };
       if (type == "list")
       {
         std::string name;
@@ -309,11 +324,19 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
         p.size = plyTypeSize(itemType);
         p.vertexIds =
           elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
-        p.isSigned = itemType[0] != 'u';
+        p.isSigned = itemType.empty() || itemType[0] != 'u';
+        if (!known.count(type) || !known.count(itemType))
+        {
+          return unknown(known.count(type) ? itemType : type);
+        }
       }
       else
       {
         p.size = plyTypeSize(type);
+        if (!known.count(type))
+        {
+          return unknown(type);
+        }
       }
       elements.back().properties.push_back(p);
     }

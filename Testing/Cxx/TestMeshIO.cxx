@@ -186,6 +186,16 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
     "0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n",
     "face 1 of the header's 1: vertex id '-2' out of range");
+  // A property line cut by a NUL byte has no type for VTK's reader, which
+  // then aborts on an assertion (found by FuzzMeshReaders); so does a type
+  // it does not know.
+  expectError("nul-type.ply",
+    std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty ") + std::string(3, '\0') +
+      "float x\nend_header\n0\n",
+    "PLY property type '' is not one VTK's reader reads");
+  expectError("unknown-type.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
+    "PLY property type 'float16' is not one VTK's reader reads");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"

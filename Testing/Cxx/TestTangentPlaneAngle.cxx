@@ -1007,3 +1007,22 @@ TEST(TangentPlaneAngle, SampledSpheresDoNotDependOnPoseUnitOrNumbering)
   }
   EXPECT_LE(different, ta.degrees.size() / 1000) << different << " of " << ta.degrees.size();
 }
+
+TEST(TangentPlaneAngle, CoordinatesNear1e308DoNotOverflowTheGrid)
+{
+  // Found by FuzzPipeline: with coordinates of +-1e308 the bounding box is
+  // infinite and the barycentre grid converted an infinite or NaN cell
+  // count to int (undefined behaviour, caught by UBSan). The filter must
+  // end with a result or a clear error.
+  TriangleMesh mesh;
+  mesh.points = { { 1, 0, 0 }, { -1, 0, -1 }, { 0, -1, -1e308 }, { -1, 1, -1e308 },
+    { 1, 1e308, -1e308 }, { 1e308, 0, -1e308 } };
+  mesh.triangles = { { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  vtkNew<vtkTangentPlaneAngle> filter;
+  filter->SetInputData(test::toPolyData(mesh));
+  const std::string error = test::updateAndCaptureError(filter);
+  if (error.empty())
+  {
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 9); // every edge
+  }
+}
