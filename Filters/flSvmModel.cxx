@@ -913,7 +913,9 @@ bool readLibsvmHeader(
   f.labels = { static_cast<int>(a), static_cast<int>(b) };
   if (!expectLibsvmLine(reader, "nr_sv", 2, v, error))
     return false;
-  if (!parseInteger(v[0], a) || !parseInteger(v[1], b) || a < 1 || b < 1 ||
+  // Each count checked before the sum, which could overflow.
+  const auto most = static_cast<long long>(total);
+  if (!parseInteger(v[0], a) || !parseInteger(v[1], b) || a < 1 || b < 1 || a > most || b > most ||
       static_cast<std::size_t>(a + b) != total)
     return reader.fail(error, "nr_sv must be two positive counts adding up to total_sv");
   f.classSupportVectors = { static_cast<std::size_t>(a), static_cast<std::size_t>(b) };
@@ -959,11 +961,15 @@ bool readSupportVectors(
   LineReader& reader, std::size_t featureCount, SvmDecisionFunction& f, std::string& error)
 {
   const std::size_t total = f.classSupportVectors[0] + f.classSupportVectors[1];
-  f.coefficients.resize(total);
-  f.supportVectors.resize(total * featureCount);
+  // Grown as the lines come, not sized from total_sv: a header that claims
+  // 2e9 support vectors must not allocate for them before they are read.
+  f.coefficients.clear();
+  f.supportVectors.clear();
   std::string line;
   for (std::size_t s = 0; s < total; ++s)
   {
+    f.coefficients.resize(s + 1);
+    f.supportVectors.resize((s + 1) * featureCount);
     if (!reader.nextContent(line))
     {
       return reader.truncated(

@@ -615,6 +615,30 @@ TEST(SvmModel, BadFilesGiveClearErrors)
     << error;
 }
 
+TEST(SvmModel, SupportVectorCountsAreNotTrusted)
+{
+  const SvmModel& model = sharedModel().model;
+  std::ostringstream out;
+  model.write(out);
+  const std::string good = out.str();
+  const std::size_t total = model.supportVectorCount();
+  // 2e9 support vectors claimed, a few given: it used to allocate
+  // 2e9 x 4 doubles (64 GB) before reading the first one.
+  std::string huge = replaceLine(good, "total_sv", "total_sv 2000000000");
+  huge = replaceLine(huge, "nr_sv", "nr_sv 1 1999999999");
+  huge = replaceLine(huge, "support_vectors = ", "support_vectors = 2000000000");
+  std::string error = loadError(huge);
+  EXPECT_NE(error.find("only " + std::to_string(total) +
+                       " support vectors before [end], total_sv is 2000000000"),
+    std::string::npos)
+    << error;
+  // Class counts whose sum overflows (signed overflow, found by UBSan).
+  error = loadError(replaceLine(good, "nr_sv", "nr_sv 9223372036854775807 9223372036854775807"));
+  EXPECT_NE(
+    error.find("nr_sv must be two positive counts adding up to total_sv"), std::string::npos)
+    << error;
+}
+
 TEST(SvmModel, DefaultModelLookup)
 {
   const char* saved = std::getenv("FEATURELINES_MODEL");

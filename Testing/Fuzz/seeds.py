@@ -234,7 +234,15 @@ def main():
         write(os.path.join(out, "FuzzOFFReader"), name, text)
     for name, text in EDGES_SEEDS.items():
         write(os.path.join(out, "FuzzEdgesReader"), name, text)
-    write(os.path.join(out, "FuzzSvmModel"), "two-support-vectors.model", small_model())
+    model = small_model()
+    write(os.path.join(out, "FuzzSvmModel"), "two-support-vectors.model", model)
+    # Support-vector counts far beyond the file, and counts whose sum overflows.
+    write(os.path.join(out, "FuzzSvmModel"), "huge-counts.model",
+          model.replace("total_sv 2\n", "total_sv 2000000000\n")
+          .replace("nr_sv 1 1\n", "nr_sv 1 1999999999\n")
+          .replace("support_vectors = 2\n", "support_vectors = 2000000000\n"))
+    write(os.path.join(out, "FuzzSvmModel"), "overflowing-counts.model",
+          model.replace("nr_sv 1 1\n", "nr_sv 9223372036854775807 9223372036854775807\n"))
     for name, body in reader_seeds().items():
         write(os.path.join(out, "FuzzMeshReaders"), name, body)
     for name, body in pipeline_seeds().items():
