@@ -283,30 +283,51 @@ bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
 bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
   std::string format;
   std::vector<PlyElement> elements;
   bool ended = false;
-  for (int lineNo = 0; lineNo < 10000 && std::getline(in, line); ++lineNo)
+  // The header as the reader splits it; it reads the words an element or
+  // property line should have without checking that they are there.
+  std::vector<std::string> words;
+  const auto malformed = [&](const std::string& what)
   {
-    line.resize(std::strlen(line.c_str())); // the reader's C strings end at a NUL
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    error = path + ": malformed PLY header line '" + what + "'";
+    return false;
+  };
+  for (int lineNo = 0; lineNo < 10000 && plyAsciiLine(in, words); ++lineNo)
+  {
+    const std::string keyword = words.empty() ? std::string() : words[0];
+    std::string joined;
+    for (const std::string& w : words)
+    {
+      joined += (joined.empty() ? "" : " ") + w;
+    }
     if (keyword == "format")
     {
-      words >> format;
+      if (words.size() < 3)
+      {
+        return malformed(joined);
+      }
+      format = words[1];
     }
     else if (keyword == "element")
     {
+      if (words.size() < 3)
+      {
+        return malformed(joined);
+      }
       PlyElement e;
-      words >> e.name >> e.count;
+      e.name = words[1];
+      e.count = std::strtoll(words[2].c_str(), nullptr, 10);
       elements.push_back(e);
     }
-    else if (keyword == "property" && !elements.empty())
+    else if (keyword == "property")
     {
-      std::string type, itemType;
-      words >> type;
+      if (elements.empty() || words.size() < 3 || (words[1] == "list" && words.size() < 5))
+      {
+        return malformed(joined);
+      }
+      const std::string type = words[1];
       PlyProperty p;
       // The types VTK's reader knows; any other makes it abort on an assertion.
       static const std::set<std::string> known = { "char", "uchar", "uint8", "short", "ushort",
@@ -318,16 +339,17 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       };
       if (type == "list")
       {
-        std::string name;
-        words >> type >> itemType >> name;
-        p.countSize = plyTypeSize(type);
+        const std::string& countType = words[2];
+        const std::string& itemType = words[3];
+        const std::string& name = words[4];
+        p.countSize = plyTypeSize(countType);
         p.size = plyTypeSize(itemType);
         p.vertexIds =
           elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
-        p.isSigned = itemType.empty() || itemType[0] != 'u';
-        if (!known.count(type) || !known.count(itemType))
+        p.isSigned = itemType[0] != 'u';
+        if (!known.count(countType) || !known.count(itemType))
         {
-          return unknown(known.count(type) ? itemType : type);
+          return unknown(known.count(countType) ? itemType : countType);
         }
       }
       else

@@ -76,7 +76,11 @@ TEST(MeshIO, OFFErrorsNameFileAndLine)
   EXPECT_FALSE(readOFF(writeText("bad1.off", "PLY\n"), soup, error));
   EXPECT_NE(error.find("not an OFF file"), std::string::npos) << error;
   EXPECT_FALSE(readOFF(writeText("bad2.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), soup, error));
-  EXPECT_NE(error.find("2 of 3 vertices"), std::string::npos) << error;
+  // Two vertex lines cannot hold the header's three and a face.
+  EXPECT_NE(error.find("bad2.off:2: the header's 3 vertices and 1 faces need at least 25 bytes; "
+                       "the file has 22"),
+    std::string::npos)
+    << error;
   EXPECT_FALSE(
     readOFF(writeText("bad3.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"), soup, error));
   EXPECT_NE(error.find("bad3.off:6"), std::string::npos) << error;
@@ -98,13 +102,13 @@ TEST(MeshIO, OFFCountsAreCheckedAgainstTheFileSize)
   EXPECT_FALSE(
     readOFF(writeText("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"), soup, error));
   EXPECT_NE(error.find("huge.off:2: the header's 2000000000 vertices and 2000000000 faces need at "
-                       "least 26000000000 bytes; the file has 31"),
+                       "least 26000000000 bytes; the file has 34"),
     std::string::npos)
     << error;
   EXPECT_TRUE(soup.points.empty());
-  // One vertex too many for the bytes that follow.
+  // Within the bound but one vertex short: the truncation error.
   EXPECT_FALSE(readOFF(writeText("tight.off", "OFF\n3 0 0\n0 0 0\n0 0 0\n"), soup, error));
-  EXPECT_NE(error.find("need at least"), std::string::npos) << error;
+  EXPECT_NE(error.find("tight.off: file ends after 2 of 3 vertices"), std::string::npos) << error;
   // The smallest lines still fit: "0 0 0" vertices, "3 0 1 2" faces, no
   // final line break.
   ASSERT_TRUE(
@@ -139,7 +143,7 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   const std::string shortPly = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                "property float y\nproperty float z\nelement face 1\n"
                                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
-  expectError("short.ply", shortPly, "face 1 of the header's 1: the file ends before it");
+  expectError("short.ply", shortPly, "vertex 3 of the header's 3: the file ends before it");
   std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                           "property float x\nproperty float y\nproperty float z\nend_header\n";
   binaryPly += std::string(4, '\0');
@@ -192,7 +196,12 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   expectError("nul-type.ply",
     std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty ") + std::string(3, '\0') +
       "float x\nend_header\n0\n",
-    "PLY property type '' is not one VTK's reader reads");
+    "malformed PLY header line 'property'");
+  // An element line without its count: the reader read a word past the
+  // line's and crashed looking the elements up (found by FuzzMeshReaders).
+  expectError("no-count.ply",
+    "ply\nformat ascii 1.0\nelement vertex\nproperty float x\nend_header\n0\n",
+    "malformed PLY header line 'element vertex'");
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
