@@ -362,6 +362,11 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       }
       elements.back().properties.push_back(p);
     }
+    else if (keyword != "end_header" && keyword != "ply" && keyword != "comment" &&
+             keyword != "obj_info" && !keyword.empty())
+    {
+      return malformed(joined); // not a header line: the header's end is missing
+    }
     else if (keyword == "end_header")
     {
       ended = true;
@@ -370,7 +375,9 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   }
   if (!ended)
   {
-    return true; // the reader says what is wrong with the header
+    // The reader crashes on a header that ends with the file.
+    error = path + ": the PLY header has no end_header line";
+    return false;
   }
   const bool ascii = format == "ascii";
   const bool bigEndian = format == "binary_big_endian";

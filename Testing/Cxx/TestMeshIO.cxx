@@ -202,6 +202,9 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   expectError("no-count.ply",
     "ply\nformat ascii 1.0\nelement vertex\nproperty float x\nend_header\n0\n",
     "malformed PLY header line 'element vertex'");
+  // A header without end_header: the reader crashed (found by FuzzMeshReaders).
+  expectError("no-end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n",
+    "the PLY header has no end_header line");
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
