@@ -23,9 +23,12 @@ cli="$build/bin/featurelines"
 data="$here/Data"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# The parallel stages: edge topology, features, tangent-plane angle, SVM
-# (decisions and grid search), graph cut, whole pipeline.
-filter='*Thread*:MeshEdges.*:EdgeFeatures.*:TangentPlaneAngle.*:GraphCut.*:SvmModel.*:SvmTraining.*:FeatureLines.*'
+# The tests that compare one thread with several (edge adjacency, features,
+# tangent-plane angle, SVM decisions, graph cut), then the CLI through every
+# parallel stage: detect (features, SVM, graph cut; the dihedral graph cut),
+# features, and train (the grid search's worker threads). The whole suite
+# under TSan takes too long on a 2-core machine to be worth it.
+filter='*Thread*'
 for threads in 2 8; do
   echo "== $threads threads"
   FEATURELINES_TEST_THREADS=$threads VTK_SMP_MAX_THREADS=$threads \

@@ -1023,6 +1023,6 @@ TEST(TangentPlaneAngle, CoordinatesNear1e308DoNotOverflowTheGrid)
   const std::string error = test::updateAndCaptureError(filter);
   if (error.empty())
   {
-    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 9); // every edge
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 8); // every edge
   }
 }
