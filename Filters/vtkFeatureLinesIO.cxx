@@ -379,6 +379,16 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     error = path + ": the PLY header has no end_header line";
     return false;
   }
+  // The reader looks both up and crashes when one is missing.
+  for (const char* needed : { "vertex", "face" })
+  {
+    if (std::none_of(
+          elements.begin(), elements.end(), [&](const PlyElement& e) { return e.name == needed; }))
+    {
+      error = path + ": the PLY header declares no '" + needed + "' element";
+      return false;
+    }
+  }
   const bool ascii = format == "ascii";
   const bool bigEndian = format == "binary_big_endian";
   const std::streamoff bodyStart = in.tellg();

@@ -145,7 +145,8 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
   expectError("short.ply", shortPly, "vertex 3 of the header's 3: the file ends before it");
   std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
-                          "property float x\nproperty float y\nproperty float z\nend_header\n";
+                          "property float x\nproperty float y\nproperty float z\nelement face 0\n"
+                          "property list uchar int vertex_indices\nend_header\n";
   binaryPly += std::string(4, '\0');
   expectError("short-binary.ply", binaryPly, "vertex 1 of the header's 3: the file ends before it");
   expectError("huge.vtk",
@@ -171,7 +172,7 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                               "property list uchar int vertex_indices\nend_header\n0 0 0\n"
                               "1 0 0\n0 1 0\n3 2 0vertex_index 4\n";
   expectError("renamed.ply", renamed, "face 1 of the header's 1: fewer list values than its count");
-  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement face 1\n"
+  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nelement face 1\n"
                          "property list int int vertex_indices\nend_header\n";
   hugeList += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
   expectError("huge-list.ply", hugeList,
@@ -205,6 +206,13 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   // A header without end_header: the reader crashed (found by FuzzMeshReaders).
   expectError("no-end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n",
     "the PLY header has no end_header line");
+  // No face element (here renamed away: the reader turns "vertex_index" into
+  // "vertex_indices" and cuts the line): the reader crashed looking it up
+  // (found by FuzzMeshReaders).
+  expectError("no-face.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+    "property float vertex_indexce 8\nend_header\n0 0 0\n",
+    "the PLY header declares no 'face' element");
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
