@@ -151,6 +151,22 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
   std::size_t shortCells = 0;
+  // A cell's ids are checked before its points are looked up (a polygon's
+  // triangulation reads them) and before they are narrowed to 32 bits.
+  const auto inRange = [&](const char* kind, vtkIdType cell)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= nPoints)
+      {
+        error = std::string(kind) + " " + std::to_string(cell) + " uses vertex " +
+                std::to_string(ids[k]) + ", but the mesh has " + std::to_string(nPoints) +
+                " points";
+        return false;
+      }
+    }
+    return true;
+  };
   if (vtkCellArray* polys = input->GetPolys())
   {
     auto iter = vtk::TakeSmartPointer(polys->NewIterator());
@@ -162,6 +178,10 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
         ++shortCells;
         continue;
       }
+      if (!inRange("polygon", iter->GetCurrentCellId()))
+      {
+        return false;
+      }
       triangulatePolygon(input, n, ids, mesh.triangles, polygon, triIds);
     }
   }
@@ -171,6 +191,10 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
     for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
     {
       iter->GetCurrentCell(n, ids);
+      if (!inRange("triangle strip", iter->GetCurrentCellId()))
+      {
+        return false;
+      }
       triangulateStrip(n, ids, mesh.triangles);
     }
   }

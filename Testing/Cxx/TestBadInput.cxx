@@ -330,3 +330,24 @@ TEST(BadInput, CommandLineStatesTheMemoryOfLargeMeshes)
     << out;
   EXPECT_EQ(out.find("note"), std::string::npos) << out;
 }
+
+TEST(BadInput, PolygonIdsOutOfRangeAreRefusedBeforeTriangulation)
+{
+  // Found by FuzzMeshReaders (a legacy VTK file): a quad or larger polygon
+  // with an id past the points made the triangulation read outside them; an
+  // id of 2^32 + 1 would have been narrowed to vertex 1.
+  for (const vtkIdType bad : { vtkIdType(6), vtkIdType(-3), (vtkIdType(1) << 32) + 1 })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = test::toPolyData(test::box(1));
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(mesh->GetPolys());
+    const vtkIdType pentagon[5] = { 0, 1, 2, 3, bad };
+    polys->InsertNextCell(5, pentagon);
+    mesh->SetPolys(polys);
+    const std::string error = thresholdError(mesh);
+    EXPECT_NE(
+      error.find("polygon 12 uses vertex " + std::to_string(bad) + ", but the mesh has 8 points"),
+      std::string::npos)
+      << error;
+  }
+}
