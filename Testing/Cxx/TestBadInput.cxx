@@ -336,7 +336,7 @@ TEST(BadInput, PolygonIdsOutOfRangeAreRefusedBeforeTriangulation)
   // Found by FuzzMeshReaders (a legacy VTK file): a quad or larger polygon
   // with an id past the points made the triangulation read outside them; an
   // id of 2^32 + 1 would have been narrowed to vertex 1.
-  for (const vtkIdType bad : { vtkIdType(6), vtkIdType(-3), (vtkIdType(1) << 32) + 1 })
+  for (const vtkIdType bad : { vtkIdType(8), vtkIdType(-3), (vtkIdType(1) << 32) + 1 })
   {
     vtkSmartPointer<vtkPolyData> mesh = test::toPolyData(test::box(1));
     vtkNew<vtkCellArray> polys;
