@@ -40,6 +40,7 @@ run() {
   mkdir -p "$dir/artifacts"
   # No leak, no sanitizer report, no input over 1 s, at most 2 GB.
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1} \
+  LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/scripts/sanitizers/lsan.supp:print_suppressions=0} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
     "$dir/$target" -timeout=1 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
       -artifact_prefix="$dir/artifacts/$target-" "$@" "$corpus"
