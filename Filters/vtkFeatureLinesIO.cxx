@@ -29,6 +29,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -518,23 +519,97 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   return true;
 }
 
-/// Legacy VTK: the POINTS count of the header against the file size (3
-/// coordinates a point: at least 6 bytes in ASCII, 3 values of the type in
-/// binary).
+/// Legacy VTK, walked through before VTK's reader sees it: the POINTS count
+/// against the file size (3 coordinates a point: at least 6 bytes in ASCII,
+/// 3 values of the type in binary), and every cell of the VERTICES, LINES,
+/// POLYGONS and TRIANGLE_STRIPS sections inside its section's size: VTK's
+/// reader imports them unchecked and reads past the array on a cell count
+/// that overruns it.
+class LegacyCursor
+{
+public:
+  explicit LegacyCursor(std::string text)
+    : Text(std::move(text))
+  {
+  }
+  bool token(std::string& word)
+  {
+    while (this->At < this->Text.size() &&
+           std::isspace(static_cast<unsigned char>(this->Text[this->At])))
+    {
+      ++this->At;
+    }
+    const std::size_t start = this->At;
+    while (this->At < this->Text.size() &&
+           !std::isspace(static_cast<unsigned char>(this->Text[this->At])))
+    {
+      ++this->At;
+    }
+    word = this->Text.substr(start, this->At - start);
+    return !word.empty();
+  }
+  /// Moves past the end of the current line (binary data starts there).
+  void nextLine()
+  {
+    const std::size_t nl = this->Text.find('\n', this->At);
+    this->At = nl == std::string::npos ? this->Text.size() : nl + 1;
+  }
+  bool skip(long double bytes)
+  {
+    if (bytes > static_cast<long double>(this->Text.size() - this->At))
+    {
+      return false;
+    }
+    this->At += static_cast<std::size_t>(bytes);
+    return true;
+  }
+  /// A big-endian 32-bit integer (legacy binary cells).
+  bool int32(long long& value)
+  {
+    if (this->At + 4 > this->Text.size())
+    {
+      return false;
+    }
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      v = (v << 8) | static_cast<unsigned char>(this->Text[this->At + i]);
+    }
+    this->At += 4;
+    value = static_cast<std::int32_t>(v);
+    return true;
+  }
+
+private:
+  std::string Text;
+  std::size_t At = 0;
+};
+
 bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& error)
 {
-  std::istringstream in(head(path, 4096));
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream header(text.substr(0, 4096));
   std::string line;
   bool binary = false;
-  for (int lineNo = 0; lineNo < 8 && std::getline(in, line); ++lineNo)
+  for (int lineNo = 0; lineNo < 3 && std::getline(header, line); ++lineNo)
   {
     binary = binary || line.rfind("BINARY", 0) == 0;
-    if (line.rfind("POINTS", 0) == 0)
+  }
+  LegacyCursor cursor(std::move(text));
+  cursor.nextLine(); // version
+  cursor.nextLine(); // title, which may hold anything
+  std::string word;
+  const std::set<std::string> cellSections = { "VERTICES", "LINES", "POLYGONS", "TRIANGLE_STRIPS" };
+  while (cursor.token(word))
+  {
+    if (word == "POINTS")
     {
-      std::istringstream words(line.substr(6));
-      long long n = 0;
-      std::string type;
-      if (!(words >> n >> type) || n < 0)
+      std::string count, type;
+      cursor.token(count);
+      cursor.token(type);
+      const long long n = std::strtoll(count.c_str(), nullptr, 10);
+      if (n < 0)
       {
         return true; // the reader reports it
       }
@@ -546,7 +621,86 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
         error = countError(path, "the header's " + std::to_string(n) + " points", needed, size);
         return false;
       }
-      return true;
+      if (!binary)
+      {
+        for (long long k = 0; k < 3 * n && cursor.token(word); ++k)
+        {
+        }
+        continue;
+      }
+      cursor.nextLine();
+      if (!cursor.skip(needed))
+      {
+        return true; // the reader reports the short data
+      }
+    }
+    else if (cellSections.count(word))
+    {
+      const std::string section = word;
+      std::string first, second;
+      cursor.token(first);
+      cursor.token(second);
+      const long long cells = std::strtoll(first.c_str(), nullptr, 10);
+      const long long values = std::strtoll(second.c_str(), nullptr, 10);
+      if (cells < 0 || values < 0 || static_cast<long double>(values) * (binary ? 4 : 2) > size)
+      {
+        error = path + ": " + section + " " + first + " " + second +
+                ": more values than the file can hold";
+        return false;
+      }
+      if (!binary)
+      {
+        // A 5.1 file says OFFSETS next: the reader checks that layout.
+        std::string peek;
+        LegacyCursor probe = cursor;
+        if (probe.token(peek) && peek == "OFFSETS")
+        {
+          return true;
+        }
+      }
+      else
+      {
+        cursor.nextLine();
+      }
+      long long used = 0;
+      for (long long c = 0; c < cells; ++c)
+      {
+        long long n = 0;
+        bool read = false;
+        if (binary)
+        {
+          read = cursor.int32(n);
+        }
+        else if (cursor.token(word))
+        {
+          if (c == 0 && word == "OFFSETS")
+          {
+            return true; // a 5.1 file: offsets and connectivity, checked by the reader
+          }
+          n = std::strtoll(word.c_str(), nullptr, 10);
+          read = true;
+        }
+        if (!read || n < 0 || used + 1 + n > values)
+        {
+          error = path + ": " + section + " cell " + std::to_string(c) + " of " +
+                  std::to_string(cells) + " runs past the section's " + std::to_string(values) +
+                  " values";
+          return false;
+        }
+        used += 1 + n;
+        for (long long k = 0; k < n; ++k)
+        {
+          long long id = 0;
+          if (binary ? !cursor.int32(id) : !cursor.token(word))
+          {
+            return true; // the data ends: the reader reports it
+          }
+        }
+      }
+    }
+    else if (word == "POINT_DATA" || word == "CELL_DATA" || word == "FIELD")
+    {
+      return true; // attributes: not used for the mesh
     }
   }
   return true;

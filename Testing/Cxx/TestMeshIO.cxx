@@ -216,6 +216,16 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
+  // A binary legacy file whose polygon cell count overruns its section (here
+  // "Data" read as a count): VTK's reader imported it unchecked and read
+  // past the array (found by FuzzMeshReaders).
+  std::string overrun = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n";
+  overrun += std::string(36, '\0') + "\nPOLYGONS 1 4\nData" + std::string(12, '\0') + "\n";
+  expectError("overrun.vtk", overrun, "POLYGONS cell 0 of 1 runs past the section's 4 values");
+  expectError("overrun-ascii.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+    "POLYGONS 2 8\n3 0 1 2\n4 0 1 2 0\n",
+    "POLYGONS cell 1 of 2 runs past the section's 8 values");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
