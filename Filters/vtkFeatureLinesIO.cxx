@@ -203,6 +203,7 @@ struct PlyProperty
   int countSize = 0;      ///< bytes of a list's count; 0 for a scalar
   bool vertexIds = false; ///< a face's vertex_indices: ids VTK's reader uses unchecked
   bool isSigned = true;   ///< of the list's items
+  std::string name;
 };
 
 struct PlyElement
@@ -343,6 +344,7 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
         const std::string& countType = words[2];
         const std::string& itemType = words[3];
         const std::string& name = words[4];
+        p.name = name;
         p.countSize = plyTypeSize(countType);
         p.size = plyTypeSize(itemType);
         p.vertexIds =
@@ -356,6 +358,7 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       else
       {
         p.size = plyTypeSize(type);
+        p.name = words[2];
         if (!known.count(type))
         {
           return unknown(type);
@@ -380,14 +383,31 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     error = path + ": the PLY header has no end_header line";
     return false;
   }
-  // The reader looks both up and crashes when one is missing.
+  // The reader looks these up and crashes when one is missing: the vertex
+  // element with x, y and z, the face element with its vertex_indices list.
   for (const char* needed : { "vertex", "face" })
   {
-    if (std::none_of(
-          elements.begin(), elements.end(), [&](const PlyElement& e) { return e.name == needed; }))
+    const auto e = std::find_if(elements.begin(), elements.end(),
+      [&](const PlyElement& element) { return element.name == needed; });
+    if (e == elements.end())
     {
       error = path + ": the PLY header declares no '" + needed + "' element";
       return false;
+    }
+    const bool face = std::strcmp(needed, "face") == 0;
+    for (const char* property : { "x", "y", "z", "vertex_indices" })
+    {
+      if ((std::strcmp(property, "vertex_indices") == 0) != face)
+      {
+        continue;
+      }
+      if (std::none_of(e->properties.begin(), e->properties.end(),
+            [&](const PlyProperty& p) { return p.name == property && (p.countSize > 0) == face; }))
+      {
+        error = path + ": the PLY " + needed + " element has no '" + property + "' " +
+                (face ? "list" : "property");
+        return false;
+      }
     }
   }
   const bool ascii = format == "ascii";

@@ -211,8 +211,15 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   // (found by FuzzMeshReaders).
   expectError("no-face.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-    "property float vertex_indexce 8\nend_header\n0 0 0\n",
+    "property float z\nproperty float vertex_indexce 8\nend_header\n0 0 0\n",
     "the PLY header declares no 'face' element");
+  // A face element without vertex_indices: the reader read its faces from
+  // an uninitialised pointer (found by FuzzMeshReaders).
+  expectError("no-indices.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indic\xe5s\nend_header\n"
+    "0 0 0\n1 0\n",
+    "the PLY face element has no 'vertex_indices' list");
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
