@@ -310,6 +310,9 @@ TEST(BadInput, CommandLineStatesTheMemoryOfLargeMeshes)
   // With an address-space limit of 900 MB, less than the 807 MB that
   // svm-graphcut needs (1600 bytes a triangle) is left once the program
   // and its libraries are loaded: a clear error before the features.
+  // Not under AddressSanitizer (scripts/sanitize-asan.sh): it reserves
+  // terabytes of address space for its shadow memory, which the limit forbids.
+#ifndef __SANITIZE_ADDRESS__
   EXPECT_EQ(test::runCli("detect " + path + " -o " + test::tempFile("large-box-svm.vtp"), out,
               "ulimit -v 900000; "),
     1)
@@ -320,6 +323,7 @@ TEST(BadInput, CommandLineStatesTheMemoryOfLargeMeshes)
     std::string::npos)
     << out;
   EXPECT_EQ(out.find("features"), std::string::npos) << out; // no stage started
+#endif
   // Below 500,000 triangles, no note.
   const std::string small = test::tempFile("small-box.off");
   ASSERT_TRUE(writeOFF(small, test::box(4), error)) << error;
