@@ -668,17 +668,14 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
                 ": more values than the file can hold";
         return false;
       }
-      if (!binary)
+      // A 5.1 file says OFFSETS next: the reader checks that layout.
+      std::string peek;
+      LegacyCursor probe = cursor;
+      if (probe.token(peek) && peek == "OFFSETS")
       {
-        // A 5.1 file says OFFSETS next: the reader checks that layout.
-        std::string peek;
-        LegacyCursor probe = cursor;
-        if (probe.token(peek) && peek == "OFFSETS")
-        {
-          return true;
-        }
+        return true;
       }
-      else
+      if (binary)
       {
         cursor.nextLine();
       }

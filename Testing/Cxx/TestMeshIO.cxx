@@ -172,7 +172,8 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                               "property list uchar int vertex_indices\nend_header\n0 0 0\n"
                               "1 0 0\n0 1 0\n3 2 0vertex_index 4\n";
   expectError("renamed.ply", renamed, "face 1 of the header's 1: fewer list values than its count");
-  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nelement face 1\n"
+  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement vertex 0\n"
+                         "property float x\nproperty float y\nproperty float z\nelement face 1\n"
                          "property list int int vertex_indices\nend_header\n";
   hugeList += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
   expectError("huge-list.ply", hugeList,
