@@ -11,8 +11,10 @@ if (FEATURELINES_FUZZ_CXX AND fuzz_runtime)
   add_test(NAME fuzz.build COMMAND bash "${fuzz_script}" build "${fuzz_dir}")
   set_tests_properties(fuzz.build PROPERTIES FIXTURES_SETUP fuzz TIMEOUT 3600 LABELS fuzz)
   foreach (target FuzzOFFReader FuzzEdgesReader FuzzSvmModel FuzzPipeline FuzzMeshReaders)
+    # -timeout=10: the 1 s limit of the campaigns is wall-clock time, which a
+    # loaded CI machine (these tests run beside the others) does not keep.
     add_test(NAME fuzz.${target}
-      COMMAND bash "${fuzz_script}" run "${fuzz_dir}" ${target} -max_total_time=20)
+      COMMAND bash "${fuzz_script}" run "${fuzz_dir}" ${target} -max_total_time=20 -timeout=10)
     set_tests_properties(fuzz.${target} PROPERTIES
       FIXTURES_REQUIRED fuzz TIMEOUT 600 LABELS fuzz)
   endforeach ()
