@@ -383,6 +383,16 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     error = path + ": the PLY header has no end_header line";
     return false;
   }
+  // An element without properties: the reader frees memory it never
+  // allocated for it when it closes the file.
+  for (const PlyElement& e : elements)
+  {
+    if (e.properties.empty())
+    {
+      error = path + ": the PLY element '" + e.name + "' has no properties";
+      return false;
+    }
+  }
   // The reader looks these up and crashes when one is missing: the vertex
   // element with x, y and z, the face element with its vertex_indices list.
   for (const char* needed : { "vertex", "face" })

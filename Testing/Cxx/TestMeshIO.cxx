@@ -221,6 +221,12 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     "property float z\nelement face 1\nproperty list uchar int vertex_indic\xe5s\nend_header\n"
     "0 0 0\n1 0\n",
     "the PLY face element has no 'vertex_indices' list");
+  // An element without properties: the reader freed an invalid pointer
+  // (found by FuzzMeshReaders).
+  expectError("no-properties.ply",
+    "ply\nformat ascii 1.0\nelement extra 1\nelement vertex 1\nproperty float x\n"
+    "property float y\nproperty float z\nend_header\n\n0 0 0\n",
+    "the PLY element 'extra' has no properties");
   expectError("unknown-type.ply",
     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
     "PLY property type 'float16' is not one VTK's reader reads");
