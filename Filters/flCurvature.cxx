@@ -2,6 +2,7 @@
 #include "flCurvature.h"
 
 #include "flBatchedFor.h"
+#include "flMath.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -14,8 +15,6 @@ namespace fl
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 using Sums = std::array<double, 7>;
 
 /// Adds scale * d d^T to the tensor part of sum.
@@ -185,30 +184,9 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
     return sum;
   }
   const double r2 = radius * radius;
-  const auto& nodes = Tree.nodes();
-  std::array<std::int32_t, BoxTree::StackSize> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const std::int32_t k = stack[--top];
-    const BoxTree::Node& node = nodes[k];
-    if (node.box.squaredDistance(centre) > r2)
-    {
-      continue;
-    }
-    if (node.box.squaredFarthest(centre) <= r2)
-    {
-      addSums(sum, NodeSums[k]);
-      continue;
-    }
-    if (!node.isLeaf())
-    {
-      stack[top++] = node.right;
-      stack[top++] = node.left;
-      continue;
-    }
-    for (std::int32_t i = node.begin; i < node.end; ++i)
+  Tree.forEachInBall(
+    centre, r2, [&](std::int32_t k) { addSums(sum, NodeSums[k]); },
+    [&](std::int32_t i)
     {
       const Segment& s = Segments[Tree.order()[i]];
       const double inside = clippedLength(s.a, s.b, centre, r2);
@@ -219,8 +197,7 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
         addScaledOuter(sum, d, s.beta * fraction / d.norm());
         sum[6] += s.area * fraction;
       }
-    }
-  }
+    });
   return sum;
 }
 
@@ -238,8 +215,8 @@ Eigen::Matrix3d NormalCycle::tensor(const Vec3& centre, double radius, BallArea 
 }
 
 VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalCycle& cycle,
-  double radius, const CurvatureParameters& parameters,
-  const std::function<void(double)>& progress, double first, double last)
+  double radius, const CurvatureParameters& parameters, const std::function<void(double)>& progress,
+  double first, double last)
 {
   const std::size_t n = mesh.points.size();
   VertexCurvatures out;
@@ -259,8 +236,8 @@ VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalC
         }
         const double r = std::max(radius, parameters.minimumRadiusFactor * longest[v]);
         const PrincipalCurvatures pc =
-          principalCurvatures(
-          cycle.tensor(mesh.points[v], r, parameters.area), parameters.sign, parameters.preserveTrace);
+          principalCurvatures(cycle.tensor(mesh.points[v], r, parameters.area), parameters.sign,
+            parameters.preserveTrace);
         out.kmin[v] = pc.kmin;
         out.kmax[v] = pc.kmax;
         out.radius[v] = r;

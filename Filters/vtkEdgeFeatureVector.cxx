@@ -2,6 +2,7 @@
 #include "vtkEdgeFeatureVector.h"
 
 #include "flSvmModel.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -295,13 +296,18 @@ int vtkEdgeFeatureVector::RequestData(
     return 0;
   }
   this->UpdateProgress(0.05);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   this->ScaleReferenceLength(data, parameters.tangentPlane.reference);
+  parameters.frameScale = data.Frame.scale;
   fl::EdgeFeatures features;
   if (!this->RunReportingErrors(output,
         [&]
         {
           features = fl::computeEdgeFeatures(data.Mesh, data.Edges, data.Geometry, parameters,
-            [this](double fraction) { this->UpdateProgress(0.05 + 0.9 * fraction); });
+            vtkFeatureLinesAbort::Progress(this, 0.05, 0.95));
         }))
   {
     return 0;
@@ -337,11 +343,13 @@ int vtkEdgeFeatureVector::RequestData(
   // The same field data as vtkTangentPlaneAngle's, so that this output can
   // stand in for it.
   addVectorParameter(output, "TangentPlaneAngleScales", parameters.tangentPlane.scales);
-  addVectorParameter(output, "TangentPlaneAngleRadii",
-    fl::scaleRadii(parameters.tangentPlane, features.referenceLength));
+  // Lengths in the input's unit, not in the frame the features were computed in.
+  const double referenceLength = data.Frame.toInputLength(features.referenceLength);
+  addVectorParameter(
+    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters.tangentPlane, referenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", features.referenceLength);
+  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
   AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
   AddParameter(
     output, "TangentPlaneAngleMinimumRadiusFactor", parameters.tangentPlane.minimumRadiusFactor);
@@ -356,10 +364,15 @@ int vtkEdgeFeatureVector::RequestData(
   output->GetFieldData()->AddArray(version);
   addVectorParameter(output, "EdgeFeaturesTangentPlaneScales", parameters.tangentPlane.scales);
   addVectorParameter(output, "EdgeFeaturesCurvatureScales", parameters.curvatureScales);
-  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", features.curvatureRadii);
+  std::vector<double> curvatureRadii = features.curvatureRadii;
+  for (double& r : curvatureRadii)
+  {
+    r = data.Frame.toInputLength(r);
+  }
+  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", curvatureRadii);
   AddParameter(output, "EdgeFeaturesScaleReference",
     std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
-  AddParameter(output, "EdgeFeaturesReferenceLength", features.referenceLength);
+  AddParameter(output, "EdgeFeaturesReferenceLength", referenceLength);
   AddParameter(output, "EdgeFeaturesAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
   AddParameter(output, "EdgeFeaturesTangentPlaneMinimumRadiusFactor",
     parameters.tangentPlane.minimumRadiusFactor);

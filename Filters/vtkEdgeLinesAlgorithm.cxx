@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEdgeLinesAlgorithm.h"
 
+#include "flBatchedFor.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -125,8 +127,8 @@ void vtkEdgeLinesAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
 }
 
-bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
-  vtkPolyData* input, fl::TriangleMesh& mesh, std::string& error, std::string& warning)
+bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(vtkPolyData* input, fl::TriangleMesh& mesh,
+  std::string& error, std::string& warning, fl::CoordinateFrame* frame)
 {
   mesh = fl::TriangleMesh();
   if (input == nullptr || input->GetNumberOfPoints() == 0)
@@ -203,11 +205,15 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
     error = "the input has no polygons or triangle strips (a triangle mesh is needed)";
     return false;
   }
-  const fl::MeshDiagnostics diagnostics = fl::prepareMesh(mesh);
+  const fl::MeshDiagnostics diagnostics = fl::prepareMesh(mesh, frame != nullptr);
   if (!diagnostics.error.empty())
   {
     error = diagnostics.error;
     return false;
+  }
+  if (frame != nullptr)
+  {
+    *frame = diagnostics.frame;
   }
   warning = fl::describeCleaning(diagnostics);
   if (shortCells > 0)
@@ -216,6 +222,23 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(
                " polygons with fewer than 3 points ignored";
   }
   return true;
+}
+
+std::vector<fl::Vec3> vtkEdgeLinesAlgorithm::ReadPointsInOwnFrame(
+  vtkPolyData* polyData, fl::CoordinateFrame* frame)
+{
+  std::vector<fl::Vec3> points(static_cast<std::size_t>(polyData->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < polyData->GetNumberOfPoints(); ++i)
+  {
+    polyData->GetPoint(i, points[static_cast<std::size_t>(i)].data());
+  }
+  const fl::CoordinateFrame own = fl::frameOf(fl::finiteBoundingBox(points));
+  fl::moveToFrame(points, own);
+  if (frame != nullptr)
+  {
+    *frame = own;
+  }
+  return points;
 }
 
 bool vtkEdgeLinesAlgorithm::IsEdgeLines(vtkPolyData* polyData)
@@ -277,6 +300,8 @@ bool readEdgeLines(vtkPolyData* input, vtkEdgeLinesInput& data, std::string& err
   std::vector<std::uint8_t> typeBytes(types.begin(), types.end());
   data.Edges = fl::buildEdgesFromSegments(static_cast<std::size_t>(input->GetNumberOfPoints()),
     std::move(segments), std::move(typeBytes));
+  // The points, for the stages that measure angles between edges.
+  data.Mesh.points = vtkEdgeLinesAlgorithm::ReadPointsInOwnFrame(input, &data.Frame);
   data.HasMesh = false;
   return true;
 }
@@ -301,7 +326,7 @@ bool vtkEdgeLinesAlgorithm::ReadInput(vtkPolyData* input, bool requireMesh, vtkE
     }
     return readEdgeLines(input, data, error);
   }
-  if (!ConvertToTriangleMesh(input, data.Mesh, error, warning))
+  if (!ConvertToTriangleMesh(input, data.Mesh, error, warning, &data.Frame))
   {
     return false;
   }
@@ -431,6 +456,11 @@ bool vtkEdgeLinesAlgorithm::RunReportingErrors(
   {
     compute();
     return true;
+  }
+  catch (const fl::Cancelled&)
+  {
+    output->Initialize(); // aborted: no output, no error
+    return false;
   }
   catch (const std::exception& e)
   {

@@ -2,6 +2,7 @@
 #include "vtkTangentPlaneAngle.h"
 
 #include "flTangentPlaneAngle.h"
+#include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -174,13 +175,17 @@ int vtkTangentPlaneAngle::RequestData(
     return 0;
   }
   this->UpdateProgress(0.1);
+  if (vtkFeatureLinesAbort::Requested(this, output))
+  {
+    return 0;
+  }
   const double referenceLength = this->ScaleReferenceLength(data, parameters.reference);
   fl::TangentPlaneAngles angles;
   if (!this->RunReportingErrors(output,
         [&]
         {
           angles = fl::estimateTangentPlaneAngles(data.Mesh, data.Edges, data.Geometry, parameters,
-            [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); });
+            vtkFeatureLinesAbort::Progress(this, 0.1, 1.0));
         }))
   {
     return 0;
@@ -190,10 +195,13 @@ int vtkTangentPlaneAngle::RequestData(
   output->GetCellData()->AddArray(makeAngleArray(angles, parameters));
   output->GetCellData()->SetActiveScalars("TangentPlaneAngle");
   addVectorParameter(output, "TangentPlaneAngleScales", parameters.scales);
-  addVectorParameter(output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, referenceLength));
+  // Lengths in the input's unit, not in the frame the angles were computed in.
+  const double inputReferenceLength = data.Frame.toInputLength(referenceLength);
+  addVectorParameter(
+    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, inputReferenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
+  AddParameter(output, "TangentPlaneAngleReferenceLength", inputReferenceLength);
   AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.acceptanceAngle);
   AddParameter(output, "TangentPlaneAngleMinimumRadiusFactor", parameters.minimumRadiusFactor);
   AddParameter(output, "TangentPlaneAngleRetestRejected", parameters.retestRejected ? 1.0 : 0.0);

@@ -3,6 +3,8 @@
 // energy bookkeeping, parameter checks, sweeps, and what the regulariser
 // does on a noisy crease, plus the vtkGraphCutEdgeLabeler filter.
 #include "flGraphCut.h"
+#include "flGraphCutSweep.h"
+#include "flMath.h"
 #include "flParallel.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesGraphCut.h"
@@ -30,7 +32,7 @@ using namespace fl;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
+using fl::Pi;
 
 /// Equation 1 written out independently of the library (1 - cos T directly,
 /// every term spelled out), to check the library's energy.
@@ -783,11 +785,14 @@ TEST(GraphCutEdgeLabeler, DihedralTermOnMeshAndEdgeLines)
   EXPECT_EQ(cellLabels(out), expected.labels);
   EXPECT_NE(
     vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("FeatureEdge")), nullptr);
-  std::vector<double> score;
+  std::vector<double> score, dihedral;
   ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureScore", score));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
   for (std::size_t e = 0; e < score.size(); ++e)
   {
-    EXPECT_EQ(score[e], crease.dihedralDegrees[e]); // the DihedralAngle array itself
+    EXPECT_EQ(score[e], dihedral[e]); // the DihedralAngle array itself
+    // Computed in the mesh's own frame: equal up to rounding.
+    EXPECT_NEAR(dihedral[e], crease.dihedralDegrees[e], 1e-9);
   }
   EXPECT_NEAR(fieldValue(out, "GraphCutEnergy"), expected.energy, 1e-9 * std::abs(expected.energy));
   EXPECT_EQ(fieldText(out, "Method"), "dihedral-graphcut");

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "flMath.h"
 #include "flMeshEdges.h"
 #include "flMeshIO.h"
 #include "flParallel.h"
@@ -31,15 +32,15 @@ using namespace fl;
 
 namespace
 {
-constexpr double ToDegrees = 180.0 / 3.14159265358979323846;
+constexpr double ToDegrees = fl::DegreesPerRadian;
 
 /// A prepared mesh with everything the estimator needs.
 struct Prepared : test::PreparedMesh
 {
   std::vector<double> dihedral;
 
-  explicit Prepared(TriangleMesh m)
-    : PreparedMesh(std::move(m))
+  explicit Prepared(TriangleMesh m, bool asFilters = false)
+    : PreparedMesh(std::move(m), asFilters)
     , dihedral(computeDihedralAngles(edges, geometry))
   {
   }
@@ -851,7 +852,7 @@ TEST(TangentPlaneAngle, CliFeaturesCommand)
   vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
   ASSERT_NE(lines, nullptr) << error;
   // The estimator run here with the same options gives the same numbers.
-  const Prepared p(mesh);
+  const Prepared p(mesh, true);
   TangentPlaneAngleParameters parameters;
   parameters.scales = { 3, 10, 25 };
   parameters.reference = ScaleReference::Diagonal;

@@ -5,12 +5,14 @@
 #ifndef flTestPipelines_h
 #define flTestPipelines_h
 
+#include "flEdgeFeatures.h"
 #include "flMeshEdges.h"
 #include "flTestMeshes.h"
 
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkTable;
 
 namespace fl::test
@@ -18,15 +20,21 @@ namespace fl::test
 
 /// A mesh cleaned by prepareMesh (a test failure when it reports an
 /// error), with its edges and triangle geometry: what the fl algorithms
-/// take. With orient, also oriented by orientOutward, as the filters orient
-/// every mesh (to compare with a filter's output).
+/// take. With asFilters, prepared as the filters prepare every mesh (to
+/// compare with a filter's output): moved into its own frame (frame) and
+/// oriented by orientOutward; without, in the coordinates it was given.
 struct PreparedMesh
 {
   TriangleMesh mesh;
   MeshEdges edges;
   TriangleGeometry geometry;
+  CoordinateFrame frame;
 
-  explicit PreparedMesh(TriangleMesh m, bool orient = false);
+  explicit PreparedMesh(TriangleMesh m, bool asFilters = false);
+
+  /// computeEdgeFeatures on this mesh, its curvatures per unit length of
+  /// the mesh as given (EdgeFeatureParameters::frameScale), as the filter.
+  EdgeFeatures features(EdgeFeatureParameters parameters = {}) const;
 };
 
 /// A mesh of Data/ (any format the filters read) as the filters see it
@@ -46,6 +54,24 @@ vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool exten
 /// the first value of a field-data array (NaN when missing).
 std::vector<double> tableColumn(vtkTable* table, const char* name);
 double tableField(vtkTable* table, const char* name);
+
+/// What an update aborted by updateAborting reported.
+struct AbortedUpdate
+{
+  double at = 0.0;      ///< abort at the first progress report >= at
+  bool aborted = false; ///< it was reached
+  /// Largest progress reported below 1, and the reports below 1 after the
+  /// abort (the pipeline reports 1 once the algorithm returns, aborted or
+  /// not).
+  double largest = 0.0;
+  int reportsAfter = 0;
+  bool finished = false; ///< 1 was reported
+  std::string error;     ///< first error the algorithm reported
+};
+
+/// Updates algorithm and aborts it (SetAbortExecute(1), as ParaView's abort
+/// does) at its first progress report >= at; clears the flag afterwards.
+AbortedUpdate updateAborting(vtkAlgorithm* algorithm, double at);
 
 } // namespace fl::test
 
