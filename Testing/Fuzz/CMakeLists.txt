@@ -35,8 +35,9 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/generated/FeatureLinesFiltersModule.h"
 # algorithms (not training, ROC, noise).
 set(filter_sources)
 foreach (name
-    flBoxTree flCurvature flEdgeFeatures flFeatureLineChains flGraphCut flGroundTruth
-    flMeshEdges flMeshIO flParallel flSaliency flSvmModel flTangentPlaneAngle flThreshold
+    flAtomicFile flBoxTree flCurvature flDefaultModel flEdgeFeatures flFeatureLineChains
+    flGraphCut flGraphCutSweep flGroundTruth flMeshEdges flMeshIO flParallel flROC flSaliency
+    flSvmKernel flSvmModel flSvmModelFile flTangentPlaneAngle flThreshold
     flTriangleMesh vtkDihedralAngleThreshold vtkDihedralHysteresis vtkEdgeFeatureVector
     vtkEdgeLinesAlgorithm vtkFeatureLines vtkFeatureLinesIO vtkGraphCutEdgeLabeler
     vtkSVMEdgeClassifier)
