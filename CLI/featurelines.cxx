@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <map>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,7 @@ int main(int argc, char* argv[])
   const auto command = commands.find(argv[1]);
   if (command == commands.end())
   {
-    std::fprintf(stderr, "featurelines: error: unknown command '%s' (see --help)\n", argv[1]);
+    printDiagnostic("error", std::string("unknown command '") + argv[1] + "' (see --help)");
     return 2;
   }
   // An interrupted command leaves no temporary file behind.
@@ -58,13 +59,14 @@ int main(int argc, char* argv[])
   {
     return command->second(std::vector<std::string>(argv + 2, argv + argc));
   }
-  catch (const UsageError& e)
+  catch (const std::bad_alloc&)
   {
-    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+    printDiagnostic("error",
+      "out of memory (" + std::to_string(availableMemoryBytes() / 1000000) + " MB available)");
   }
   catch (const std::exception& e)
   {
-    std::fprintf(stderr, "featurelines: error: %s\n", e.what());
+    printDiagnostic("error", e.what());
   }
   return 1;
 }

@@ -101,6 +101,7 @@ int detectCommand(const std::vector<std::string>& argv)
   }
   StageClock clock;
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  checkPipelineMemory(mesh, in, methodOption(args));
   clock.lap("read");
   std::vector<vtkFeatureLines::StageTiming> stages;
   vtkNew<vtkFeatureLines> filter;
@@ -125,9 +126,9 @@ int detectCommand(const std::vector<std::string>& argv)
   clock.lap("method");
   writePolyData(filter->GetOutput(), out);
   clock.lap("write");
-  std::printf("%s: %lld edges, %lld feature edges -> %s\n", in.c_str(),
+  std::printf("%s: %lld edges, %lld feature edges -> %s\n", escapeControl(in).c_str(),
     static_cast<long long>(filter->GetNumberOfEdges()),
-    static_cast<long long>(filter->GetNumberOfFeatureEdges()), out.c_str());
+    static_cast<long long>(filter->GetNumberOfFeatureEdges()), escapeControl(out).c_str());
   if (args.has("--timings"))
   {
     clock.print(stages);

@@ -139,6 +139,7 @@ int evaluateCommand(const std::vector<std::string>& argv)
   }
   setThreads(args);
   vtkSmartPointer<vtkPolyData> mesh = readMesh(in);
+  checkPipelineMemory(mesh, in, method);
   const auto methodStart = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkPolyData> edges = runMethod(mesh, args);
   const double methodSeconds =
@@ -209,7 +210,7 @@ int evaluateCommand(const std::vector<std::string>& argv)
   }
   else
   {
-    std::printf("mesh            %s\n", in.c_str());
+    std::printf("mesh            %s\n", escapeControl(in).c_str());
     std::printf("method          %s\n", method.c_str());
     std::printf("edges           %lld\n", static_cast<long long>(edges->GetNumberOfCells()));
     std::printf("feature edges   %.0f (truth)\n", value("Positives"));

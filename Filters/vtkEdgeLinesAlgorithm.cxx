@@ -153,6 +153,22 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(vtkPolyData* input, fl::Triang
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
   std::size_t shortCells = 0;
+  // A cell's ids are checked before its points are looked up (a polygon's
+  // triangulation reads them) and before they are narrowed to 32 bits.
+  const auto inRange = [&](const char* kind, vtkIdType cell)
+  {
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= nPoints)
+      {
+        error = std::string(kind) + " " + std::to_string(cell) + " uses vertex " +
+                std::to_string(ids[k]) + ", but the mesh has " + std::to_string(nPoints) +
+                " points";
+        return false;
+      }
+    }
+    return true;
+  };
   if (vtkCellArray* polys = input->GetPolys())
   {
     auto iter = vtk::TakeSmartPointer(polys->NewIterator());
@@ -164,6 +180,10 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(vtkPolyData* input, fl::Triang
         ++shortCells;
         continue;
       }
+      if (!inRange("polygon", iter->GetCurrentCellId()))
+      {
+        return false;
+      }
       triangulatePolygon(input, n, ids, mesh.triangles, polygon, triIds);
     }
   }
@@ -173,6 +193,10 @@ bool vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(vtkPolyData* input, fl::Triang
     for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
     {
       iter->GetCurrentCell(n, ids);
+      if (!inRange("triangle strip", iter->GetCurrentCellId()))
+      {
+        return false;
+      }
       triangulateStrip(n, ids, mesh.triangles);
     }
   }

@@ -21,11 +21,20 @@
 #include <vtkSTLWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkFeatureLinesIO);
 
@@ -78,7 +87,9 @@ namespace
 class ErrorCollector
 {
 public:
-  explicit ErrorCollector(vtkObject* object)
+  /// With warnings, a warning counts as an error too (the readers warn when
+  /// the data ends early or does not match its declaration).
+  explicit ErrorCollector(vtkObject* object, bool warnings = false)
   {
     this->Callback->SetClientData(this);
     this->Callback->SetCallback(
@@ -91,6 +102,10 @@ public:
         }
       });
     object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    if (warnings)
+    {
+      object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+    }
   }
   std::string Message;
 
@@ -118,7 +133,7 @@ template <typename Reader>
 vtkSmartPointer<vtkPolyData> readWith(const std::string& path, std::string& error)
 {
   vtkNew<Reader> reader;
-  ErrorCollector errors(reader);
+  ErrorCollector errors(reader, true);
   reader->SetFileName(path.c_str());
   reader->Update();
   if (!errors.Message.empty() || reader->GetErrorCode() != 0)
@@ -130,6 +145,656 @@ vtkSmartPointer<vtkPolyData> readWith(const std::string& path, std::string& erro
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->ShallowCopy(reader->GetOutput());
   return data;
+}
+
+/// The first size bytes of a file (all of it when it is shorter).
+std::string head(const std::string& path, std::size_t size)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string text(size, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+
+std::string countError(
+  const std::string& path, const std::string& what, long double needed, std::uintmax_t fileSize)
+{
+  return path + ": " + what + " need at least " +
+         std::to_string(static_cast<unsigned long long>(std::min<long double>(needed, 1e19L))) +
+         " bytes; the file has " + std::to_string(fileSize);
+}
+
+/// Binary STL: 84 bytes of header and count, 50 bytes a triangle. A file
+/// that VTK's reader takes for text (vtksys::SystemTools::DetectFileType,
+/// as vtkSTLReader decides) is left to it.
+bool checkSTL(const std::string& path, std::uintmax_t size, std::string& error)
+{
+  if (vtksys::SystemTools::DetectFileType(path.c_str()) == vtksys::SystemTools::FileTypeText)
+  {
+    return true;
+  }
+  const std::string start = head(path, 84);
+  if (size < 84)
+  {
+    error = path + ": not an STL file (binary STL has at least 84 bytes, this one " +
+            std::to_string(size) + ")";
+    return false;
+  }
+  const auto* b = reinterpret_cast<const unsigned char*>(start.data()) + 80;
+  const std::uint32_t triangles = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint32_t(b[3]) << 24);
+  const long double needed = 84.0L + 50.0L * triangles;
+  if (needed > size)
+  {
+    error =
+      countError(path, "the header's " + std::to_string(triangles) + " triangles", needed, size);
+    return false;
+  }
+  return true;
+}
+
+/// PLY, walked through before VTK's reader sees it: that reader aborts the
+/// process on an ASCII file that ends early, dereferences a null pointer on
+/// a line with fewer values than its element has, and allocates whatever a
+/// list count says. Here every element instance must be in the file: in
+/// ASCII one line with all its values (a list's count, then that many), in
+/// binary its bytes (a list's count, then that many items).
+struct PlyProperty
+{
+  int size = 4;           ///< bytes of a scalar, or of a list's items
+  int countSize = 0;      ///< bytes of a list's count; 0 for a scalar
+  bool vertexIds = false; ///< a face's vertex_indices: ids VTK's reader uses unchecked
+  bool isSigned = true;   ///< of the list's items
+  std::string name;
+};
+
+struct PlyElement
+{
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+int plyTypeSize(const std::string& t)
+{
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+    return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+    return 2;
+  if (t == "double" || t == "float64")
+    return 8;
+  return 4;
+}
+
+/// One data line as VTK's PLY reader splits it (vtkPLY::get_words): at most
+/// 4095 bytes (the rest is the next line), words separated by spaces, tabs
+/// and carriage returns, and "vertex_index" replaced by "vertex_indices",
+/// which cuts the line there. false at the end of the file.
+bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
+{
+  std::string line;
+  int c = 0;
+  while (line.size() < 4095 && (c = in.get()) != EOF)
+  {
+    line += static_cast<char>(c);
+    if (c == '\n')
+    {
+      break;
+    }
+  }
+  if (line.empty())
+  {
+    return false;
+  }
+  const std::size_t nul = line.find('\0');
+  if (nul != std::string::npos)
+  {
+    line.resize(nul); // the reader's C strings end there
+  }
+  const std::size_t renamed = line.find("vertex_index");
+  if (renamed != std::string::npos)
+  {
+    line = line.substr(0, renamed) + "vertex_indices";
+  }
+  words.clear();
+  std::string word;
+  for (const char ch : line)
+  {
+    if (ch == '\n')
+    {
+      break;
+    }
+    if (ch == ' ' || ch == '\t' || ch == '\r')
+    {
+      if (!word.empty())
+      {
+        words.push_back(word);
+      }
+      word.clear();
+    }
+    else
+    {
+      word += ch;
+    }
+  }
+  if (!word.empty())
+  {
+    words.push_back(word);
+  }
+  return true;
+}
+
+bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string format;
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  // The header as the reader splits it; it reads the words an element or
+  // property line should have without checking that they are there.
+  std::vector<std::string> words;
+  const auto malformed = [&](const std::string& what)
+  {
+    error = path + ": malformed PLY header line '" + what + "'";
+    return false;
+  };
+  for (int lineNo = 0; lineNo < 10000 && plyAsciiLine(in, words); ++lineNo)
+  {
+    const std::string keyword = words.empty() ? std::string() : words[0];
+    std::string joined;
+    for (const std::string& w : words)
+    {
+      joined += (joined.empty() ? "" : " ") + w;
+    }
+    if (keyword == "format")
+    {
+      if (words.size() < 3)
+      {
+        return malformed(joined);
+      }
+      format = words[1];
+    }
+    else if (keyword == "element")
+    {
+      if (words.size() < 3)
+      {
+        return malformed(joined);
+      }
+      PlyElement e;
+      e.name = words[1];
+      e.count = std::strtoll(words[2].c_str(), nullptr, 10);
+      elements.push_back(e);
+    }
+    else if (keyword == "property")
+    {
+      if (elements.empty() || words.size() < 3 || (words[1] == "list" && words.size() < 5))
+      {
+        return malformed(joined);
+      }
+      const std::string type = words[1];
+      PlyProperty p;
+      // The types VTK's reader knows; any other makes it abort on an assertion.
+      static const std::set<std::string> known = { "char", "uchar", "uint8", "short", "ushort",
+        "int", "int32", "uint", "float", "float32", "double" };
+      const auto unknown = [&](const std::string& t)
+      {
+        error = path + ": PLY property type '" + t + "' is not one VTK's reader reads";
+        return false;
+      };
+      if (type == "list")
+      {
+        const std::string& countType = words[2];
+        const std::string& itemType = words[3];
+        const std::string& name = words[4];
+        p.name = name;
+        p.countSize = plyTypeSize(countType);
+        p.size = plyTypeSize(itemType);
+        p.vertexIds =
+          elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
+        p.isSigned = itemType[0] != 'u';
+        if (!known.count(countType) || !known.count(itemType))
+        {
+          return unknown(known.count(countType) ? itemType : countType);
+        }
+      }
+      else
+      {
+        p.size = plyTypeSize(type);
+        p.name = words[2];
+        if (!known.count(type))
+        {
+          return unknown(type);
+        }
+      }
+      elements.back().properties.push_back(p);
+    }
+    else if (keyword != "end_header" && keyword != "ply" && keyword != "comment" &&
+             keyword != "obj_info" && !keyword.empty())
+    {
+      return malformed(joined); // not a header line: the header's end is missing
+    }
+    else if (keyword == "end_header")
+    {
+      ended = true;
+      break;
+    }
+  }
+  if (!ended)
+  {
+    // The reader crashes on a header that ends with the file.
+    error = path + ": the PLY header has no end_header line";
+    return false;
+  }
+  // An element without properties: the reader frees memory it never
+  // allocated for it when it closes the file.
+  for (const PlyElement& e : elements)
+  {
+    if (e.properties.empty())
+    {
+      error = path + ": the PLY element '" + e.name + "' has no properties";
+      return false;
+    }
+  }
+  // The reader looks these up and crashes when one is missing: the vertex
+  // element with x, y and z, the face element with its vertex_indices list.
+  for (const char* needed : { "vertex", "face" })
+  {
+    const auto e = std::find_if(elements.begin(), elements.end(),
+      [&](const PlyElement& element) { return element.name == needed; });
+    if (e == elements.end())
+    {
+      error = path + ": the PLY header declares no '" + needed + "' element";
+      return false;
+    }
+    const bool face = std::strcmp(needed, "face") == 0;
+    for (const char* property : { "x", "y", "z", "vertex_indices" })
+    {
+      if ((std::strcmp(property, "vertex_indices") == 0) != face)
+      {
+        continue;
+      }
+      if (std::none_of(e->properties.begin(), e->properties.end(),
+            [&](const PlyProperty& p) { return p.name == property && (p.countSize > 0) == face; }))
+      {
+        error = path + ": the PLY " + needed + " element has no '" + property + "' " +
+                (face ? "list" : "property");
+        return false;
+      }
+    }
+  }
+  const bool ascii = format == "ascii";
+  const bool bigEndian = format == "binary_big_endian";
+  const std::streamoff bodyStart = in.tellg();
+  std::uintmax_t at = bodyStart > 0 ? static_cast<std::uintmax_t>(bodyStart) : size;
+  long long vertices = 0;
+  for (const PlyElement& e : elements)
+  {
+    vertices = e.name == "vertex" ? e.count : vertices;
+  }
+  const auto badId = [&](long long id) { return id < 0 || id >= vertices; };
+  auto missing = [&](const PlyElement& e, long long k, const std::string& why)
+  {
+    error = path + ": " + e.name + " " + std::to_string(k) + " of the header's " +
+            std::to_string(e.count) + ": " + why;
+    return false;
+  };
+  for (const PlyElement& e : elements)
+  {
+    if (e.count < 0)
+    {
+      return true; // the reader reports it
+    }
+    // Before walking: the fewest bytes these instances take.
+    long double fixed = 0.0L;
+    for (const PlyProperty& p : e.properties)
+    {
+      fixed += ascii ? 2 : (p.countSize ? p.countSize : p.size);
+    }
+    if (fixed * e.count > static_cast<long double>(size))
+    {
+      error = countError(
+        path, "the header's " + std::to_string(e.count) + " " + e.name, fixed * e.count, size);
+      return false;
+    }
+    if (!ascii && e.properties.empty())
+    {
+      continue; // takes no bytes
+    }
+    for (long long k = 0; k < e.count; ++k)
+    {
+      if (ascii)
+      {
+        std::vector<std::string> words;
+        if (!plyAsciiLine(in, words))
+        {
+          return missing(e, k + 1, "the file ends before it");
+        }
+        std::size_t w = 0;
+        for (const PlyProperty& p : e.properties)
+        {
+          if (w >= words.size())
+          {
+            return missing(e, k + 1, "fewer values than its properties");
+          }
+          if (p.countSize)
+          {
+            const long long n = std::strtoll(words[w].c_str(), nullptr, 10);
+            if (n < 0 || static_cast<std::size_t>(n) > words.size() - w - 1)
+            {
+              return missing(e, k + 1, "fewer list values than its count");
+            }
+            for (long long i = 1; p.vertexIds && i <= n; ++i)
+            {
+              if (badId(std::strtoll(words[w + i].c_str(), nullptr, 10)))
+              {
+                return missing(e, k + 1, "vertex id '" + words[w + i] + "' out of range");
+              }
+            }
+            w += static_cast<std::size_t>(n);
+          }
+          ++w;
+        }
+        continue;
+      }
+      for (const PlyProperty& p : e.properties)
+      {
+        if (!p.countSize)
+        {
+          at += p.size;
+          continue;
+        }
+        unsigned char raw[8] = {};
+        in.seekg(static_cast<std::streamoff>(at));
+        if (at + p.countSize > size || !in.read(reinterpret_cast<char*>(raw), p.countSize))
+        {
+          return missing(e, k + 1, "the file ends before it");
+        }
+        at += p.countSize;
+        std::uint64_t n = 0;
+        for (int i = 0; i < p.countSize; ++i)
+        {
+          n |= std::uint64_t(raw[bigEndian ? i : p.countSize - 1 - i])
+               << (8 * (p.countSize - 1 - i));
+        }
+        if (static_cast<long double>(n) * p.size > static_cast<long double>(size - at))
+        {
+          return missing(
+            e, k + 1, "a list of " + std::to_string(n) + " items, longer than the file");
+        }
+        for (std::uint64_t i = 0; p.vertexIds && i < n; ++i)
+        {
+          in.read(reinterpret_cast<char*>(raw), p.size);
+          std::uint64_t v = 0;
+          for (int b = 0; b < p.size; ++b)
+          {
+            v |= std::uint64_t(raw[bigEndian ? b : p.size - 1 - b]) << (8 * (p.size - 1 - b));
+          }
+          const int bits = 8 * p.size;
+          long long id = static_cast<long long>(v);
+          if (p.isSigned && bits < 64 && (v >> (bits - 1)) != 0)
+          {
+            id -= 1LL << bits; // negative
+          }
+          if (badId(id))
+          {
+            return missing(e, k + 1, "vertex id " + std::to_string(id) + " out of range");
+          }
+        }
+        at += n * p.size;
+      }
+      if (at > size)
+      {
+        return missing(e, k + 1, "the file ends before it");
+      }
+    }
+  }
+  return true;
+}
+
+/// Legacy VTK, walked through before VTK's reader sees it: the POINTS count
+/// against the file size (3 coordinates a point: at least 6 bytes in ASCII,
+/// 3 values of the type in binary), and every cell of the VERTICES, LINES,
+/// POLYGONS and TRIANGLE_STRIPS sections inside its section's size: VTK's
+/// reader imports them unchecked and reads past the array on a cell count
+/// that overruns it.
+class LegacyCursor
+{
+public:
+  explicit LegacyCursor(std::string text)
+    : Text(std::move(text))
+  {
+  }
+  bool token(std::string& word)
+  {
+    while (this->At < this->Text.size() &&
+           std::isspace(static_cast<unsigned char>(this->Text[this->At])))
+    {
+      ++this->At;
+    }
+    const std::size_t start = this->At;
+    while (this->At < this->Text.size() &&
+           !std::isspace(static_cast<unsigned char>(this->Text[this->At])))
+    {
+      ++this->At;
+    }
+    word = this->Text.substr(start, this->At - start);
+    return !word.empty();
+  }
+  /// Moves past the end of the current line (binary data starts there).
+  void nextLine()
+  {
+    const std::size_t nl = this->Text.find('\n', this->At);
+    this->At = nl == std::string::npos ? this->Text.size() : nl + 1;
+  }
+  bool skip(long double bytes)
+  {
+    if (bytes > static_cast<long double>(this->Text.size() - this->At))
+    {
+      return false;
+    }
+    this->At += static_cast<std::size_t>(bytes);
+    return true;
+  }
+  /// A big-endian 32-bit integer (legacy binary cells).
+  bool int32(long long& value)
+  {
+    if (this->At + 4 > this->Text.size())
+    {
+      return false;
+    }
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      v = (v << 8) | static_cast<unsigned char>(this->Text[this->At + i]);
+    }
+    this->At += 4;
+    value = static_cast<std::int32_t>(v);
+    return true;
+  }
+
+private:
+  std::string Text;
+  std::size_t At = 0;
+};
+
+bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream header(text.substr(0, 4096));
+  std::string line;
+  bool binary = false;
+  for (int lineNo = 0; lineNo < 3 && std::getline(header, line); ++lineNo)
+  {
+    binary = binary || line.rfind("BINARY", 0) == 0;
+  }
+  LegacyCursor cursor(std::move(text));
+  cursor.nextLine(); // version
+  cursor.nextLine(); // title, which may hold anything
+  std::string word;
+  const std::set<std::string> cellSections = { "VERTICES", "LINES", "POLYGONS", "TRIANGLE_STRIPS" };
+  while (cursor.token(word))
+  {
+    if (word == "POINTS")
+    {
+      std::string count, type;
+      cursor.token(count);
+      cursor.token(type);
+      const long long n = std::strtoll(count.c_str(), nullptr, 10);
+      if (n < 0)
+      {
+        return true; // the reader reports it
+      }
+      const int bytes =
+        !binary ? 2 : (type == "double" ? 8 : (type.find("char") != std::string::npos ? 1 : 4));
+      const long double needed = 3.0L * bytes * n;
+      if (needed > size)
+      {
+        error = countError(path, "the header's " + std::to_string(n) + " points", needed, size);
+        return false;
+      }
+      if (!binary)
+      {
+        for (long long k = 0; k < 3 * n && cursor.token(word); ++k)
+        {
+        }
+        continue;
+      }
+      cursor.nextLine();
+      if (!cursor.skip(needed))
+      {
+        return true; // the reader reports the short data
+      }
+    }
+    else if (cellSections.count(word))
+    {
+      const std::string section = word;
+      std::string first, second;
+      cursor.token(first);
+      cursor.token(second);
+      const long long cells = std::strtoll(first.c_str(), nullptr, 10);
+      const long long values = std::strtoll(second.c_str(), nullptr, 10);
+      if (cells < 0 || values < 0 || static_cast<long double>(values) * (binary ? 4 : 2) > size)
+      {
+        error = path + ": " + section + " " + first + " " + second +
+                ": more values than the file can hold";
+        return false;
+      }
+      // A 5.1 file says OFFSETS next: the reader checks that layout.
+      std::string peek;
+      LegacyCursor probe = cursor;
+      if (probe.token(peek) && peek == "OFFSETS")
+      {
+        return true;
+      }
+      if (binary)
+      {
+        cursor.nextLine();
+      }
+      long long used = 0;
+      for (long long c = 0; c < cells; ++c)
+      {
+        long long n = 0;
+        bool read = false;
+        if (binary)
+        {
+          read = cursor.int32(n);
+        }
+        else if (cursor.token(word))
+        {
+          if (c == 0 && word == "OFFSETS")
+          {
+            return true; // a 5.1 file: offsets and connectivity, checked by the reader
+          }
+          n = std::strtoll(word.c_str(), nullptr, 10);
+          read = true;
+        }
+        if (!read || n < 0 || used + 1 + n > values)
+        {
+          error = path + ": " + section + " cell " + std::to_string(c) + " of " +
+                  std::to_string(cells) + " runs past the section's " + std::to_string(values) +
+                  " values";
+          return false;
+        }
+        used += 1 + n;
+        for (long long k = 0; k < n; ++k)
+        {
+          long long id = 0;
+          if (binary ? !cursor.int32(id) : !cursor.token(word))
+          {
+            return true; // the data ends: the reader reports it
+          }
+        }
+      }
+    }
+    else if (word == "POINT_DATA" || word == "CELL_DATA" || word == "FIELD")
+    {
+      return true; // attributes: not used for the mesh
+    }
+  }
+  return true;
+}
+
+/// VTP (inline data): the piece's NumberOfPoints and cell counts against the
+/// file size: at least 4 bytes a point (3 one-byte values in base64) and 1
+/// a cell, times 1032 when the data is compressed (zlib's best ratio).
+bool checkVTP(const std::string& path, std::uintmax_t size, std::string& error)
+{
+  const std::string text = head(path, 1 << 16);
+  const std::size_t piece = text.find("<Piece");
+  if (piece == std::string::npos)
+  {
+    return true;
+  }
+  const std::size_t end = text.find('>', piece);
+  const std::string tag =
+    text.substr(piece, end == std::string::npos ? std::string::npos : end - piece);
+  const long double ratio = text.find("compressor=") != std::string::npos ? 1032.0L : 1.0L;
+  long double needed = 0.0L;
+  std::string declared;
+  for (const char* name :
+    { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+  {
+    const std::size_t at = tag.find(std::string(name) + "=\"");
+    if (at == std::string::npos)
+    {
+      continue;
+    }
+    const long double n = std::strtold(tag.c_str() + at + std::strlen(name) + 2, nullptr);
+    if (n > 0.0L)
+    {
+      needed += (std::strcmp(name, "NumberOfPoints") == 0 ? 4.0L : 1.0L) * n;
+      declared += (declared.empty() ? "" : ", ") + std::string(name) + " " +
+                  std::to_string(static_cast<unsigned long long>(std::min(n, 1e19L)));
+    }
+  }
+  if (needed > ratio * size)
+  {
+    error = countError(path, "the piece's " + declared, needed / ratio, size);
+    return false;
+  }
+  return true;
+}
+
+/// Counts that the file's size cannot hold are refused before a VTK reader
+/// allocates what they say.
+bool checkDeclaredCounts(const std::string& path, const std::string& ext, std::string& error)
+{
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec)
+  {
+    return true; // the reader reports what is wrong
+  }
+  if (ext == "stl")
+    return checkSTL(path, size, error);
+  if (ext == "ply")
+    return checkPLY(path, size, error);
+  if (ext == "vtk")
+    return checkLegacyVTK(path, size, error);
+  if (ext == "vtp")
+    return checkVTP(path, size, error);
+  return true;
 }
 
 bool writeOFFPolygons(vtkPolyData* data, const std::string& path, std::string& error)
@@ -203,6 +868,10 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLinesIO::ReadMesh(
     return ok ? ToPolyData(soup) : nullptr;
   }
   vtkSmartPointer<vtkPolyData> data;
+  if (!checkDeclaredCounts(path, ext, error))
+  {
+    return nullptr;
+  }
   if (ext == "vtp")
   {
     data = readWith<vtkXMLPolyDataReader>(path, error);

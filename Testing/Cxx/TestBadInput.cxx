@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bad input: a correct result or a clear error, never a crash or garbage.
+#include "flMeshIO.h"
 #include "flTestMeshes.h"
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkDihedralHysteresis.h"
@@ -15,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <fstream>
@@ -329,4 +331,114 @@ TEST(BadInput, CommandLineErrorsAreOneLine)
   EXPECT_EQ(test::runCli("detect --help", out), 0);
   EXPECT_NE(out.find("usage: featurelines detect"), std::string::npos);
   EXPECT_NE(test::runCli("detect x.off -o y.vtp --method hysteresis --high 10 --low 50", out), 0);
+}
+
+TEST(BadInput, CommandLineEscapesControlCharactersInFileNames)
+{
+  // A file name holding terminal escape sequences (clear screen, red, a
+  // carriage return that would hide the start of the line) is printed with
+  // them escaped.
+  const std::string dir = test::tempFile("");
+  std::string out;
+  EXPECT_NE(
+    test::runCli("detect \"$(printf '" + dir + "evil\\033[2J\\033[31m\\r.off')\" -o x.vtp", out),
+    0);
+  EXPECT_NE(out.find("featurelines: error: cannot open '"), std::string::npos) << out;
+  EXPECT_NE(out.find("evil\\x1b[2J\\x1b[31m\\x0d.off'"), std::string::npos) << out;
+  EXPECT_EQ(out.find('\033'), std::string::npos) << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  // The same for a file that exists but does not parse, and for the
+  // summary line of a run that succeeds.
+  const std::string bad = dir + "bad\tname\x7f.off";
+  std::ofstream(bad) << "OFF\n2 1 0\n0 0 0\n";
+  EXPECT_NE(test::runCli("detect '" + bad + "' -o x.vtp", out), 0);
+  EXPECT_NE(out.find("bad\\x09name\\x7f.off"), std::string::npos) << out;
+  const std::string good = dir + "good\x1b.off";
+  std::string error;
+  ASSERT_TRUE(writeOFF(good, test::box(2), error)) << error;
+  EXPECT_EQ(
+    test::runCli("detect '" + good + "' -o '" + dir + "good.vtp' --method threshold", out), 0)
+    << out;
+  EXPECT_NE(out.find("good\\x1b.off: 72 edges"), std::string::npos) << out;
+}
+
+TEST(BadInput, CommandLineRefusesCountsTheFileCannotHold)
+{
+  // It used to print "featurelines: error: std::bad_alloc".
+  const std::string huge = test::tempFile("huge-header.off");
+  std::ofstream(huge) << "OFF\n2000000000 1 0\n0 0 0\n";
+  std::string out;
+  EXPECT_EQ(test::runCli("detect " + huge + " -o x.vtp", out), 1);
+  EXPECT_NE(out.find("featurelines: error: " + huge +
+                     ":2: the header's 2000000000 vertices and 1 faces need at least"),
+    std::string::npos)
+    << out;
+  EXPECT_EQ(out.find("bad_alloc"), std::string::npos) << out;
+}
+
+TEST(BadInput, CommandLineStatesTheMemoryOfLargeMeshes)
+{
+  // 12 x 205^2 = 504,300 triangles: above the 500,000 of the note.
+  const std::string path = test::tempFile("large-box.off");
+  std::string error;
+  ASSERT_TRUE(writeOFF(path, test::box(205), error)) << error;
+  std::string out;
+  ASSERT_EQ(
+    test::runCli(
+      "detect " + path + " -o " + test::tempFile("large-box.vtp") + " --method threshold", out),
+    0)
+    << out;
+  // 300 bytes a triangle for the threshold method.
+  EXPECT_NE(out.find("featurelines: note: " + path +
+                     ": 504300 polygons, 252152 points: threshold needs about 151 MB ("),
+    std::string::npos)
+    << out;
+  // With an address-space limit of 900 MB, less than the 807 MB that
+  // svm-graphcut needs (1600 bytes a triangle) is left once the program
+  // and its libraries are loaded: a clear error before the features.
+  // Not under AddressSanitizer (scripts/sanitize-asan.sh): it reserves
+  // terabytes of address space for its shadow memory, which the limit forbids.
+#ifndef __SANITIZE_ADDRESS__
+  EXPECT_EQ(test::runCli("detect " + path + " -o " + test::tempFile("large-box-svm.vtp"), out,
+              "ulimit -v 900000; "),
+    1)
+    << out;
+  EXPECT_NE(out.find("featurelines: error: " + path +
+                     ": the mesh (504300 polygons, 252152 points) needs about 807 MB for "
+                     "svm-graphcut, more than the "),
+    std::string::npos)
+    << out;
+  EXPECT_EQ(out.find("features"), std::string::npos) << out; // no stage started
+#endif
+  // Below 500,000 triangles, no note.
+  const std::string small = test::tempFile("small-box.off");
+  ASSERT_TRUE(writeOFF(small, test::box(4), error)) << error;
+  ASSERT_EQ(
+    test::runCli(
+      "detect " + small + " -o " + test::tempFile("small-box.vtp") + " --method threshold", out),
+    0)
+    << out;
+  EXPECT_EQ(out.find("note"), std::string::npos) << out;
+}
+
+TEST(BadInput, PolygonIdsOutOfRangeAreRefusedBeforeTriangulation)
+{
+  // Found by FuzzMeshReaders (a legacy VTK file): a quad or larger polygon
+  // with an id past the points made the triangulation read outside them; an
+  // id of 2^32 + 1 would have been narrowed to vertex 1.
+  for (const vtkIdType bad : { vtkIdType(8), vtkIdType(-3), (vtkIdType(1) << 32) + 1 })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = test::toPolyData(test::box(1));
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(mesh->GetPolys());
+    const vtkIdType pentagon[5] = { 0, 1, 2, 3, bad };
+    polys->InsertNextCell(5, pentagon);
+    mesh->SetPolys(polys);
+    const std::string error = thresholdError(mesh);
+    EXPECT_NE(
+      error.find("polygon 12 uses vertex " + std::to_string(bad) + ", but the mesh has 8 points"),
+      std::string::npos)
+      << error;
+  }
 }

@@ -71,7 +71,11 @@ TEST(MeshIO, OFFErrorsNameFileAndLine)
   EXPECT_FALSE(readOFF(writeText("bad1.off", "PLY\n"), soup, error));
   EXPECT_NE(error.find("not an OFF file"), std::string::npos) << error;
   EXPECT_FALSE(readOFF(writeText("bad2.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), soup, error));
-  EXPECT_NE(error.find("2 of 3 vertices"), std::string::npos) << error;
+  // Two vertex lines cannot hold the header's three and a face.
+  EXPECT_NE(error.find("bad2.off:2: the header's 3 vertices and 1 faces need at least 25 bytes; "
+                       "the file has 22"),
+    std::string::npos)
+    << error;
   EXPECT_FALSE(
     readOFF(writeText("bad3.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"), soup, error));
   EXPECT_NE(error.find("bad3.off:6"), std::string::npos) << error;
@@ -82,6 +86,165 @@ TEST(MeshIO, OFFErrorsNameFileAndLine)
     readOFF(writeText("bad5.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n"), soup, error));
   EXPECT_NE(error.find("bad coordinate"), std::string::npos) << error;
   EXPECT_FALSE(readOFF(writeText("bad6.off", ""), soup, error));
+}
+
+TEST(MeshIO, OFFCountsAreCheckedAgainstTheFileSize)
+{
+  // The header claims 2e9 vertices: refused from the file size, before the
+  // reader allocates 48 GB (it used to end in std::bad_alloc).
+  PolygonSoup soup;
+  std::string error;
+  EXPECT_FALSE(
+    readOFF(writeText("huge.off", "OFF\n2000000000 2000000000 0\n0 0 0\n"), soup, error));
+  EXPECT_NE(error.find("huge.off:2: the header's 2000000000 vertices and 2000000000 faces need at "
+                       "least 26000000000 bytes; the file has 34"),
+    std::string::npos)
+    << error;
+  EXPECT_TRUE(soup.points.empty());
+  // Within the bound but one vertex short: the truncation error.
+  EXPECT_FALSE(readOFF(writeText("tight.off", "OFF\n3 0 0\n0 0 0\n0 0 0\n"), soup, error));
+  EXPECT_NE(error.find("tight.off: file ends after 2 of 3 vertices"), std::string::npos) << error;
+  // The smallest lines still fit: "0 0 0" vertices, "3 0 1 2" faces, no
+  // final line break.
+  ASSERT_TRUE(
+    readOFF(writeText("small.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2"), soup, error))
+    << error;
+  EXPECT_EQ(soup.indices.size(), 3u);
+}
+
+TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
+{
+  // Headers that claim 2e9 points or triangles in files of a few bytes: VTK's
+  // readers would allocate 24-48 GB first (binary STL then aborted the
+  // process); a truncated ASCII PLY made VTK's PLY reader abort on an
+  // assertion. Each is now one error naming the file, before any reader runs.
+  const auto expectError =
+    [](const std::string& name, const std::string& text, const std::string& expected)
+  {
+    const std::string path = test::tempFile(name);
+    std::ofstream(path, std::ios::binary) << text;
+    std::string error;
+    EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr) << name;
+    EXPECT_NE(error.find(path + ": " + expected), std::string::npos) << error;
+  };
+  std::string stl(80, ' ');
+  stl += std::string("\x00\x94\x35\x77", 4) + std::string(50, '\0'); // 2e9 triangles, 1 given
+  expectError(
+    "huge.stl", stl, "the header's 2000000000 triangles need at least 100000000084 bytes");
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n0 0 0\n";
+  expectError("huge.ply", ply, "the header's 2000000000 vertex need at least 12000000000 bytes");
+  const std::string shortPly = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 1\n"
+                               "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
+  expectError("short.ply", shortPly, "vertex 3 of the header's 3: the file ends before it");
+  std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                          "property float x\nproperty float y\nproperty float z\nelement face 0\n"
+                          "property list uchar int vertex_indices\nend_header\n";
+  binaryPly += std::string(4, '\0');
+  expectError("short-binary.ply", binaryPly, "vertex 1 of the header's 3: the file ends before it");
+  expectError("huge.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 2000000000 float\n0 0 0\n",
+    "the header's 2000000000 points need at least 12000000000 bytes");
+  expectError("huge.vtp",
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece "
+    "NumberOfPoints=\"2000000000\" NumberOfPolys=\"1\"></Piece></PolyData></VTKFile>\n",
+    "the piece's NumberOfPoints 2000000000, NumberOfPolys 1 need at least 8000000001 bytes");
+  // A line with fewer values than its element has: VTK's reader read a null
+  // pointer (found by FuzzMeshReaders).
+  const std::string fewValues = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 1\n"
+                                "property list uchar int vertex_indices\nend_header\n1 0\n"
+                                "1 0 0\n0 1 0\n3 0 1 2\n";
+  expectError(
+    "few-values.ply", fewValues, "vertex 1 of the header's 3: fewer values than its properties");
+  // VTK's reader renames "vertex_index" to "vertex_indices" in every line,
+  // cutting the line there: this face then has 2 of its 3 ids, and the
+  // reader read past its list of words (the input FuzzMeshReaders found).
+  const std::string renamed = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                              "property float y\nproperty float z\nelement face 1\n"
+                              "property list uchar int vertex_indices\nend_header\n0 0 0\n"
+                              "1 0 0\n0 1 0\n3 2 0vertex_index 4\n";
+  expectError("renamed.ply", renamed, "face 1 of the header's 1: fewer list values than its count");
+  std::string hugeList = "ply\nformat binary_little_endian 1.0\nelement vertex 0\n"
+                         "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                         "property list int int vertex_indices\nend_header\n";
+  hugeList += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
+  expectError("huge-list.ply", hugeList,
+    "face 1 of the header's 1: a list of 2147483647 items, longer than the file");
+  // Face vertex ids past the vertices: VTK's reader used them unchecked and
+  // read outside its points (FuzzMeshReaders found a binary file whose
+  // face 1 read id 196608 of 6 vertices).
+  std::string badIds = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                       "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                       "property list uchar int vertex_indices\nend_header\n";
+  badIds += std::string(36, '\0') + std::string("\x03\x00\x00\x00\x00\x00\x00\x03\x00", 9) +
+            std::string("\x02\x00\x00\x00", 4);
+  expectError("bad-ids.ply", badIds, "face 1 of the header's 1: vertex id 196608 out of range");
+  expectError("bad-ids-ascii.ply",
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n",
+    "face 1 of the header's 1: vertex id '-2' out of range");
+  // A property line cut by a NUL byte has no type for VTK's reader, which
+  // then aborts on an assertion (found by FuzzMeshReaders); so does a type
+  // it does not know.
+  expectError("nul-type.ply",
+    std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty ") + std::string(3, '\0') +
+      "float x\nend_header\n0\n",
+    "malformed PLY header line 'property'");
+  // An element line without its count: the reader read a word past the
+  // line's and crashed looking the elements up (found by FuzzMeshReaders).
+  expectError("no-count.ply",
+    "ply\nformat ascii 1.0\nelement vertex\nproperty float x\nend_header\n0\n",
+    "malformed PLY header line 'element vertex'");
+  // A header without end_header: the reader crashed (found by FuzzMeshReaders).
+  expectError("no-end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n",
+    "the PLY header has no end_header line");
+  // No face element (here renamed away: the reader turns "vertex_index" into
+  // "vertex_indices" and cuts the line): the reader crashed looking it up
+  // (found by FuzzMeshReaders).
+  expectError("no-face.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+    "property float z\nproperty float vertex_indexce 8\nend_header\n0 0 0\n",
+    "the PLY header declares no 'face' element");
+  // A face element without vertex_indices: the reader read its faces from
+  // an uninitialised pointer (found by FuzzMeshReaders).
+  expectError("no-indices.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indic\xe5s\nend_header\n"
+    "0 0 0\n1 0\n",
+    "the PLY face element has no 'vertex_indices' list");
+  // An element without properties: the reader freed an invalid pointer
+  // (found by FuzzMeshReaders).
+  expectError("no-properties.ply",
+    "ply\nformat ascii 1.0\nelement extra 1\nelement vertex 1\nproperty float x\n"
+    "property float y\nproperty float z\nend_header\n\n0 0 0\n",
+    "the PLY element 'extra' has no properties");
+  expectError("unknown-type.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float16 x\nend_header\n0\n",
+    "PLY property type 'float16' is not one VTK's reader reads");
+  // A binary legacy file whose polygon cell count overruns its section (here
+  // "Data" read as a count): VTK's reader imported it unchecked and read
+  // past the array (found by FuzzMeshReaders).
+  std::string overrun = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n";
+  overrun += std::string(36, '\0') + "\nPOLYGONS 1 4\nData" + std::string(12, '\0') + "\n";
+  expectError("overrun.vtk", overrun, "POLYGONS cell 0 of 1 runs past the section's 4 values");
+  expectError("overrun-ascii.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+    "POLYGONS 2 8\n3 0 1 2\n4 0 1 2 0\n",
+    "POLYGONS cell 1 of 2 runs past the section's 8 values");
+  // A binary PLY that ends inside its data: the reader's warnings are an error.
+  std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
+                          "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n";
+  truncated += std::string(12, '\0') + std::string("\x03", 1);
+  const std::string path = test::tempFile("truncated.ply");
+  std::ofstream(path, std::ios::binary) << truncated;
+  std::string error;
+  EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr);
+  EXPECT_NE(error.find(path + ": "), std::string::npos) << error;
 }
 
 TEST(MeshIO, OBJKeepsVertexOrder)

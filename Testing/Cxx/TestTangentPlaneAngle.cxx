@@ -585,7 +585,7 @@ TEST(TangentPlaneAngle, SameResultWithOneAndTwoThreads)
   const TangentPlaneAngleParameters p = diagonalReference();
   initializeParallel(1);
   const TangentPlaneAngles one = noisy.estimate(p);
-  initializeParallel(2);
+  initializeParallel(test::parallelThreads());
   const TangentPlaneAngles two = noisy.estimate(p);
   // With a progress callback the edges go in blocks: still the same numbers,
   // and every report comes from this thread, in increasing order, up to 1.
@@ -1007,4 +1007,23 @@ TEST(TangentPlaneAngle, SampledSpheresDoNotDependOnPoseUnitOrNumbering)
     different += std::abs(ta.degrees[k] - tb.degrees[k]) > 1e-6;
   }
   EXPECT_LE(different, ta.degrees.size() / 1000) << different << " of " << ta.degrees.size();
+}
+
+TEST(TangentPlaneAngle, CoordinatesNear1e308DoNotOverflowTheGrid)
+{
+  // Found by FuzzPipeline: with coordinates of +-1e308 the bounding box is
+  // infinite and the barycentre grid converted an infinite or NaN cell
+  // count to int (undefined behaviour, caught by UBSan). The filter must
+  // end with a result or a clear error.
+  TriangleMesh mesh;
+  mesh.points = { { 1, 0, 0 }, { -1, 0, -1 }, { 0, -1, -1e308 }, { -1, 1, -1e308 },
+    { 1, 1e308, -1e308 }, { 1e308, 0, -1e308 } };
+  mesh.triangles = { { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  vtkNew<vtkTangentPlaneAngle> filter;
+  filter->SetInputData(test::toPolyData(mesh));
+  const std::string error = test::updateAndCaptureError(filter);
+  if (error.empty())
+  {
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 8); // every edge
+  }
 }

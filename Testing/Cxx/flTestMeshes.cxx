@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -229,9 +230,17 @@ std::string fileText(const std::string& path)
   return text.str();
 }
 
-int runCli(const std::string& arguments, std::string& output)
+int parallelThreads()
 {
-  const std::string command = std::string("\"") + FEATURELINES_CLI + "\" " + arguments + " 2>&1";
+  const char* value = std::getenv("FEATURELINES_TEST_THREADS");
+  const int threads = value ? std::atoi(value) : 0;
+  return threads > 0 ? threads : 2;
+}
+
+int runCli(const std::string& arguments, std::string& output, const std::string& shellPrefix)
+{
+  const std::string command =
+    shellPrefix + std::string("\"") + FEATURELINES_CLI + "\" " + arguments + " 2>&1";
   output.clear();
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe)

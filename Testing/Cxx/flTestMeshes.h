@@ -48,9 +48,15 @@ std::string tempFile(const std::string& name);
 /// The whole content of a file, byte for byte ("" when it cannot be read).
 std::string fileText(const std::string& path);
 
+/// Threads of the tests that compare one thread with several:
+/// $FEATURELINES_TEST_THREADS when set (the TSan script runs them with 2
+/// and 8, scripts/sanitize-tsan.sh), else 2.
+int parallelThreads();
+
 /// Runs the featurelines CLI with arguments; returns its exit code and puts
-/// stdout + stderr in output.
-int runCli(const std::string& arguments, std::string& output);
+/// stdout + stderr in output. shellPrefix, when given, is run by the same
+/// shell first (e.g. "ulimit -v 900000;").
+int runCli(const std::string& arguments, std::string& output, const std::string& shellPrefix = "");
 
 } // namespace fl::test
 
