@@ -247,6 +247,39 @@ std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p)
   return checkSaliencyParameters(p.saliency);
 }
 
+bool matchFeatureNames(
+  const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters)
+{
+  for (EdgeFeatureSet candidate :
+    { EdgeFeatureSet::Invariant, EdgeFeatureSet::Degrees, EdgeFeatureSet::Paper })
+  {
+    for (AngleEncoding angles : { AngleEncoding::Degrees, AngleEncoding::Cosine })
+    {
+      for (bool context : { true, false })
+      {
+        for (CurvatureSign sign : { CurvatureSign::Signed, CurvatureSign::Absolute })
+        {
+          for (bool parallel : { true, false })
+          {
+            EdgeFeatureParameters p = edgeFeatureSetParameters(candidate);
+            p.angles = angles;
+            p.meshContext = context;
+            p.curvature.sign = sign;
+            p.parallelCrease = parallel;
+            if (names == edgeFeatureNames(p))
+            {
+              set = candidate;
+              parameters = p;
+              return true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return false;
+}
+
 std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameters)
 {
   const bool degrees = parameters.angles == AngleEncoding::Degrees;

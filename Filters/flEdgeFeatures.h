@@ -133,6 +133,14 @@ FEATURELINESFILTERS_EXPORT EdgeFeatureParameters edgeFeatureSetParameters(EdgeFe
 /// Empty when valid, else why not.
 FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p);
 
+/// The feature set and the variant of it (angle encoding, mesh context,
+/// curvature sign, parallel crease) whose edgeFeatureNames are names, as a
+/// model file lists them; false when no set gives these names. Sets are
+/// tried invariant, degrees, paper; within a set, the set's own variant
+/// first wins when two give the same names.
+FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
+  const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters);
+
 /// The feature names, in vector order. With the default parameters, the 43
 /// names of version EdgeFeatureVersion:
 ///   cos_dihedral, cos_opposite_vertex_normals, min_cos_dihedral_at_vertices,

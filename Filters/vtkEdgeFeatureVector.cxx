@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkEdgeFeatureVector.h"
 
+#include "vtkTangentPlaneAngle.h"
+
 #include "flSvmModel.h"
 #include "vtkFeatureLinesAbort.h"
 
@@ -20,17 +22,6 @@ vtkStandardNewMacro(vtkEdgeFeatureVector);
 
 namespace
 {
-void addVectorParameter(vtkPolyData* output, const char* name, const std::vector<double>& values)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  for (double v : values)
-  {
-    array->InsertNextValue(v);
-  }
-  output->GetFieldData()->AddArray(array);
-}
-
 void printScales(ostream& os, vtkIndent indent, const char* name, const std::vector<double>& s)
 {
   os << indent << name << ":";
@@ -151,38 +142,18 @@ bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
   {
     return false;
   }
-  for (int set : { FEATURES_INVARIANT, FEATURES_DEGREES, FEATURES_PAPER })
+  fl::EdgeFeatureSet set;
+  fl::EdgeFeatureParameters p;
+  if (!fl::matchFeatureNames(model.featureNames(), set, p))
   {
-    for (int encoding : { ANGLES_DEGREES, ANGLES_COSINE })
-    {
-      for (bool context : { true, false })
-      {
-        for (auto sign : { fl::CurvatureSign::Signed, fl::CurvatureSign::Absolute })
-        {
-          for (bool parallel : { true, false })
-          {
-            fl::EdgeFeatureParameters p =
-              fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
-            p.angles =
-              encoding == ANGLES_DEGREES ? fl::AngleEncoding::Degrees : fl::AngleEncoding::Cosine;
-            p.meshContext = context;
-            p.curvature.sign = sign;
-            p.parallelCrease = parallel;
-            if (model.featureNames() == fl::edgeFeatureNames(p))
-            {
-              this->SetFeatureSet(set);
-              this->SetAngleEncoding(encoding);
-              this->SetMeshContext(context ? 1 : 0);
-              this->SetAbsoluteCurvatures(sign == fl::CurvatureSign::Absolute ? 1 : 0);
-              this->SetParallelCrease(parallel ? 1 : 0);
-              return true;
-            }
-          }
-        }
-      }
-    }
+    return false;
   }
-  return false;
+  this->SetFeatureSet(static_cast<int>(set));
+  this->SetAngleEncoding(p.angles == fl::AngleEncoding::Degrees ? ANGLES_DEGREES : ANGLES_COSINE);
+  this->SetMeshContext(p.meshContext ? 1 : 0);
+  this->SetAbsoluteCurvatures(p.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0);
+  this->SetParallelCrease(p.parallelCrease ? 1 : 0);
+  return true;
 }
 
 void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
@@ -341,35 +312,23 @@ int vtkEdgeFeatureVector::RequestData(
   output->GetCellData()->AddArray(angles);
   output->GetCellData()->SetActiveScalars("DihedralAngle");
   // The same field data as vtkTangentPlaneAngle's, so that this output can
-  // stand in for it.
-  addVectorParameter(output, "TangentPlaneAngleScales", parameters.tangentPlane.scales);
-  // Lengths in the input's unit, not in the frame the features were computed in.
+  // stand in for it; lengths in the input's unit, not in the frame the
+  // features were computed in.
   const double referenceLength = data.Frame.toInputLength(features.referenceLength);
-  addVectorParameter(
-    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters.tangentPlane, referenceLength));
-  AddParameter(output, "TangentPlaneAngleScaleReference",
-    std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
-  AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.tangentPlane.acceptanceAngle);
-  AddParameter(
-    output, "TangentPlaneAngleMinimumRadiusFactor", parameters.tangentPlane.minimumRadiusFactor);
-  AddParameter(
-    output, "TangentPlaneAngleRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
-  AddParameter(output, "TangentPlaneAngleSampleBudget",
-    static_cast<double>(parameters.tangentPlane.sampleBudget));
+  vtkTangentPlaneAngle::WriteParameters(output, parameters.tangentPlane, referenceLength, true);
 
   vtkNew<vtkIntArray> version;
   version->SetName("EdgeFeaturesVersion");
   version->InsertNextValue(fl::EdgeFeatureVersion);
   output->GetFieldData()->AddArray(version);
-  addVectorParameter(output, "EdgeFeaturesTangentPlaneScales", parameters.tangentPlane.scales);
-  addVectorParameter(output, "EdgeFeaturesCurvatureScales", parameters.curvatureScales);
+  AddParameter(output, "EdgeFeaturesTangentPlaneScales", parameters.tangentPlane.scales);
+  AddParameter(output, "EdgeFeaturesCurvatureScales", parameters.curvatureScales);
   std::vector<double> curvatureRadii = features.curvatureRadii;
   for (double& r : curvatureRadii)
   {
     r = data.Frame.toInputLength(r);
   }
-  addVectorParameter(output, "EdgeFeaturesCurvatureRadii", curvatureRadii);
+  AddParameter(output, "EdgeFeaturesCurvatureRadii", curvatureRadii);
   AddParameter(output, "EdgeFeaturesScaleReference",
     std::string(fl::scaleReferenceName(parameters.tangentPlane.reference)));
   AddParameter(output, "EdgeFeaturesReferenceLength", referenceLength);

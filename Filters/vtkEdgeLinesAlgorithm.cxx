@@ -402,6 +402,18 @@ void vtkEdgeLinesAlgorithm::AddParameter(
   output->GetFieldData()->AddArray(array);
 }
 
+void vtkEdgeLinesAlgorithm::AddParameter(
+  vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  for (double v : values)
+  {
+    array->InsertNextValue(v);
+  }
+  output->GetFieldData()->AddArray(array);
+}
+
 vtkSmartPointer<vtkPolyData> vtkEdgeLinesAlgorithm::ExtractFeatureEdges(vtkPolyData* edgeLines)
 {
   auto result = vtkSmartPointer<vtkPolyData>::New();

@@ -81,6 +81,9 @@ public:
   /// Records a parameter in the output's field data (one-tuple array).
   static void AddParameter(vtkPolyData* output, const char* name, double value);
   static void AddParameter(vtkPolyData* output, const char* name, const std::string& value);
+  /// Records a list parameter in the output's field data (one value a tuple).
+  static void AddParameter(
+    vtkPolyData* output, const char* name, const std::vector<double>& values);
 
   /// Adds (or replaces) a cell array of one value per edge.
   static void AddEdgeArray(

@@ -40,17 +40,6 @@ bool toReference(int value, fl::ScaleReference& reference)
   }
 }
 
-void addVectorParameter(vtkPolyData* output, const char* name, const std::vector<double>& values)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  for (double v : values)
-  {
-    array->InsertNextValue(v);
-  }
-  output->GetFieldData()->AddArray(array);
-}
-
 /// The per-edge, per-scale angles as one multi-component cell array.
 vtkSmartPointer<vtkDoubleArray> makeAngleArray(
   const fl::TangentPlaneAngles& angles, const fl::TangentPlaneAngleParameters& parameters)
@@ -194,17 +183,26 @@ int vtkTangentPlaneAngle::RequestData(
 
   output->GetCellData()->AddArray(makeAngleArray(angles, parameters));
   output->GetCellData()->SetActiveScalars("TangentPlaneAngle");
-  addVectorParameter(output, "TangentPlaneAngleScales", parameters.scales);
   // Lengths in the input's unit, not in the frame the angles were computed in.
-  const double inputReferenceLength = data.Frame.toInputLength(referenceLength);
-  addVectorParameter(
-    output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, inputReferenceLength));
+  WriteParameters(output, parameters, data.Frame.toInputLength(referenceLength), false);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTangentPlaneAngle::WriteParameters(vtkPolyData* output,
+  const fl::TangentPlaneAngleParameters& parameters, double referenceLength, bool withSampleBudget)
+{
+  AddParameter(output, "TangentPlaneAngleScales", parameters.scales);
+  AddParameter(output, "TangentPlaneAngleRadii", fl::scaleRadii(parameters, referenceLength));
   AddParameter(output, "TangentPlaneAngleScaleReference",
     std::string(fl::scaleReferenceName(parameters.reference)));
-  AddParameter(output, "TangentPlaneAngleReferenceLength", inputReferenceLength);
+  AddParameter(output, "TangentPlaneAngleReferenceLength", referenceLength);
   AddParameter(output, "TangentPlaneAngleAcceptanceAngle", parameters.acceptanceAngle);
   AddParameter(output, "TangentPlaneAngleMinimumRadiusFactor", parameters.minimumRadiusFactor);
   AddParameter(output, "TangentPlaneAngleRetestRejected", parameters.retestRejected ? 1.0 : 0.0);
-  this->UpdateProgress(1.0);
-  return 1;
+  if (withSampleBudget)
+  {
+    AddParameter(
+      output, "TangentPlaneAngleSampleBudget", static_cast<double>(parameters.sampleBudget));
+  }
 }

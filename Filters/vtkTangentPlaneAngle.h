@@ -93,6 +93,15 @@ public:
   /// Candidate triangles tested in the last run (for benchmarks).
   std::uint64_t GetCandidatesVisited() const { return this->CandidatesVisited; }
 
+  /// Writes the TangentPlaneAngle* field data of an output (scales, radii,
+  /// scale reference, referenceLength in the input's unit, acceptance angle,
+  /// minimum radius factor, re-test; and the sample budget when
+  /// withSampleBudget): the one writer of this block, also used by
+  /// vtkEdgeFeatureVector so that its output can stand in for this one's.
+  static void WriteParameters(vtkPolyData* output,
+    const fl::TangentPlaneAngleParameters& parameters, double referenceLength,
+    bool withSampleBudget);
+
 protected:
   vtkTangentPlaneAngle();
   ~vtkTangentPlaneAngle() override = default;

@@ -857,3 +857,36 @@ TEST(EdgeFeatures, NonManifoldAndDegenerateTrianglesGiveFiniteValues)
     ASSERT_TRUE(std::isfinite(v));
   }
 }
+
+TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
+{
+  for (EdgeFeatureSet set :
+    { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
+  {
+    for (bool parallel : { false, true })
+    {
+      EdgeFeatureParameters written = edgeFeatureSetParameters(set);
+      written.parallelCrease = parallel;
+      EdgeFeatureSet found = EdgeFeatureSet::Paper;
+      EdgeFeatureParameters read;
+      ASSERT_TRUE(matchFeatureNames(edgeFeatureNames(written), found, read))
+        << edgeFeatureSetName(set);
+      // The paper's names are also the degrees set's with cosines and no
+      // mesh context, which is tried first: the same features either way.
+      EXPECT_TRUE(
+        found == set || (set == EdgeFeatureSet::Paper && found == EdgeFeatureSet::Degrees))
+        << edgeFeatureSetName(set);
+      EXPECT_EQ(edgeFeatureNames(read), edgeFeatureNames(written));
+      EXPECT_EQ(read.parallelCrease, parallel);
+      EXPECT_EQ(read.angles, written.angles);
+      EXPECT_EQ(read.meshContext, written.meshContext);
+    }
+  }
+  std::vector<std::string> names =
+    edgeFeatureNames(edgeFeatureSetParameters(EdgeFeatureSet::Invariant));
+  names.erase(names.begin()); // no set lacks the dihedral angle
+  EdgeFeatureSet found;
+  EdgeFeatureParameters read;
+  EXPECT_FALSE(matchFeatureNames(names, found, read));
+  EXPECT_FALSE(matchFeatureNames({ "cos_dihedral", "kmax_01" }, found, read));
+}
