@@ -691,8 +691,11 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
       {
         cursor.nextLine();
       }
+      // VTK imports the section's values as cells until they run out, not
+      // the declared number of cells: walk them all the same way.
       long long used = 0;
-      for (long long c = 0; c < cells; ++c)
+      long long c = 0;
+      for (; used < values; ++c)
       {
         long long n = 0;
         bool read = false;
@@ -725,6 +728,12 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
             return true; // the data ends: the reader reports it
           }
         }
+      }
+      if (c != cells)
+      {
+        error = path + ": " + section + " declares " + std::to_string(cells) + " cells but its " +
+                std::to_string(values) + " values hold " + std::to_string(c);
+        return false;
       }
     }
     else if (word == "POINT_DATA" || word == "CELL_DATA" || word == "FIELD")

@@ -235,6 +235,17 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
     "POLYGONS 2 8\n3 0 1 2\n4 0 1 2 0\n",
     "POLYGONS cell 1 of 2 runs past the section's 8 values");
+  // A section whose values outnumber its declared cells ("POLYGONS 1 8":
+  // one triangle, then four values of text): VTK imports values, not the
+  // declared cells, and read past the array on the next count (found by
+  // FuzzMeshReaders in a CI smoke run).
+  std::string extra = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n";
+  extra += std::string(36, '\0') + "\nPOLYGONS 1 8\n";
+  extra += std::string("\0\0\0\x03\0\0\0\0\0\0\0\x01\0\0\0\x02", 16) + "0.-1.0 0.0 0.0\n";
+  expectError("extra-values.vtk", extra, "POLYGONS cell 1 of 1 runs past the section's 8 values");
+  std::string counted = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n";
+  counted += "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 8\n3 0 1 2\n3 0 2 1\n";
+  expectError("more-cells.vtk", counted, "POLYGONS declares 1 cells but its 8 values hold 2");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"

@@ -7,6 +7,7 @@
 #include "flTestMeshes.h"
 #include "flTestMeshesTPA.h"
 #include "flTestPipelines.h"
+#include "vtkDihedralAngleThreshold.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkTangentPlaneAngle.h"
 
@@ -1024,6 +1025,20 @@ TEST(TangentPlaneAngle, CoordinatesNear1e308DoNotOverflowTheGrid)
   const std::string error = test::updateAndCaptureError(filter);
   if (error.empty())
   {
-    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 8); // every edge
+    // In the mesh's own frame the two points near the origin, 2 apart in a
+    // box 2e308 wide, coincide and are merged: the edges of what is left.
+    vtkNew<vtkDihedralAngleThreshold> edges;
+    edges->SetInputData(test::toPolyData(mesh));
+    edges->Update();
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), edges->GetOutput()->GetNumberOfCells());
+    vtkDataArray* angles = filter->GetOutput()->GetCellData()->GetArray("TangentPlaneAngle");
+    ASSERT_NE(angles, nullptr);
+    for (vtkIdType e = 0; e < angles->GetNumberOfTuples(); ++e)
+    {
+      for (int c = 0; c < angles->GetNumberOfComponents(); ++c)
+      {
+        EXPECT_TRUE(std::isfinite(angles->GetComponent(e, c))) << e;
+      }
+    }
   }
 }

@@ -40,7 +40,7 @@ foreach (name
     flSvmKernel flSvmModel flSvmModelFile flTangentPlaneAngle flThreshold
     flTriangleMesh vtkDihedralAngleThreshold vtkDihedralHysteresis vtkEdgeFeatureVector
     vtkEdgeLinesAlgorithm vtkFeatureLines vtkFeatureLinesIO vtkGraphCutEdgeLabeler
-    vtkSVMEdgeClassifier)
+    vtkSVMEdgeClassifier vtkTangentPlaneAngle)
   list(APPEND filter_sources "${source_root}/Filters/${name}.cxx")
 endforeach ()
 add_library(FuzzFilters STATIC ${filter_sources})
