@@ -632,10 +632,40 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
   cursor.nextLine(); // version
   cursor.nextLine(); // title, which may hold anything
   std::string word;
-  const std::set<std::string> cellSections = { "VERTICES", "LINES", "POLYGONS", "TRIANGLE_STRIPS" };
+  // VTK's reader lowercases a keyword and compares its first letters only
+  // ("polygons", "POLYGONS\xff..."): sections are recognised the same way.
+  auto keyword = [](const std::string& token, const char* name)
+  {
+    const std::size_t n = std::strlen(name);
+    if (token.size() < n)
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (std::tolower(static_cast<unsigned char>(token[i])) != name[i])
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  auto cellSection = [&](const std::string& token) -> std::string
+  {
+    for (const char* name : { "vertices", "lines", "polygons", "triangle_strips" })
+    {
+      if (keyword(token, name))
+      {
+        std::string upper = name;
+        std::transform(upper.begin(), upper.end(), upper.begin(), ::toupper);
+        return upper;
+      }
+    }
+    return {};
+  };
   while (cursor.token(word))
   {
-    if (word == "POINTS")
+    if (keyword(word, "points"))
     {
       std::string count, type;
       cursor.token(count);
@@ -666,9 +696,9 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
         return true; // the reader reports the short data
       }
     }
-    else if (cellSections.count(word))
+    else if (!cellSection(word).empty())
     {
-      const std::string section = word;
+      const std::string section = cellSection(word);
       std::string first, second;
       cursor.token(first);
       cursor.token(second);
@@ -736,7 +766,7 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
         return false;
       }
     }
-    else if (word == "POINT_DATA" || word == "CELL_DATA" || word == "FIELD")
+    else if (keyword(word, "point_data") || keyword(word, "cell_data") || keyword(word, "field"))
     {
       return true; // attributes: not used for the mesh
     }

@@ -246,6 +246,11 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   std::string counted = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n";
   counted += "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 8\n3 0 1 2\n3 0 2 1\n";
   expectError("more-cells.vtk", counted, "POLYGONS declares 1 cells but its 8 values hold 2");
+  // VTK reads keywords in any case and by their first letters: so does the
+  // check (found by FuzzMeshReaders: "POLYGONS" followed by 0xff bytes).
+  std::string lower = counted;
+  lower.replace(lower.find("POLYGONS"), 8, "polygons\xff\xff");
+  expectError("lower-case.vtk", lower, "POLYGONS declares 1 cells but its 8 values hold 2");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
