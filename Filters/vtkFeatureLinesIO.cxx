@@ -742,7 +742,8 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
           n = std::strtoll(word.c_str(), nullptr, 10);
           read = true;
         }
-        if (!read || n < 0 || used + 1 + n > values)
+        // used < values here: values - used - 1 cannot overflow, used + 1 + n can.
+        if (!read || n < 0 || n > values - used - 1)
         {
           error = path + ": " + section + " cell " + std::to_string(c) + " of " +
                   std::to_string(cells) + " runs past the section's " + std::to_string(values) +
