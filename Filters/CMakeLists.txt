@@ -70,7 +70,7 @@ vtk_module_add_module(FeatureLines::Filters
   CLASSES ${classes}
   SOURCES ${algorithm_sources}
   HEADERS ${algorithm_headers}
-  PRIVATE_HEADERS vtkFeatureLinesAbort.h)
+  PRIVATE_HEADERS vtkFeatureLinesAbort.h vtkFeatureLinesSetField.h)
 vtk_module_link(FeatureLines::Filters
   PUBLIC Eigen3::Eigen
   PRIVATE FeatureLines::libsvm Boost::boost)

@@ -2,6 +2,7 @@
 #include "flSvmModel.h"
 
 #include "flBatchedFor.h"
+#include "flEdgeFeatures.h"
 
 #include <algorithm>
 #include <cctype>
@@ -332,6 +333,19 @@ std::vector<double> SvmModel::decisions(const std::vector<double>& features, std
     }
   }
   return out;
+}
+
+bool modelFeatureParameters(const std::string& modelPath, EdgeFeatureParameters& parameters)
+{
+  std::string path = modelPath;
+  std::string error;
+  SvmModel model;
+  if ((path.empty() && !findDefaultSvmModel(path, error)) || !SvmModel::load(path, model, error))
+  {
+    return false;
+  }
+  EdgeFeatureSet set;
+  return matchFeatureNames(model.featureNames(), set, parameters);
 }
 
 } // namespace fl

@@ -202,6 +202,15 @@ private:
   bool validateContext(std::string& error) const;
 };
 
+struct EdgeFeatureParameters;
+
+/// The feature parameters a model was trained with (fl::matchFeatureNames
+/// on its feature names), for the model file modelPath or, when it is
+/// empty, the shipped default model; false when the model cannot be read or
+/// its features are none that a feature set gives.
+FEATURELINESFILTERS_EXPORT bool modelFeatureParameters(
+  const std::string& modelPath, EdgeFeatureParameters& parameters);
+
 } // namespace fl
 
 #endif

@@ -5,6 +5,7 @@
 
 #include "flSvmModel.h"
 #include "vtkFeatureLinesAbort.h"
+#include "vtkFeatureLinesSetField.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -20,6 +21,22 @@
 
 vtkStandardNewMacro(vtkEdgeFeatureVector);
 
+// The enumerated settings are the values of fl's enums, in their order.
+static_assert(
+  vtkEdgeFeatureVector::SMALLEST_SIDE == static_cast<int>(fl::ScaleReference::SmallestSide) &&
+  vtkEdgeFeatureVector::GYRATION_RADIUS == static_cast<int>(fl::ScaleReference::GyrationRadius));
+static_assert(vtkEdgeFeatureVector::BALL_AREA_MESH == static_cast<int>(fl::BallArea::Mesh) &&
+              vtkEdgeFeatureVector::BALL_AREA_DISC == static_cast<int>(fl::BallArea::Disc));
+static_assert(
+  vtkEdgeFeatureVector::FEATURES_PAPER == static_cast<int>(fl::EdgeFeatureSet::Paper) &&
+  vtkEdgeFeatureVector::FEATURES_DEGREES == static_cast<int>(fl::EdgeFeatureSet::Degrees) &&
+  vtkEdgeFeatureVector::FEATURES_INVARIANT == static_cast<int>(fl::EdgeFeatureSet::Invariant));
+static_assert(vtkEdgeFeatureVector::SALIENCY_MAX_ABSOLUTE ==
+                static_cast<int>(fl::SaliencyCurvature::MaxAbsolute) &&
+              vtkEdgeFeatureVector::SALIENCY_MEAN == static_cast<int>(fl::SaliencyCurvature::Mean));
+static_assert(vtkEdgeFeatureVector::ANGLES_COSINE == static_cast<int>(fl::AngleEncoding::Cosine) &&
+              vtkEdgeFeatureVector::ANGLES_DEGREES == static_cast<int>(fl::AngleEncoding::Degrees));
+
 namespace
 {
 void printScales(ostream& os, vtkIndent indent, const char* name, const std::vector<double>& s)
@@ -34,10 +51,10 @@ void printScales(ostream& os, vtkIndent indent, const char* name, const std::vec
 } // namespace
 
 vtkEdgeFeatureVector::vtkEdgeFeatureVector()
-{
   // Not the paper's features: the invariant set of the shipped model
   // (docs/features.md, "Invariant features").
-  this->SetFeatureSet(FEATURES_INVARIANT);
+  : Parameters(fl::edgeFeatureSetParameters(fl::EdgeFeatureSet::Invariant))
+{
 }
 
 void vtkEdgeFeatureVector::SetFeatureSet(int set)
@@ -47,202 +64,175 @@ void vtkEdgeFeatureVector::SetFeatureSet(int set)
     vtkErrorMacro(<< "FeatureSet " << set << " is not 0 (paper), 1 (degrees) or 2 (invariant)");
     return;
   }
-  const fl::EdgeFeatureParameters p =
-    fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
-  this->TangentPlaneScales = p.tangentPlane.scales;
-  this->CurvatureScales = p.curvatureScales;
-  switch (p.tangentPlane.reference)
-  {
-    case fl::ScaleReference::SmallestSide:
-      this->ScaleReference = SMALLEST_SIDE;
-      break;
-    case fl::ScaleReference::Diagonal:
-      this->ScaleReference = DIAGONAL;
-      break;
-    case fl::ScaleReference::MeanEdgeLength:
-      this->ScaleReference = MEAN_EDGE_LENGTH;
-      break;
-    case fl::ScaleReference::GyrationRadius:
-      this->ScaleReference = GYRATION_RADIUS;
-      break;
-  }
-  this->AcceptanceAngle = p.tangentPlane.acceptanceAngle;
-  this->TangentPlaneMinimumRadiusFactor = p.tangentPlane.minimumRadiusFactor;
-  this->RetestRejected = p.tangentPlane.retestRejected ? 1 : 0;
-  this->TangentPlaneSampleBudget = static_cast<int>(p.tangentPlane.sampleBudget);
-  this->CurvatureMinimumRadiusFactor = p.curvature.minimumRadiusFactor;
-  this->AbsoluteCurvatures = p.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
-  this->SaliencyScaleFactor = p.saliency.scaleFactor;
-  this->SaliencyCurvature =
-    p.saliencyCurvature == fl::SaliencyCurvature::Mean ? SALIENCY_MEAN : SALIENCY_MAX_ABSOLUTE;
-  this->AngleEncoding = p.angles == fl::AngleEncoding::Degrees ? ANGLES_DEGREES : ANGLES_COSINE;
-  this->MeshContext = p.meshContext ? 1 : 0;
-  this->ParallelCrease = p.parallelCrease ? 1 : 0;
-  this->ScaleFreeCurvature = p.scaleFreeCurvature ? 1 : 0;
-  this->CurvatureBallArea =
-    p.curvature.area == fl::BallArea::Disc ? BALL_AREA_DISC : BALL_AREA_MESH;
+  this->Parameters = fl::edgeFeatureSetParameters(static_cast<fl::EdgeFeatureSet>(set));
   this->Modified();
 }
 
 void vtkEdgeFeatureVector::AddTangentPlaneScale(double scale)
 {
-  this->TangentPlaneScales.push_back(scale);
+  this->Parameters.tangentPlane.scales.push_back(scale);
   this->Modified();
 }
 
 void vtkEdgeFeatureVector::RemoveAllTangentPlaneScales()
 {
-  if (!this->TangentPlaneScales.empty())
-  {
-    this->TangentPlaneScales.clear();
-    this->Modified();
-  }
+  this->SetTangentPlaneScales({});
 }
 
 void vtkEdgeFeatureVector::SetTangentPlaneScales(const std::vector<double>& scales)
 {
-  if (scales != this->TangentPlaneScales)
-  {
-    this->TangentPlaneScales = scales;
-    this->Modified();
-  }
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.scales, scales);
 }
 
 void vtkEdgeFeatureVector::AddCurvatureScale(double scale)
 {
-  this->CurvatureScales.push_back(scale);
+  this->Parameters.curvatureScales.push_back(scale);
   this->Modified();
 }
 
 void vtkEdgeFeatureVector::RemoveAllCurvatureScales()
 {
-  if (!this->CurvatureScales.empty())
-  {
-    this->CurvatureScales.clear();
-    this->Modified();
-  }
+  this->SetCurvatureScales({});
 }
 
 void vtkEdgeFeatureVector::SetCurvatureScales(const std::vector<double>& scales)
 {
-  if (scales != this->CurvatureScales)
-  {
-    this->CurvatureScales = scales;
-    this->Modified();
-  }
+  vtkFeatureLinesSetField(this, this->Parameters.curvatureScales, scales);
+}
+
+// The enumerated settings keep any int (their enums hold it): GetParameters
+// says which is out of range when the filter runs.
+void vtkEdgeFeatureVector::SetScaleReference(int reference)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.reference, reference);
+}
+
+void vtkEdgeFeatureVector::SetSaliencyCurvature(int curvature)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.saliencyCurvature, curvature);
+}
+
+void vtkEdgeFeatureVector::SetAngleEncoding(int encoding)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.angles, encoding);
+}
+
+void vtkEdgeFeatureVector::SetCurvatureBallArea(int area)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.curvature.area,
+    std::min(std::max(area, static_cast<int>(BALL_AREA_MESH)), static_cast<int>(BALL_AREA_DISC)));
+}
+
+void vtkEdgeFeatureVector::SetScaleFreeCurvature(vtkTypeBool scaleFree)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.scaleFreeCurvature, scaleFree != 0);
+}
+
+void vtkEdgeFeatureVector::SetAcceptanceAngle(double angle)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.acceptanceAngle, angle);
+}
+
+void vtkEdgeFeatureVector::SetTangentPlaneMinimumRadiusFactor(double factor)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.minimumRadiusFactor, factor);
+}
+
+void vtkEdgeFeatureVector::SetRetestRejected(vtkTypeBool retest)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.retestRejected, retest != 0);
+}
+
+void vtkEdgeFeatureVector::SetTangentPlaneSampleBudget(int budget)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.tangentPlane.sampleBudget, std::max(budget, 0));
+}
+
+void vtkEdgeFeatureVector::SetCurvatureMinimumRadiusFactor(double factor)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.curvature.minimumRadiusFactor, factor);
+}
+
+void vtkEdgeFeatureVector::SetAbsoluteCurvatures(vtkTypeBool absolute)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.curvature.sign,
+    absolute ? fl::CurvatureSign::Absolute : fl::CurvatureSign::Signed);
+}
+
+void vtkEdgeFeatureVector::SetSaliencyScaleFactor(double factor)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.saliency.scaleFactor, factor);
+}
+
+void vtkEdgeFeatureVector::SetMeshContext(vtkTypeBool context)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.meshContext, context != 0);
+}
+
+void vtkEdgeFeatureVector::SetParallelCrease(vtkTypeBool parallel)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.parallelCrease, parallel != 0);
 }
 
 bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
 {
-  std::string path = modelFileName ? modelFileName : "";
-  std::string error;
-  fl::SvmModel model;
-  if ((path.empty() && !fl::findDefaultSvmModel(path, error)) ||
-      !fl::SvmModel::load(path, model, error))
+  fl::EdgeFeatureParameters matched;
+  if (!fl::modelFeatureParameters(modelFileName ? modelFileName : "", matched))
   {
     return false;
   }
-  fl::EdgeFeatureSet set;
-  fl::EdgeFeatureParameters p;
-  if (!fl::matchFeatureNames(model.featureNames(), set, p))
-  {
-    return false;
-  }
-  this->SetFeatureSet(static_cast<int>(set));
-  this->SetAngleEncoding(p.angles == fl::AngleEncoding::Degrees ? ANGLES_DEGREES : ANGLES_COSINE);
-  this->SetMeshContext(p.meshContext ? 1 : 0);
-  this->SetAbsoluteCurvatures(p.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0);
-  this->SetParallelCrease(p.parallelCrease ? 1 : 0);
+  this->Parameters = matched;
+  this->Modified();
   return true;
 }
 
 void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  printScales(os, indent, "TangentPlaneScales", this->TangentPlaneScales);
-  printScales(os, indent, "CurvatureScales", this->CurvatureScales);
-  os << indent << "ScaleReference: " << this->ScaleReference << "\n";
-  os << indent << "AcceptanceAngle: " << this->AcceptanceAngle << "\n";
-  os << indent << "TangentPlaneMinimumRadiusFactor: " << this->TangentPlaneMinimumRadiusFactor
-     << "\n";
-  os << indent << "RetestRejected: " << this->RetestRejected << "\n";
-  os << indent << "TangentPlaneSampleBudget: " << this->TangentPlaneSampleBudget << "\n";
-  os << indent << "CurvatureMinimumRadiusFactor: " << this->CurvatureMinimumRadiusFactor << "\n";
-  os << indent << "AbsoluteCurvatures: " << this->AbsoluteCurvatures << "\n";
-  os << indent << "SaliencyScaleFactor: " << this->SaliencyScaleFactor << "\n";
-  os << indent << "SaliencyCurvature: " << this->SaliencyCurvature << "\n";
-  os << indent << "AngleEncoding: " << this->AngleEncoding << "\n";
-  os << indent << "MeshContext: " << this->MeshContext << "\n";
-  os << indent << "ParallelCrease: " << this->ParallelCrease << "\n";
-  os << indent << "ScaleFreeCurvature: " << this->ScaleFreeCurvature << "\n";
-  os << indent << "CurvatureBallArea: " << this->CurvatureBallArea << "\n";
+  const fl::EdgeFeatureParameters& p = this->Parameters;
+  printScales(os, indent, "TangentPlaneScales", p.tangentPlane.scales);
+  printScales(os, indent, "CurvatureScales", p.curvatureScales);
+  os << indent << "ScaleReference: " << this->GetScaleReference() << "\n";
+  os << indent << "AcceptanceAngle: " << p.tangentPlane.acceptanceAngle << "\n";
+  os << indent << "TangentPlaneMinimumRadiusFactor: " << p.tangentPlane.minimumRadiusFactor << "\n";
+  os << indent << "RetestRejected: " << this->GetRetestRejected() << "\n";
+  os << indent << "TangentPlaneSampleBudget: " << p.tangentPlane.sampleBudget << "\n";
+  os << indent << "CurvatureMinimumRadiusFactor: " << p.curvature.minimumRadiusFactor << "\n";
+  os << indent << "AbsoluteCurvatures: " << this->GetAbsoluteCurvatures() << "\n";
+  os << indent << "SaliencyScaleFactor: " << p.saliency.scaleFactor << "\n";
+  os << indent << "SaliencyCurvature: " << this->GetSaliencyCurvature() << "\n";
+  os << indent << "AngleEncoding: " << this->GetAngleEncoding() << "\n";
+  os << indent << "MeshContext: " << this->GetMeshContext() << "\n";
+  os << indent << "ParallelCrease: " << this->GetParallelCrease() << "\n";
+  os << indent << "ScaleFreeCurvature: " << this->GetScaleFreeCurvature() << "\n";
+  os << indent << "CurvatureBallArea: " << this->GetCurvatureBallArea() << "\n";
 }
 
 bool vtkEdgeFeatureVector::GetParameters(
   fl::EdgeFeatureParameters& parameters, std::string& error) const
 {
-  parameters = fl::EdgeFeatureParameters();
-  switch (this->ScaleReference)
+  parameters = this->Parameters;
+  const int reference = this->GetScaleReference();
+  if (reference < SMALLEST_SIDE || reference > GYRATION_RADIUS)
   {
-    case SMALLEST_SIDE:
-      parameters.tangentPlane.reference = fl::ScaleReference::SmallestSide;
-      break;
-    case DIAGONAL:
-      parameters.tangentPlane.reference = fl::ScaleReference::Diagonal;
-      break;
-    case MEAN_EDGE_LENGTH:
-      parameters.tangentPlane.reference = fl::ScaleReference::MeanEdgeLength;
-      break;
-    case GYRATION_RADIUS:
-      parameters.tangentPlane.reference = fl::ScaleReference::GyrationRadius;
-      break;
-    default:
-      error = "ScaleReference " + std::to_string(this->ScaleReference) +
-              " is not 0 (smallest side), 1 (diagonal), 2 (mean edge length) or 3 (radius of "
-              "gyration)";
-      return false;
+    error = "ScaleReference " + std::to_string(reference) +
+            " is not 0 (smallest side), 1 (diagonal), 2 (mean edge length) or 3 (radius of "
+            "gyration)";
+    return false;
   }
-  switch (this->SaliencyCurvature)
+  const int saliency = this->GetSaliencyCurvature();
+  if (saliency != SALIENCY_MAX_ABSOLUTE && saliency != SALIENCY_MEAN)
   {
-    case SALIENCY_MAX_ABSOLUTE:
-      parameters.saliencyCurvature = fl::SaliencyCurvature::MaxAbsolute;
-      break;
-    case SALIENCY_MEAN:
-      parameters.saliencyCurvature = fl::SaliencyCurvature::Mean;
-      break;
-    default:
-      error = "SaliencyCurvature " + std::to_string(this->SaliencyCurvature) +
-              " is not 0 (max(|Kmin|, |Kmax|)) or 1 (mean curvature)";
-      return false;
+    error = "SaliencyCurvature " + std::to_string(saliency) +
+            " is not 0 (max(|Kmin|, |Kmax|)) or 1 (mean curvature)";
+    return false;
   }
-  switch (this->AngleEncoding)
+  const int encoding = this->GetAngleEncoding();
+  if (encoding != ANGLES_COSINE && encoding != ANGLES_DEGREES)
   {
-    case ANGLES_COSINE:
-      parameters.angles = fl::AngleEncoding::Cosine;
-      break;
-    case ANGLES_DEGREES:
-      parameters.angles = fl::AngleEncoding::Degrees;
-      break;
-    default:
-      error = "AngleEncoding " + std::to_string(this->AngleEncoding) +
-              " is not 0 (cosines) or 1 (degrees)";
-      return false;
+    error = "AngleEncoding " + std::to_string(encoding) + " is not 0 (cosines) or 1 (degrees)";
+    return false;
   }
-  parameters.meshContext = this->MeshContext != 0;
-  parameters.parallelCrease = this->ParallelCrease != 0;
-  parameters.scaleFreeCurvature = this->ScaleFreeCurvature != 0;
-  parameters.curvature.area =
-    this->CurvatureBallArea == BALL_AREA_DISC ? fl::BallArea::Disc : fl::BallArea::Mesh;
-  parameters.tangentPlane.scales = this->TangentPlaneScales;
-  parameters.tangentPlane.acceptanceAngle = this->AcceptanceAngle;
-  parameters.tangentPlane.minimumRadiusFactor = this->TangentPlaneMinimumRadiusFactor;
-  parameters.tangentPlane.retestRejected = this->RetestRejected != 0;
-  parameters.tangentPlane.sampleBudget = static_cast<std::size_t>(this->TangentPlaneSampleBudget);
-  parameters.curvatureScales = this->CurvatureScales;
-  parameters.curvature.minimumRadiusFactor = this->CurvatureMinimumRadiusFactor;
-  parameters.curvature.sign =
-    this->AbsoluteCurvatures ? fl::CurvatureSign::Absolute : fl::CurvatureSign::Signed;
-  parameters.saliency.scaleFactor = this->SaliencyScaleFactor;
   error = fl::checkEdgeFeatureParameters(parameters);
   return error.empty();
 }

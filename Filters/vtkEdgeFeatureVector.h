@@ -84,10 +84,13 @@ public:
   void AddTangentPlaneScale(double scale);
   void RemoveAllTangentPlaneScales();
   void SetTangentPlaneScales(const std::vector<double>& scales);
-  const std::vector<double>& GetTangentPlaneScales() const { return this->TangentPlaneScales; }
+  const std::vector<double>& GetTangentPlaneScales() const
+  {
+    return this->Parameters.tangentPlane.scales;
+  }
   int GetNumberOfTangentPlaneScales() const
   {
-    return static_cast<int>(this->TangentPlaneScales.size());
+    return static_cast<int>(this->Parameters.tangentPlane.scales.size());
   }
   ///@}
 
@@ -97,16 +100,22 @@ public:
   void AddCurvatureScale(double scale);
   void RemoveAllCurvatureScales();
   void SetCurvatureScales(const std::vector<double>& scales);
-  const std::vector<double>& GetCurvatureScales() const { return this->CurvatureScales; }
-  int GetNumberOfCurvatureScales() const { return static_cast<int>(this->CurvatureScales.size()); }
+  const std::vector<double>& GetCurvatureScales() const { return this->Parameters.curvatureScales; }
+  int GetNumberOfCurvatureScales() const
+  {
+    return static_cast<int>(this->Parameters.curvatureScales.size());
+  }
   ///@}
 
   ///@{
   /// Reference length of every scale: smallest bounding-box side (the
   /// paper's), diagonal, mean edge length, or the surface's radius of
   /// gyration (default: rotation-invariant, does not collapse on thin parts).
-  vtkSetMacro(ScaleReference, int);
-  vtkGetMacro(ScaleReference, int);
+  void SetScaleReference(int reference);
+  int GetScaleReference() const
+  {
+    return static_cast<int>(this->Parameters.tangentPlane.reference);
+  }
   ///@}
 
   /// Sets every parameter to those of a feature set (FEATURES_PAPER: the
@@ -119,30 +128,38 @@ public:
   /// Curvatures times the radius of their ball, saliency of those
   /// (dimensionless, fl::EdgeFeatureParameters::scaleFreeCurvature).
   /// Default on (the invariant set).
-  vtkSetMacro(ScaleFreeCurvature, vtkTypeBool);
-  vtkGetMacro(ScaleFreeCurvature, vtkTypeBool);
-  vtkBooleanMacro(ScaleFreeCurvature, vtkTypeBool);
+  void SetScaleFreeCurvature(vtkTypeBool scaleFree);
+  vtkTypeBool GetScaleFreeCurvature() const { return this->Parameters.scaleFreeCurvature ? 1 : 0; }
+  void ScaleFreeCurvatureOn() { this->SetScaleFreeCurvature(1); }
+  void ScaleFreeCurvatureOff() { this->SetScaleFreeCurvature(0); }
   ///@}
 
   ///@{
   /// Region-growing acceptance angle of the tangent-plane estimator, degrees
   /// (default 23, the paper's).
-  vtkSetMacro(AcceptanceAngle, double);
-  vtkGetMacro(AcceptanceAngle, double);
+  void SetAcceptanceAngle(double angle);
+  double GetAcceptanceAngle() const { return this->Parameters.tangentPlane.acceptanceAngle; }
   ///@}
 
   ///@{
   /// The tangent-plane radius at an edge is at least this factor times the
   /// shortest edge of its two triangles (default 2).
-  vtkSetMacro(TangentPlaneMinimumRadiusFactor, double);
-  vtkGetMacro(TangentPlaneMinimumRadiusFactor, double);
+  void SetTangentPlaneMinimumRadiusFactor(double factor);
+  double GetTangentPlaneMinimumRadiusFactor() const
+  {
+    return this->Parameters.tangentPlane.minimumRadiusFactor;
+  }
   ///@}
 
   ///@{
   /// Re-test rejected triangles against the final region normal (default on).
-  vtkSetMacro(RetestRejected, vtkTypeBool);
-  vtkGetMacro(RetestRejected, vtkTypeBool);
-  vtkBooleanMacro(RetestRejected, vtkTypeBool);
+  void SetRetestRejected(vtkTypeBool retest);
+  vtkTypeBool GetRetestRejected() const
+  {
+    return this->Parameters.tangentPlane.retestRejected ? 1 : 0;
+  }
+  void RetestRejectedOn() { this->SetRetestRejected(1); }
+  void RetestRejectedOff() { this->SetRetestRejected(0); }
   ///@}
 
   ///@{
@@ -151,45 +168,55 @@ public:
   /// (fl::TangentPlaneAngleParameters::sampleBudget); 0: every triangle, the
   /// exact estimator. Default 512 (the invariant set's; 0 for the paper and
   /// degrees sets).
-  vtkSetClampMacro(TangentPlaneSampleBudget, int, 0, VTK_INT_MAX);
-  vtkGetMacro(TangentPlaneSampleBudget, int);
+  void SetTangentPlaneSampleBudget(int budget);
+  int GetTangentPlaneSampleBudget() const
+  {
+    return static_cast<int>(this->Parameters.tangentPlane.sampleBudget);
+  }
   ///@}
 
   ///@{
   /// The curvature ball at a vertex is at least this factor times its
   /// longest edge (default 3, see fl::CurvatureParameters).
-  vtkSetMacro(CurvatureMinimumRadiusFactor, double);
-  vtkGetMacro(CurvatureMinimumRadiusFactor, double);
+  void SetCurvatureMinimumRadiusFactor(double factor);
+  double GetCurvatureMinimumRadiusFactor() const
+  {
+    return this->Parameters.curvature.minimumRadiusFactor;
+  }
   ///@}
 
   ///@{
   /// What the curvature tensor of a ball is divided by: the mesh area in the
   /// ball (BALL_AREA_MESH, the paper's features) or pi r^2 (BALL_AREA_DISC,
   /// the invariant set's). See fl::BallArea.
-  vtkSetClampMacro(CurvatureBallArea, int, BALL_AREA_MESH, BALL_AREA_DISC);
-  vtkGetMacro(CurvatureBallArea, int);
+  void SetCurvatureBallArea(int area);
+  int GetCurvatureBallArea() const { return static_cast<int>(this->Parameters.curvature.area); }
   ///@}
 
   ///@{
   /// Unsigned curvatures |Kmin| <= |Kmax| instead of signed ones (default
   /// off: signed, which needs a consistently oriented mesh).
-  vtkSetMacro(AbsoluteCurvatures, vtkTypeBool);
-  vtkGetMacro(AbsoluteCurvatures, vtkTypeBool);
-  vtkBooleanMacro(AbsoluteCurvatures, vtkTypeBool);
+  void SetAbsoluteCurvatures(vtkTypeBool absolute);
+  vtkTypeBool GetAbsoluteCurvatures() const
+  {
+    return this->Parameters.curvature.sign == fl::CurvatureSign::Absolute ? 1 : 0;
+  }
+  void AbsoluteCurvaturesOn() { this->SetAbsoluteCurvatures(1); }
+  void AbsoluteCurvaturesOff() { this->SetAbsoluteCurvatures(0); }
   ///@}
 
   ///@{
   /// Gaussian scale of the saliency as a fraction of the curvature ball
   /// radius (default 0.5).
-  vtkSetMacro(SaliencyScaleFactor, double);
-  vtkGetMacro(SaliencyScaleFactor, double);
+  void SetSaliencyScaleFactor(double factor);
+  double GetSaliencyScaleFactor() const { return this->Parameters.saliency.scaleFactor; }
   ///@}
 
   ///@{
   /// Curvature the saliency is computed on: max(|Kmin|, |Kmax|) (default)
   /// or the mean curvature.
-  vtkSetMacro(SaliencyCurvature, int);
-  vtkGetMacro(SaliencyCurvature, int);
+  void SetSaliencyCurvature(int curvature);
+  int GetSaliencyCurvature() const { return static_cast<int>(this->Parameters.saliencyCurvature); }
   ///@}
 
   ///@{
@@ -197,8 +224,8 @@ public:
   /// as angles in degrees (default, the shipped model's) or as cosines (the
   /// paper's) (fl::AngleEncoding). A model only accepts the encoding it was
   /// trained on (the names differ); vtkFeatureLines picks the model's.
-  vtkSetMacro(AngleEncoding, int);
-  vtkGetMacro(AngleEncoding, int);
+  void SetAngleEncoding(int encoding);
+  int GetAngleEncoding() const { return static_cast<int>(this->Parameters.angles); }
   ///@}
 
   ///@{
@@ -206,18 +233,20 @@ public:
   /// dihedral angle of the mesh, fl::EdgeFeatureParameters::meshContext).
   /// Default on (the shipped model's); off with ANGLES_COSINE gives the
   /// paper's 43 features.
-  vtkSetMacro(MeshContext, vtkTypeBool);
-  vtkGetMacro(MeshContext, vtkTypeBool);
-  vtkBooleanMacro(MeshContext, vtkTypeBool);
+  void SetMeshContext(vtkTypeBool context);
+  vtkTypeBool GetMeshContext() const { return this->Parameters.meshContext ? 1 : 0; }
+  void MeshContextOn() { this->SetMeshContext(1); }
+  void MeshContextOff() { this->SetMeshContext(0); }
   ///@}
 
   ///@{
   /// Add the feature parallel_crease_deg before the mesh context
   /// (fl::EdgeFeatureParameters::parallelCrease): off in every feature set
   /// (docs/features.md, "Parallel crease").
-  vtkSetMacro(ParallelCrease, vtkTypeBool);
-  vtkGetMacro(ParallelCrease, vtkTypeBool);
-  vtkBooleanMacro(ParallelCrease, vtkTypeBool);
+  void SetParallelCrease(vtkTypeBool parallel);
+  vtkTypeBool GetParallelCrease() const { return this->Parameters.parallelCrease ? 1 : 0; }
+  void ParallelCreaseOn() { this->SetParallelCrease(1); }
+  void ParallelCreaseOff() { this->SetParallelCrease(0); }
   ///@}
 
   /// Sets the parameters to those a model file was trained with, when its
@@ -241,22 +270,9 @@ protected:
   ~vtkEdgeFeatureVector() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<double> TangentPlaneScales;
-  std::vector<double> CurvatureScales;
-  int ScaleReference = GYRATION_RADIUS;
-  double AcceptanceAngle = 23.0;
-  double TangentPlaneMinimumRadiusFactor = 2.0;
-  vtkTypeBool RetestRejected = 1;
-  int TangentPlaneSampleBudget = 512; // fl::DefaultTangentPlaneSampleBudget
-  double CurvatureMinimumRadiusFactor = 3.0;
-  vtkTypeBool AbsoluteCurvatures = 0;
-  double SaliencyScaleFactor = 0.5;
-  int SaliencyCurvature = SALIENCY_MAX_ABSOLUTE;
-  int AngleEncoding = ANGLES_DEGREES;
-  vtkTypeBool MeshContext = 1;
-  vtkTypeBool ParallelCrease = 0;
-  vtkTypeBool ScaleFreeCurvature = 1;
-  int CurvatureBallArea = BALL_AREA_DISC;
+  /// The one home of every setting: the setters write its fields; the
+  /// defaults are fl's invariant feature set (the constructor).
+  fl::EdgeFeatureParameters Parameters;
   fl::EdgeFeatureTimings Timings;
 
 private:

@@ -4,6 +4,7 @@
 #include "flSvmTraining.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLinesAbort.h"
+#include "vtkFeatureLinesSetField.h"
 #include "vtkSVMEdgeClassifier.h"
 
 #include <vtkAlgorithm.h>
@@ -17,6 +18,8 @@
 #include <vtkTable.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkSVMTrainer);
@@ -32,26 +35,113 @@ vtkSVMTrainer::~vtkSVMTrainer()
   this->SetOutputFileName(nullptr);
 }
 
+void vtkSVMTrainer::SetFolds(int folds)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.folds, std::min(std::max(folds, 2), 100));
+}
+
+void vtkSVMTrainer::SetGroupFolds(bool groups)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.groupFolds, groups);
+}
+
+bool vtkSVMTrainer::SetCount(std::size_t& field, int value, const char* name)
+{
+  if (value < 0)
+  {
+    vtkErrorMacro(<< name << " must be >= 0, got " << value);
+    return false;
+  }
+  vtkFeatureLinesSetField(this, field, value);
+  return true;
+}
+
+void vtkSVMTrainer::SetSamplesPerMesh(int samples)
+{
+  this->SetCount(this->Parameters.samplesPerMesh, samples, "SamplesPerMesh");
+}
+
+void vtkSVMTrainer::SetSearchSamples(int samples)
+{
+  this->SetCount(this->Parameters.searchSamples, samples, "SearchSamples");
+}
+
+void vtkSVMTrainer::SetTrainingSamples(int samples)
+{
+  this->SetCount(this->Parameters.trainingSamples, samples, "TrainingSamples");
+}
+
+void vtkSVMTrainer::SetMaxSupportVectors(int budget)
+{
+  this->SetCount(this->Parameters.maxSupportVectors, budget, "MaxSupportVectors");
+}
+
+void vtkSVMTrainer::SetCreasedShare(double share)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.creasedShare, std::min(std::max(share, 0.0), 1.0));
+}
+
+void vtkSVMTrainer::SetFeatureWeight(double weight)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.featureWeight, weight);
+}
+
+void vtkSVMTrainer::SetLog2CRange(double min, double max, double step)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.log2C, std::array<double, 3>{ min, max, step });
+}
+
+void vtkSVMTrainer::SetLog2GammaRange(double min, double max, double step)
+{
+  vtkFeatureLinesSetField(
+    this, this->Parameters.log2Gamma, std::array<double, 3>{ min, max, step });
+}
+
+void vtkSVMTrainer::SetAucTolerance(double tolerance)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.aucTolerance, tolerance);
+}
+
+void vtkSVMTrainer::SetCalibrateBias(bool calibrate)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.calibrateBias, calibrate);
+}
+
+void vtkSVMTrainer::SetSeed(int seed)
+{
+  if (seed < 0)
+  {
+    vtkErrorMacro(<< "Seed must be >= 0, got " << seed);
+    return;
+  }
+  vtkFeatureLinesSetField(this, this->Parameters.seed, seed);
+}
+
+void vtkSVMTrainer::SetThreads(int threads)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.threads, threads);
+}
+
 void vtkSVMTrainer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  const fl::SvmTrainingParameters& p = this->Parameters;
   os << indent << "OutputFileName: " << (this->OutputFileName ? this->OutputFileName : "(none)")
      << "\n";
-  os << indent << "Folds: " << this->Folds << (this->GroupFolds ? " (groups)" : "") << "\n";
-  os << indent << "SamplesPerMesh: " << this->SamplesPerMesh << "\n";
-  os << indent << "CreasedShare: " << this->CreasedShare << "\n";
-  os << indent << "SearchSamples: " << this->SearchSamples << "\n";
-  os << indent << "TrainingSamples: " << this->TrainingSamples << "\n";
-  os << indent << "MaxSupportVectors: " << this->MaxSupportVectors << "\n";
-  os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";
-  os << indent << "Log2CRange: " << this->Log2CRange[0] << " " << this->Log2CRange[1] << " "
-     << this->Log2CRange[2] << "\n";
-  os << indent << "Log2GammaRange: " << this->Log2GammaRange[0] << " " << this->Log2GammaRange[1]
-     << " " << this->Log2GammaRange[2] << "\n";
-  os << indent << "AucTolerance: " << this->AucTolerance << "\n";
-  os << indent << "CalibrateBias: " << this->CalibrateBias << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
-  os << indent << "Threads: " << this->Threads << "\n";
+  os << indent << "Folds: " << p.folds << (p.groupFolds ? " (groups)" : "") << "\n";
+  os << indent << "SamplesPerMesh: " << p.samplesPerMesh << "\n";
+  os << indent << "CreasedShare: " << p.creasedShare << "\n";
+  os << indent << "SearchSamples: " << p.searchSamples << "\n";
+  os << indent << "TrainingSamples: " << p.trainingSamples << "\n";
+  os << indent << "MaxSupportVectors: " << p.maxSupportVectors << "\n";
+  os << indent << "FeatureWeight: " << p.featureWeight << "\n";
+  os << indent << "Log2CRange: " << p.log2C[0] << " " << p.log2C[1] << " " << p.log2C[2] << "\n";
+  os << indent << "Log2GammaRange: " << p.log2Gamma[0] << " " << p.log2Gamma[1] << " "
+     << p.log2Gamma[2] << "\n";
+  os << indent << "AucTolerance: " << p.aucTolerance << "\n";
+  os << indent << "CalibrateBias: " << p.calibrateBias << "\n";
+  os << indent << "Seed: " << p.seed << "\n";
+  os << indent << "Threads: " << p.threads << "\n";
 }
 
 int vtkSVMTrainer::FillInputPortInformation(int, vtkInformation* info)
@@ -129,27 +219,7 @@ int vtkSVMTrainer::RequestData(
     vtkErrorMacro(<< "no OutputFileName for the model");
     return 0;
   }
-  if (this->SamplesPerMesh < 0 || this->SearchSamples < 0 || this->TrainingSamples < 0 ||
-      this->MaxSupportVectors < 0 || this->Seed < 0)
-  {
-    vtkErrorMacro(<< "sample caps, the support vector budget and the seed must be >= 0");
-    return 0;
-  }
-  fl::SvmTrainingParameters params;
-  params.featureWeight = this->FeatureWeight;
-  params.folds = this->Folds;
-  params.groupFolds = this->GroupFolds;
-  params.samplesPerMesh = static_cast<std::size_t>(this->SamplesPerMesh);
-  params.creasedShare = this->CreasedShare;
-  params.searchSamples = static_cast<std::size_t>(this->SearchSamples);
-  params.trainingSamples = static_cast<std::size_t>(this->TrainingSamples);
-  params.maxSupportVectors = static_cast<std::size_t>(this->MaxSupportVectors);
-  params.seed = static_cast<std::uint32_t>(this->Seed);
-  params.log2C = { this->Log2CRange[0], this->Log2CRange[1], this->Log2CRange[2] };
-  params.log2Gamma = { this->Log2GammaRange[0], this->Log2GammaRange[1], this->Log2GammaRange[2] };
-  params.aucTolerance = this->AucTolerance;
-  params.calibrateBias = this->CalibrateBias;
-  params.threads = this->Threads;
+  const fl::SvmTrainingParameters& params = this->Parameters;
 
   const int inputs = inputVector[0]->GetNumberOfInformationObjects();
   if (inputs == 0)

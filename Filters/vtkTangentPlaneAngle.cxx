@@ -3,6 +3,7 @@
 
 #include "flTangentPlaneAngle.h"
 #include "vtkFeatureLinesAbort.h"
+#include "vtkFeatureLinesSetField.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -11,33 +12,33 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <exception>
 #include <string>
 
 vtkStandardNewMacro(vtkTangentPlaneAngle);
 
+// The ScaleReference values are fl::ScaleReference's, in its order.
+static_assert(
+  vtkTangentPlaneAngle::SMALLEST_SIDE == static_cast<int>(fl::ScaleReference::SmallestSide) &&
+  vtkTangentPlaneAngle::DIAGONAL == static_cast<int>(fl::ScaleReference::Diagonal) &&
+  vtkTangentPlaneAngle::MEAN_EDGE_LENGTH == static_cast<int>(fl::ScaleReference::MeanEdgeLength) &&
+  vtkTangentPlaneAngle::GYRATION_RADIUS == static_cast<int>(fl::ScaleReference::GyrationRadius));
+
 namespace
 {
-/// The filter's int reference as the estimator's enum; false when out of range.
-bool toReference(int value, fl::ScaleReference& reference)
+/// Whether the enum holds one of the references (a setter stores any int).
+bool isScaleReference(fl::ScaleReference reference)
 {
-  switch (value)
+  switch (reference)
   {
-    case vtkTangentPlaneAngle::SMALLEST_SIDE:
-      reference = fl::ScaleReference::SmallestSide;
+    case fl::ScaleReference::SmallestSide:
+    case fl::ScaleReference::Diagonal:
+    case fl::ScaleReference::MeanEdgeLength:
+    case fl::ScaleReference::GyrationRadius:
       return true;
-    case vtkTangentPlaneAngle::DIAGONAL:
-      reference = fl::ScaleReference::Diagonal;
-      return true;
-    case vtkTangentPlaneAngle::MEAN_EDGE_LENGTH:
-      reference = fl::ScaleReference::MeanEdgeLength;
-      return true;
-    case vtkTangentPlaneAngle::GYRATION_RADIUS:
-      reference = fl::ScaleReference::GyrationRadius;
-      return true;
-    default:
-      return false;
   }
+  return false;
 }
 
 /// The per-edge, per-scale angles as one multi-component cell array.
@@ -58,22 +59,17 @@ vtkSmartPointer<vtkDoubleArray> makeAngleArray(
 }
 } // namespace
 
-vtkTangentPlaneAngle::vtkTangentPlaneAngle()
-  : Scales(fl::TangentPlaneAngleParameters().scales)
-{
-}
-
 void vtkTangentPlaneAngle::AddScale(double scale)
 {
-  this->Scales.push_back(scale);
+  this->Parameters.scales.push_back(scale);
   this->Modified();
 }
 
 void vtkTangentPlaneAngle::RemoveAllScales()
 {
-  if (!this->Scales.empty())
+  if (!this->Parameters.scales.empty())
   {
-    this->Scales.clear();
+    this->Parameters.scales.clear();
     this->Modified();
   }
 }
@@ -81,9 +77,9 @@ void vtkTangentPlaneAngle::RemoveAllScales()
 void vtkTangentPlaneAngle::SetNumberOfScales(int n)
 {
   const auto size = static_cast<std::size_t>(std::max(n, 0));
-  if (size != this->Scales.size())
+  if (size != this->Parameters.scales.size())
   {
-    this->Scales.resize(size, 0.0);
+    this->Parameters.scales.resize(size, 0.0);
     this->Modified();
   }
 }
@@ -96,40 +92,54 @@ void vtkTangentPlaneAngle::SetScale(int i, double scale)
                   << ")");
     return;
   }
-  if (this->Scales[i] != scale)
-  {
-    this->Scales[i] = scale;
-    this->Modified();
-  }
+  vtkFeatureLinesSetField(this, this->Parameters.scales[i], scale);
 }
 
 double vtkTangentPlaneAngle::GetScale(int i) const
 {
-  return i >= 0 && i < this->GetNumberOfScales() ? this->Scales[i] : 0.0;
+  return i >= 0 && i < this->GetNumberOfScales() ? this->Parameters.scales[i] : 0.0;
 }
 
 void vtkTangentPlaneAngle::SetScales(const std::vector<double>& scales)
 {
-  if (scales != this->Scales)
-  {
-    this->Scales = scales;
-    this->Modified();
-  }
+  vtkFeatureLinesSetField(this, this->Parameters.scales, scales);
+}
+
+void vtkTangentPlaneAngle::SetScaleReference(int reference)
+{
+  // Any int is kept (the enum holds it): RequestData says when it is none
+  // of the references, as for the other settings.
+  vtkFeatureLinesSetField(this, this->Parameters.reference, reference);
+}
+
+void vtkTangentPlaneAngle::SetAcceptanceAngle(double angle)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.acceptanceAngle, angle);
+}
+
+void vtkTangentPlaneAngle::SetMinimumRadiusFactor(double factor)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.minimumRadiusFactor, factor);
+}
+
+void vtkTangentPlaneAngle::SetRetestRejected(vtkTypeBool retest)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.retestRejected, retest != 0);
 }
 
 void vtkTangentPlaneAngle::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Scales:";
-  for (double s : this->Scales)
+  for (double s : this->Parameters.scales)
   {
     os << " " << s;
   }
   os << "\n";
-  os << indent << "ScaleReference: " << this->ScaleReference << "\n";
-  os << indent << "AcceptanceAngle: " << this->AcceptanceAngle << "\n";
-  os << indent << "MinimumRadiusFactor: " << this->MinimumRadiusFactor << "\n";
-  os << indent << "RetestRejected: " << this->RetestRejected << "\n";
+  os << indent << "ScaleReference: " << this->GetScaleReference() << "\n";
+  os << indent << "AcceptanceAngle: " << this->Parameters.acceptanceAngle << "\n";
+  os << indent << "MinimumRadiusFactor: " << this->Parameters.minimumRadiusFactor << "\n";
+  os << indent << "RetestRejected: " << this->GetRetestRejected() << "\n";
 }
 
 int vtkTangentPlaneAngle::RequestData(
@@ -139,14 +149,10 @@ int vtkTangentPlaneAngle::RequestData(
   vtkPolyData* output = nullptr;
   GetPolyData(inputVector, outputVector, input, output);
 
-  fl::TangentPlaneAngleParameters parameters;
-  parameters.scales = this->Scales;
-  parameters.acceptanceAngle = this->AcceptanceAngle;
-  parameters.minimumRadiusFactor = this->MinimumRadiusFactor;
-  parameters.retestRejected = this->RetestRejected != 0;
-  if (!toReference(this->ScaleReference, parameters.reference))
+  const fl::TangentPlaneAngleParameters& parameters = this->Parameters;
+  if (!isScaleReference(parameters.reference))
   {
-    vtkErrorMacro(<< "ScaleReference " << this->ScaleReference
+    vtkErrorMacro(<< "ScaleReference " << this->GetScaleReference()
                   << " is not 0 (smallest side), 1 (diagonal), 2 (mean edge length) or 3 "
                      "(radius of gyration)");
     return 0;

@@ -49,19 +49,19 @@ public:
   void AddScale(double scale);
   void RemoveAllScales();
   void SetNumberOfScales(int n);
-  int GetNumberOfScales() const { return static_cast<int>(this->Scales.size()); }
+  int GetNumberOfScales() const { return static_cast<int>(this->Parameters.scales.size()); }
   void SetScale(int i, double scale);
   double GetScale(int i) const;
   void SetScales(const std::vector<double>& scales);
-  const std::vector<double>& GetScales() const { return this->Scales; }
+  const std::vector<double>& GetScales() const { return this->Parameters.scales; }
   ///@}
 
   ///@{
   /// What the scales are relative to: the smallest bounding-box side
   /// (default, as in the paper), the bounding-box diagonal, or the mean edge
   /// length. Checked when the filter runs.
-  vtkSetMacro(ScaleReference, int);
-  vtkGetMacro(ScaleReference, int);
+  void SetScaleReference(int reference);
+  int GetScaleReference() const { return static_cast<int>(this->Parameters.reference); }
   void SetScaleReferenceToSmallestSide() { this->SetScaleReference(SMALLEST_SIDE); }
   void SetScaleReferenceToDiagonal() { this->SetScaleReference(DIAGONAL); }
   void SetScaleReferenceToMeanEdgeLength() { this->SetScaleReference(MEAN_EDGE_LENGTH); }
@@ -71,24 +71,29 @@ public:
   ///@{
   /// A triangle joins a region when its normal is within this angle
   /// (degrees, in (0, 180)) of the region's normal. Default 23, the paper's.
-  vtkSetMacro(AcceptanceAngle, double);
-  vtkGetMacro(AcceptanceAngle, double);
+  void SetAcceptanceAngle(double angle);
+  double GetAcceptanceAngle() const { return this->Parameters.acceptanceAngle; }
   ///@}
 
   ///@{
   /// The radius at an edge is at least this factor times the shortest edge
   /// of its two triangles (0: no minimum). Default 2.
-  vtkSetMacro(MinimumRadiusFactor, double);
-  vtkGetMacro(MinimumRadiusFactor, double);
+  void SetMinimumRadiusFactor(double factor);
+  double GetMinimumRadiusFactor() const { return this->Parameters.minimumRadiusFactor; }
   ///@}
 
   ///@{
   /// Test rejected triangles once more against the final region normal.
   /// Default on, as in the paper.
-  vtkSetMacro(RetestRejected, vtkTypeBool);
-  vtkGetMacro(RetestRejected, vtkTypeBool);
-  vtkBooleanMacro(RetestRejected, vtkTypeBool);
+  void SetRetestRejected(vtkTypeBool retest);
+  vtkTypeBool GetRetestRejected() const { return this->Parameters.retestRejected ? 1 : 0; }
+  void RetestRejectedOn() { this->SetRetestRejected(1); }
+  void RetestRejectedOff() { this->SetRetestRejected(0); }
   ///@}
+
+  /// The estimator's parameters these settings stand for (the scale
+  /// reference unchecked: RequestData checks it).
+  const fl::TangentPlaneAngleParameters& GetParameters() const { return this->Parameters; }
 
   /// Candidate triangles tested in the last run (for benchmarks).
   std::uint64_t GetCandidatesVisited() const { return this->CandidatesVisited; }
@@ -103,15 +108,13 @@ public:
     bool withSampleBudget);
 
 protected:
-  vtkTangentPlaneAngle();
+  vtkTangentPlaneAngle() = default;
   ~vtkTangentPlaneAngle() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<double> Scales;
-  int ScaleReference = SMALLEST_SIDE;
-  double AcceptanceAngle = 23.0;
-  double MinimumRadiusFactor = 2.0;
-  vtkTypeBool RetestRejected = 1;
+  /// The one home of every setting: the setters write its fields, and the
+  /// defaults are fl's (the paper's).
+  fl::TangentPlaneAngleParameters Parameters;
   std::uint64_t CandidatesVisited = 0;
 
 private:

@@ -38,7 +38,7 @@ set(test_sources
   TestSvmModelFile.cxx
   TestDefaultModel.cxx
   TestSvmFilters.cxx
-  TestSvmCli.cxx
+  TestCli.cxx
   TestSvmCalibration.cxx
   TestFeatureLines.cxx
   TestGraphCut.cxx

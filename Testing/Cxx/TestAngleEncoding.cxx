@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The edge-feature variants that are not the paper's (angles in degrees, the
 // mesh-context feature mesh_median_dihedral_deg), vtkEdgeFeatureVector's
-// defaults and MatchModel, `train --angles`, and the extended bias sweep of
-// the Graph Cut ROC (fl::biasesBeyond, vtkGraphCutSweepROC::ExtendBiasSweep,
-// `evaluate --sweep`). docs/features.md, "Angle encoding and mesh context";
-// docs/evaluation.md, "Extended bias sweep".
+// defaults and MatchModel. docs/features.md, "Angle encoding and mesh
+// context". Their CLI side is in TestCli.cxx.
 #include "flEdgeFeatures.h"
 #include "flGraphCut.h"
 #include "flGraphCutSweep.h"
@@ -117,54 +115,6 @@ void writeText(const std::string& path, const std::string& text)
   out << text;
 }
 
-/// A model trained by `featurelines train` on Data/roof_box with a one-point
-/// grid (a fraction of a second) and the given feature options; its file
-/// belongs to the running test (CTest runs the tests in parallel processes).
-std::string trainedModel(const std::string& name, const std::string& options)
-{
-  const std::string path =
-    test::tempFile("angle-encoding-" +
-                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                   "-" + name + ".model");
-  std::remove(path.c_str());
-  std::string output;
-  EXPECT_EQ(
-    test::runCli("train --out " + path + " " + test::dataFile("roof_box.off") +
-                   " --folds 2 --log2c 1:1:1 --log2g -3:-3:1 --threads 2 --features degrees " +
-                   options,
-      output),
-    0)
-    << output;
-  return path;
-}
-
-const std::string& degreesModel()
-{
-  static const std::string path = trainedModel("degrees", "");
-  return path;
-}
-
-const std::string& cosineModel()
-{
-  static const std::string path = trainedModel("cosine", "--angles cosine --no-mesh-context");
-  return path;
-}
-
-/// The value printed after a label at the start of a line of CLI output.
-double printedValue(const std::string& output, const std::string& label)
-{
-  const std::size_t at = output.find("\n" + label);
-  if (at == std::string::npos)
-  {
-    return NAN;
-  }
-  return std::strtod(output.c_str() + at + 1 + label.size(), nullptr);
-}
-
-std::size_t lineCount(const std::string& text)
-{
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
 } // namespace
 
 TEST(AngleEncoding, NamesAndGroupsOfEveryVariant)
@@ -398,11 +348,13 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
     int encoding;
     int context;
   };
-  const std::vector<Case> cases = { { degreesModel(), vtkEdgeFeatureVector::ANGLES_DEGREES, 1 },
-    { cosineModel(), vtkEdgeFeatureVector::ANGLES_COSINE, 0 },
-    { trainedModel("cosine-context", "--angles cosine"), vtkEdgeFeatureVector::ANGLES_COSINE, 1 },
-    { trainedModel("degrees-alone", "--no-mesh-context"), vtkEdgeFeatureVector::ANGLES_DEGREES,
-      0 } };
+  const std::vector<Case> cases = { { test::degreesModel(), vtkEdgeFeatureVector::ANGLES_DEGREES,
+                                      1 },
+    { test::cosineModel(), vtkEdgeFeatureVector::ANGLES_COSINE, 0 },
+    { test::trainedModel("cosine-context", "--angles cosine"), vtkEdgeFeatureVector::ANGLES_COSINE,
+      1 },
+    { test::trainedModel("degrees-alone", "--no-mesh-context"),
+      vtkEdgeFeatureVector::ANGLES_DEGREES, 0 } };
   vtkSmartPointer<vtkPolyData> roof = test::toPolyData(test::dataMesh("roof_box.off"));
   for (const Case& c : cases)
   {
@@ -454,7 +406,7 @@ TEST(MatchModel, PicksTheFeaturesAModelWasTrainedOn)
 
 TEST(MatchModel, FalseAndNothingChangedForModelsItCannotMatch)
 {
-  const std::string text = test::fileText(cosineModel());
+  const std::string text = test::fileText(test::cosineModel());
   ASSERT_NE(text.find(" cos_dihedral\n"), std::string::npos);
   const std::string corrupt = test::tempFile("angle-encoding-corrupt.model");
   writeText(corrupt, text.substr(0, text.size() / 2));
@@ -475,292 +427,4 @@ TEST(MatchModel, FalseAndNothingChangedForModelsItCannotMatch)
     EXPECT_EQ(features->GetAngleEncoding(), vtkEdgeFeatureVector::ANGLES_COSINE) << path;
     EXPECT_EQ(features->GetMeshContext(), 1) << path;
   }
-}
-
-TEST(MatchModel, FeatureLinesAndTheCliUseTheModelsFeatures)
-{
-  // vtkFeatureLines (SVM and SVM+G) with a cosine 43-feature model and with
-  // a degrees 44-feature one; the same d(e) as the explicit chain.
-  vtkSmartPointer<vtkPolyData> roof = test::toPolyData(test::dataMesh("roof_box.off"));
-  for (const std::string& model : { cosineModel(), degreesModel() })
-  {
-    vtkNew<vtkFeatureLines> lines;
-    lines->SetInputData(roof);
-    lines->SetMethod(vtkFeatureLines::SVM);
-    lines->SetOutputMode(vtkFeatureLines::ALL_EDGES);
-    lines->SetModelFileName(model.c_str());
-    ASSERT_EQ(test::updateAndCaptureError(lines), "") << model;
-    std::vector<double> d;
-    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(lines->GetOutput(), "SVMDecision", d));
-    vtkNew<vtkEdgeFeatureVector> features;
-    const bool cosine = model == cosineModel();
-    features->SetFeatureSet(vtkEdgeFeatureVector::FEATURES_DEGREES);
-    features->SetAngleEncoding(
-      cosine ? vtkEdgeFeatureVector::ANGLES_COSINE : vtkEdgeFeatureVector::ANGLES_DEGREES);
-    features->SetMeshContext(!cosine);
-    features->SetInputData(roof);
-    vtkNew<vtkSVMEdgeClassifier> classifier;
-    classifier->SetModelFileName(model.c_str());
-    classifier->SetInputConnection(features->GetOutputPort());
-    ASSERT_EQ(test::updateAndCaptureError(classifier), "");
-    std::vector<double> expected;
-    ASSERT_TRUE(
-      vtkEdgeLinesAlgorithm::GetEdgeArray(classifier->GetOutput(), "SVMDecision", expected));
-    EXPECT_EQ(d, expected) << model;
-    lines->SetMethod(vtkFeatureLines::SVM_GRAPHCUT);
-    EXPECT_EQ(test::updateAndCaptureError(lines), "") << model;
-  }
-
-  // featurelines detect --method svm with either model.
-  std::string output;
-  for (const std::string& model : { cosineModel(), degreesModel() })
-  {
-    const std::string out = test::tempFile("angle-encoding-detect.vtp");
-    std::remove(out.c_str());
-    ASSERT_EQ(test::runCli("detect " + test::dataFile("bracket.off") + " -o " + out +
-                             " --method svm --all-edges --model " + model,
-                output),
-      0)
-      << output;
-    std::string error;
-    vtkSmartPointer<vtkPolyData> written = vtkFeatureLinesIO::ReadMesh(out, error);
-    ASSERT_TRUE(written) << error;
-    std::vector<double> d;
-    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(written, "SVMDecision", d));
-    EXPECT_EQ(d.size(), 12648u);
-  }
-
-  // train --angles: only cosine and degrees, one line of error otherwise.
-  EXPECT_EQ(test::runCli("train --out " + test::tempFile("angle-encoding-bogus.model") + " " +
-                           test::dataFile("roof_box.off") + " --angles bogus",
-              output),
-    1);
-  EXPECT_EQ(output, "featurelines: error: --angles must be 'cosine' or 'degrees', got 'bogus'\n");
-}
-
-TEST(BiasesBeyond, HandMadeDecisionVectors)
-{
-  // The paper's range [-2, 1] labels (through the data term's sign of
-  // d + bias) the edges with d in (-1, 2]; beyond: d <= -1 and d > 2.
-  const std::vector<double> d = { 0.5, -5, 3, -1.5, 2, -4, 1, -1, 2.5, -3, 0, -2 };
-  // 6 below (-1, -1.5, -2, -3, -4, -5 from the nearest to the range), 2 above
-  // (2.5, 3): of 4 values, 4 * 2 / 8 = 1 above (the nearest, 2.5) and 3 below
-  // at the geometric ranks 0, round(6^0.5) - 1 = 1 and 5.
-  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 4),
-    (std::vector<double>{ -2.5 + 1e-9, 1.0 + 1e-9, 1.5 + 1e-9, 5.0 + 1e-9 }));
-  // Of 8: 8 * 2 / 8 = 2 above, 6 below: every value beyond the range.
-  EXPECT_EQ(
-    biasesBeyond(d, -2.0, 1.0, 8), (std::vector<double>{ -3.0 + 1e-9, -2.5 + 1e-9, 1.0 + 1e-9,
-                                     1.5 + 1e-9, 2.0 + 1e-9, 3.0 + 1e-9, 4.0 + 1e-9, 5.0 + 1e-9 }));
-  // More than there are values: each value once.
-  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 50), biasesBeyond(d, -2.0, 1.0, 8));
-
-  // Empty cases.
-  EXPECT_TRUE(biasesBeyond({}, -2.0, 1.0, 10).empty());
-  EXPECT_TRUE(biasesBeyond(d, -2.0, 1.0, 0).empty());
-  EXPECT_TRUE(biasesBeyond({ -0.99, 0.0, 1.5, 2.0 }, -2.0, 1.0, 10).empty());
-  // One side only: every value goes to it; repeated decisions give one bias.
-  EXPECT_EQ(biasesBeyond({ -3, 0, -1.5, -2 }, -2.0, 1.0, 5),
-    (std::vector<double>{ 1.5 + 1e-9, 2.0 + 1e-9, 3.0 + 1e-9 }));
-  EXPECT_EQ(
-    biasesBeyond({ 4, 0, 2.5 }, -2.0, 1.0, 3), (std::vector<double>{ -4.0 + 1e-9, -2.5 + 1e-9 }));
-  EXPECT_EQ(biasesBeyond({ -3, -3, -3, 0 }, -2.0, 1.0, 3), (std::vector<double>{ 3.0 + 1e-9 }));
-  // One value and both sides: below comes first, its value nearest the range.
-  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 1), (std::vector<double>{ 1.0 + 1e-9 }));
-
-  // Counts on a large vector, whatever its order: 300 below, 100 above,
-  // 100 values shared 75 / 25, sorted, both ends of each side included.
-  std::vector<double> many;
-  for (int k = 0; k < 300; ++k)
-  {
-    many.push_back(-1.0 - 0.01 * k);
-  }
-  for (int k = 0; k < 100; ++k)
-  {
-    many.push_back(2.01 + 0.01 * k);
-  }
-  for (int k = 0; k < 500; ++k)
-  {
-    many.push_back(-0.9 + 0.0058 * k); // inside (-1, 2]
-  }
-  std::mt19937 random(3);
-  std::shuffle(many.begin(), many.end(), random);
-  const std::vector<double> b = biasesBeyond(many, -2.0, 1.0, 100);
-  ASSERT_EQ(b.size(), 100u);
-  EXPECT_TRUE(std::is_sorted(b.begin(), b.end()));
-  EXPECT_EQ(std::adjacent_find(b.begin(), b.end()), b.end());
-  EXPECT_EQ(std::count_if(b.begin(), b.end(), [](double v) { return v < -2.0; }), 25);
-  EXPECT_EQ(std::count_if(b.begin(), b.end(), [](double v) { return v > 1.0; }), 75);
-  EXPECT_EQ(b.front(), -(2.01 + 0.01 * 99) + 1e-9);
-  EXPECT_EQ(b.back(), -(-1.0 - 0.01 * 299) + 1e-9);
-  // Geometric ranks: the 10 decision values nearest -1 each get a bias (the
-  // low-FPR end of the curve), the far end is sparse.
-  for (int k = 0; k < 10; ++k)
-  {
-    EXPECT_NE(std::find_if(b.begin(), b.end(),
-                [k](double v) { return std::abs(v - (1.0 + 0.01 * k + 1e-9)) < 1e-12; }),
-      b.end())
-      << k;
-  }
-  EXPECT_LT(std::count_if(b.begin(), b.end(), [](double v) { return v > 3.0; }), 20);
-  for (double v : b)
-  {
-    // Each one is -d + 1e-9 for a decision value of the input.
-    EXPECT_NE(std::find_if(many.begin(), many.end(),
-                [v](double x) { return std::abs(-x + 1e-9 - v) < 1e-12; }),
-      many.end())
-      << v;
-  }
-}
-
-namespace
-{
-/// Highest TPR of the curve's operating points (not the (1, 1) end).
-double highestTpr(vtkTable* table)
-{
-  const std::vector<double> tpr = test::tableColumn(table, "TPR"),
-                            threshold = test::tableColumn(table, "Threshold");
-  double best = 0.0;
-  for (std::size_t i = 0; i < tpr.size(); ++i)
-  {
-    if (std::isfinite(threshold[i]))
-    {
-      best = std::max(best, tpr[i]);
-    }
-  }
-  return best;
-}
-} // namespace
-
-TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
-{
-  // Data/fandisk with an SVM decision made from the dihedral angle,
-  // d = (angle - 60) / 10: its creases below 50 degrees have d < -1, out of
-  // reach of the paper's biases in [-2, 1].
-  std::string error;
-  vtkSmartPointer<vtkPolyData> mesh =
-    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
-  ASSERT_TRUE(mesh) << error;
-  vtkSmartPointer<vtkPolyData> edges = test::dihedralDecisionLines(mesh, 60.0, 10.0);
-  vtkNew<vtkGraphCutEdgeLabeler> labeler;
-  labeler->SetDataTermToSVM();
-  labeler->SetInputData(edges);
-  ASSERT_EQ(test::updateAndCaptureError(labeler), "");
-  vtkNew<vtkEdgeGroundTruth> truth;
-  truth->SetInputConnection(labeler->GetOutputPort());
-  truth->SetFileName(test::dataFile("fandisk.edges").c_str());
-  ASSERT_EQ(test::updateAndCaptureError(truth), "");
-  vtkPolyData* labelled = truth->GetOutput();
-
-  const int values = 40;
-  vtkSmartPointer<vtkTable> paper = test::sweepROC(labelled, values, false);
-  vtkSmartPointer<vtkTable> extended = test::sweepROC(labelled, values, true);
-  EXPECT_EQ(paper->GetFieldData()->GetArray("PaperAUC"), nullptr);
-  EXPECT_EQ(paper->GetFieldData()->GetArray("ExtendedSweep"), nullptr);
-  EXPECT_EQ(test::tableField(extended, "ExtendedSweep"), 1.0);
-
-  // The added biases are fl::biasesBeyond's for this decision vector.
-  std::vector<double> input;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(labelled, "SVMDecision", input));
-  const std::vector<double> more = biasesBeyond(input, -2.0, 1.0, values / 2);
-  ASSERT_GT(more.size(), 4u);
-  EXPECT_EQ(test::tableField(extended, "SweepValues"), static_cast<double>(values + more.size()));
-  EXPECT_EQ(test::tableField(extended, "SweepFirst"), std::min(-2.0, more.front()));
-  EXPECT_EQ(test::tableField(extended, "SweepLast"), std::max(1.0, more.back()));
-  EXPECT_GT(test::tableField(extended, "SweepLast"), 1.0);
-
-  // The paper's points alone give the AUCs of the sweep without extension.
-  EXPECT_NEAR(test::tableField(extended, "PaperAUC"), test::tableField(paper, "AUC"), 1e-12);
-  EXPECT_NEAR(
-    test::tableField(extended, "PaperPartialAUC"), test::tableField(paper, "PartialAUC"), 1e-12);
-  // And they are points of the extended curve.
-  const std::vector<double> pf = test::tableColumn(paper, "FPR"),
-                            pt = test::tableColumn(paper, "TPR"),
-                            ef = test::tableColumn(extended, "FPR"),
-                            et = test::tableColumn(extended, "TPR"),
-                            eb = test::tableColumn(extended, "Threshold");
-  for (std::size_t i = 0; i < pf.size(); ++i)
-  {
-    bool found = false;
-    for (std::size_t j = 0; j < ef.size() && !found; ++j)
-    {
-      found = ef[j] == pf[i] && et[j] == pt[i];
-    }
-    EXPECT_TRUE(found) << "paper point " << i << " (" << pf[i] << ", " << pt[i] << ")";
-  }
-
-  // The paper's curve stops short; the extended one reaches far higher.
-  const double paperTop = highestTpr(paper), extendedTop = highestTpr(extended);
-  EXPECT_LT(paperTop, 0.95);
-  EXPECT_GT(extendedTop, paperTop + 0.03);
-  EXPECT_GT(extendedTop, 0.98);
-  std::printf("highest TPR: paper %.4f, extended %.4f; AUC paper %.6f, extended %.6f\n", paperTop,
-    extendedTop, test::tableField(paper, "AUC"), test::tableField(extended, "AUC"));
-
-  // An added point is the graph cut solved afresh at its bias.
-  std::vector<double> truthValues;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(labelled, "GroundTruth", truthValues));
-  const std::vector<std::uint8_t> t(truthValues.begin(), truthValues.end());
-  for (double bias : { more.back(), more[more.size() / 2] })
-  {
-    vtkNew<vtkGraphCutEdgeLabeler> solve;
-    solve->SetDataTermToSVM();
-    solve->SetBias(bias);
-    solve->SetInputData(edges);
-    ASSERT_EQ(test::updateAndCaptureError(solve), "");
-    std::vector<double> labels;
-    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(solve->GetOutput(), "FeatureEdge", labels));
-    const BinaryScores s = scoreLabels(std::vector<std::uint8_t>(labels.begin(), labels.end()), t);
-    const double fpr = static_cast<double>(s.falsePositives) / (s.falsePositives + s.trueNegatives);
-    const double tpr = static_cast<double>(s.truePositives) / (s.truePositives + s.falseNegatives);
-    bool found = false;
-    for (std::size_t j = 0; j < ef.size() && !found; ++j)
-    {
-      found = ef[j] == fpr && et[j] == tpr;
-    }
-    EXPECT_TRUE(found) << "bias " << bias << ": (" << fpr << ", " << tpr << ")";
-  }
-
-  // No effect on the dihedral term.
-  vtkNew<vtkGraphCutEdgeLabeler> dihedral;
-  dihedral->SetDataTermToDihedral();
-  dihedral->SetInputData(mesh);
-  vtkNew<vtkEdgeGroundTruth> dihedralTruth;
-  dihedralTruth->SetInputConnection(dihedral->GetOutputPort());
-  dihedralTruth->SetFileName(test::dataFile("fandisk.edges").c_str());
-  ASSERT_EQ(test::updateAndCaptureError(dihedralTruth), "");
-  vtkSmartPointer<vtkTable> dp = test::sweepROC(dihedralTruth->GetOutput(), 12, false);
-  vtkSmartPointer<vtkTable> de = test::sweepROC(dihedralTruth->GetOutput(), 12, true);
-  EXPECT_EQ(de->GetFieldData()->GetArray("PaperAUC"), nullptr);
-  EXPECT_EQ(test::tableField(de, "SweepValues"), 12.0);
-  EXPECT_EQ(test::tableField(de, "AUC"), test::tableField(dp, "AUC"));
-}
-
-TEST(EvaluateCli, ExtendedSweepPrintsThePaperAuc)
-{
-  const std::string base =
-    "evaluate " + test::dataFile("bracket.off") + " --truth " + test::dataFile("bracket.edges") +
-    " --method svm-graphcut --sweep-values 40 --threads 2 --model " + degreesModel();
-  std::string paper, extended, output;
-  ASSERT_EQ(test::runCli(base, paper), 0) << paper;
-  ASSERT_EQ(test::runCli(base + " --sweep paper", output), 0) << output;
-  EXPECT_EQ(printedValue(output, "AUC "), printedValue(paper, "AUC "));
-  EXPECT_EQ(paper.find("paper AUC"), std::string::npos) << paper;
-  ASSERT_EQ(test::runCli(base + " --sweep extended", extended), 0) << extended;
-  // The paper-range lines, equal to the paper sweep's AUCs as printed.
-  ASSERT_NE(extended.find("\npaper AUC       "), std::string::npos) << extended;
-  ASSERT_NE(extended.find("\npaper AUC[0,0.01] "), std::string::npos) << extended;
-  EXPECT_EQ(printedValue(extended, "paper AUC       "), printedValue(paper, "AUC "));
-  EXPECT_EQ(printedValue(extended, "paper AUC[0,0.01] "), printedValue(paper, "AUC[0,0.01]"));
-  EXPECT_GT(printedValue(paper, "AUC "), 0.9);
-  // More values than the 40 of the paper's range.
-  const std::size_t at = extended.find(" values, graph cut");
-  ASSERT_NE(at, std::string::npos);
-  const std::size_t start = extended.rfind(' ', at - 1);
-  EXPECT_GT(std::stoi(extended.substr(start + 1, at - start - 1)), 40) << extended;
-
-  // A bad --sweep: exit 1, one line.
-  EXPECT_EQ(test::runCli(base + " --sweep bogus", output), 1);
-  EXPECT_EQ(output, "featurelines: error: --sweep must be 'paper' or 'extended', got 'bogus'\n");
-  EXPECT_EQ(lineCount(output), 1u);
 }

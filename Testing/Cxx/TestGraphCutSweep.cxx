@@ -249,3 +249,78 @@ TEST(GraphCutSweep, BadInput)
   EXPECT_NE(svm.error.find("decision value"), std::string::npos);
   EXPECT_TRUE(svm.curve.fpr.empty());
 }
+
+TEST(BiasesBeyond, HandMadeDecisionVectors)
+{
+  // The paper's range [-2, 1] labels (through the data term's sign of
+  // d + bias) the edges with d in (-1, 2]; beyond: d <= -1 and d > 2.
+  const std::vector<double> d = { 0.5, -5, 3, -1.5, 2, -4, 1, -1, 2.5, -3, 0, -2 };
+  // 6 below (-1, -1.5, -2, -3, -4, -5 from the nearest to the range), 2 above
+  // (2.5, 3): of 4 values, 4 * 2 / 8 = 1 above (the nearest, 2.5) and 3 below
+  // at the geometric ranks 0, round(6^0.5) - 1 = 1 and 5.
+  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 4),
+    (std::vector<double>{ -2.5 + 1e-9, 1.0 + 1e-9, 1.5 + 1e-9, 5.0 + 1e-9 }));
+  // Of 8: 8 * 2 / 8 = 2 above, 6 below: every value beyond the range.
+  EXPECT_EQ(
+    biasesBeyond(d, -2.0, 1.0, 8), (std::vector<double>{ -3.0 + 1e-9, -2.5 + 1e-9, 1.0 + 1e-9,
+                                     1.5 + 1e-9, 2.0 + 1e-9, 3.0 + 1e-9, 4.0 + 1e-9, 5.0 + 1e-9 }));
+  // More than there are values: each value once.
+  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 50), biasesBeyond(d, -2.0, 1.0, 8));
+
+  // Empty cases.
+  EXPECT_TRUE(biasesBeyond({}, -2.0, 1.0, 10).empty());
+  EXPECT_TRUE(biasesBeyond(d, -2.0, 1.0, 0).empty());
+  EXPECT_TRUE(biasesBeyond({ -0.99, 0.0, 1.5, 2.0 }, -2.0, 1.0, 10).empty());
+  // One side only: every value goes to it; repeated decisions give one bias.
+  EXPECT_EQ(biasesBeyond({ -3, 0, -1.5, -2 }, -2.0, 1.0, 5),
+    (std::vector<double>{ 1.5 + 1e-9, 2.0 + 1e-9, 3.0 + 1e-9 }));
+  EXPECT_EQ(
+    biasesBeyond({ 4, 0, 2.5 }, -2.0, 1.0, 3), (std::vector<double>{ -4.0 + 1e-9, -2.5 + 1e-9 }));
+  EXPECT_EQ(biasesBeyond({ -3, -3, -3, 0 }, -2.0, 1.0, 3), (std::vector<double>{ 3.0 + 1e-9 }));
+  // One value and both sides: below comes first, its value nearest the range.
+  EXPECT_EQ(biasesBeyond(d, -2.0, 1.0, 1), (std::vector<double>{ 1.0 + 1e-9 }));
+
+  // Counts on a large vector, whatever its order: 300 below, 100 above,
+  // 100 values shared 75 / 25, sorted, both ends of each side included.
+  std::vector<double> many;
+  for (int k = 0; k < 300; ++k)
+  {
+    many.push_back(-1.0 - 0.01 * k);
+  }
+  for (int k = 0; k < 100; ++k)
+  {
+    many.push_back(2.01 + 0.01 * k);
+  }
+  for (int k = 0; k < 500; ++k)
+  {
+    many.push_back(-0.9 + 0.0058 * k); // inside (-1, 2]
+  }
+  std::mt19937 random(3);
+  std::shuffle(many.begin(), many.end(), random);
+  const std::vector<double> b = biasesBeyond(many, -2.0, 1.0, 100);
+  ASSERT_EQ(b.size(), 100u);
+  EXPECT_TRUE(std::is_sorted(b.begin(), b.end()));
+  EXPECT_EQ(std::adjacent_find(b.begin(), b.end()), b.end());
+  EXPECT_EQ(std::count_if(b.begin(), b.end(), [](double v) { return v < -2.0; }), 25);
+  EXPECT_EQ(std::count_if(b.begin(), b.end(), [](double v) { return v > 1.0; }), 75);
+  EXPECT_EQ(b.front(), -(2.01 + 0.01 * 99) + 1e-9);
+  EXPECT_EQ(b.back(), -(-1.0 - 0.01 * 299) + 1e-9);
+  // Geometric ranks: the 10 decision values nearest -1 each get a bias (the
+  // low-FPR end of the curve), the far end is sparse.
+  for (int k = 0; k < 10; ++k)
+  {
+    EXPECT_NE(std::find_if(b.begin(), b.end(),
+                [k](double v) { return std::abs(v - (1.0 + 0.01 * k + 1e-9)) < 1e-12; }),
+      b.end())
+      << k;
+  }
+  EXPECT_LT(std::count_if(b.begin(), b.end(), [](double v) { return v > 3.0; }), 20);
+  for (double v : b)
+  {
+    // Each one is -d + 1e-9 for a decision value of the input.
+    EXPECT_NE(std::find_if(many.begin(), many.end(),
+                [v](double x) { return std::abs(-x + 1e-9 - v) < 1e-12; }),
+      many.end())
+      << v;
+  }
+}

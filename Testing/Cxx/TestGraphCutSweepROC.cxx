@@ -271,3 +271,126 @@ TEST(GraphCutSweepROC, BadInput)
     EXPECT_NE(test::updateAndCaptureError(roc).find("GroundTruth"), std::string::npos);
   }
 }
+
+namespace
+{
+/// Highest TPR of the curve's operating points (not the (1, 1) end).
+double highestTpr(vtkTable* table)
+{
+  const std::vector<double> tpr = test::tableColumn(table, "TPR"),
+                            threshold = test::tableColumn(table, "Threshold");
+  double best = 0.0;
+  for (std::size_t i = 0; i < tpr.size(); ++i)
+  {
+    if (std::isfinite(threshold[i]))
+    {
+      best = std::max(best, tpr[i]);
+    }
+  }
+  return best;
+}
+} // namespace
+
+TEST(GraphCutSweepROC, ExtendedBiasSweepReachesTheEdgesBelowMinusOne)
+{
+  // Data/fandisk with an SVM decision made from the dihedral angle,
+  // d = (angle - 60) / 10: its creases below 50 degrees have d < -1, out of
+  // reach of the paper's biases in [-2, 1].
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
+  ASSERT_TRUE(mesh) << error;
+  vtkSmartPointer<vtkPolyData> edges = test::dihedralDecisionLines(mesh, 60.0, 10.0);
+  vtkNew<vtkGraphCutEdgeLabeler> labeler;
+  labeler->SetDataTermToSVM();
+  labeler->SetInputData(edges);
+  ASSERT_EQ(test::updateAndCaptureError(labeler), "");
+  vtkNew<vtkEdgeGroundTruth> truth;
+  truth->SetInputConnection(labeler->GetOutputPort());
+  truth->SetFileName(test::dataFile("fandisk.edges").c_str());
+  ASSERT_EQ(test::updateAndCaptureError(truth), "");
+  vtkPolyData* labelled = truth->GetOutput();
+
+  const int values = 40;
+  vtkSmartPointer<vtkTable> paper = test::sweepROC(labelled, values, false);
+  vtkSmartPointer<vtkTable> extended = test::sweepROC(labelled, values, true);
+  EXPECT_EQ(paper->GetFieldData()->GetArray("PaperAUC"), nullptr);
+  EXPECT_EQ(paper->GetFieldData()->GetArray("ExtendedSweep"), nullptr);
+  EXPECT_EQ(test::tableField(extended, "ExtendedSweep"), 1.0);
+
+  // The added biases are fl::biasesBeyond's for this decision vector.
+  std::vector<double> input;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(labelled, "SVMDecision", input));
+  const std::vector<double> more = biasesBeyond(input, -2.0, 1.0, values / 2);
+  ASSERT_GT(more.size(), 4u);
+  EXPECT_EQ(test::tableField(extended, "SweepValues"), static_cast<double>(values + more.size()));
+  EXPECT_EQ(test::tableField(extended, "SweepFirst"), std::min(-2.0, more.front()));
+  EXPECT_EQ(test::tableField(extended, "SweepLast"), std::max(1.0, more.back()));
+  EXPECT_GT(test::tableField(extended, "SweepLast"), 1.0);
+
+  // The paper's points alone give the AUCs of the sweep without extension.
+  EXPECT_NEAR(test::tableField(extended, "PaperAUC"), test::tableField(paper, "AUC"), 1e-12);
+  EXPECT_NEAR(
+    test::tableField(extended, "PaperPartialAUC"), test::tableField(paper, "PartialAUC"), 1e-12);
+  // And they are points of the extended curve.
+  const std::vector<double> pf = test::tableColumn(paper, "FPR"),
+                            pt = test::tableColumn(paper, "TPR"),
+                            ef = test::tableColumn(extended, "FPR"),
+                            et = test::tableColumn(extended, "TPR"),
+                            eb = test::tableColumn(extended, "Threshold");
+  for (std::size_t i = 0; i < pf.size(); ++i)
+  {
+    bool found = false;
+    for (std::size_t j = 0; j < ef.size() && !found; ++j)
+    {
+      found = ef[j] == pf[i] && et[j] == pt[i];
+    }
+    EXPECT_TRUE(found) << "paper point " << i << " (" << pf[i] << ", " << pt[i] << ")";
+  }
+
+  // The paper's curve stops short; the extended one reaches far higher.
+  const double paperTop = highestTpr(paper), extendedTop = highestTpr(extended);
+  EXPECT_LT(paperTop, 0.95);
+  EXPECT_GT(extendedTop, paperTop + 0.03);
+  EXPECT_GT(extendedTop, 0.98);
+  std::printf("highest TPR: paper %.4f, extended %.4f; AUC paper %.6f, extended %.6f\n", paperTop,
+    extendedTop, test::tableField(paper, "AUC"), test::tableField(extended, "AUC"));
+
+  // An added point is the graph cut solved afresh at its bias.
+  std::vector<double> truthValues;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(labelled, "GroundTruth", truthValues));
+  const std::vector<std::uint8_t> t(truthValues.begin(), truthValues.end());
+  for (double bias : { more.back(), more[more.size() / 2] })
+  {
+    vtkNew<vtkGraphCutEdgeLabeler> solve;
+    solve->SetDataTermToSVM();
+    solve->SetBias(bias);
+    solve->SetInputData(edges);
+    ASSERT_EQ(test::updateAndCaptureError(solve), "");
+    std::vector<double> labels;
+    ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(solve->GetOutput(), "FeatureEdge", labels));
+    const BinaryScores s = scoreLabels(std::vector<std::uint8_t>(labels.begin(), labels.end()), t);
+    const double fpr = static_cast<double>(s.falsePositives) / (s.falsePositives + s.trueNegatives);
+    const double tpr = static_cast<double>(s.truePositives) / (s.truePositives + s.falseNegatives);
+    bool found = false;
+    for (std::size_t j = 0; j < ef.size() && !found; ++j)
+    {
+      found = ef[j] == fpr && et[j] == tpr;
+    }
+    EXPECT_TRUE(found) << "bias " << bias << ": (" << fpr << ", " << tpr << ")";
+  }
+
+  // No effect on the dihedral term.
+  vtkNew<vtkGraphCutEdgeLabeler> dihedral;
+  dihedral->SetDataTermToDihedral();
+  dihedral->SetInputData(mesh);
+  vtkNew<vtkEdgeGroundTruth> dihedralTruth;
+  dihedralTruth->SetInputConnection(dihedral->GetOutputPort());
+  dihedralTruth->SetFileName(test::dataFile("fandisk.edges").c_str());
+  ASSERT_EQ(test::updateAndCaptureError(dihedralTruth), "");
+  vtkSmartPointer<vtkTable> dp = test::sweepROC(dihedralTruth->GetOutput(), 12, false);
+  vtkSmartPointer<vtkTable> de = test::sweepROC(dihedralTruth->GetOutput(), 12, true);
+  EXPECT_EQ(de->GetFieldData()->GetArray("PaperAUC"), nullptr);
+  EXPECT_EQ(test::tableField(de, "SweepValues"), 12.0);
+  EXPECT_EQ(test::tableField(de, "AUC"), test::tableField(dp, "AUC"));
+}

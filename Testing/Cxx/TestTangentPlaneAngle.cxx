@@ -834,69 +834,6 @@ TEST(TangentPlaneAngle, FilterRejectsBadParametersAndEdgeLines)
   EXPECT_NE(test::updateAndCaptureError(second).find("triangle mesh"), std::string::npos);
 }
 
-TEST(TangentPlaneAngle, CliFeaturesCommand)
-{
-  const TriangleMesh mesh = test::withNoise(test::foldedStrip(8, { 0.0 }, { 60.0 }));
-  const std::string in = test::tempFile("tpa-cli-strip.off");
-  const std::string out = test::tempFile("tpa-cli-strip.vtp");
-  std::string error;
-  ASSERT_TRUE(writeOFF(in, mesh, error)) << error;
-  std::remove(out.c_str());
-  std::string log;
-  ASSERT_EQ(test::runCli("features " + in + " -o " + out +
-                           " --scales 3,10,25 --reference diagonal --acceptance 30 --threads 2",
-              log),
-    0)
-    << log;
-  EXPECT_NE(log.find("TangentPlaneAngle[3]"), std::string::npos) << log;
-
-  vtkSmartPointer<vtkPolyData> lines = vtkFeatureLinesIO::ReadMesh(out, error);
-  ASSERT_NE(lines, nullptr) << error;
-  // The estimator run here with the same options gives the same numbers.
-  const Prepared p(mesh, true);
-  TangentPlaneAngleParameters parameters;
-  parameters.scales = { 3, 10, 25 };
-  parameters.reference = ScaleReference::Diagonal;
-  parameters.acceptanceAngle = 30.0;
-  const TangentPlaneAngles expected = p.estimate(parameters);
-  ASSERT_EQ(lines->GetNumberOfLines(), static_cast<vtkIdType>(p.edges.size()));
-  ASSERT_EQ(lines->GetNumberOfPoints(), static_cast<vtkIdType>(mesh.points.size()));
-  vtkDataArray* tpa = lines->GetCellData()->GetArray("TangentPlaneAngle");
-  vtkDataArray* dihedral = lines->GetCellData()->GetArray("DihedralAngle");
-  ASSERT_NE(tpa, nullptr);
-  ASSERT_NE(dihedral, nullptr);
-  ASSERT_NE(lines->GetCellData()->GetArray("EdgeType"), nullptr);
-  ASSERT_EQ(tpa->GetNumberOfComponents(), 3);
-  EXPECT_STREQ(tpa->GetComponentName(0), "3%");
-  EXPECT_STREQ(tpa->GetComponentName(2), "25%");
-  for (vtkIdType e = 0; e < tpa->GetNumberOfTuples(); ++e)
-  {
-    ASSERT_EQ(dihedral->GetComponent(e, 0), p.dihedral[e]) << e;
-    for (int s = 0; s < 3; ++s)
-    {
-      ASSERT_EQ(tpa->GetComponent(e, s), expected.at(e, s)) << e << " " << s;
-    }
-  }
-  auto* reference = vtkStringArray::SafeDownCast(
-    lines->GetFieldData()->GetAbstractArray("TangentPlaneAngleScaleReference"));
-  ASSERT_NE(reference, nullptr);
-  EXPECT_EQ(reference->GetValue(0), "diagonal");
-
-  // Bad options: one line, non-zero exit, no output written.
-  const std::string bad = test::tempFile("tpa-cli-bad.vtp");
-  for (const std::string options : { "--scales 7,4", "--scales 4,x", "--reference largest",
-         "--acceptance 0", "--min-radius-factor -1" })
-  {
-    std::remove(bad.c_str());
-    EXPECT_EQ(test::runCli("features " + in + " -o " + bad + " " + options, log), 1) << options;
-    EXPECT_NE(log.find("featurelines: error:"), std::string::npos) << log;
-    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
-    EXPECT_FALSE(vtkFeatureLinesIO::ReadMesh(bad, error)) << options;
-  }
-  EXPECT_NE(test::runCli("features " + in, log), 0);
-  EXPECT_NE(log.find("missing -o"), std::string::npos) << log;
-}
-
 namespace
 {
 /// The default set's tangent-plane parameters with a given sample budget.

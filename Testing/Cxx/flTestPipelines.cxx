@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace fl::test
 {
@@ -138,6 +140,56 @@ AbortedUpdate updateAborting(vtkAlgorithm* algorithm, double at)
   algorithm->RemoveObserver(tag);
   algorithm->SetAbortExecute(0);
   return run;
+}
+
+std::string trainedModel(const std::string& name, const std::string& options)
+{
+  const std::string path =
+    tempFile("angle-encoding-" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+             name + ".model");
+  std::remove(path.c_str());
+  std::string output;
+  EXPECT_EQ(
+    runCli("train --out " + path + " " + dataFile("roof_box.off") +
+             " --folds 2 --log2c 1:1:1 --log2g -3:-3:1 --threads 2 --features degrees " + options,
+      output),
+    0)
+    << output;
+  return path;
+}
+
+const std::string& degreesModel()
+{
+  static const std::string path = trainedModel("degrees", "");
+  return path;
+}
+
+const std::string& cosineModel()
+{
+  static const std::string path = trainedModel("cosine", "--angles cosine --no-mesh-context");
+  return path;
+}
+
+double printedValue(const std::string& output, const std::string& label)
+{
+  const std::size_t at = output.find("\n" + label);
+  if (at == std::string::npos)
+  {
+    return NAN;
+  }
+  return std::strtod(output.c_str() + at + 1 + label.size(), nullptr);
+}
+
+double numberAfter(const std::string& output, const std::string& text)
+{
+  const std::size_t at = output.find(text);
+  return at == std::string::npos ? NAN : std::strtod(output.c_str() + at + text.size(), nullptr);
+}
+
+std::size_t lineCount(const std::string& text)
+{
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 } // namespace fl::test

@@ -55,6 +55,26 @@ vtkSmartPointer<vtkTable> sweepROC(vtkPolyData* labelled, int values, bool exten
 std::vector<double> tableColumn(vtkTable* table, const char* name);
 double tableField(vtkTable* table, const char* name);
 
+/// A model trained by `featurelines train` on Data/roof_box with a one-point
+/// grid (a fraction of a second), the degrees feature set and the given
+/// feature options; its file belongs to the running test (CTest runs the
+/// tests in parallel processes).
+std::string trainedModel(const std::string& name, const std::string& options);
+
+/// trainedModel with the set's own options, and with cosines and no mesh
+/// context (the paper's encoding); trained once per test process.
+const std::string& degreesModel();
+const std::string& cosineModel();
+
+/// The value printed after a label at the start of a line of CLI output
+/// (NaN when no line starts with it), and the number right after the first
+/// occurrence of text (NaN when there is none).
+double printedValue(const std::string& output, const std::string& label);
+double numberAfter(const std::string& output, const std::string& text);
+
+/// Lines of text (its newlines).
+std::size_t lineCount(const std::string& text);
+
 /// What an update aborted by updateAborting reported.
 struct AbortedUpdate
 {
