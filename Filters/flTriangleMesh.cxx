@@ -11,25 +11,39 @@
 namespace fl
 {
 
+namespace
+{
+/// The box of the points added; the zero box when none was.
+class BoxOfPoints
+{
+public:
+  void add(const Vec3& p)
+  {
+    Box.min = Box.min.cwiseMin(p);
+    Box.max = Box.max.cwiseMax(p);
+    Empty = false;
+  }
+
+  BoundingBox box() const { return Empty ? BoundingBox() : Box; }
+
+private:
+  BoundingBox Box{ Vec3::Constant(std::numeric_limits<double>::infinity()),
+    Vec3::Constant(-std::numeric_limits<double>::infinity()) };
+  bool Empty = true;
+};
+} // namespace
+
 BoundingBox TriangleMesh::boundingBox() const
 {
-  BoundingBox box;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  box.min = Vec3::Constant(inf);
-  box.max = Vec3::Constant(-inf);
+  BoxOfPoints box;
   for (const Triangle& t : triangles)
   {
     for (std::int32_t v : t)
     {
-      box.min = box.min.cwiseMin(points[v]);
-      box.max = box.max.cwiseMax(points[v]);
+      box.add(points[v]);
     }
   }
-  if (triangles.empty())
-  {
-    box.min = box.max = Vec3::Zero();
-  }
-  return box;
+  return box.box();
 }
 
 CoordinateFrame frameOf(const BoundingBox& box)
@@ -54,23 +68,15 @@ CoordinateFrame frameOf(const BoundingBox& box)
 
 BoundingBox finiteBoundingBox(const std::vector<Vec3>& points)
 {
-  BoundingBox box;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  box.min = Vec3::Constant(inf);
-  box.max = Vec3::Constant(-inf);
+  BoxOfPoints box;
   for (const Vec3& p : points)
   {
     if (p.allFinite())
     {
-      box.min = box.min.cwiseMin(p);
-      box.max = box.max.cwiseMax(p);
+      box.add(p);
     }
   }
-  if (!box.min.allFinite())
-  {
-    box.min = box.max = Vec3::Zero();
-  }
-  return box;
+  return box.box();
 }
 
 void moveToFrame(std::vector<Vec3>& points, const CoordinateFrame& frame)

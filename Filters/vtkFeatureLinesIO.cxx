@@ -943,52 +943,65 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLinesIO::ReadMesh(
 
 namespace
 {
-bool writeByExtension(
-  vtkPolyData* data, const std::string& path, const std::string& ext, std::string& error)
+bool writeVTP(vtkPolyData* data, const std::string& path, std::string& error)
 {
-  if (ext == "vtp")
-  {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetDataModeToBinary(); // inline: appended data does not read back here
-    return writeWith(writer.Get(), data, path, error);
-  }
-  if (ext == "vtk")
-  {
-    vtkNew<vtkPolyDataWriter> writer;
-    writer->SetFileTypeToBinary();
-    return writeWith(writer.Get(), data, path, error);
-  }
-  if (ext == "off")
-  {
-    return writeOFFPolygons(data, path, error);
-  }
-  if (ext == "ply")
-  {
-    vtkNew<vtkPLYWriter> writer;
-    return writeWith(writer.Get(), data, path, error);
-  }
-  if (ext == "stl")
-  {
-    vtkNew<vtkSTLWriter> writer;
-    return writeWith(writer.Get(), data, path, error);
-  }
-  return false;
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetDataModeToBinary(); // inline: appended data does not read back here
+  return writeWith(writer.Get(), data, path, error);
 }
+
+bool writeLegacyVTK(vtkPolyData* data, const std::string& path, std::string& error)
+{
+  vtkNew<vtkPolyDataWriter> writer;
+  writer->SetFileTypeToBinary();
+  return writeWith(writer.Get(), data, path, error);
+}
+
+bool writePLY(vtkPolyData* data, const std::string& path, std::string& error)
+{
+  vtkNew<vtkPLYWriter> writer;
+  return writeWith(writer.Get(), data, path, error);
+}
+
+bool writeSTL(vtkPolyData* data, const std::string& path, std::string& error)
+{
+  vtkNew<vtkSTLWriter> writer;
+  return writeWith(writer.Get(), data, path, error);
+}
+
+/// The output formats, by extension: the one list WritePolyData checks and
+/// dispatches on.
+struct OutputFormat
+{
+  const char* extension;
+  bool (*write)(vtkPolyData*, const std::string&, std::string&);
+};
+const OutputFormat OutputFormats[] = { { "vtp", writeVTP }, { "vtk", writeLegacyVTK },
+  { "off", writeOFFPolygons }, { "ply", writePLY }, { "stl", writeSTL } };
 } // namespace
 
 bool vtkFeatureLinesIO::WritePolyData(
   vtkPolyData* data, const std::string& path, std::string& error)
 {
   const std::string ext = Extension(path);
-  if (ext != "vtp" && ext != "vtk" && ext != "off" && ext != "ply" && ext != "stl")
+  const OutputFormat* format = nullptr;
+  std::string known;
+  for (const OutputFormat& f : OutputFormats)
   {
-    error = "'" + path + "': unknown output format (use .vtp, .vtk, .off, .ply or .stl)";
+    format = ext == f.extension ? &f : format;
+    known += std::string(known.empty() ? "" : ", ") + "." + f.extension;
+  }
+  if (format == nullptr)
+  {
+    const std::size_t last = known.rfind(", ");
+    error = "'" + path + "': unknown output format (use " + known.substr(0, last) + " or " +
+            known.substr(last + 2) + ")";
     return false;
   }
   // Never a half-written file where the previous result was.
   return fl::writeAtomically(
     path,
     [&](const std::string& temporary, std::string& message)
-    { return writeByExtension(data, temporary, ext, message); },
+    { return format->write(data, temporary, message); },
     error);
 }
