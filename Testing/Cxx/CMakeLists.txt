@@ -65,6 +65,9 @@ target_compile_definitions(FeatureLinesTests PRIVATE
   FEATURELINES_DATA_DIR="${PROJECT_SOURCE_DIR}/Data"
   FEATURELINES_TEST_TEMP="${CMAKE_CURRENT_BINARY_DIR}"
   FEATURELINES_CLI="$<TARGET_FILE:featurelines>")
+# Per test; the sanitizer builds (scripts/sanitize-asan.sh) raise it, their
+# heaviest tests running several times slower.
+set(FEATURELINES_TEST_TIMEOUT 300 CACHE STRING "CTest timeout of each GoogleTest test, seconds")
 gtest_discover_tests(FeatureLinesTests
   DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 300 LABELS cxx)
+  PROPERTIES TIMEOUT ${FEATURELINES_TEST_TIMEOUT} LABELS cxx)
