@@ -617,6 +617,50 @@ private:
   std::size_t At = 0;
 };
 
+/// A token of a file as it can be printed: bytes outside printable ASCII
+/// as \xNN.
+std::string printableToken(const std::string& token)
+{
+  std::string out;
+  for (const char c : token)
+  {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte > 0x20 && byte < 0x7f)
+    {
+      out += c;
+    }
+    else
+    {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
+      out += hex;
+    }
+  }
+  return out;
+}
+
+/// Bytes a value of a legacy binary array takes, for the numeric types VTK's
+/// reader knows, matched as it matches them (lower case, by the type's first
+/// letters, in its order; vtkIdType is written as a 32-bit int); 0 for any
+/// other type.
+int legacyValueBytes(std::string type)
+{
+  std::transform(type.begin(), type.end(), type.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  static const std::pair<const char*, int> types[] = { { "char", 1 }, { "signed_char", 1 },
+    { "unsigned_char", 1 }, { "short", 2 }, { "unsigned_short", 2 }, { "vtkidtype", 4 },
+    { "int", 4 }, { "unsigned_int", 4 }, { "long", 8 }, { "unsigned_long", 8 },
+    { "vtktypeint64", 8 }, { "vtktypeuint64", 8 }, { "float", 4 }, { "double", 8 } };
+  for (const auto& [name, bytes] : types)
+  {
+    if (type.compare(0, std::strlen(name), name) == 0)
+    {
+      return bytes;
+    }
+  }
+  return 0;
+}
+
 bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);
@@ -675,8 +719,17 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
       {
         return true; // the reader reports it
       }
-      const int bytes =
-        !binary ? 2 : (type == "double" ? 8 : (type.find("char") != std::string::npos ? 1 : 4));
+      // VTK's reader gives up on a type it does not know and reads on from
+      // the keyword after it, so that binary coordinates read as sections
+      // (found by FuzzMeshReaders: "POINTS 6 f" followed by the floats).
+      const int valueBytes = legacyValueBytes(type);
+      if (valueBytes == 0)
+      {
+        error = path + ": POINTS of type '" + printableToken(type.substr(0, 32)) +
+                "', not a numeric type of VTK's legacy format";
+        return false;
+      }
+      const int bytes = binary ? valueBytes : 2;
       const long double needed = 3.0L * bytes * n;
       if (needed > size)
       {

@@ -251,6 +251,17 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   std::string lower = counted;
   lower.replace(lower.find("POLYGONS"), 8, "polygons\xff\xff");
   expectError("lower-case.vtk", lower, "POLYGONS declares 1 cells but its 8 values hold 2");
+  // A points type VTK does not know: its reader gave up on the points and
+  // read on from the type, so that a binary file's coordinates were read as
+  // the next sections and an overrunning POLYGONS section crashed it (found
+  // by FuzzMeshReaders: "POINTS 6 f" followed by the floats). Refused.
+  std::string untyped = "# vtk DataFile Version 3.0\nfuzz\nBINARY\nDATASET POLYDATA\nPOINTS 6 f";
+  untyped += std::string("?\x80\0\0", 4) + std::string(40, '\0');
+  untyped += "\nPOLYGONS 8 32\n" + std::string("\0\0\0\x03\0\0\0\0\x04\0\0\0", 12) + "\n";
+  expectError("unknown-points-type.vtk", untyped, "POINTS of type 'f?\\x80\\x00\\x00");
+  expectError("string-points-type.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 string\na b c\n",
+    "POINTS of type 'string', not a numeric type");
   // A binary PLY that ends inside its data: the reader's warnings are an error.
   std::string truncated = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
