@@ -665,17 +665,17 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
 {
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::istringstream header(text.substr(0, 4096));
-  std::string line;
-  bool binary = false;
-  for (int lineNo = 0; lineNo < 3 && std::getline(header, line); ++lineNo)
-  {
-    binary = binary || line.rfind("BINARY", 0) == 0;
-  }
   LegacyCursor cursor(std::move(text));
   cursor.nextLine(); // version
   cursor.nextLine(); // title, which may hold anything
+  // The file type, read as VTK's reader reads it: the next word, in any
+  // case, by its first letters ("BINaRY" is binary: found by
+  // FuzzMeshReaders).
   std::string word;
+  cursor.token(word);
+  std::transform(word.begin(), word.end(), word.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool binary = word.compare(0, 6, "binary") == 0;
   // VTK's reader lowercases a keyword and compares its first letters only
   // ("polygons", "POLYGONS\xff..."): sections are recognised the same way.
   auto keyword = [](const std::string& token, const char* name)

@@ -259,6 +259,12 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   untyped += std::string("?\x80\0\0", 4) + std::string(40, '\0');
   untyped += "\nPOLYGONS 8 32\n" + std::string("\0\0\0\x03\0\0\0\0\x04\0\0\0", 12) + "\n";
   expectError("unknown-points-type.vtk", untyped, "POINTS of type 'f?\\x80\\x00\\x00");
+  // The file type in any case: "BINaRY" is binary to VTK's reader, and the
+  // check read the file as text (found by FuzzMeshReaders).
+  std::string mixedCase = overrun;
+  mixedCase.replace(mixedCase.find("BINARY"), 6, "BINaRY");
+  expectError(
+    "mixed-case-binary.vtk", mixedCase, "POLYGONS cell 0 of 1 runs past the section's 4 values");
   expectError("string-points-type.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 string\na b c\n",
     "POINTS of type 'string', not a numeric type");
