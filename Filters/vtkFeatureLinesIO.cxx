@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -639,6 +640,19 @@ std::string printableToken(const std::string& token)
   return out;
 }
 
+/// The integer a whole token spells (sign and digits, nothing else).
+bool wholeInteger(const std::string& token, long long& value)
+{
+  if (token.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtoll(token.c_str(), &end, 10);
+  return errno == 0 && end == token.c_str() + token.size();
+}
+
 /// Bytes a value of a legacy binary array takes, for the numeric types VTK's
 /// reader knows, matched as it matches them (lower case, by the type's first
 /// letters, in its order; vtkIdType is written as a 32-bit int); 0 for any
@@ -714,7 +728,15 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
       std::string count, type;
       cursor.token(count);
       cursor.token(type);
-      const long long n = std::strtoll(count.c_str(), nullptr, 10);
+      long long n = 0;
+      if (!wholeInteger(count, n))
+      {
+        // VTK's reader would take the leading digits and the rest for the
+        // type: refused rather than guessed.
+        error =
+          path + ": POINTS count '" + printableToken(count.substr(0, 32)) + "' is not a number";
+        return false;
+      }
       if (n < 0)
       {
         return true; // the reader reports it
@@ -755,8 +777,14 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
       std::string first, second;
       cursor.token(first);
       cursor.token(second);
-      const long long cells = std::strtoll(first.c_str(), nullptr, 10);
-      const long long values = std::strtoll(second.c_str(), nullptr, 10);
+      long long cells = 0;
+      long long values = 0;
+      if (!wholeInteger(first, cells) || !wholeInteger(second, values))
+      {
+        error = path + ": " + section + " '" + printableToken(first.substr(0, 32)) + " " +
+                printableToken(second.substr(0, 32)) + "': its counts are not numbers";
+        return false;
+      }
       if (cells < 0 || values < 0 || static_cast<long double>(values) * (binary ? 4 : 2) > size)
       {
         error = path + ": " + section + " " + first + " " + second +

@@ -265,6 +265,16 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   mixedCase.replace(mixedCase.find("BINARY"), 6, "BINaRY");
   expectError(
     "mixed-case-binary.vtk", mixedCase, "POLYGONS cell 0 of 1 runs past the section's 4 values");
+  // Counts that are not whole numbers ("6abc": VTK's reader takes 6 and
+  // reads "abc" as the type) are refused rather than guessed.
+  expectError("glued-count.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3float float\n0 0 0 1 0 0 0 1 "
+    "0\n",
+    "POINTS count '3float' is not a number");
+  expectError("glued-cells.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+    "POLYGONS 1 4x\n3 0 1 2\n",
+    "POLYGONS '1 4x': its counts are not numbers");
   expectError("string-points-type.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 string\na b c\n",
     "POINTS of type 'string', not a numeric type");
