@@ -227,24 +227,35 @@ int plyTypeSize(const std::string& t)
   return 4;
 }
 
-/// One data line as VTK's PLY reader splits it (vtkPLY::get_words): at most
-/// 4095 bytes (the rest is the next line), words separated by spaces, tabs
-/// and carriage returns, and "vertex_index" replaced by "vertex_indices",
-/// which cuts the line there. false at the end of the file.
-bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
+/// One line as VTK's PLY reader splits it (vtkPLY::get_words): read with
+/// istream::getline into 4096 bytes, so that the reader gets nothing (and
+/// then aborts on an assertion) from a line that is not ended by a newline
+/// (the last line of a file without one: found by FuzzMeshReaders) or holds
+/// more than 4095 bytes; words separated by spaces, tabs and carriage
+/// returns, and "vertex_index" replaced by "vertex_indices", which cuts the
+/// line there. false, with why, when the reader would get nothing.
+bool plyAsciiLine(std::istream& in, std::vector<std::string>& words, std::string& why)
 {
   std::string line;
   int c = 0;
-  while (line.size() < 4095 && (c = in.get()) != EOF)
+  bool ended = false;
+  while ((c = in.get()) != EOF)
   {
-    line += static_cast<char>(c);
     if (c == '\n')
     {
+      ended = true;
       break;
     }
+    if (line.size() == 4095)
+    {
+      why = "its line is longer than 4095 bytes";
+      return false;
+    }
+    line += static_cast<char>(c);
   }
-  if (line.empty())
+  if (!ended)
   {
+    why = line.empty() ? "the file ends before it" : "its line is not ended by a newline";
     return false;
   }
   const std::size_t nul = line.find('\0');
@@ -261,10 +272,6 @@ bool plyAsciiLine(std::istream& in, std::vector<std::string>& words)
   std::string word;
   for (const char ch : line)
   {
-    if (ch == '\n')
-    {
-      break;
-    }
     if (ch == ' ' || ch == '\t' || ch == '\r')
     {
       if (!word.empty())
@@ -299,7 +306,8 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     error = path + ": malformed PLY header line '" + what + "'";
     return false;
   };
-  for (int lineNo = 0; lineNo < 10000 && plyAsciiLine(in, words); ++lineNo)
+  std::string why;
+  for (int lineNo = 0; lineNo < 10000 && plyAsciiLine(in, words, why); ++lineNo)
   {
     const std::string keyword = words.empty() ? std::string() : words[0];
     std::string joined;
@@ -466,9 +474,9 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       if (ascii)
       {
         std::vector<std::string> words;
-        if (!plyAsciiLine(in, words))
+        if (!plyAsciiLine(in, words, why))
         {
-          return missing(e, k + 1, "the file ends before it");
+          return missing(e, k + 1, why);
         }
         std::size_t w = 0;
         for (const PlyProperty& p : e.properties)

@@ -139,6 +139,20 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                                "property float y\nproperty float z\nelement face 1\n"
                                "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
   expectError("short.ply", shortPly, "vertex 3 of the header's 3: the file ends before it");
+  // VTK's reader reads each line with getline into 4096 bytes and gets
+  // nothing from a last line without its newline, or from a longer line:
+  // it then aborted on an assertion (found by FuzzMeshReaders).
+  const std::string unended = shortPly + "0 1 0\n3 0 1 2";
+  expectError(
+    "unended.ply", unended, "face 1 of the header's 1: its line is not ended by a newline");
+  const std::string longLine = shortPly + "0 1 0" + std::string(4100, ' ') + "\n3 0 1 2\n";
+  expectError(
+    "long-line.ply", longLine, "vertex 3 of the header's 3: its line is longer than 4095 bytes");
+  const std::string ended = shortPly + "0 1 0\n3 0 1 2\n";
+  const std::string endedPath = test::tempFile("ended.ply");
+  std::ofstream(endedPath, std::ios::binary) << ended;
+  std::string endedError;
+  EXPECT_NE(vtkFeatureLinesIO::ReadMesh(endedPath, endedError), nullptr) << endedError;
   std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 0\n"
                           "property list uchar int vertex_indices\nend_header\n";
