@@ -395,13 +395,32 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
     return false;
   }
   // An element without properties: the reader frees memory it never
-  // allocated for it when it closes the file.
+  // allocated for it when it closes the file. A repeated element or
+  // property name: the reader looks names up and finds the first, then
+  // reads the second's data with the first's layout (found by
+  // FuzzMeshReaders: two face elements).
+  std::set<std::string> elementNames;
   for (const PlyElement& e : elements)
   {
     if (e.properties.empty())
     {
       error = path + ": the PLY element '" + e.name + "' has no properties";
       return false;
+    }
+    if (!elementNames.insert(e.name).second)
+    {
+      error = path + ": the PLY header declares the element '" + e.name + "' twice";
+      return false;
+    }
+    std::set<std::string> propertyNames;
+    for (const PlyProperty& p : e.properties)
+    {
+      if (!propertyNames.insert(p.name).second)
+      {
+        error =
+          path + ": the PLY element '" + e.name + "' declares the property '" + p.name + "' twice";
+        return false;
+      }
     }
   }
   // The reader looks these up and crashes when one is missing: the vertex

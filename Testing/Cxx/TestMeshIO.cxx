@@ -148,6 +148,19 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   const std::string longLine = shortPly + "0 1 0" + std::string(4100, ' ') + "\n3 0 1 2\n";
   expectError(
     "long-line.ply", longLine, "vertex 3 of the header's 3: its line is longer than 4095 bytes");
+  // Repeated element or property names: VTK's reader finds the first and
+  // read the second's data with its layout, then faces with ids beyond the
+  // points (found by FuzzMeshReaders: two face elements).
+  const std::string twoFaces = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nelement face 1\n"
+                               "property list uchar int vertex_indices\nelement face 1\n"
+                               "property list uchar int vertex_indices\nend_header\n0 0 0\n"
+                               "1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n";
+  expectError("two-faces.ply", twoFaces, "the PLY header declares the element 'face' twice");
+  std::string twoX = shortPly;
+  twoX.replace(twoX.find("property float y"), 16, "property float x");
+  expectError("two-x.ply", twoX + "0 1 0\n3 0 1 2\n",
+    "the PLY element 'vertex' declares the property 'x' twice");
   const std::string ended = shortPly + "0 1 0\n3 0 1 2\n";
   const std::string endedPath = test::tempFile("ended.ply");
   std::ofstream(endedPath, std::ios::binary) << ended;
