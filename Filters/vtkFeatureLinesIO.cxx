@@ -423,6 +423,23 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       }
     }
   }
+  // The reader reads the vertex and face elements in the file's order and
+  // skips no other: one before them has its data read as theirs (a crash,
+  // found by FuzzMeshReaders). Other elements may follow them.
+  std::size_t lastNeeded = 0;
+  for (std::size_t i = 0; i < elements.size(); ++i)
+  {
+    lastNeeded = elements[i].name == "vertex" || elements[i].name == "face" ? i : lastNeeded;
+  }
+  for (std::size_t i = 0; i < lastNeeded; ++i)
+  {
+    if (elements[i].name != "vertex" && elements[i].name != "face")
+    {
+      error = path + ": the PLY element '" + elements[i].name +
+              "' comes before the vertex and face elements (VTK's reader cannot skip it)";
+      return false;
+    }
+  }
   // The reader looks these up and crashes when one is missing: the vertex
   // element with x, y and z, the face element with its vertex_indices list.
   for (const char* needed : { "vertex", "face" })

@@ -161,6 +161,27 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   twoX.replace(twoX.find("property float y"), 16, "property float x");
   expectError("two-x.ply", twoX + "0 1 0\n3 0 1 2\n",
     "the PLY element 'vertex' declares the property 'x' twice");
+  // An element before the vertex and face elements: VTK's reader does not
+  // skip its data and read it as theirs (found by FuzzMeshReaders). After
+  // them, an element is harmless.
+  const std::string extraFirst = "ply\nformat ascii 1.0\nelement extra 1\nproperty float a\n"
+                                 "element vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nelement face 1\n"
+                                 "property list uchar int vertex_indices\nend_header\n7\n0 0 0\n"
+                                 "1 0 0\n0 1 0\n3 0 1 2\n";
+  expectError("extra-first.ply", extraFirst,
+    "the PLY element 'extra' comes before the vertex and face elements");
+  const std::string extraLast = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 1\n"
+                                "property list uchar int vertex_indices\nelement extra 1\n"
+                                "property float a\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n7\n";
+  const std::string extraLastPath = test::tempFile("extra-last.ply");
+  std::ofstream(extraLastPath, std::ios::binary) << extraLast;
+  std::string extraLastError;
+  vtkSmartPointer<vtkPolyData> extraLastMesh =
+    vtkFeatureLinesIO::ReadMesh(extraLastPath, extraLastError);
+  ASSERT_NE(extraLastMesh, nullptr) << extraLastError;
+  EXPECT_EQ(extraLastMesh->GetNumberOfPolys(), 1);
   const std::string ended = shortPly + "0 1 0\n3 0 1 2\n";
   const std::string endedPath = test::tempFile("ended.ply");
   std::ofstream(endedPath, std::ios::binary) << ended;
