@@ -202,10 +202,11 @@ bool checkSTL(const std::string& path, std::uintmax_t size, std::string& error)
 /// binary its bytes (a list's count, then that many items).
 struct PlyProperty
 {
-  int size = 4;           ///< bytes of a scalar, or of a list's items
-  int countSize = 0;      ///< bytes of a list's count; 0 for a scalar
-  bool vertexIds = false; ///< a face's vertex_indices: ids VTK's reader uses unchecked
-  bool isSigned = true;   ///< of the list's items
+  int size = 4;             ///< bytes of a scalar, or of a list's items
+  int countSize = 0;        ///< bytes of a list's count; 0 for a scalar
+  bool vertexIds = false;   ///< a face's vertex_indices: ids VTK's reader uses unchecked
+  bool isSigned = true;     ///< of the list's items
+  bool countSigned = false; ///< of the list's count
   std::string name;
 };
 
@@ -365,6 +366,18 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
         {
           return unknown(known.count(countType) ? itemType : countType);
         }
+        // The reader converts a floating-point count or id to an integer
+        // where the check reads its bits or digits: refused rather than
+        // guessed (no exporter writes them).
+        const auto floating = [](const std::string& t) { return t[0] == 'f' || t[0] == 'd'; };
+        if (floating(countType) || (p.vertexIds && floating(itemType)))
+        {
+          error = path + ": PLY list '" + name + "' with " +
+                  (floating(countType) ? "a count" : "vertex ids") + " of type '" +
+                  (floating(countType) ? countType : itemType) + "'";
+          return false;
+        }
+        p.countSigned = countType[0] != 'u';
       }
       else
       {
@@ -560,6 +573,10 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
         {
           n |= std::uint64_t(raw[bigEndian ? i : p.countSize - 1 - i])
                << (8 * (p.countSize - 1 - i));
+        }
+        if (p.countSigned && (n >> (8 * p.countSize - 1)) != 0)
+        {
+          return missing(e, k + 1, "a list with a negative count");
         }
         if (static_cast<long double>(n) * p.size > static_cast<long double>(size - at))
         {

@@ -182,6 +182,24 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     vtkFeatureLinesIO::ReadMesh(extraLastPath, extraLastError);
   ASSERT_NE(extraLastMesh, nullptr) << extraLastError;
   EXPECT_EQ(extraLastMesh->GetNumberOfPolys(), 1);
+  // Floating-point list counts and vertex ids: the reader converts them to
+  // integers, the check would read their bits: refused.
+  std::string floatIds = shortPly + "0 1 0\n3 0 1 2\n";
+  floatIds.replace(floatIds.find("uchar int vertex"), 16, "uchar float vertex");
+  expectError(
+    "float-ids.ply", floatIds, "PLY list 'vertex_indices' with vertex ids of type 'float'");
+  std::string floatCount = shortPly + "0 1 0\n3 0 1 2\n";
+  floatCount.replace(floatCount.find("uchar int vertex"), 16, "float int vertex");
+  expectError(
+    "float-count.ply", floatCount, "PLY list 'vertex_indices' with a count of type 'float'");
+  // A signed binary count below zero (char 0xff: -1 to the reader, 255 to
+  // a check that reads it unsigned).
+  std::string negative = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                         "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                         "property list char int vertex_indices\nend_header\n";
+  negative += std::string(36, '\0') + "\xff" + std::string(12, '\0');
+  expectError(
+    "negative-count.ply", negative, "face 1 of the header's 1: a list with a negative count");
   const std::string ended = shortPly + "0 1 0\n3 0 1 2\n";
   const std::string endedPath = test::tempFile("ended.ply");
   std::ofstream(endedPath, std::ios::binary) << ended;
