@@ -909,7 +909,73 @@ bool checkLegacyVTK(const std::string& path, std::uintmax_t size, std::string& e
         return false;
       }
     }
-    else if (keyword(word, "point_data") || keyword(word, "cell_data") || keyword(word, "field"))
+    else if (keyword(word, "field"))
+    {
+      // The dataset's field data. VTK's reader crashes on one it cannot
+      // read (it deletes the null field data it got back; found by
+      // FuzzMeshReaders): its header and its numeric arrays are walked as
+      // the reader reads them, and any other array ends the walk.
+      std::string name, count;
+      long long arrays = 0;
+      if (!cursor.token(name) || !cursor.token(count) || !wholeInteger(count, arrays) || arrays < 0)
+      {
+        error = path + ": malformed FIELD section header";
+        return false;
+      }
+      for (long long a = 0; a < arrays; ++a)
+      {
+        std::string arrayName, components, tuples, type;
+        if (!cursor.token(arrayName))
+        {
+          error = path + ": FIELD section ends before its array " + std::to_string(a + 1);
+          return false;
+        }
+        if (arrayName == "NULL_ARRAY")
+        {
+          continue;
+        }
+        long long nc = 0, nt = 0;
+        if (!cursor.token(components) || !cursor.token(tuples) || !cursor.token(type) ||
+            !wholeInteger(components, nc) || !wholeInteger(tuples, nt) || nc < 0 || nt < 0)
+        {
+          error = path + ": malformed header of FIELD array " + std::to_string(a + 1);
+          return false;
+        }
+        const int valueBytes = legacyValueBytes(type);
+        if (valueBytes == 0)
+        {
+          return true; // strings and other arrays: not walked further
+        }
+        const long double values = static_cast<long double>(nc) * nt;
+        if (values * (binary ? valueBytes : 2) > size)
+        {
+          error = path + ": FIELD array " + std::to_string(a + 1) +
+                  ": more values than the file can hold";
+          return false;
+        }
+        if (binary)
+        {
+          cursor.nextLine();
+          if (!cursor.skip(values * valueBytes))
+          {
+            error = path + ": FIELD array " + std::to_string(a + 1) + ": the file ends before it";
+            return false;
+          }
+        }
+        else
+        {
+          for (long long k = 0; k < nc * nt; ++k)
+          {
+            if (!cursor.token(word))
+            {
+              error = path + ": FIELD array " + std::to_string(a + 1) + ": the file ends before it";
+              return false;
+            }
+          }
+        }
+      }
+    }
+    else if (keyword(word, "point_data") || keyword(word, "cell_data"))
     {
       return true; // attributes: not used for the mesh
     }

@@ -341,6 +341,20 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
     "POLYGONS 1 4x\n3 0 1 2\n",
     "POLYGONS '1 4x': its counts are not numbers");
+  // A dataset FIELD section VTK's reader cannot read: it then deleted the
+  // null field data it got back (found by FuzzMeshReaders). Well-formed
+  // field data is read.
+  std::string badField =
+    "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n";
+  badField += std::string(36, '\0') + "\nFIELD 8 32\n" + std::string(8, '\0') + "\n";
+  expectError("bad-field.vtk", badField, "malformed header of FIELD array 1");
+  const std::string goodField =
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nFIELD FieldData 1\nT 1 1 double\n"
+    "0.5\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n";
+  const std::string goodFieldPath = test::tempFile("good-field.vtk");
+  std::ofstream(goodFieldPath, std::ios::binary) << goodField;
+  std::string goodFieldError;
+  EXPECT_NE(vtkFeatureLinesIO::ReadMesh(goodFieldPath, goodFieldError), nullptr) << goodFieldError;
   expectError("string-points-type.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 string\na b c\n",
     "POINTS of type 'string', not a numeric type");
