@@ -88,12 +88,7 @@ int detectCommand(const std::vector<std::string>& argv)
     return 0;
   }
   const std::string in = requireOne(args, "input mesh");
-  const std::string out = args.text("-o", args.text("--output", ""));
-  if (out.empty())
-  {
-    throw UsageError("missing -o OUT");
-  }
-  refuseToOverwriteInputs(out, { in });
+  const std::string out = requireOutput(args, "OUT", in);
   setThreads(args);
   if (args.has("--all-edges") && args.has("--polylines"))
   {

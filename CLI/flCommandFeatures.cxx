@@ -180,12 +180,7 @@ int featuresCommand(const std::vector<std::string>& argv)
     return 0;
   }
   const std::string in = requireOne(args, "input mesh");
-  const std::string out = args.text("-o", args.text("--output", ""));
-  if (out.empty())
-  {
-    throw UsageError("missing -o OUT.vtp");
-  }
-  refuseToOverwriteInputs(out, { in });
+  const std::string out = requireOutput(args, "OUT.vtp", in);
   setThreads(args);
   // Options checked before reading. The feature vector writes
   // TangentPlaneAngle too, so the angles are computed once.

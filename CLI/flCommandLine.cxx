@@ -294,6 +294,17 @@ std::string requireOne(const Arguments& args, const char* what)
   return args.positional()[0];
 }
 
+std::string requireOutput(const Arguments& args, const char* placeholder, const std::string& input)
+{
+  const std::string out = args.text("-o", args.text("--output", ""));
+  if (out.empty())
+  {
+    throw UsageError(std::string("missing -o ") + placeholder);
+  }
+  refuseToOverwriteInputs(out, { input });
+  return out;
+}
+
 int featureSetOption(const Arguments& args)
 {
   const std::string name = args.text("--features", "invariant");

@@ -107,6 +107,10 @@ void refuseToOverwriteInputs(const std::string& output, const std::vector<std::s
 /// The single positional argument, or UsageError naming what was expected.
 std::string requireOne(const Arguments& args, const char* what);
 
+/// The -o (or --output) file: UsageError "missing -o placeholder" without
+/// it, and refuseToOverwriteInputs against input.
+std::string requireOutput(const Arguments& args, const char* placeholder, const std::string& input);
+
 /// Applies --threads N (0 or absent: all cores) to vtkSMPTools.
 void setThreads(const Arguments& args);
 
