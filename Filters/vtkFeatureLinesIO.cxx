@@ -310,7 +310,16 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   std::string why;
   for (int lineNo = 0; lineNo < 10000 && plyAsciiLine(in, words, why); ++lineNo)
   {
-    const std::string keyword = words.empty() ? std::string() : words[0];
+    if (words.empty())
+    {
+      // The reader compares the first word of every header line without
+      // checking that there is one: it read a stale pointer, and took it
+      // for a property (found by FuzzMeshReaders: a line of NUL bytes).
+      error = path + ": the PLY header has an empty line (line " + std::to_string(lineNo + 1) +
+              "), which VTK's reader cannot read";
+      return false;
+    }
+    const std::string keyword = words[0];
     std::string joined;
     for (const std::string& w : words)
     {
@@ -391,7 +400,7 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
       elements.back().properties.push_back(p);
     }
     else if (keyword != "end_header" && keyword != "ply" && keyword != "comment" &&
-             keyword != "obj_info" && !keyword.empty())
+             keyword != "obj_info")
     {
       return malformed(joined); // not a header line: the header's end is missing
     }
@@ -482,6 +491,25 @@ bool checkPLY(const std::string& path, std::uintmax_t size, std::string& error)
   }
   const bool ascii = format == "ascii";
   const bool bigEndian = format == "binary_big_endian";
+  // In ASCII the reader takes the item size of every list of the vertex and
+  // face elements from the type it was asked for, and it asks only for the
+  // faces' vertex_indices and texcoord: any other list has its size read
+  // from memory never written (a crash under ASan, garbage otherwise; found
+  // by FuzzMeshReaders). The binary reader does not.
+  for (const PlyElement& e : elements)
+  {
+    for (const PlyProperty& p : e.properties)
+    {
+      const bool face = e.name == "face";
+      if (ascii && p.countSize > 0 && (face || e.name == "vertex") &&
+          !(face && (p.name == "vertex_indices" || p.name == "texcoord")))
+      {
+        error = path + ": the ASCII PLY " + e.name + " element has the list property '" + p.name +
+                "', which VTK's reader cannot skip";
+        return false;
+      }
+    }
+  }
   const std::streamoff bodyStart = in.tellg();
   std::uintmax_t at = bodyStart > 0 ? static_cast<std::uintmax_t>(bodyStart) : size;
   long long vertices = 0;

@@ -182,6 +182,47 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
     vtkFeatureLinesIO::ReadMesh(extraLastPath, extraLastError);
   ASSERT_NE(extraLastMesh, nullptr) << extraLastError;
   EXPECT_EQ(extraLastMesh->GetNumberOfPolys(), 1);
+  // An ASCII list the reader does not ask for, in the vertex or face
+  // element: it reads its item size from memory never written (found by
+  // FuzzMeshReaders: a face list 'verteface'). Texture coordinates of faces
+  // are asked for, and read (two per corner).
+  const std::string flags = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\n"
+                            "property list uchar int flags\n"
+                            "property list uchar int vertex_indices\nend_header\n0 0 0\n"
+                            "1 0 0\n0 1 0\n1 7 3 0 1 2\n";
+  expectError("face-flags.ply", flags,
+    "the ASCII PLY face element has the list property 'flags', which VTK's reader cannot skip");
+  // An empty header line (here NUL bytes, which end the reader's C
+  // string): the reader reads a first word that is not there (found by
+  // FuzzMeshReaders).
+  std::string emptyLine = flags;
+  emptyLine.replace(emptyLine.find("end_header"), 10, std::string("\0\0\0\nend_header", 14));
+  expectError("empty-header-line.ply", emptyLine,
+    "the PLY header has an empty line (line 10), which VTK's reader cannot read");
+  std::string blankLine = flags;
+  blankLine.replace(blankLine.find("element face"), 12, "  \nelement face");
+  expectError("blank-header-line.ply", blankLine,
+    "the PLY header has an empty line (line 7), which VTK's reader cannot read");
+  std::string vertexList = flags;
+  vertexList.replace(vertexList.find("property list uchar int flags\n"), 30, "");
+  vertexList.replace(
+    vertexList.find("property float z\n"), 17, "property float z\nproperty list uchar float w\n");
+  vertexList.replace(
+    vertexList.find("0 0 0\n1 0 0\n0 1 0\n1 7 "), 24, "0 0 0 0\n1 0 0 0\n0 1 0 0\n");
+  expectError("vertex-list.ply", vertexList,
+    "the ASCII PLY vertex element has the list property 'w', which VTK's reader cannot skip");
+  std::string texcoord = flags;
+  texcoord.replace(
+    texcoord.find("property list uchar int flags"), 29, "property list uchar float texcoord");
+  texcoord.replace(texcoord.find("1 7 3 0 1 2"), 11, "6 0 0 1 0 0 1 3 0 1 2");
+  const std::string texcoordPath = test::tempFile("face-texcoord.ply");
+  std::ofstream(texcoordPath, std::ios::binary) << texcoord;
+  std::string texcoordError;
+  vtkSmartPointer<vtkPolyData> texcoordMesh =
+    vtkFeatureLinesIO::ReadMesh(texcoordPath, texcoordError);
+  ASSERT_NE(texcoordMesh, nullptr) << texcoordError;
+  EXPECT_EQ(texcoordMesh->GetNumberOfPolys(), 1);
   // Floating-point list counts and vertex ids: the reader converts them to
   // integers, the check would read their bits: refused.
   std::string floatIds = shortPly + "0 1 0\n3 0 1 2\n";
