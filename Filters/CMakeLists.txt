@@ -15,6 +15,7 @@ set(algorithm_sources
   flParallel.cxx
   flROC.cxx
   flSaliency.cxx
+  flSamplingKeys.cxx
   flSvmKernel.cxx
   flSvmModel.cxx
   flSvmModelFile.cxx
@@ -40,6 +41,7 @@ set(algorithm_headers
   flParallel.h
   flROC.h
   flSaliency.h
+  flSamplingKeys.h
   flStopwatch.h
   flSvmKernel.h
   flSvmModel.h

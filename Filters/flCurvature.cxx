@@ -69,6 +69,12 @@ std::string checkCurvatureParameters(const CurvatureParameters& p)
         << p.minimumRadiusFactor;
     return msg.str();
   }
+  if (!(p.skipTolerance >= 0.0) || !std::isfinite(p.skipTolerance))
+  {
+    std::ostringstream msg;
+    msg << "the curvature skip tolerance must be a finite number >= 0, got " << p.skipTolerance;
+    return msg.str();
+  }
   return {};
 }
 
@@ -153,6 +159,7 @@ NormalCycle::NormalCycle(
   // their two children, so the sums depend on the input only.
   const auto& nodes = Tree.nodes();
   NodeSums.assign(nodes.size(), Sums{});
+  NodeTurning.assign(nodes.size(), 0.0);
   for (std::int32_t k : Tree.bottomUpOrder())
   {
     const BoxTree::Node& node = nodes[k];
@@ -166,17 +173,19 @@ NormalCycle::NormalCycle(
         // beta |g| u u^T = beta d d^T / |d|
         addScaledOuter(sum, d, s.beta / d.norm());
         sum[6] += s.area;
+        NodeTurning[k] += std::abs(s.beta) * d.norm();
       }
     }
     else
     {
       addSums(sum, NodeSums[node.left]);
       addSums(sum, NodeSums[node.right]);
+      NodeTurning[k] = NodeTurning[node.left] + NodeTurning[node.right];
     }
   }
 }
 
-NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
+NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius, double skip) const
 {
   Sums sum{};
   if (Tree.empty() || !(radius > 0.0))
@@ -184,9 +193,39 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
     return sum;
   }
   const double r2 = radius * radius;
-  Tree.forEachInBall(
-    centre, r2, [&](std::int32_t k) { addSums(sum, NodeSums[k]); },
-    [&](std::int32_t i)
+  // Depth first as BoxTree::forEachInBall, nodes inside the ball added
+  // whole; a node crossing the sphere is left out when its turning fits in
+  // what is left of the skip (the order depends on the tree and the ball
+  // only, so the result is reproducible).
+  const auto& nodes = Tree.nodes();
+  std::array<std::int32_t, BoxTree::StackSize> stack;
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const std::int32_t k = stack[--top];
+    const BoxTree::Node& node = nodes[k];
+    if (node.box.squaredDistance(centre) > r2)
+    {
+      continue;
+    }
+    if (node.box.squaredFarthest(centre) <= r2)
+    {
+      addSums(sum, NodeSums[k]);
+      continue;
+    }
+    if (NodeTurning[k] <= skip)
+    {
+      skip -= NodeTurning[k];
+      continue;
+    }
+    if (!node.isLeaf())
+    {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (std::int32_t i = node.begin; i < node.end; ++i)
     {
       const Segment& s = Segments[Tree.order()[i]];
       const double inside = clippedLength(s.a, s.b, centre, r2);
@@ -197,13 +236,19 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius) const
         addScaledOuter(sum, d, s.beta * fraction / d.norm());
         sum[6] += s.area * fraction;
       }
-    });
+    }
+  }
   return sum;
 }
 
-Eigen::Matrix3d NormalCycle::tensor(const Vec3& centre, double radius, BallArea area) const
+Eigen::Matrix3d NormalCycle::tensor(
+  const Vec3& centre, double radius, BallArea area, double skipTolerance) const
 {
-  const Sums sum = sums(centre, radius);
+  // Leaving out edges leaves out their area too: only the disc divisor
+  // allows it.
+  const double skip =
+    area == BallArea::Disc && skipTolerance > 0.0 ? skipTolerance * Pi * radius : -1.0;
+  const Sums sum = sums(centre, radius, skip);
   const double divisor = area == BallArea::Mesh ? sum[6] : Pi * radius * radius;
   if (!(divisor > 0.0))
   {
@@ -235,9 +280,9 @@ VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalC
           continue; // not on any edge
         }
         const double r = std::max(radius, parameters.minimumRadiusFactor * longest[v]);
-        const PrincipalCurvatures pc =
-          principalCurvatures(cycle.tensor(mesh.points[v], r, parameters.area), parameters.sign,
-            parameters.preserveTrace);
+        const PrincipalCurvatures pc = principalCurvatures(
+          cycle.tensor(mesh.points[v], r, parameters.area, parameters.skipTolerance),
+          parameters.sign, parameters.preserveTrace);
         out.kmin[v] = pc.kmin;
         out.kmax[v] = pc.kmax;
         out.radius[v] = r;

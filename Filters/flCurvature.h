@@ -45,6 +45,12 @@ enum class BallArea
   Disc
 };
 
+/// The skip tolerance of the approximate ball query, in units of the
+/// scale-free curvature K r: far below any difference the features tell
+/// apart (a 45-degree crease reads K r = 0.5), far above the turning of
+/// the rounded coordinates of a planar face.
+constexpr double DefaultCurvatureSkipTolerance = 1e-4;
+
 struct FEATURELINESFILTERS_EXPORT CurvatureParameters
 {
   /// The ball radius at vertex v is never below this factor times the
@@ -62,6 +68,18 @@ struct FEATURELINESFILTERS_EXPORT CurvatureParameters
   /// (2.9 % low at r = 0.34 R, the paper's largest ball on a sphere).
   bool preserveTrace = true;
   BallArea area = BallArea::Mesh;
+  /// With BallArea::Disc, the approximate ball query (the edge features use
+  /// it only when approximate, fl::TangentPlaneAngleParameters::sampleBudget
+  /// > 0): a group of edges crossing the sphere whose total turning
+  /// (sum of |beta| x length) fits in what is left of skipTolerance x pi r
+  /// is left out instead of clipped. Flat edges turn by nothing, so on
+  /// planar faces the sphere costs nothing to cross. The tensor then moves
+  /// by at most skipTolerance x pi r (Frobenius norm), so each eigenvalue
+  /// times r / (pi r^2) by at most skipTolerance, and each scale-free
+  /// principal curvature by 1.5 times it with preserveTrace
+  /// (docs/features.md, "Approximate neighbourhoods"). 0: every crossing edge
+  /// clipped; the invariant feature set uses DefaultCurvatureSkipTolerance.
+  double skipTolerance = 0.0;
 };
 
 /// Empty when valid, otherwise what is wrong.
@@ -100,8 +118,10 @@ public:
   NormalCycle(const TriangleMesh& mesh, const MeshEdges& edges, const TriangleGeometry& geometry);
 
   /// Tensor over the ball of centre c and radius r > 0 (zero when the ball
-  /// holds no area).
-  Eigen::Matrix3d tensor(const Vec3& centre, double radius, BallArea area = BallArea::Mesh) const;
+  /// holds no area). With BallArea::Disc and skipTolerance > 0, the
+  /// approximate query (CurvatureParameters::skipTolerance).
+  Eigen::Matrix3d tensor(const Vec3& centre, double radius, BallArea area = BallArea::Mesh,
+    double skipTolerance = 0.0) const;
 
   /// Longest edge at each vertex (0 for isolated points).
   const std::vector<double>& longestEdge() const { return LongestEdge; }
@@ -115,11 +135,13 @@ private:
     double area; ///< a third of the area of the incident triangles
   };
   using Sums = std::array<double, 7>; // tensor xx, xy, xz, yy, yz, zz; area
-  Sums sums(const Vec3& centre, double radius) const;
+  /// skip: the total turning that may be left out (0: none).
+  Sums sums(const Vec3& centre, double radius, double skip) const;
 
   std::vector<Segment> Segments;
   BoxTree Tree;
   std::vector<Sums> NodeSums;
+  std::vector<double> NodeTurning; ///< sum of |beta| x length over each node
   std::vector<double> LongestEdge;
 };
 

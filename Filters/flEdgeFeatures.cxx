@@ -369,6 +369,11 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // per edge then grows with the log of the resolution, not linearly
     // (docs/tangent-plane-angle.md, "Sampled spheres").
     p.tangentPlane.sampleBudget = DefaultTangentPlaneSampleBudget;
+    // Spheres on one planar face and ball boundaries across planar faces
+    // cost nothing, within stated bounds (docs/features.md, "Approximate
+    // neighbourhoods"); a budget of 0 turns these off too.
+    p.tangentPlane.flatTolerance = DefaultTangentPlaneFlatTolerance;
+    p.curvature.skipTolerance = DefaultCurvatureSkipTolerance;
     p.curvatureScales = { 1, 3, 6, 9, 12 };
     p.scaleFreeCurvature = true;
     // Over pi r^2 and without a minimum radius, K r of a straight crease of
@@ -649,6 +654,13 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
     scales.scales = parameters.curvatureScales;
     out.curvatureRadii = scaleRadii(scales, out.referenceLength);
   }
+  // Without a sample budget every neighbourhood is computed exactly: the
+  // reference the approximations are measured against.
+  CurvatureParameters curvature = parameters.curvature;
+  if (parameters.tangentPlane.sampleBudget == 0)
+  {
+    curvature.skipTolerance = 0.0;
+  }
   Stopwatch watch;
   const NormalCycle cycle(mesh, edges, geometry);
   watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
@@ -662,7 +674,7 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
     const double base = first + step * static_cast<double>(s);
     watch.restart();
     const VertexCurvatures k = computeVertexCurvatures(
-      mesh, cycle, out.curvatureRadii[s], parameters.curvature, report, base, base + 0.6 * step);
+      mesh, cycle, out.curvatureRadii[s], curvature, report, base, base + 0.6 * step);
     vertexCurvatureMeasures(k, parameters, perVertex, measure);
     watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTangentPlaneAngle.h"
 
+#include "flBoxTree.h"
 #include "flMath.h"
 #include "flParallel.h"
+#include "flSamplingKeys.h"
 
 #include <vtkSMPThreadLocal.h>
 
@@ -10,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,61 +23,6 @@ namespace
 {
 /// The first scale a candidate belongs to is stored in a byte.
 constexpr std::size_t MaximumScales = 255;
-/// Sampling keys are 32 bits; the sparsest sample keeps 2^-24 of them.
-constexpr int MaximumSamplingLevel = 24;
-
-/// The finalizer of splitmix64: a bijection of 64-bit words that mixes
-/// every input bit into every output bit.
-std::uint64_t mixBits(std::uint64_t x)
-{
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-std::uint64_t quantized(double x, double steps)
-{
-  return static_cast<std::uint64_t>(std::llround(std::min(std::abs(x) * steps, 9.0e18)));
-}
-
-/// The sampling key of every triangle: a hash of what does not change under
-/// a rigid motion, a uniform scaling, renumbering or reorientation, namely
-/// its barycentre's distance to the area centroid and its sorted squared
-/// edge lengths, in units of the radius of gyration, rounded to 2^-30 and
-/// 2^-40 of them (a rounding error of the coordinates moves a triangle
-/// across a step with a probability of about 1e-4 at most).
-std::vector<std::uint32_t> samplingKeys(const TriangleMesh& mesh, const TriangleGeometry& geometry)
-{
-  double area = 0.0;
-  Vec3 weighted = Vec3::Zero();
-  for (std::size_t t = 0; t < geometry.areas.size(); ++t)
-  {
-    area += geometry.areas[t];
-    weighted += geometry.areas[t] * geometry.barycentres[t];
-  }
-  const Vec3 centroid = area > 0.0 ? Vec3(weighted / area) : Vec3::Zero();
-  double unit = surfaceGyrationRadius(mesh);
-  unit = unit > 0.0 ? unit : 1.0;
-  std::vector<std::uint32_t> keys(mesh.triangles.size());
-  for (std::size_t t = 0; t < keys.size(); ++t)
-  {
-    const Triangle& tri = mesh.triangles[t];
-    std::array<double, 3> lengths2;
-    for (int k = 0; k < 3; ++k)
-    {
-      lengths2[k] = (mesh.points[tri[(k + 1) % 3]] - mesh.points[tri[k]]).squaredNorm();
-    }
-    std::sort(lengths2.begin(), lengths2.end());
-    std::uint64_t h =
-      mixBits(quantized((geometry.barycentres[t] - centroid).norm() / unit, 0x1p30));
-    for (double l2 : lengths2)
-    {
-      h = mixBits(h ^ quantized(l2 / (unit * unit), 0x1p40));
-    }
-    keys[t] = static_cast<std::uint32_t>(h >> 32);
-  }
-  return keys;
-}
 
 /// Total area over the number of triangles of non-zero area: the mean
 /// number of triangles per unit area is its inverse (the median would
@@ -250,6 +198,144 @@ private:
   std::vector<Vec3> Points;
 };
 
+/// The flat spheres of the approximate estimator: a kd-tree over the
+/// triangles of non-zero area (split on barycentres, boxes of their
+/// vertices), each node with the box of its triangles' unit normals.
+/// A sphere is flat when every candidate in it has its normal within half
+/// the tolerance a of the first seed's, n0 (and the second seed too). The
+/// two region normals are then normalised sums of such normals, inside the
+/// same cone around n0, so they are within a of each other whatever the
+/// growing accepts: the estimator's result lies in [0, a], and so does the
+/// seeds' own angle, which a flat sphere returns without growing.
+class FlatSpheres
+{
+public:
+  FlatSpheres(const TriangleMesh& mesh, const TriangleGeometry& geometry,
+    const std::vector<Vec3>& normals, double toleranceDegrees)
+    : Mesh(mesh)
+    , Normals(normals)
+  {
+    // |u - n0| <= 2 sin(a / 4) for unit u within a / 2 of n0.
+    const double quarter = 0.25 * toleranceDegrees / DegreesPerRadian;
+    this->Limit2 = 4.0 * std::sin(quarter) * std::sin(quarter);
+    std::vector<Vec3> points;
+    std::vector<Box3> boxes;
+    for (std::size_t t = 0; t < geometry.areas.size(); ++t)
+    {
+      if (geometry.areas[t] > 0.0)
+      {
+        this->Ids.push_back(static_cast<std::int32_t>(t));
+        points.push_back(geometry.barycentres[t]);
+        Box3 box;
+        for (std::int32_t v : mesh.triangles[t])
+        {
+          box.extend(mesh.points[v]);
+        }
+        boxes.push_back(box);
+      }
+    }
+    this->Tree.build(points, boxes, 8);
+    const auto& nodes = this->Tree.nodes();
+    this->NormalBoxes.resize(nodes.size());
+    for (std::int32_t k : this->Tree.bottomUpOrder())
+    {
+      const BoxTree::Node& node = nodes[k];
+      Box3& box = this->NormalBoxes[k];
+      if (node.isLeaf())
+      {
+        for (std::int32_t i = node.begin; i < node.end; ++i)
+        {
+          box.extend(normals[this->Ids[this->Tree.order()[i]]]);
+        }
+      }
+      else
+      {
+        box.extend(this->NormalBoxes[node.left]);
+        box.extend(this->NormalBoxes[node.right]);
+      }
+    }
+  }
+
+  /// The squared radius below which the spheres at centre are flat for the
+  /// seeds of normals n0 and n1: the smallest squared distance from centre
+  /// to the farthest vertex of a triangle (seeds aside) whose normal leaves
+  /// the cone, searched within radius2 (infinite when there is none, 0
+  /// when n1 leaves the cone). Branch and bound,
+  /// nearer child first; a node whose normals all lie in the cone is
+  /// skipped whole.
+  double flatRadius2(const Vec3& centre, double radius2, const Vec3& n0, const Vec3& n1,
+    const std::array<std::int32_t, 2>& seeds) const
+  {
+    if ((n1 - n0).squaredNorm() > this->Limit2)
+    {
+      return 0.0;
+    }
+    // Nothing leaves the cone within radius2: every sphere is flat.
+    const double none = std::numeric_limits<double>::infinity();
+    double best2 = radius2;
+    bool found = false;
+    if (this->Tree.empty())
+    {
+      return none;
+    }
+    const auto& nodes = this->Tree.nodes();
+    std::array<std::int32_t, BoxTree::StackSize> stack;
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const std::int32_t k = stack[--top];
+      const BoxTree::Node& node = nodes[k];
+      if (!(node.box.squaredDistance(centre) <= best2) ||
+          this->NormalBoxes[k].squaredFarthest(n0) <= this->Limit2)
+      {
+        continue;
+      }
+      if (!node.isLeaf())
+      {
+        const double left2 = nodes[node.left].box.squaredDistance(centre);
+        const double right2 = nodes[node.right].box.squaredDistance(centre);
+        // The nearer child is popped first.
+        stack[top++] = left2 <= right2 ? node.right : node.left;
+        stack[top++] = left2 <= right2 ? node.left : node.right;
+        continue;
+      }
+      for (std::int32_t i = node.begin; i < node.end; ++i)
+      {
+        const std::int32_t t = this->Ids[this->Tree.order()[i]];
+        if (t != seeds[0] && t != seeds[1] && (this->Normals[t] - n0).squaredNorm() > this->Limit2)
+        {
+          const double far2 = this->farthestVertex2(t, centre);
+          if (far2 <= best2)
+          {
+            best2 = far2;
+            found = true;
+          }
+        }
+      }
+    }
+    return found ? best2 : none;
+  }
+
+private:
+  double farthestVertex2(std::int32_t t, const Vec3& centre) const
+  {
+    double far2 = 0.0;
+    for (std::int32_t v : this->Mesh.triangles[t])
+    {
+      far2 = std::max(far2, (this->Mesh.points[v] - centre).squaredNorm());
+    }
+    return far2;
+  }
+
+  const TriangleMesh& Mesh;
+  const std::vector<Vec3>& Normals;
+  double Limit2 = 0.0;
+  std::vector<std::int32_t> Ids; ///< triangle of each tree item
+  BoxTree Tree;
+  std::vector<Box3> NormalBoxes; ///< [node]
+};
+
 /// A triangle inside the largest sphere of an edge, as collected (small, so
 /// that sorting moves little memory).
 struct Candidate
@@ -320,6 +406,8 @@ struct Scratch
   std::vector<double> radii2;
   std::uint64_t visited = 0;
   std::uint64_t degenerate = 0;
+  std::uint64_t flat = 0;
+  std::uint64_t flatValues = 0;
 };
 
 /// The estimator for one mesh and one parameter set; estimate() is called
@@ -339,10 +427,15 @@ public:
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
     , Budget(parameters.sampleBudget)
-    , Keys(this->Budget > 0 ? samplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
+    , Keys(this->Budget > 0 ? triangleSamplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
     , MeanArea(this->Budget > 0 ? meanPositiveArea(geometry) : 0.0)
   {
     this->buildGrids(mesh, edges);
+    if (this->Budget > 0 && parameters.flatTolerance > 0.0)
+    {
+      this->Flat =
+        std::make_unique<FlatSpheres>(mesh, geometry, this->Normals, parameters.flatTolerance);
+    }
   }
 
   std::size_t numberOfScales() const { return this->Radii.size(); }
@@ -378,8 +471,26 @@ public:
       std::fill(out, out + nScales, dihedral);
       return;
     }
-    this->collectCandidates(e, midpoint, planeNormal, seeds, scratch);
-    this->growRegions(seeds, n0, n1, scratch, out);
+    this->sphereRadii(e, scratch);
+    // The scales below firstGrown are flat spheres (FlatSpheres).
+    std::size_t firstGrown = 0;
+    if (this->Flat)
+    {
+      const double flat2 = this->Flat->flatRadius2(midpoint, scratch.radii2.back(), n0, n1, seeds);
+      while (firstGrown < nScales && scratch.radii2[firstGrown] < flat2)
+      {
+        ++firstGrown;
+      }
+      std::fill(out, out + firstGrown, angleBetween(n0, n1) * DegreesPerRadian);
+      scratch.flatValues += firstGrown;
+      if (firstGrown == nScales)
+      {
+        ++scratch.flat;
+        return;
+      }
+    }
+    this->collectCandidates(midpoint, planeNormal, seeds, scratch);
+    this->growRegions(seeds, n0, n1, firstGrown, scratch, out);
   }
 
 private:
@@ -451,11 +562,8 @@ private:
     return d0 * d1 < 0.0;
   }
 
-  /// Fills scratch.candidates with the triangles inside the largest sphere
-  /// of edge e, sorted by distance to the separating plane, and
-  /// scratch.radii2 with the squared radius of each scale at e.
-  void collectCandidates(std::size_t e, const Vec3& midpoint, const Vec3& planeNormal,
-    const std::array<std::int32_t, 2>& seeds, Scratch& scratch) const
+  /// Fills scratch.radii2 with the squared radius of each scale at e.
+  void sphereRadii(std::size_t e, Scratch& scratch) const
   {
     const double floorRadius = this->MinimumRadiusFactor * this->shortestSeedEdge(e);
     scratch.radii2.resize(this->Radii.size());
@@ -464,6 +572,13 @@ private:
       const double r = std::max(this->Radii[s], floorRadius);
       scratch.radii2[s] = r * r;
     }
+  }
+
+  /// Fills scratch.candidates with the triangles inside the largest sphere
+  /// (radii from sphereRadii), sorted by distance to the separating plane.
+  void collectCandidates(const Vec3& midpoint, const Vec3& planeNormal,
+    const std::array<std::int32_t, 2>& seeds, Scratch& scratch) const
+  {
     const double largest2 = scratch.radii2.back();
     scratch.candidates.clear();
     // Ring l of the sphere (between the radii where levels l - 1 and l end)
@@ -524,19 +639,20 @@ private:
       });
   }
 
-  /// Region growing at every scale in one pass over the sorted candidates:
-  /// a candidate is offered, in turn, to the regions of every scale whose
-  /// sphere holds it. The scales do not interact (each has its own regions
-  /// and rejected lists), so this is the growing of each scale on its own,
-  /// with the independent scales interleaved. Writes the angle between the
-  /// two final region normals of each scale, in degrees.
+  /// Region growing at every scale from firstGrown on, in one pass over the
+  /// sorted candidates: a candidate is offered, in turn, to the regions of
+  /// every such scale whose sphere holds it. The scales do not interact
+  /// (each has its own regions and rejected lists), so this is the growing
+  /// of each scale on its own, with the independent scales interleaved.
+  /// Writes the angle between the two final region normals of each of those
+  /// scales, in degrees.
   void growRegions(const std::array<std::int32_t, 2>& seeds, const Vec3& n0, const Vec3& n1,
-    Scratch& scratch, double* out) const
+    std::size_t firstGrown, Scratch& scratch, double* out) const
   {
     const std::size_t nScales = this->Radii.size();
     scratch.regions.resize(2 * nScales);
     scratch.rejected.resize(2 * nScales);
-    for (std::size_t s = 0; s < nScales; ++s)
+    for (std::size_t s = firstGrown; s < nScales; ++s)
     {
       scratch.regions[2 * s].seed(n0, this->Geometry.areas[seeds[0]]);
       scratch.regions[2 * s + 1].seed(n1, this->Geometry.areas[seeds[1]]);
@@ -548,8 +664,9 @@ private:
     for (std::int32_t i = 0; i < nVisits; ++i)
     {
       const Visit& c = scratch.visits[i];
-      visited += nScales - c.firstScale;
-      for (std::size_t k = 2 * c.firstScale + c.side; k < 2 * nScales; k += 2)
+      const std::size_t first = std::max<std::size_t>(c.firstScale, firstGrown);
+      visited += nScales - first;
+      for (std::size_t k = 2 * first + c.side; k < 2 * nScales; k += 2)
       {
         Region& region = scratch.regions[k];
         if (this->Accepts(c.normal, region.sum))
@@ -564,7 +681,7 @@ private:
     }
     if (this->Retest)
     {
-      for (std::size_t k = 0; k < 2 * nScales; ++k)
+      for (std::size_t k = 2 * firstGrown; k < 2 * nScales; ++k)
       {
         // Against the normal the growing ended with, so that the re-test
         // does not depend on the order of the rejected triangles.
@@ -581,7 +698,7 @@ private:
       }
     }
     scratch.visited += visited;
-    for (std::size_t s = 0; s < nScales; ++s)
+    for (std::size_t s = firstGrown; s < nScales; ++s)
     {
       out[s] = angleBetween(scratch.regions[2 * s].normal(), scratch.regions[2 * s + 1].normal()) *
                DegreesPerRadian;
@@ -614,6 +731,7 @@ private:
   const std::vector<std::uint32_t> Keys; ///< empty when exact
   const double MeanArea;
   std::vector<BarycentreGrid> Grids; ///< [sampling level]
+  std::unique_ptr<FlatSpheres> Flat; ///< null when exact or without a tolerance
   /// Squared radius where the ring of each level but the last ends.
   std::vector<double> RingEnds2;
 };
@@ -786,6 +904,13 @@ std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& 
   {
     return "the minimum radius factor must be a non-negative number";
   }
+  if (!(parameters.flatTolerance >= 0.0 && parameters.flatTolerance < 180.0))
+  {
+    std::ostringstream msg;
+    msg << "the flat-sphere tolerance (" << parameters.flatTolerance
+        << ") must lie in [0, 180) degrees";
+    return msg.str();
+  }
   switch (parameters.reference)
   {
     case ScaleReference::SmallestSide:
@@ -857,6 +982,8 @@ TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
   {
     result.candidatesVisited += local.visited;
     result.degenerateEdges += local.degenerate;
+    result.flatEdges += local.flat;
+    result.flatValues += local.flatValues;
   }
   return result;
 }

@@ -41,6 +41,12 @@ FEATURELINESFILTERS_EXPORT double surfaceGyrationRadius(const TriangleMesh& mesh
 /// (docs/tangent-plane-angle.md, "Sampled spheres").
 constexpr std::size_t DefaultTangentPlaneSampleBudget = 512;
 
+/// The flat-sphere tolerance of the approximate estimator, degrees: far
+/// below any angle the features tell apart, far above the rounding of the
+/// normals of coplanar triangles (docs/tangent-plane-angle.md, "Flat
+/// spheres").
+constexpr double DefaultTangentPlaneFlatTolerance = 0.01;
+
 struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
 {
   /// Sphere radii: % of the reference; for MeanEdgeLength, multiples of the
@@ -67,6 +73,15 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
   /// to the part, so they do not change with a rigid motion, a uniform
   /// scaling, renumbering or the orientation.
   std::size_t sampleBudget = 0;
+  /// With a sample budget (the approximate estimator), degrees: at a scale
+  /// whose sphere holds only triangles with normals within half this angle
+  /// of the edge's first triangle's (the second included), the edge gets
+  /// the angle of its two triangles, without growing regions. The
+  /// estimator's region normals there are means of such normals, so the
+  /// error is at most this angle (docs/tangent-plane-angle.md, "Flat
+  /// spheres"). 0 disables it; the exact estimator (budget 0) never uses
+  /// it. The invariant feature set uses DefaultTangentPlaneFlatTolerance.
+  double flatTolerance = 0.0;
 };
 
 /// Length in mesh units that the scales refer to (smallest bbox side, bbox
@@ -103,6 +118,10 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
   /// bisecting plane does not put them on opposite sides. They get their
   /// dihedral angle at every scale.
   std::uint64_t degenerateEdges = 0;
+  /// Edges whose every sphere is flat, and values (edge, scale) that are
+  /// (TangentPlaneAngleParameters::flatTolerance): no region grown there.
+  std::uint64_t flatEdges = 0;
+  std::uint64_t flatValues = 0;
 
   double at(std::size_t e, std::size_t s) const { return degrees[e * numberOfScales + s]; }
 };

@@ -10,7 +10,8 @@
 //   --noise PCT      Gaussian vertex noise of PCT % of the largest side first
 //   --budget K       the sample budget of the sampled run (default: the
 //                    feature set's); the other run is exact
-//   --no-exact-tpa   both runs sampled (the other groups' times only)
+//   --no-exact-tpa   both runs with the sampled tangent-plane spheres; the
+//                    other run's curvature balls exact
 //   --approximate-only  the sampled features twice (their time only)
 //   --worst K        print the K largest tangent-plane differences
 // For each mesh: wall and CPU seconds of each group, exact and sampled, the
@@ -143,7 +144,12 @@ int main(int argc, char* argv[])
     fl::EdgeFeatureParameters exactParameters = approximateParameters;
     if (exactTpa)
     {
-      exactParameters.tangentPlane.sampleBudget = 0;
+      exactParameters.tangentPlane.sampleBudget = 0; // every approximation off
+    }
+    else
+    {
+      // The same sampled spheres, the curvature balls exact.
+      exactParameters.curvature.skipTolerance = 0.0;
     }
     const fl::EdgeFeatures exact = fl::computeEdgeFeatures(
       p.mesh, p.edges, p.geometry, approximateOnly ? approximateParameters : exactParameters);

@@ -55,7 +55,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr,
       "usage: BenchmarkEdgeFeatures MESH.off|box:N|noisybox:N [threads=2] [all|no-tpa] "
-      "[paper|degrees|invariant] [exact]\n");
+      "[paper|degrees|invariant] [exact|no-flat]\n");
     return 2;
   }
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
@@ -88,6 +88,10 @@ int main(int argc, char* argv[])
   {
     parameters.tangentPlane.sampleBudget = 0;
   }
+  if (argc > 5 && std::string(argv[5]) == "no-flat")
+  {
+    parameters.tangentPlane.flatTolerance = 0.0;
+  }
   if (noTpa)
   {
     parameters.tangentPlane.scales = { 0.01 };
@@ -104,10 +108,12 @@ int main(int argc, char* argv[])
   std::printf("%-48s %9s %9s\n", "group", "wall (s)", "CPU (s)");
   std::printf("%-48s %9.3f %9.3f\n", "first four (dihedral, opposite, min cos, NV)", t.firstFour,
     c.firstFour);
-  std::printf("%-48s %9.3f %9.3f  (%llu candidates)\n",
+  std::printf("%-48s %9.3f %9.3f  (%llu candidates, flat: %llu edges, %llu values)\n",
     noTpa ? "tangent-plane angle, minimum radius only" : "tangent-plane angle, 9 scales",
     t.tangentPlane, c.tangentPlane,
-    static_cast<unsigned long long>(features.tangentPlaneAngles.candidatesVisited));
+    static_cast<unsigned long long>(features.tangentPlaneAngles.candidatesVisited),
+    static_cast<unsigned long long>(features.tangentPlaneAngles.flatEdges),
+    static_cast<unsigned long long>(features.tangentPlaneAngles.flatValues));
   std::printf("%-48s %9.3f %9.3f\n", "curvature tensors, 5 radii", t.curvature, c.curvature);
   std::printf("%-48s %9.3f %9.3f\n", "saliency, 5 radii", t.saliency, c.saliency);
   std::printf("%-48s %9.3f %9.3f\n", "per-edge means", t.assembly, c.assembly);

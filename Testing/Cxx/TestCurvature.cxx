@@ -4,10 +4,13 @@
 #include "flMath.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
+#include "flTestMeshesTPA.h"
+#include "flTestPipelines.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace fl;
 
@@ -223,4 +226,60 @@ TEST(Curvature, CreaseTensorByHand)
   // The mesh inside the ball: two half discs (one per side of the crease),
   // measured on the clipped edges, so within the grid's resolution of pi r^2.
   EXPECT_NEAR(disc(1, 1) / mesh(1, 1), 1.0, 0.05);
+}
+
+TEST(Curvature, SkippedCrossingsStayWithinTheirTolerance)
+{
+  // The approximate ball query leaves out groups of crossing edges whose
+  // turning fits in skipTolerance x pi r: the disc tensor times r / (pi r^2)
+  // then moves by at most skipTolerance (Frobenius norm). On the clean
+  // bracket the planar faces turn by nothing, so most crossings are left
+  // out; under noise few are. The mesh-area tensor never skips.
+  const double tolerance = DefaultCurvatureSkipTolerance;
+  for (double noise : { 0.0, 0.25 })
+  {
+    SCOPED_TRACE("noise " + std::to_string(noise) + " %");
+    TriangleMesh mesh = test::dataMesh("bracket.off");
+    if (noise > 0.0)
+    {
+      mesh = test::withNoise(mesh, noise);
+    }
+    const Prepared p = prepare(mesh);
+    const NormalCycle cycle(p.mesh, p.edges, p.geometry);
+    const double side = p.mesh.boundingBox().smallestDimension();
+    double worst = 0.0, largest = 0.0;
+    std::size_t moved = 0, values = 0;
+    for (double fraction : PaperRadii)
+    {
+      const double r = fraction * side;
+      for (std::size_t v = 0; v < p.mesh.points.size(); v += 7)
+      {
+        const Vec3& x = p.mesh.points[v];
+        const Eigen::Matrix3d exact = cycle.tensor(x, r, BallArea::Disc);
+        const Eigen::Matrix3d skipped = cycle.tensor(x, r, BallArea::Disc, tolerance);
+        const double error = (skipped - exact).norm() * r;
+        worst = std::max(worst, error);
+        largest = std::max(largest, exact.norm() * r);
+        moved += error > 0.0;
+        ++values;
+        ASSERT_EQ(
+          cycle.tensor(x, r, BallArea::Mesh, tolerance), cycle.tensor(x, r, BallArea::Mesh));
+      }
+    }
+    EXPECT_LE(worst, tolerance);
+    // The bracket's creases read K r up to about 1: the bound is far below.
+    EXPECT_GT(largest, 0.5);
+    // Measured: some tensors move (by rounding-level amounts) on the clean
+    // mesh, where the skip is taken; it must not be a no-op there.
+    if (noise == 0.0)
+    {
+      EXPECT_GT(moved, 0u);
+    }
+    EXPECT_GT(values, 0u);
+  }
+  CurvatureParameters bad;
+  bad.skipTolerance = -1.0;
+  EXPECT_NE(checkCurvatureParameters(bad).find("skip tolerance"), std::string::npos);
+  bad.skipTolerance = std::numeric_limits<double>::infinity();
+  EXPECT_NE(checkCurvatureParameters(bad).find("skip tolerance"), std::string::npos);
 }

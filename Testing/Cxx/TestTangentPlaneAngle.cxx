@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <queue>
 #include <random>
 #include <stdexcept>
@@ -843,6 +844,7 @@ TangentPlaneAngleParameters invariantParameters(std::size_t budget)
   p.reference = ScaleReference::GyrationRadius;
   p.scales = { 2, 4, 6, 8, 10, 12, 14, 16, 18 };
   p.sampleBudget = budget;
+  p.flatTolerance = 0.0; // the sampling alone; flat spheres have their own test
   return p;
 }
 
@@ -913,6 +915,70 @@ TEST(TangentPlaneAngle, SampledSpheresFollowTheExactEstimator)
     0.3 * static_cast<double>(exactBox.candidatesVisited));
   double over5 = 0.0;
   EXPECT_LT(sampledErrors(sampledBox, exactBox, box.edges, over5).max(), 1e-9);
+}
+
+TEST(TangentPlaneAngle, FlatSpheresStayWithinTheirTolerance)
+{
+  // With a budget no sphere reaches (no sampling), the flat-sphere test
+  // alone: on the clean bracket the edges whose largest sphere lies on one
+  // planar face get their own dihedral angle, within the tolerance of what
+  // the growing gives; elsewhere nothing changes. Under noise no sphere is
+  // flat.
+  struct Case
+  {
+    double noise, minimumFlatShare, maximumFlatShare;
+  };
+  for (const Case& c : { Case{ 0.0, 0.1, 0.6 }, Case{ 0.25, 0.0, 0.0 } })
+  {
+    SCOPED_TRACE("noise " + std::to_string(c.noise) + " %");
+    TriangleMesh mesh = test::dataMesh("bracket.off");
+    if (c.noise > 0.0)
+    {
+      mesh = test::withNoise(mesh, c.noise);
+    }
+    const Prepared bracket(mesh);
+    const TangentPlaneAngles growing = bracket.estimate(invariantParameters(100000));
+    TangentPlaneAngleParameters p = invariantParameters(100000);
+    p.flatTolerance = DefaultTangentPlaneFlatTolerance;
+    const TangentPlaneAngles flat = bracket.estimate(p);
+    const double share =
+      static_cast<double>(flat.flatEdges) / static_cast<double>(bracket.edges.size());
+    // Measured: 0.27 of the clean bracket's edges.
+    EXPECT_GE(share, c.minimumFlatShare);
+    EXPECT_LE(share, c.maximumFlatShare);
+    double worst = 0.0;
+    std::size_t changed = 0;
+    for (std::size_t k = 0; k < flat.degrees.size(); ++k)
+    {
+      const double d = std::abs(flat.degrees[k] - growing.degrees[k]);
+      worst = std::max(worst, d);
+      changed += d > 0.0;
+    }
+    EXPECT_LE(worst, DefaultTangentPlaneFlatTolerance);
+    EXPECT_LE(changed, flat.flatEdges * flat.numberOfScales);
+    if (flat.flatEdges > 0)
+    {
+      EXPECT_LT(flat.candidatesVisited, growing.candidatesVisited);
+    }
+    else
+    {
+      EXPECT_EQ(flat.degrees, growing.degrees);
+    }
+  }
+  // The exact estimator (budget 0) never takes the shortcut.
+  const Prepared box(test::box(12));
+  TangentPlaneAngleParameters exact = invariantParameters(0);
+  exact.flatTolerance = 1.0;
+  EXPECT_EQ(box.estimate(exact).flatEdges, 0u);
+  exact.sampleBudget = 100000;
+  EXPECT_GT(box.estimate(exact).flatEdges, 0u);
+  // Out-of-range tolerances are refused.
+  for (double bad : { -1.0, 180.0, std::numeric_limits<double>::quiet_NaN() })
+  {
+    exact.flatTolerance = bad;
+    EXPECT_NE(
+      checkTangentPlaneAngleParameters(exact).find("flat-sphere tolerance"), std::string::npos);
+  }
 }
 
 TEST(TangentPlaneAngle, SampledSpheresDoNotDependOnPoseUnitOrNumbering)

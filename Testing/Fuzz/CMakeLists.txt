@@ -37,6 +37,7 @@ set(filter_sources)
 foreach (name
     flAtomicFile flBoxTree flCurvature flDefaultModel flEdgeFeatures flFeatureLineChains
     flGraphCut flGraphCutSweep flGroundTruth flMeshEdges flMeshIO flParallel flROC flSaliency
+    flSamplingKeys
     flSvmKernel flSvmModel flSvmModelFile flTangentPlaneAngle flThreshold
     flTriangleMesh vtkDihedralAngleThreshold vtkDihedralHysteresis vtkEdgeFeatureVector
     vtkEdgeLinesAlgorithm vtkFeatureLines vtkFeatureLinesIO vtkGraphCutEdgeLabeler

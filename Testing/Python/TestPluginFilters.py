@@ -220,7 +220,9 @@ check(parallel_array.GetNumberOfComponents() == 45
       "Parallel Crease: parallel_crease_deg 0 on %.0f %% of the bracket's creases, 180 on "
       "borders" % (100 * isolated))
 # Tangent Plane Sample Budget: the default's spheres hold fewer triangles
-# than the budget on the bracket (exact); a budget of 8 samples them.
+# than the budget on the bracket (exact but for the flat spheres, within
+# their tolerance, fl::DefaultTangentPlaneFlatTolerance); a budget of 8
+# samples them.
 check(efv.TangentPlaneSampleBudget == SAMPLE_BUDGET
       and efv_data.GetFieldData().GetArray("EdgeFeaturesTangentPlaneSampleBudget").GetValue(0)
       == SAMPLE_BUDGET, "Tangent Plane Sample Budget %d by default, in the field data" % SAMPLE_BUDGET)
@@ -229,10 +231,11 @@ exact_tpa = vtk_to_numpy(servermanager.Fetch(efv).GetCellData().GetArray("Tangen
 efv.TangentPlaneSampleBudget = 8
 sampled_tpa = vtk_to_numpy(servermanager.Fetch(efv).GetCellData().GetArray("TangentPlaneAngle"))
 efv.TangentPlaneSampleBudget = SAMPLE_BUDGET
-check(np.array_equal(exact_tpa, efv_tpa) and not np.array_equal(sampled_tpa, efv_tpa)
+check(np.max(np.abs(exact_tpa - efv_tpa)) <= 0.01 and not np.array_equal(sampled_tpa, efv_tpa)
       and np.mean(np.abs(sampled_tpa - efv_tpa)) < 2.0,
-      "budget 0 == the default on the bracket; budget 8 samples (mean change %.3f degrees)"
-      % np.mean(np.abs(sampled_tpa - efv_tpa)))
+      "budget 0 within 0.01 degrees of the default on the bracket (max %.2g); budget 8 samples "
+      "(mean change %.3f degrees)"
+      % (np.max(np.abs(exact_tpa - efv_tpa)), np.mean(np.abs(sampled_tpa - efv_tpa))))
 
 efv.AngleEncoding = "Cosine"
 efv.MeshContext = 0
@@ -336,12 +339,20 @@ tm = dsa.WrapDataObject(servermanager.Fetch(tpa_mean))
 tm_array = tm.GetCellData().GetArray("TangentPlaneAngle")
 check(tm_array.GetNumberOfComponents() == 2 and tm_array.GetComponentName(1) == "6x",
       "Scales and Scale Reference (mean edge length) reach the filter")
+# The command's default feature set is approximate (flat spheres within
+# 0.01 degrees, docs/features.md); exact, it is the filter to the bit.
 features_vtp = os.path.join(args.temp, "bracket-features.vtp")
-subprocess.run([args.cli, "features", mesh_file, "-o", features_vtp, "--scales", "3,6",
-                "--reference", "mean-edge", "--no-retest"], check=True, capture_output=True)
-fb = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[features_vtp])))
-check(np.array_equal(cell_array(fb, "TangentPlaneAngle"), cell_array(tm, "TangentPlaneAngle")),
-      "featurelines features and the filter agree edge for edge")
+fb_tpa = {}
+for exact in (True, False):
+    subprocess.run([args.cli, "features", mesh_file, "-o", features_vtp, "--scales", "3,6",
+                    "--reference", "mean-edge", "--no-retest"]
+                   + (["--exact-features"] if exact else []), check=True, capture_output=True)
+    fb = dsa.WrapDataObject(servermanager.Fetch(XMLPolyDataReader(FileName=[features_vtp])))
+    fb_tpa[exact] = cell_array(fb, "TangentPlaneAngle")
+check(np.array_equal(fb_tpa[True], cell_array(tm, "TangentPlaneAngle"))
+      and np.max(np.abs(fb_tpa[False] - fb_tpa[True])) <= 0.01,
+      "featurelines features --exact-features and the filter agree edge for edge, the "
+      "default within 0.01 degrees")
 
 # Graph Cut Edge Labeler and Feature Lines (Plugin/GraphCutEdgeLabeler.xml,
 # Plugin/FeatureLines.xml):
