@@ -8,6 +8,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -19,6 +20,7 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
+#include <vtkXMLDataElement.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtksys/SystemTools.hxx>
@@ -35,7 +37,10 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <type_traits>
 #include <vector>
+
+#include <unistd.h>
 
 vtkStandardNewMacro(vtkFeatureLinesIO);
 
@@ -130,11 +135,93 @@ std::string shortMessage(const std::string& text)
   return m;
 }
 
+std::string head(const std::string& path, std::size_t size);
+
+/// VTK's VTP reader with the cell offsets checked before it allocates the
+/// connectivity: it allocates as many values as the last offset says, and
+/// the process aborts when that allocation fails (a 700-byte file claiming
+/// 1e12 values: found by FuzzMeshReaders). The offsets of the Verts, Lines,
+/// Strips and Polys sections must not decrease and must end within what
+/// the file can hold (a byte a value, 1032 with compression, zlib's best
+/// ratio) and what the machine's memory can hold.
+class CheckedXMLPolyDataReader : public vtkXMLPolyDataReader
+{
+public:
+  static CheckedXMLPolyDataReader* New();
+  vtkTypeMacro(CheckedXMLPolyDataReader, vtkXMLPolyDataReader);
+
+  /// The most connectivity values the file may declare.
+  long double MostValues = 0.0L;
+
+protected:
+  int ReadArrayValues(vtkXMLDataElement* da, vtkIdType arrayIndex, vtkAbstractArray* array,
+    vtkIdType startIndex, vtkIdType numValues, FieldType type) override
+  {
+    if (!this->Superclass::ReadArrayValues(da, arrayIndex, array, startIndex, numValues, type))
+    {
+      return 0;
+    }
+    const char* name = da->GetAttribute("Name");
+    vtkXMLDataElement* section = da->GetParent();
+    vtkDataArray* values = vtkDataArray::SafeDownCast(array);
+    if (!name || std::strcmp(name, "offsets") != 0 || !section || !section->GetName() || !values)
+    {
+      return 1;
+    }
+    const std::string kind = section->GetName();
+    if (kind != "Verts" && kind != "Lines" && kind != "Strips" && kind != "Polys")
+    {
+      return 1;
+    }
+    double previous = 0.0;
+    for (vtkIdType i = arrayIndex; i < arrayIndex + numValues; ++i)
+    {
+      const double offset = values->GetComponent(i, 0);
+      if (!(offset >= previous))
+      {
+        vtkErrorMacro(<< "the " << kind << " offsets decrease (value " << i << ")");
+        return 0;
+      }
+      if (static_cast<long double>(offset) > this->MostValues)
+      {
+        vtkErrorMacro(<< "the " << kind << " offsets claim "
+                      << std::to_string(static_cast<unsigned long long>(std::min(offset, 1e19)))
+                      << " connectivity values, more than the file or the memory can hold");
+        return 0;
+      }
+      previous = offset;
+    }
+    return 1;
+  }
+};
+vtkStandardNewMacro(CheckedXMLPolyDataReader);
+
+/// The most connectivity values a VTP file of this size can hold, and the
+/// machine's memory too (8 bytes each).
+long double mostConnectivityValues(const std::string& path)
+{
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::string text = head(path, 1 << 16);
+  const long double ratio = text.find("compressor=") != std::string::npos ? 1032.0L : 1.0L;
+  long double most = ec ? 0.0L : ratio * static_cast<long double>(size);
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && pageSize > 0)
+  {
+    most = std::min(most, static_cast<long double>(pages) * pageSize / 8.0L);
+  }
+  return most;
+}
+
 template <typename Reader>
 vtkSmartPointer<vtkPolyData> readWith(const std::string& path, std::string& error)
 {
   vtkNew<Reader> reader;
   ErrorCollector errors(reader, true);
+  if constexpr (std::is_same_v<Reader, CheckedXMLPolyDataReader>)
+  {
+    reader->MostValues = mostConnectivityValues(path);
+  }
   reader->SetFileName(path.c_str());
   reader->Update();
   if (!errors.Message.empty() || reader->GetErrorCode() != 0)
@@ -1150,7 +1237,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLinesIO::ReadMesh(
   }
   if (ext == "vtp")
   {
-    data = readWith<vtkXMLPolyDataReader>(path, error);
+    data = readWith<CheckedXMLPolyDataReader>(path, error);
   }
   else if (ext == "vtk")
   {

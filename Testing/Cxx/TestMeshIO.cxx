@@ -9,6 +9,7 @@
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <gtest/gtest.h>
 
@@ -456,6 +457,53 @@ TEST(MeshIO, VtpIsInlineAndRoundTripsOnALargeMesh)
       ASSERT_EQ(a->GetComponent(c, 0), b->GetComponent(c, 0)) << name;
     }
   }
+}
+
+TEST(MeshIO, VtpCellOffsetsAreCheckedBeforeTheConnectivityIsAllocated)
+{
+  // VTK's reader allocates as many connectivity values as the last offset
+  // says and the process aborted when that failed (a 700-byte file claiming
+  // 1e12 values; found by FuzzMeshReaders as a 3 GB allocation).
+  const auto vtp = [](const std::string& offsets)
+  {
+    return "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
+           "byte_order=\"LittleEndian\" header_type=\"UInt32\">\n<PolyData>\n<Piece "
+           "NumberOfPoints=\"4\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+           "NumberOfPolys=\"2\">\n<Points>\n<DataArray type=\"Float32\" Name=\"Points\" "
+           "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray>\n"
+           "</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+           "format=\"ascii\">0 1 2 0 1 3</DataArray>\n<DataArray type=\"Int64\" "
+           "Name=\"offsets\" format=\"ascii\">" +
+           offsets + "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+  };
+  const auto read = [](const std::string& name, const std::string& text, std::string& error)
+  {
+    const std::string path = test::tempFile(name);
+    std::ofstream(path, std::ios::binary) << text;
+    return vtkFeatureLinesIO::ReadMesh(path, error);
+  };
+  std::string error;
+  EXPECT_EQ(read("huge-offsets.vtp", vtp("3 1000000000000"), error), nullptr);
+  EXPECT_NE(error.find("the Polys offsets claim 1000000000000 connectivity values, more than "
+                       "the file or the memory can hold"),
+    std::string::npos)
+    << error;
+  EXPECT_EQ(read("decreasing-offsets.vtp", vtp("6 3"), error), nullptr);
+  EXPECT_NE(error.find("the Polys offsets decrease"), std::string::npos) << error;
+  vtkSmartPointer<vtkPolyData> good = read("good-offsets.vtp", vtp("3 6"), error);
+  ASSERT_NE(good, nullptr) << error;
+  EXPECT_EQ(good->GetNumberOfPolys(), 2);
+  // VTK's own default layout (appended, zlib-compressed) still reads.
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(test::toPolyData(test::box(6)));
+  writer->SetCompressorTypeToZLib();
+  writer->SetDataModeToAppended();
+  const std::string appended = test::tempFile("appended-zlib.vtp");
+  writer->SetFileName(appended.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkSmartPointer<vtkPolyData> back = vtkFeatureLinesIO::ReadMesh(appended, error);
+  ASSERT_NE(back, nullptr) << error;
+  EXPECT_EQ(back->GetNumberOfPolys(), test::toPolyData(test::box(6))->GetNumberOfPolys());
 }
 
 TEST(MeshIO, ReadMeshByExtensionAndWriteOFF)
