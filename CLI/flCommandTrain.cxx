@@ -280,6 +280,19 @@ std::string cacheFile(
   if (options.sampleBudget != 0)
   {
     key << '\n' << "sample budget " << options.sampleBudget; // exact keys stay the older ones
+    // The approximations that come with a budget (docs/features.md,
+    // "Approximate neighbourhoods"): features cached without them differ.
+    vtkNew<vtkEdgeFeatureVector> features;
+    options.apply(features);
+    fl::EdgeFeatureParameters parameters;
+    std::string error;
+    features->GetParameters(parameters, error);
+    if (parameters.tangentPlane.flatTolerance > 0.0 || parameters.curvature.skipTolerance > 0.0)
+    {
+      key << '\n'
+          << "flat tolerance " << parameters.tangentPlane.flatTolerance << " curvature skip "
+          << parameters.curvature.skipTolerance;
+    }
   }
   std::uint64_t h = 1469598103934665603ULL; // FNV-1a
   for (unsigned char c : key.str())
