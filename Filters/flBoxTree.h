@@ -103,16 +103,36 @@ public:
   template <class Whole, class Item>
   void forEachInBall(const Vec3& centre, double r2, Whole&& whole, Item&& item) const
   {
-    this->visitBall(centre, r2, whole, item);
+    NoSkip keep;
+    this->visitBall(centre, r2, whole, keep, item);
+  }
+
+  /// The same, and a node that crosses the sphere is first offered to
+  /// skip(k): when it returns true the node is left out, not opened (for
+  /// users that may neglect a node by what its aggregates bound).
+  template <class Whole, class Skip, class Item>
+  void forEachInBall(const Vec3& centre, double r2, Whole&& whole, Skip&& skip, Item&& item) const
+  {
+    this->visitBall(centre, r2, whole, skip, item);
   }
 
 private:
   struct NoWholeNodes
   {
   };
+  struct NoSkip
+  {
+  };
 
   template <class Whole, class Item>
   void visitBall(const Vec3& centre, double r2, Whole& whole, Item& item) const
+  {
+    NoSkip keep;
+    this->visitBall(centre, r2, whole, keep, item);
+  }
+
+  template <class Whole, class Skip, class Item>
+  void visitBall(const Vec3& centre, double r2, Whole& whole, Skip& skip, Item& item) const
   {
     if (this->Nodes.empty())
     {
@@ -134,6 +154,13 @@ private:
         if (node.box.squaredFarthest(centre) <= r2)
         {
           whole(k);
+          continue;
+        }
+      }
+      if constexpr (!std::is_same_v<Skip, NoSkip>)
+      {
+        if (skip(k))
+        {
           continue;
         }
       }

@@ -193,39 +193,22 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius, double sk
     return sum;
   }
   const double r2 = radius * radius;
-  // Depth first as BoxTree::forEachInBall, nodes inside the ball added
-  // whole; a node crossing the sphere is left out when its turning fits in
-  // what is left of the skip (the order depends on the tree and the ball
-  // only, so the result is reproducible).
-  const auto& nodes = Tree.nodes();
-  std::array<std::int32_t, BoxTree::StackSize> stack;
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const std::int32_t k = stack[--top];
-    const BoxTree::Node& node = nodes[k];
-    if (node.box.squaredDistance(centre) > r2)
+  // Nodes inside the ball added whole; a node crossing the sphere is left
+  // out when its turning fits in what is left of the skip (the order of the
+  // query depends on the tree and the ball only, so the result is
+  // reproducible).
+  Tree.forEachInBall(
+    centre, r2, [&](std::int32_t k) { addSums(sum, NodeSums[k]); },
+    [&](std::int32_t k)
     {
-      continue;
-    }
-    if (node.box.squaredFarthest(centre) <= r2)
-    {
-      addSums(sum, NodeSums[k]);
-      continue;
-    }
-    if (NodeTurning[k] <= skip)
-    {
+      if (NodeTurning[k] > skip)
+      {
+        return false;
+      }
       skip -= NodeTurning[k];
-      continue;
-    }
-    if (!node.isLeaf())
-    {
-      stack[top++] = node.right;
-      stack[top++] = node.left;
-      continue;
-    }
-    for (std::int32_t i = node.begin; i < node.end; ++i)
+      return true;
+    },
+    [&](std::int32_t i)
     {
       const Segment& s = Segments[Tree.order()[i]];
       const double inside = clippedLength(s.a, s.b, centre, r2);
@@ -236,8 +219,7 @@ NormalCycle::Sums NormalCycle::sums(const Vec3& centre, double radius, double sk
         addScaledOuter(sum, d, s.beta * fraction / d.norm());
         sum[6] += s.area * fraction;
       }
-    }
-  }
+    });
   return sum;
 }
 

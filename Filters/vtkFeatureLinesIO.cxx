@@ -137,13 +137,19 @@ std::string shortMessage(const std::string& text)
 
 std::string head(const std::string& path, std::size_t size);
 
+/// How many bytes of data a byte of a VTP file can stand for: 1032, zlib's
+/// best ratio, when its header names a compressor, else 1.
+long double vtpExpansion(const std::string& header)
+{
+  return header.find("compressor=") != std::string::npos ? 1032.0L : 1.0L;
+}
+
 /// VTK's VTP reader with the cell offsets checked before it allocates the
 /// connectivity: it allocates as many values as the last offset says, and
 /// the process aborts when that allocation fails (a 700-byte file claiming
 /// 1e12 values: found by FuzzMeshReaders). The offsets of the Verts, Lines,
 /// Strips and Polys sections must not decrease and must end within what
-/// the file can hold (a byte a value, 1032 with compression, zlib's best
-/// ratio) and what the machine's memory can hold.
+/// the file can hold (a byte a value, times vtpExpansion) and what the machine's memory can hold.
 class CheckedXMLPolyDataReader : public vtkXMLPolyDataReader
 {
 public:
@@ -202,8 +208,7 @@ long double mostConnectivityValues(const std::string& path)
 {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  const std::string text = head(path, 1 << 16);
-  const long double ratio = text.find("compressor=") != std::string::npos ? 1032.0L : 1.0L;
+  const long double ratio = vtpExpansion(head(path, 1 << 16));
   long double most = ec ? 0.0L : ratio * static_cast<long double>(size);
   const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
   if (pages > 0 && pageSize > 0)
@@ -1112,7 +1117,7 @@ bool checkVTP(const std::string& path, std::uintmax_t size, std::string& error)
   const std::size_t end = text.find('>', piece);
   const std::string tag =
     text.substr(piece, end == std::string::npos ? std::string::npos : end - piece);
-  const long double ratio = text.find("compressor=") != std::string::npos ? 1032.0L : 1.0L;
+  const long double ratio = vtpExpansion(text);
   long double needed = 0.0L;
   std::string declared;
   for (const char* name :
