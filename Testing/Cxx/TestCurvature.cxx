@@ -4,7 +4,6 @@
 #include "flMath.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
-#include "flTestMeshesTPA.h"
 #include "flTestPipelines.h"
 
 #include <gtest/gtest.h>
@@ -239,11 +238,7 @@ TEST(Curvature, SkippedCrossingsStayWithinTheirTolerance)
   for (double noise : { 0.0, 0.25 })
   {
     SCOPED_TRACE("noise " + std::to_string(noise) + " %");
-    TriangleMesh mesh = test::dataMesh("bracket.off");
-    if (noise > 0.0)
-    {
-      mesh = test::withNoise(mesh, noise);
-    }
+    const TriangleMesh mesh = test::dataMeshWithNoise("bracket.off", noise);
     const Prepared p = prepare(mesh);
     const NormalCycle cycle(p.mesh, p.edges, p.geometry);
     const double side = p.mesh.boundingBox().smallestDimension();

@@ -23,8 +23,15 @@ namespace
 std::string writeText(const std::string& name, const std::string& text)
 {
   const std::string path = test::tempFile(name);
-  std::ofstream(path) << text;
+  std::ofstream(path, std::ios::binary) << text;
   return path;
+}
+
+/// ReadMesh on text written to a temporary file of this name.
+vtkSmartPointer<vtkPolyData> readText(
+  const std::string& name, const std::string& text, std::string& error)
+{
+  return vtkFeatureLinesIO::ReadMesh(writeText(name, text), error);
 }
 
 } // namespace
@@ -122,11 +129,9 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   const auto expectError =
     [](const std::string& name, const std::string& text, const std::string& expected)
   {
-    const std::string path = test::tempFile(name);
-    std::ofstream(path, std::ios::binary) << text;
     std::string error;
-    EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr) << name;
-    EXPECT_NE(error.find(path + ": " + expected), std::string::npos) << error;
+    EXPECT_EQ(readText(name, text, error), nullptr) << name;
+    EXPECT_NE(error.find(test::tempFile(name) + ": " + expected), std::string::npos) << error;
   };
   std::string stl(80, ' ');
   stl += std::string("\x00\x94\x35\x77", 4) + std::string(50, '\0'); // 2e9 triangles, 1 given
@@ -176,11 +181,9 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                                 "property float y\nproperty float z\nelement face 1\n"
                                 "property list uchar int vertex_indices\nelement extra 1\n"
                                 "property float a\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n7\n";
-  const std::string extraLastPath = test::tempFile("extra-last.ply");
-  std::ofstream(extraLastPath, std::ios::binary) << extraLast;
   std::string extraLastError;
   vtkSmartPointer<vtkPolyData> extraLastMesh =
-    vtkFeatureLinesIO::ReadMesh(extraLastPath, extraLastError);
+    readText("extra-last.ply", extraLast, extraLastError);
   ASSERT_NE(extraLastMesh, nullptr) << extraLastError;
   EXPECT_EQ(extraLastMesh->GetNumberOfPolys(), 1);
   // An ASCII list the reader does not ask for, in the vertex or face
@@ -217,11 +220,9 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   texcoord.replace(
     texcoord.find("property list uchar int flags"), 29, "property list uchar float texcoord");
   texcoord.replace(texcoord.find("1 7 3 0 1 2"), 11, "6 0 0 1 0 0 1 3 0 1 2");
-  const std::string texcoordPath = test::tempFile("face-texcoord.ply");
-  std::ofstream(texcoordPath, std::ios::binary) << texcoord;
   std::string texcoordError;
   vtkSmartPointer<vtkPolyData> texcoordMesh =
-    vtkFeatureLinesIO::ReadMesh(texcoordPath, texcoordError);
+    readText("face-texcoord.ply", texcoord, texcoordError);
   ASSERT_NE(texcoordMesh, nullptr) << texcoordError;
   EXPECT_EQ(texcoordMesh->GetNumberOfPolys(), 1);
   // Floating-point list counts and vertex ids: the reader converts them to
@@ -243,10 +244,8 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   expectError(
     "negative-count.ply", negative, "face 1 of the header's 1: a list with a negative count");
   const std::string ended = shortPly + "0 1 0\n3 0 1 2\n";
-  const std::string endedPath = test::tempFile("ended.ply");
-  std::ofstream(endedPath, std::ios::binary) << ended;
   std::string endedError;
-  EXPECT_NE(vtkFeatureLinesIO::ReadMesh(endedPath, endedError), nullptr) << endedError;
+  EXPECT_NE(readText("ended.ply", ended, endedError), nullptr) << endedError;
   std::string binaryPly = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                           "property float x\nproperty float y\nproperty float z\nelement face 0\n"
                           "property list uchar int vertex_indices\nend_header\n";
@@ -393,10 +392,8 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
   const std::string goodField =
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nFIELD FieldData 1\nT 1 1 double\n"
     "0.5\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n";
-  const std::string goodFieldPath = test::tempFile("good-field.vtk");
-  std::ofstream(goodFieldPath, std::ios::binary) << goodField;
   std::string goodFieldError;
-  EXPECT_NE(vtkFeatureLinesIO::ReadMesh(goodFieldPath, goodFieldError), nullptr) << goodFieldError;
+  EXPECT_NE(readText("good-field.vtk", goodField, goodFieldError), nullptr) << goodFieldError;
   expectError("string-points-type.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 string\na b c\n",
     "POINTS of type 'string', not a numeric type");
@@ -405,11 +402,9 @@ TEST(MeshIO, VTKFormatCountsAreCheckedAgainstTheFileSize)
                           "property float x\nproperty float y\nproperty float z\nelement face 1\n"
                           "property list uchar int vertex_indices\nend_header\n";
   truncated += std::string(12, '\0') + std::string("\x03", 1);
-  const std::string path = test::tempFile("truncated.ply");
-  std::ofstream(path, std::ios::binary) << truncated;
   std::string error;
-  EXPECT_EQ(vtkFeatureLinesIO::ReadMesh(path, error), nullptr);
-  EXPECT_NE(error.find(path + ": "), std::string::npos) << error;
+  EXPECT_EQ(readText("truncated.ply", truncated, error), nullptr);
+  EXPECT_NE(error.find(test::tempFile("truncated.ply") + ": "), std::string::npos) << error;
 }
 
 TEST(MeshIO, OBJKeepsVertexOrder)
@@ -476,21 +471,15 @@ TEST(MeshIO, VtpCellOffsetsAreCheckedBeforeTheConnectivityIsAllocated)
            "Name=\"offsets\" format=\"ascii\">" +
            offsets + "</DataArray>\n</Polys>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   };
-  const auto read = [](const std::string& name, const std::string& text, std::string& error)
-  {
-    const std::string path = test::tempFile(name);
-    std::ofstream(path, std::ios::binary) << text;
-    return vtkFeatureLinesIO::ReadMesh(path, error);
-  };
   std::string error;
-  EXPECT_EQ(read("huge-offsets.vtp", vtp("3 1000000000000"), error), nullptr);
+  EXPECT_EQ(readText("huge-offsets.vtp", vtp("3 1000000000000"), error), nullptr);
   EXPECT_NE(error.find("the Polys offsets claim 1000000000000 connectivity values, more than "
                        "the file or the memory can hold"),
     std::string::npos)
     << error;
-  EXPECT_EQ(read("decreasing-offsets.vtp", vtp("6 3"), error), nullptr);
+  EXPECT_EQ(readText("decreasing-offsets.vtp", vtp("6 3"), error), nullptr);
   EXPECT_NE(error.find("the Polys offsets decrease"), std::string::npos) << error;
-  vtkSmartPointer<vtkPolyData> good = read("good-offsets.vtp", vtp("3 6"), error);
+  vtkSmartPointer<vtkPolyData> good = readText("good-offsets.vtp", vtp("3 6"), error);
   ASSERT_NE(good, nullptr) << error;
   EXPECT_EQ(good->GetNumberOfPolys(), 2);
   // VTK's own default layout (appended, zlib-compressed) still reads.

@@ -887,11 +887,7 @@ TEST(TangentPlaneAngle, SampledSpheresFollowTheExactEstimator)
   for (const Case& c : { Case{ 0.0, 0.6, 0.04, 0.6 }, Case{ 0.25, 3.0, 0.2, 0.6 } })
   {
     SCOPED_TRACE("noise " + std::to_string(c.noise) + " %");
-    TriangleMesh mesh = test::dataMesh("bracket.off");
-    if (c.noise > 0.0)
-    {
-      mesh = test::withNoise(mesh, c.noise);
-    }
+    const TriangleMesh mesh = test::dataMeshWithNoise("bracket.off", c.noise);
     const Prepared bracket(mesh);
     const TangentPlaneAngles exact = bracket.estimate(invariantParameters(0));
     const TangentPlaneAngles sampled = bracket.estimate(invariantParameters(16));
@@ -931,11 +927,7 @@ TEST(TangentPlaneAngle, FlatSpheresStayWithinTheirTolerance)
   for (const Case& c : { Case{ 0.0, 0.1, 0.6 }, Case{ 0.25, 0.0, 0.0 } })
   {
     SCOPED_TRACE("noise " + std::to_string(c.noise) + " %");
-    TriangleMesh mesh = test::dataMesh("bracket.off");
-    if (c.noise > 0.0)
-    {
-      mesh = test::withNoise(mesh, c.noise);
-    }
+    const TriangleMesh mesh = test::dataMeshWithNoise("bracket.off", c.noise);
     const Prepared bracket(mesh);
     const TangentPlaneAngles growing = bracket.estimate(invariantParameters(100000));
     TangentPlaneAngleParameters p = invariantParameters(100000);

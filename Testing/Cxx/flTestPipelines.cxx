@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flTestPipelines.h"
 
+#include "flTestMeshesTPA.h"
+
 #include "vtkDihedralAngleThreshold.h"
 #include "vtkEdgeLinesAlgorithm.h"
 #include "vtkFeatureLinesIO.h"
@@ -56,6 +58,12 @@ TriangleMesh dataMesh(const std::string& name)
     EXPECT_TRUE(vtkEdgeLinesAlgorithm::ConvertToTriangleMesh(data, mesh, error, warning)) << error;
   }
   return mesh;
+}
+
+TriangleMesh dataMeshWithNoise(const std::string& name, double sigmaPercent)
+{
+  TriangleMesh mesh = dataMesh(name);
+  return sigmaPercent > 0.0 ? withNoise(std::move(mesh), sigmaPercent) : mesh;
 }
 
 vtkSmartPointer<vtkPolyData> dihedralDecisionLines(vtkPolyData* mesh, double offset, double scale)

@@ -41,6 +41,10 @@ struct PreparedMesh
 /// before cleaning (a test failure when it cannot be read).
 TriangleMesh dataMesh(const std::string& name);
 
+/// dataMesh with withNoise's Gaussian vertex noise of sigmaPercent (the
+/// mesh as read when 0).
+TriangleMesh dataMeshWithNoise(const std::string& name, double sigmaPercent);
+
 /// The edge lines of mesh (Dihedral Angle Threshold's output) with an
 /// SVMDecision array made from the dihedral angle, d = (angle - offset) /
 /// scale (degrees): the SVM data term without a trained model.
