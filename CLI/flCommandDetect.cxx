@@ -69,7 +69,8 @@ int detectCommand(const std::vector<std::string>& argv)
   std::set<std::string> values = methodValueOptions();
   values.insert({ "-o", "--output" });
   const Arguments args(argv, values,
-    { "--all-edges", "--polylines", "--no-planar-creases", "--exact-features", "--timings" });
+    { "--all-edges", "--polylines", "--no-planar-creases", "--no-clean-part-creases",
+      "--exact-features", "--timings" });
   if (args.help())
   {
     std::printf(

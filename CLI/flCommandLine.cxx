@@ -452,7 +452,8 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
                --lambda, --sigma (default 0.1, 0, 15, 10); creases of >= 30 degrees
                between planar regions at every tangent-plane scale, and isolated
                ones of >= 10 degrees, are feature edges (--no-planar-creases: the
-               energy alone; docs/graph-cut.md)
+               energy alone; docs/graph-cut.md); on clean parts, creases of >= 30
+               degrees with d(e) + B > -0.75 too (--no-clean-part-creases: not)
   svm, svm-graphcut: --exact-features computes the tangent-plane angles over every
                triangle of their spheres (default: a fixed sample of the large ones,
                docs/tangent-plane-angle.md)
@@ -502,6 +503,7 @@ void configureMethod(vtkFeatureLines* filter, const Arguments& args)
   f->SetDihedralLambda(args.number("--lambda", f->GetDihedralLambda()));
   f->SetDihedralSigma(args.number("--sigma", f->GetDihedralSigma()));
   f->SetPlanarCreases(!args.has("--no-planar-creases"));
+  f->SetCleanPartCreases(!args.has("--no-clean-part-creases"));
   f->SetExactFeatures(args.has("--exact-features"));
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 #include <sys/mman.h>
@@ -786,6 +787,17 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
       result.labels[e] |= Input.forcedFeatures[e];
     }
   }
+  if (p.dataTerm == GraphCutDataTerm::SVM && Input.cleanCreases.size() == Input.size() &&
+      Input.svmDecision.size() == Input.size())
+  {
+    for (std::size_t e = 0; e < Input.size(); ++e)
+    {
+      if (Input.cleanCreases[e] && Input.svmDecision[e] + p.bias > -Input.cleanCreaseMargin)
+      {
+        result.labels[e] = 1;
+      }
+    }
+  }
   result.energy = energyOf(Input, p, result.labels, [&](std::size_t k) { return net.Alpha[k]; });
   result.flowEnergy = unaryConstant + net.PairConstant + result.maxFlow;
   result.freeEdges = net.Nodes;
@@ -862,6 +874,84 @@ std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegre
           ? 1
           : 0;
     }
+  }
+  return out;
+}
+
+namespace
+{
+/// Part (vertex-connected component) of every edge, numbered 0, 1, ...
+std::vector<std::int32_t> edgeParts(
+  const std::vector<std::array<std::int32_t, 2>>& vertices, std::int32_t& parts)
+{
+  std::int32_t points = 0;
+  for (const auto& v : vertices)
+  {
+    points = std::max({ points, v[0] + 1, v[1] + 1 });
+  }
+  std::vector<std::int32_t> root(static_cast<std::size_t>(points));
+  std::iota(root.begin(), root.end(), 0);
+  const auto find = [&](std::int32_t x)
+  {
+    while (root[x] != x)
+    {
+      root[x] = root[root[x]];
+      x = root[x];
+    }
+    return x;
+  };
+  for (const auto& v : vertices)
+  {
+    const std::int32_t a = find(v[0]), b = find(v[1]);
+    root[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::int32_t> number(root.size(), -1);
+  parts = 0;
+  std::vector<std::int32_t> part(vertices.size());
+  for (std::size_t e = 0; e < vertices.size(); ++e)
+  {
+    std::int32_t& n = number[find(vertices[e][0])];
+    if (n < 0)
+    {
+      n = parts++;
+    }
+    part[e] = n;
+  }
+  return part;
+}
+} // namespace
+
+std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDegrees,
+  const std::vector<double>& tangentPlaneAngles, std::size_t scales,
+  const std::vector<std::array<std::int32_t, 2>>& vertices, double minimumAngle)
+{
+  std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
+  if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales ||
+      vertices.size() != dihedralDegrees.size())
+  {
+    return out;
+  }
+  std::int32_t parts = 0;
+  const std::vector<std::int32_t> part = edgeParts(vertices, parts);
+  std::vector<std::size_t> flat(static_cast<std::size_t>(parts), 0);
+  std::vector<std::size_t> total(static_cast<std::size_t>(parts), 0);
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    total[part[e]] += 1;
+    flat[part[e]] += dihedralDegrees[e] < CleanPartFlatAngle ? 1 : 0;
+  }
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    const double dihedral = dihedralDegrees[e];
+    if (!(dihedral >= minimumAngle - ThresholdAngleTolerance) ||
+        static_cast<double>(flat[part[e]]) <
+          CleanPartFlatShare * static_cast<double>(total[part[e]]))
+    {
+      continue;
+    }
+    const double* tpa = tangentPlaneAngles.data() + e * scales;
+    const auto [low, high] = std::minmax_element(tpa, tpa + scales);
+    out[e] = *high - *low <= CleanCreaseSpread * dihedral ? 1 : 0;
   }
   return out;
 }

@@ -96,6 +96,12 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   /// SVM term only, empty or one per edge: edges labelled feature whatever
   /// the energy says (fl::planarCreases), after every solve.
   std::vector<std::uint8_t> forcedFeatures;
+  /// SVM term only, empty or one per edge: creases of clean parts
+  /// (fl::cleanPartCreases), feature edges after every solve when their
+  /// decision is within cleanCreaseMargin of the cut: d(e) + bias >
+  /// -cleanCreaseMargin.
+  std::vector<std::uint8_t> cleanCreases;
+  double cleanCreaseMargin = 0.0;
 
   std::size_t size() const { return types.size(); }
 };
@@ -140,6 +146,31 @@ FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
   std::size_t scales, double minimumAngle = DefaultPlanarCreaseAngle,
   double tolerance = DefaultPlanarCreaseTolerance, const std::vector<double>& bending = {},
   std::size_t bendingScales = 0);
+
+/// Clean-part creases (fl::cleanPartCreases): an edge is flat below
+/// CleanPartFlatAngle degrees; a part is clean when at least
+/// CleanPartFlatShare of its edges are flat; a candidate's tangent-plane
+/// angles spread over at most CleanCreaseSpread times its dihedral angle;
+/// it is a feature edge when d(e) + bias > -DefaultCleanCreaseMargin.
+constexpr double CleanPartFlatAngle = 0.5;
+constexpr double CleanPartFlatShare = 0.1;
+constexpr double CleanCreaseSpread = 0.3;
+constexpr double DefaultCleanCreaseMargin = 0.75;
+
+/// The creases of clean parts (not in the paper; docs/graph-cut.md): the
+/// edges of dihedral angle >= minimumAngle (with
+/// fl::ThresholdAngleTolerance) whose tangent-plane angles (row-major,
+/// edges x scales, degrees) spread over at most CleanCreaseSpread times
+/// the dihedral angle, on a connected part (edges joined through their
+/// vertices) where at least CleanPartFlatShare of the edges have a
+/// dihedral angle below CleanPartFlatAngle. Exactly flat edges are what
+/// the planar faces of a CAD tessellation have and what noise of any
+/// amplitude destroys, so the rule is off on noisy parts. vertices is one
+/// pair per edge; scales == 0 gives no edge.
+FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> cleanPartCreases(
+  const std::vector<double>& dihedralDegrees, const std::vector<double>& tangentPlaneAngles,
+  std::size_t scales, const std::vector<std::array<std::int32_t, 2>>& vertices,
+  double minimumAngle = DefaultPlanarCreaseAngle);
 
 /// Ed(0) and Ed(1) of one edge.
 struct UnaryEnergy

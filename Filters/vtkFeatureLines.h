@@ -155,6 +155,16 @@ public:
   ///@}
 
   ///@{
+  /// SVM_GRAPHCUT: on clean parts (exactly flat edges left, no noise),
+  /// creases of at least 30 degrees with consistent tangent-plane angles
+  /// whose decision is within a margin of the cut are feature edges
+  /// (vtkGraphCutEdgeLabeler::CleanPartCreases; default on).
+  vtkSetMacro(CleanPartCreases, bool);
+  vtkGetMacro(CleanPartCreases, bool);
+  vtkBooleanMacro(CleanPartCreases, bool);
+  ///@}
+
+  ///@{
   /// SVM, SVM_GRAPHCUT: the model's features computed exactly (tangent-plane
   /// spheres over every triangle, vtkEdgeFeatureVector::TangentPlaneSampleBudget
   /// 0) instead of with the feature set's sample budget. Default off.
@@ -228,6 +238,7 @@ protected:
   double SVMMu, SVMBeta, SVMLambda, SVMSigma;
   double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
   bool PlanarCreases = true;
+  bool CleanPartCreases = true;
   bool ExactFeatures = false;
   double CornerAngle;
 #ifndef __VTK_WRAP__

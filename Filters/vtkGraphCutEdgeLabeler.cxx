@@ -60,25 +60,56 @@ void vtkGraphCutEdgeLabeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlanarCreases: " << this->PlanarCreases << "\n";
   os << indent << "PlanarCreaseAngle: " << this->PlanarCreaseAngle << "\n";
   os << indent << "PlanarCreaseTolerance: " << this->PlanarCreaseTolerance << "\n";
+  os << indent << "CleanPartCreases: " << this->CleanPartCreases << "\n";
 }
 
-std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
-  vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance)
+namespace
+{
+/// The `TangentPlaneAngle` array of lines, row-major edges x scales; false
+/// when lines has none with n tuples.
+bool ReadTangentPlaneAngles(
+  vtkPolyData* lines, vtkIdType n, std::vector<double>& values, std::size_t& scales)
 {
   vtkDataArray* tpa = lines ? lines->GetCellData()->GetArray("TangentPlaneAngle") : nullptr;
-  const auto n = static_cast<vtkIdType>(dihedralDegrees.size());
   if (tpa == nullptr || tpa->GetNumberOfTuples() != n || n == 0)
   {
-    return {};
+    return false;
   }
-  const auto scales = static_cast<std::size_t>(tpa->GetNumberOfComponents());
-  std::vector<double> values(dihedralDegrees.size() * scales);
+  scales = static_cast<std::size_t>(tpa->GetNumberOfComponents());
+  values.resize(static_cast<std::size_t>(n) * scales);
   for (vtkIdType e = 0; e < n; ++e)
   {
     for (std::size_t k = 0; k < scales; ++k)
     {
       values[static_cast<std::size_t>(e) * scales + k] = tpa->GetComponent(e, static_cast<int>(k));
     }
+  }
+  return true;
+}
+} // namespace
+
+std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::CleanCreaseEdges(vtkPolyData* lines,
+  const fl::MeshEdges& edges, const std::vector<double>& dihedralDegrees, double angle)
+{
+  std::vector<double> values;
+  std::size_t scales = 0;
+  if (!ReadTangentPlaneAngles(
+        lines, static_cast<vtkIdType>(dihedralDegrees.size()), values, scales))
+  {
+    return {};
+  }
+  return fl::cleanPartCreases(dihedralDegrees, values, scales, edges.vertices, angle);
+}
+
+std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
+  vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance)
+{
+  const auto n = static_cast<vtkIdType>(dihedralDegrees.size());
+  std::vector<double> values;
+  std::size_t scales = 0;
+  if (!ReadTangentPlaneAngles(lines, n, values, scales))
+  {
+    return {};
   }
   // The scale-free bending of each curvature ball, max(|Kmin r|, |Kmax r|),
   // from the edge features when they have it (names kmin_S..._kr and
@@ -191,6 +222,12 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
     graphInput.forcedFeatures = PlanarCreaseEdges(
       input, data.DihedralAngles, this->PlanarCreaseAngle, this->PlanarCreaseTolerance);
   }
+  if (svm && this->CleanPartCreases)
+  {
+    graphInput.cleanCreases =
+      CleanCreaseEdges(input, data.Edges, data.DihedralAngles, this->PlanarCreaseAngle);
+    graphInput.cleanCreaseMargin = fl::DefaultCleanCreaseMargin;
+  }
   return true;
 }
 
@@ -234,6 +271,19 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
     AddParameter(output, "PlanarCreaseEdges",
       static_cast<double>(std::count(
         graphInput.forcedFeatures.begin(), graphInput.forcedFeatures.end(), std::uint8_t(1))));
+    AddParameter(output, "CleanPartCreases", this->CleanPartCreases ? 1.0 : 0.0);
+    AddParameter(output, "CleanCreaseMargin", graphInput.cleanCreaseMargin);
+    // Candidates within the margin, planar creases left out (counted above).
+    std::size_t clean = 0;
+    for (std::size_t e = 0; e < graphInput.cleanCreases.size(); ++e)
+    {
+      const bool planar = !graphInput.forcedFeatures.empty() && graphInput.forcedFeatures[e];
+      clean += graphInput.cleanCreases[e] && !planar &&
+                   graphInput.svmDecision[e] + p.bias > -graphInput.cleanCreaseMargin
+                 ? 1
+                 : 0;
+    }
+    AddParameter(output, "CleanCreaseEdges", static_cast<double>(clean));
   }
   else
   {

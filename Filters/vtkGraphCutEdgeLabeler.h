@@ -39,6 +39,16 @@
  * shallow ones, of fl::ShallowCreaseAngle (10 degrees) or more, whose
  * curvature balls (the scale-free kmin/kmax of `EdgeFeatures`) bend as that
  * crease alone would. Field data `PlanarCreaseEdges` counts them.
+ *
+ * CleanPartCreases (SVM term, default on; not in the paper): on a clean
+ * part, one where at least fl::CleanPartFlatShare of the edges are flat
+ * (dihedral angle below fl::CleanPartFlatAngle degrees, which noise never
+ * leaves), an edge of at least PlanarCreaseAngle whose tangent-plane
+ * angles spread over at most fl::CleanCreaseSpread times its dihedral angle
+ * is a feature edge when its decision is within fl::DefaultCleanCreaseMargin
+ * of the cut (d + Bias > -margin; fl::cleanPartCreases). Field data
+ * `CleanCreaseEdges` counts those within the margin that are not planar
+ * creases.
  */
 #ifndef vtkGraphCutEdgeLabeler_h
 #define vtkGraphCutEdgeLabeler_h
@@ -132,6 +142,20 @@ public:
   vtkGetMacro(PlanarCreaseTolerance, double);
   ///@}
 
+  ///@{
+  /// The clean-part crease rule of the SVM term (see the class
+  /// description), default on.
+  vtkSetMacro(CleanPartCreases, bool);
+  vtkGetMacro(CleanPartCreases, bool);
+  vtkBooleanMacro(CleanPartCreases, bool);
+  ///@}
+
+  /// The clean-part crease candidates (fl::cleanPartCreases) of edge lines
+  /// with a `TangentPlaneAngle` array, edges the mesh edges of lines;
+  /// empty when it has none.
+  static std::vector<std::uint8_t> CleanCreaseEdges(vtkPolyData* lines, const fl::MeshEdges& edges,
+    const std::vector<double>& dihedralDegrees, double angle);
+
   /// The planar creases (fl::planarCreases) of edge lines with
   /// `DihedralAngle` (dihedralDegrees, one per edge) and a `TangentPlaneAngle`
   /// array of one component per scale; empty when it has none.
@@ -158,6 +182,7 @@ protected:
   bool PlanarCreases = true;
   double PlanarCreaseAngle = fl::DefaultPlanarCreaseAngle;
   double PlanarCreaseTolerance = fl::DefaultPlanarCreaseTolerance;
+  bool CleanPartCreases = true;
 
 private:
   vtkGraphCutEdgeLabeler(const vtkGraphCutEdgeLabeler&) = delete;

@@ -151,6 +151,15 @@ int vtkGraphCutSweepROC::RequestData(
     graphInput.forcedFeatures = vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
       input, data.DihedralAngles, planarAngle, planarTolerance);
   }
+  double clean = 0.0, cleanMargin = 0.0;
+  if (svm && readNumber(input, "CleanPartCreases", clean) && clean != 0.0 &&
+      readNumber(input, "CleanCreaseMargin", cleanMargin) &&
+      readNumber(input, "PlanarCreaseAngle", planarAngle))
+  {
+    graphInput.cleanCreases =
+      vtkGraphCutEdgeLabeler::CleanCreaseEdges(input, data.Edges, data.DihedralAngles, planarAngle);
+    graphInput.cleanCreaseMargin = cleanMargin;
+  }
   const std::string badInput = fl::checkGraphCutInput(graphInput, p.dataTerm);
   if (!badInput.empty())
   {

@@ -124,6 +124,17 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="CleanPartCreases" label="Clean Part Creases"
+        command="SetCleanPartCreases" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM+G: on a clean part (at least 10 % of its edges flat to 0.5 degrees,
+          which noise never leaves), creases of at least 30 degrees whose tangent-plane angles
+          spread over at most 0.3 times the dihedral angle are feature edges when their SVM
+          decision is within 0.75 of the cut. Not in the paper (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="ExactFeatures" label="Exact Features" command="SetExactFeatures"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -198,6 +209,7 @@
         <Property name="SVMLambda"/>
         <Property name="SVMSigma"/>
         <Property name="PlanarCreases"/>
+        <Property name="CleanPartCreases"/>
         <Property name="DihedralMu"/>
         <Property name="DihedralBeta"/>
         <Property name="DihedralLambda"/>

@@ -83,6 +83,18 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="CleanPartCreases" label="Clean Part Creases"
+        command="SetCleanPartCreases" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM data term: on a clean part (at least 10 % of its edges flat to 0.5
+          degrees, which noise never leaves), edges of at least Planar Crease Angle whose
+          tangent-plane angles spread over at most 0.3 times the dihedral angle are feature
+          edges when their SVM decision plus Bias is above -0.75. Not in the paper
+          (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="PlanarCreaseAngle" label="Planar Crease Angle"
         command="SetPlanarCreaseAngle" number_of_elements="1" default_values="30"
         panel_visibility="advanced">
@@ -161,6 +173,7 @@
         <Property name="PlanarCreases"/>
         <Property name="PlanarCreaseAngle"/>
         <Property name="PlanarCreaseTolerance"/>
+        <Property name="CleanPartCreases"/>
       </PropertyGroup>
       <PropertyGroup label="Dihedral data term">
         <Property name="DihedralMu"/>

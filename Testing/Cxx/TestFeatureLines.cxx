@@ -13,6 +13,7 @@
 #include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkGraphCutEdgeLabeler.h"
+#include "vtkMeshNoise.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -206,7 +207,8 @@ double sumOf(vtkPolyData* data, const char* name)
 }
 /// The Feature Lines filter's default method (all edges) on a Data mesh,
 /// with the GroundTruth array of its NAME.edges; null after a failure.
-vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool planarCreases)
+vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool planarCreases,
+  bool cleanPartCreases = true, double noisePercent = 0.0)
 {
   std::string error;
   vtkSmartPointer<vtkPolyData> input =
@@ -216,10 +218,20 @@ vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool
     ADD_FAILURE() << error;
     return nullptr;
   }
+  if (noisePercent > 0.0)
+  {
+    vtkNew<vtkMeshNoise> noise;
+    noise->SetInputData(input);
+    noise->SetSigma(noisePercent);
+    noise->SetSeed(1);
+    noise->Update();
+    input = noise->GetOutput();
+  }
   vtkNew<vtkFeatureLines> filter;
   filter->SetInputData(input);
   filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
   filter->SetPlanarCreases(planarCreases);
+  filter->SetCleanPartCreases(cleanPartCreases);
   vtkNew<vtkEdgeGroundTruth> groundTruth;
   groundTruth->SetInputConnection(filter->GetOutputPort());
   groundTruth->SetFileName(test::dataFile(name + ".edges").c_str());
@@ -641,7 +653,7 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
   std::map<bool, double> forced;
   for (bool planar : { true, false })
   {
-    vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("fandisk", planar);
+    vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("fandisk", planar, false);
     ASSERT_TRUE(out);
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", labels[planar]));
     ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth[planar]));
@@ -714,6 +726,74 @@ TEST(FeatureLines, PlanarCreasesAreFeatureEdges)
     EXPECT_TRUE(labels[false][e] == 0.0 || labels[true][e] != 0.0) << "edge " << e;
   }
   EXPECT_GT(f1Of(labels[true], truth[true]), f1Of(labels[false], truth[false]) + 0.02);
+}
+
+TEST(FeatureLines, CleanPartCreasesAreFeatureEdges)
+{
+  // The chamfer box with the shipped model: on the clean mesh the rule
+  // labels its creases whose decision is just below the cut (F1 0.985 ->
+  // 1.000 when measured) and only adds edges; on a noisy copy it has no
+  // flat edges left and changes nothing.
+  for (double noise : { 0.0, 0.5 })
+  {
+    std::map<bool, std::vector<double>> labels;
+    std::vector<double> truth, dihedral, decision;
+    for (bool clean : { true, false })
+    {
+      vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("chamfer_box", true, clean, noise);
+      ASSERT_TRUE(out);
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", labels[clean]));
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "SVMDecision", decision));
+      ASSERT_EQ(
+        out->GetFieldData()->GetArray("CleanPartCreases")->GetComponent(0, 0), clean ? 1.0 : 0.0);
+      if (!clean)
+      {
+        continue;
+      }
+      // The rule's edges by hand: a part with >= 10 % flat edges, dihedral
+      // >= 30, tangent-plane spread <= 0.3 x dihedral, d > -0.75.
+      const std::size_t flat = static_cast<std::size_t>(
+        std::count_if(dihedral.begin(), dihedral.end(), [](double a) { return a < 0.5; }));
+      vtkDataArray* tpa = out->GetCellData()->GetArray("TangentPlaneAngle");
+      ASSERT_NE(tpa, nullptr);
+      std::size_t rule = 0;
+      for (vtkIdType e = 0; e < tpa->GetNumberOfTuples(); ++e)
+      {
+        double low = tpa->GetComponent(e, 0), high = low;
+        for (int k = 1; k < tpa->GetNumberOfComponents(); ++k)
+        {
+          low = std::min(low, tpa->GetComponent(e, k));
+          high = std::max(high, tpa->GetComponent(e, k));
+        }
+        const bool crease = 10 * flat >= dihedral.size() && dihedral[e] >= 30.0 &&
+                            high - low <= 0.3 * dihedral[e] && decision[e] > -0.75;
+        rule += crease;
+        if (crease)
+        {
+          EXPECT_NE(labels[clean][e], 0.0) << "edge " << e;
+        }
+      }
+      EXPECT_EQ(rule > 0, noise == 0.0) << "noise " << noise;
+    }
+    for (std::size_t e = 0; e < labels[false].size(); ++e)
+    {
+      EXPECT_TRUE(labels[false][e] == 0.0 || labels[true][e] != 0.0) << "edge " << e;
+    }
+    const double on = f1Of(labels[true], truth), off = f1Of(labels[false], truth);
+    std::printf("chamfer_box, noise %.1f %%: F1 %.4f with the clean-part creases, %.4f without\n",
+      noise, on, off);
+    if (noise == 0.0)
+    {
+      EXPECT_GT(on, off + 0.01);
+      EXPECT_GT(on, 0.995);
+    }
+    else
+    {
+      EXPECT_EQ(labels[true], labels[false]);
+    }
+  }
 }
 
 TEST(FeatureLines, TheBracketKeepsItsShallowCrease)

@@ -931,3 +931,66 @@ TEST(GraphCut, ForcedFeaturesOverrideTheSvmTermOnly)
   const auto q = GraphCutParameters::paperDefaults(GraphCutDataTerm::Dihedral);
   EXPECT_EQ(solveGraphCut(in, q).labels, solveGraphCut(creaseInput(crease, d), q).labels);
 }
+
+TEST(GraphCut, CleanPartCreasesNeedFlatEdgesOnTheirOwnPart)
+{
+  // Two parts of 10 edges: part A (vertices 0-10) has 3 flat edges (30 %),
+  // part B (vertices 20-30) none. Edge 0 of each is a 40-degree crease with
+  // tangent-plane angles 38-48 (spread 10 <= 0.3 x 40), edge 1 of each a
+  // 40-degree crease spread over 38-54 (16 > 12), edge 2 of A a 29-degree
+  // one (below the angle).
+  std::vector<std::array<std::int32_t, 2>> vertices;
+  std::vector<double> dihedral, tpa;
+  const std::vector<double> tight = { 38, 40, 44, 48 }, loose = { 38, 40, 44, 54 };
+  for (std::int32_t part : { 0, 20 })
+  {
+    for (std::int32_t e = 0; e < 10; ++e)
+    {
+      vertices.push_back({ part + e, part + e + 1 });
+      double angle = part == 0 && e >= 7 ? 0.1 : 5.0;
+      const std::vector<double>* scales = &tight;
+      if (e <= 1)
+      {
+        angle = 40.0;
+        scales = e == 0 ? &tight : &loose;
+      }
+      else if (e == 2 && part == 0)
+      {
+        angle = 29.0;
+      }
+      dihedral.push_back(angle);
+      tpa.insert(tpa.end(), scales->begin(), scales->end());
+    }
+  }
+  const std::vector<std::uint8_t> out = fl::cleanPartCreases(dihedral, tpa, 4, vertices);
+  ASSERT_EQ(out.size(), 20u);
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    EXPECT_EQ(out[e], e == 0 ? 1 : 0) << "edge " << e;
+  }
+  // 1 flat edge in 10 is still a clean part; none is not.
+  for (std::size_t e = 7; e < 9; ++e)
+  {
+    dihedral[e] = 5.0;
+  }
+  EXPECT_EQ(fl::cleanPartCreases(dihedral, tpa, 4, vertices)[0], 1);
+  dihedral[9] = 5.0;
+  EXPECT_EQ(fl::cleanPartCreases(dihedral, tpa, 4, vertices)[0], 0);
+  // Sizes that do not match give no edge.
+  EXPECT_EQ(fl::cleanPartCreases(dihedral, tpa, 3, vertices), std::vector<std::uint8_t>(20, 0));
+
+  // In the solver: a candidate is a feature edge when d + bias > -margin.
+  fl::GraphCutInput in;
+  in.types.assign(3, 0);
+  in.dihedralAngles.assign(3, fl::toRadians(40.0));
+  in.svmDecision = { -0.5, -1.0, -2.0 };
+  in.cleanCreases = { 1, 1, 0 };
+  in.cleanCreaseMargin = fl::DefaultCleanCreaseMargin;
+  fl::GraphCutParameters p = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::SVM);
+  fl::GraphCutResult r = fl::solveGraphCut(in, p);
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 1, 0, 0 }));
+  p.bias = 0.5;
+  r = fl::solveGraphCut(in, p);
+  EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 1, 1, 0 }));
+}
