@@ -12,6 +12,7 @@
 #include "vtkEdgeClassificationROC.h"
 #include "vtkEdgeGroundTruth.h"
 #include "vtkEdgeLinesAlgorithm.h"
+#include "vtkFeatureLines.h"
 #include "vtkFeatureLinesIO.h"
 #include "vtkGraphCutEdgeLabeler.h"
 #include "vtkGraphCutSweepROC.h"
@@ -240,6 +241,53 @@ TEST(GraphCutSweepROC, BiasSweepEqualsIndependentSolves)
                               f->SetDataTermToSVM();
                               f->SetBias(v);
                             }));
+}
+
+TEST(GraphCutSweepROC, BiasSweepKeepsTheCleanPartCreases)
+{
+  // The clean fandisk through the default method (shipped model): the
+  // sweep applies the clean-part crease rule at every bias, as a labeler
+  // run at that bias does, and the rule raises the curve.
+  std::string error;
+  vtkSmartPointer<vtkPolyData> mesh =
+    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
+  ASSERT_TRUE(mesh) << error;
+  vtkNew<vtkFeatureLines> method;
+  method->SetInputData(mesh);
+  method->SetOutputMode(vtkFeatureLines::ALL_EDGES);
+  ASSERT_EQ(test::updateAndCaptureError(method), "");
+  vtkSmartPointer<vtkPolyData> labelled = withTruth(method->GetOutput());
+  vtkFieldData* field = labelled->GetFieldData();
+  ASSERT_NE(field->GetArray("CleanPartCreases"), nullptr);
+  ASSERT_EQ(field->GetArray("CleanPartCreases")->GetComponent(0, 0), 1.0);
+  EXPECT_GT(field->GetArray("CleanCreaseEdges")->GetComponent(0, 0), 0.0);
+  const std::vector<std::uint8_t> truth = labelsOf(labelled, "GroundTruth");
+
+  const std::vector<double> biases = linearSweep(-2.0, 1.0, 7);
+  vtkSmartPointer<vtkTable> coarse = test::sweepROC(labelled, 7);
+  const RocCurve withRule = independentSolves(labelled, truth, biases,
+    [](vtkGraphCutEdgeLabeler* f, double v)
+    {
+      f->SetDataTermToSVM();
+      f->SetBias(v);
+    });
+  expectSameCurve(coarse, withRule);
+  const RocCurve withoutRule = independentSolves(labelled, truth, biases,
+    [](vtkGraphCutEdgeLabeler* f, double v)
+    {
+      f->SetDataTermToSVM();
+      f->SetBias(v);
+      f->SetCleanPartCreases(false);
+    });
+  // Only additions: the rule finds more true positives at some bias.
+  ASSERT_EQ(withRule.tpr.size(), withoutRule.tpr.size());
+  double gained = 0.0;
+  for (std::size_t i = 0; i < withRule.tpr.size(); ++i)
+  {
+    EXPECT_GE(withRule.tpr[i], withoutRule.tpr[i]) << i;
+    gained += withRule.tpr[i] - withoutRule.tpr[i];
+  }
+  EXPECT_GT(gained, 0.0);
 }
 
 TEST(GraphCutSweepROC, BadInput)
