@@ -787,12 +787,11 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
       result.labels[e] |= Input.forcedFeatures[e];
     }
   }
-  if (p.dataTerm == GraphCutDataTerm::SVM && Input.cleanCreases.size() == Input.size() &&
-      Input.svmDecision.size() == Input.size())
+  if (p.dataTerm == GraphCutDataTerm::SVM && !Input.cleanCreases.empty())
   {
     for (std::size_t e = 0; e < Input.size(); ++e)
     {
-      if (Input.cleanCreases[e] && Input.svmDecision[e] + p.bias > -Input.cleanCreaseMargin)
+      if (Input.cleanCreaseHolds(e, p.bias))
       {
         result.labels[e] = 1;
       }

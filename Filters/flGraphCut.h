@@ -104,6 +104,12 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   double cleanCreaseMargin = 0.0;
 
   std::size_t size() const { return types.size(); }
+  /// Whether edge e is a clean-part crease within the margin at this bias.
+  bool cleanCreaseHolds(std::size_t e, double bias) const
+  {
+    return cleanCreases.size() == size() && svmDecision.size() == size() && cleanCreases[e] &&
+           svmDecision[e] + bias > -cleanCreaseMargin;
+  }
 };
 
 /// Builds the input from mesh edges: points (only they are read from mesh),

@@ -278,10 +278,7 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
     for (std::size_t e = 0; e < graphInput.cleanCreases.size(); ++e)
     {
       const bool planar = !graphInput.forcedFeatures.empty() && graphInput.forcedFeatures[e];
-      clean += graphInput.cleanCreases[e] && !planar &&
-                   graphInput.svmDecision[e] + p.bias > -graphInput.cleanCreaseMargin
-                 ? 1
-                 : 0;
+      clean += !planar && graphInput.cleanCreaseHolds(e, p.bias) ? 1 : 0;
     }
     AddParameter(output, "CleanCreaseEdges", static_cast<double>(clean));
   }

@@ -37,12 +37,18 @@ namespace
 {
 using fl::Pi;
 
-vtkSmartPointer<vtkPolyData> noisyFandisk()
+vtkSmartPointer<vtkPolyData> fandisk()
 {
   std::string error;
   vtkSmartPointer<vtkPolyData> mesh =
     vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
   EXPECT_TRUE(mesh) << error;
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> noisyFandisk()
+{
+  vtkSmartPointer<vtkPolyData> mesh = fandisk();
   vtkNew<vtkMeshNoise> noise;
   noise->SetInputData(mesh);
   noise->SetSigma(0.5);
@@ -248,10 +254,8 @@ TEST(GraphCutSweepROC, BiasSweepKeepsTheCleanPartCreases)
   // The clean fandisk through the default method (shipped model): the
   // sweep applies the clean-part crease rule at every bias, as a labeler
   // run at that bias does, and the rule raises the curve.
-  std::string error;
-  vtkSmartPointer<vtkPolyData> mesh =
-    vtkFeatureLinesIO::ReadMesh(test::dataFile("fandisk.off"), error);
-  ASSERT_TRUE(mesh) << error;
+  vtkSmartPointer<vtkPolyData> mesh = fandisk();
+  ASSERT_TRUE(mesh);
   vtkNew<vtkFeatureLines> method;
   method->SetInputData(mesh);
   method->SetOutputMode(vtkFeatureLines::ALL_EDGES);
