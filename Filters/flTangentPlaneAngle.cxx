@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -43,6 +44,42 @@ double meanPositiveArea(const TriangleGeometry& geometry)
   return count > 0 ? total / static_cast<double>(count) : 0.0;
 }
 
+/// The vertices of a triangle relative to its barycentre, rounded to float:
+/// the grid keeps them beside the barycentre so that most candidates are
+/// placed in their ring without reading the mesh (collectRing).
+struct VertexOffsets
+{
+  std::array<float, 9> xyz;
+
+  Vec3 offset(int k) const
+  {
+    return { this->xyz[3 * k], this->xyz[3 * k + 1], this->xyz[3 * k + 2] };
+  }
+  /// The largest |offset|.
+  double reach() const
+  {
+    return std::sqrt(std::max({ this->offset(0).squaredNorm(), this->offset(1).squaredNorm(),
+      this->offset(2).squaredNorm() }));
+  }
+};
+
+std::vector<VertexOffsets> vertexOffsets(const TriangleMesh& mesh, const TriangleGeometry& geometry)
+{
+  std::vector<VertexOffsets> offsets(mesh.triangles.size());
+  for (std::size_t t = 0; t < offsets.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 o = mesh.points[mesh.triangles[t][k]] - geometry.barycentres[t];
+      for (int c = 0; c < 3; ++c)
+      {
+        offsets[t].xyz[3 * k + c] = static_cast<float>(o[c]);
+      }
+    }
+  }
+  return offsets;
+}
+
 /// Uniform grid over the barycentres of the triangles with a non-zero area,
 /// in compressed rows (cell offsets + ids in cell order), built once. Cells
 /// of one x-row are contiguous, so a box query reads one run per (y, z).
@@ -50,9 +87,11 @@ class BarycentreGrid
 {
 public:
   /// Indexes the triangles of non-zero area whose sampling key is below
-  /// keyLimit (all of them with an empty keys vector).
+  /// keyLimit (all of them with an empty keys vector), each with its vertex
+  /// offsets.
   BarycentreGrid(const TriangleGeometry& geometry, double cellSize,
-    const std::vector<std::uint32_t>& keys = {}, std::uint64_t keyLimit = 0)
+    const std::vector<VertexOffsets>& offsets, const std::vector<std::uint32_t>& keys,
+    std::uint64_t keyLimit)
     : Keys(keys)
     , KeyLimit(keyLimit)
   {
@@ -75,40 +114,122 @@ public:
     }
     this->Origin = lo;
     this->chooseDimensions(hi - lo, cellSize, indexed);
-    this->fill(geometry);
+    this->fill(geometry, offsets);
   }
 
-  /// Calls visit(t) for every indexed triangle t whose barycentre lies
-  /// within radius of centre.
+  /// Calls visit(t, u, offsets) for every indexed triangle t whose
+  /// barycentre lies within radius of centre (u = barycentre - centre,
+  /// offsets t's as given to the constructor), except that the cells entirely
+  /// within hole of centre may be passed over. Each (y, z) row of cells is
+  /// read only over the cells that meet the ball and miss the hole.
+  /// reach: a radius slightly above radius that the cells read must cover
+  /// (so that rounding in the bounds of the cells never drops a point).
   template <typename Visit>
-  void forEachWithin(const Vec3& centre, double radius, Visit&& visit) const
+  void forEachInRing(
+    const Vec3& centre, double hole, double radius, double reach, Visit&& visit) const
   {
     std::array<int, 3> lo, hi;
     for (int k = 0; k < 3; ++k)
     {
-      lo[k] = this->cellCoordinate(centre[k] - radius, k);
-      hi[k] = this->cellCoordinate(centre[k] + radius, k);
+      lo[k] = this->cellCoordinate(centre[k] - reach, k);
+      hi[k] = this->cellCoordinate(centre[k] + reach, k);
     }
     const double radius2 = radius * radius;
+    const double reach2 = reach * reach;
+    const double hole2 = hole > 0.0 ? hole * hole : -1.0;
     for (int z = lo[2]; z <= hi[2]; ++z)
     {
+      const double nearZ = this->nearestOffset(centre[2], z, 2);
+      const double farZ = this->farthestOffset(centre[2], z, 2);
       for (int y = lo[1]; y <= hi[1]; ++y)
       {
-        const std::size_t row = (static_cast<std::size_t>(z) * this->Dims[1] + y) * this->Dims[0];
-        const std::int32_t first = this->Start[row + lo[0]];
-        const std::int32_t last = this->Start[row + hi[0] + 1];
-        for (std::int32_t i = first; i < last; ++i)
+        const double nearYZ = nearZ + this->nearestOffset(centre[1], y, 1);
+        if (nearYZ > reach2)
         {
-          if ((this->Points[i] - centre).squaredNorm() <= radius2)
+          continue;
+        }
+        const double halfWidth = std::sqrt(reach2 - nearYZ);
+        const int first = std::max(lo[0], this->cellCoordinate(centre[0] - halfWidth, 0));
+        const int last = std::min(hi[0], this->cellCoordinate(centre[0] + halfWidth, 0));
+        // Cells [holeFirst, holeLast] lie within the hole: every point of
+        // them is nearer the centre than hole.
+        int holeFirst = last + 1, holeLast = last;
+        const double farYZ = farZ + this->farthestOffset(centre[1], y, 1);
+        if (farYZ < hole2)
+        {
+          const double holeWidth = std::sqrt(hole2 - farYZ);
+          holeFirst = static_cast<int>(
+            std::ceil((centre[0] - holeWidth - this->Origin[0]) * this->InverseCellSize));
+          holeLast = static_cast<int>(std::floor(
+                       (centre[0] + holeWidth - this->Origin[0]) * this->InverseCellSize)) -
+                     1;
+          holeFirst = std::max(holeFirst, first);
+          holeLast = std::min(holeLast, last);
+          if (holeFirst > holeLast)
           {
-            visit(this->Ids[i]);
+            holeFirst = last + 1;
+            holeLast = last;
           }
         }
+        const std::size_t row = (static_cast<std::size_t>(z) * this->Dims[1] + y) * this->Dims[0];
+        this->visitCells(row, first, holeFirst - 1, centre, radius2, visit);
+        this->visitCells(row, holeLast + 1, last, centre, radius2, visit);
       }
     }
   }
 
+  /// The largest reach of the offsets given to the constructor.
+  double largestReach() const { return this->LargestReach; }
+
 private:
+  template <typename Visit>
+  void visitCells(
+    std::size_t row, int first, int last, const Vec3& centre, double radius2, Visit& visit) const
+  {
+    if (first > last)
+    {
+      return;
+    }
+    const std::int32_t begin = this->Start[row + first];
+    const std::int32_t end = this->Start[row + last + 1];
+    for (std::int32_t i = begin; i < end; ++i)
+    {
+      const Vec3 u = this->Points[i] - centre;
+      const double d2 = u.squaredNorm();
+      if (d2 <= radius2)
+      {
+        visit(this->Ids[i], u, this->Offsets[i]);
+      }
+    }
+  }
+
+  /// Squared distance from coordinate x to the slab of cells c on axis k
+  /// (0 inside it); the cells at the ends of the grid extend to infinity,
+  /// as cellCoordinate clamps.
+  double nearestOffset(double x, int c, int k) const
+  {
+    const double low = c == 0 ? -std::numeric_limits<double>::infinity()
+                              : this->Origin[k] + c / this->InverseCellSize;
+    const double high = c == this->Dims[k] - 1 ? std::numeric_limits<double>::infinity()
+                                               : this->Origin[k] + (c + 1) / this->InverseCellSize;
+    const double d = x < low ? low - x : (x > high ? x - high : 0.0);
+    return d * d;
+  }
+
+  /// Squared distance from x to the farthest point of the slab of cells c
+  /// (infinite for the end cells, which extend to infinity).
+  double farthestOffset(double x, int c, int k) const
+  {
+    if (c == 0 || c == this->Dims[k] - 1)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double low = this->Origin[k] + c / this->InverseCellSize;
+    const double high = this->Origin[k] + (c + 1) / this->InverseCellSize;
+    const double d = std::max(std::abs(x - low), std::abs(high - x));
+    return d * d;
+  }
+
   bool indexes(const TriangleGeometry& geometry, std::size_t t) const
   {
     return geometry.areas[t] > 0.0 && (this->Keys.empty() || this->Keys[t] < this->KeyLimit);
@@ -140,7 +261,7 @@ private:
     this->InverseCellSize = 1.0 / h;
   }
 
-  void fill(const TriangleGeometry& geometry)
+  void fill(const TriangleGeometry& geometry, const std::vector<VertexOffsets>& offsets)
   {
     const std::size_t cells =
       static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
@@ -161,6 +282,7 @@ private:
     }
     this->Ids.resize(this->Start[cells]);
     this->Points.resize(this->Start[cells]);
+    this->Offsets.resize(this->Start[cells]);
     std::vector<std::int32_t> next(this->Start.begin(), this->Start.end() - 1);
     for (std::size_t t = 0; t < n; ++t)
     {
@@ -169,6 +291,8 @@ private:
         const std::int32_t slot = next[cellOf[t]]++;
         this->Ids[slot] = static_cast<std::int32_t>(t);
         this->Points[slot] = geometry.barycentres[t];
+        this->Offsets[slot] = offsets[t];
+        this->LargestReach = std::max(this->LargestReach, offsets[t].reach());
       }
     }
   }
@@ -196,6 +320,8 @@ private:
   std::vector<std::int32_t> Start;
   std::vector<std::int32_t> Ids;
   std::vector<Vec3> Points;
+  std::vector<VertexOffsets> Offsets; ///< [slot]
+  double LargestReach = 0.0;
 };
 
 /// The flat spheres of the approximate estimator: a kd-tree over the
@@ -336,6 +462,79 @@ private:
   std::vector<Box3> NormalBoxes; ///< [node]
 };
 
+/// A few units in the last place of the largest coordinate of the mesh: the
+/// rounding of a difference of two of its points.
+double coordinateRoundingSlack(const TriangleMesh& mesh)
+{
+  double largest = 0.0;
+  for (const Vec3& p : mesh.points)
+  {
+    largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  }
+  return 16.0 * std::numeric_limits<double>::epsilon() * largest;
+}
+
+/// 2^level for every sampling level: a sample's area weight.
+constexpr std::array<double, MaximumSamplingLevel + 1> LevelWeights = []
+{
+  std::array<double, MaximumSamplingLevel + 1> weights{};
+  double w = 1.0;
+  for (double& x : weights)
+  {
+    x = w;
+    w *= 2.0;
+  }
+  return weights;
+}();
+
+/// Relative rounding allowance of the distance bounds of collectRing.
+constexpr double RoundingSlack = 1e-12;
+
+/// Where a candidate with farthest-vertex squared distance far2 falls in a
+/// ring (inner2, outer2] of an edge's spheres: -1 inside the ring's inner
+/// sphere, -2 beyond its outer one, otherwise the first scale whose sphere
+/// holds it. Monotone in far2, so two bounds of far2 in the same class
+/// give far2's class.
+struct RingClasses
+{
+  double inner2;
+  double outer2;
+  const std::vector<double>& radii2;
+
+  int of(double far2) const
+  {
+    if (far2 > this->outer2)
+    {
+      return -2;
+    }
+    if (far2 <= this->inner2)
+    {
+      return -1;
+    }
+    int first = 0;
+    while (this->radii2[first] < far2)
+    {
+      ++first;
+    }
+    return first;
+  }
+
+  /// The supremum of the squared distances below the class c: every far2
+  /// above it (and in c's upper end) is in c.
+  double lowerEnd(int c) const
+  {
+    if (c == -2)
+    {
+      return this->outer2;
+    }
+    if (c == -1)
+    {
+      return -std::numeric_limits<double>::infinity();
+    }
+    return c == 0 ? this->inner2 : std::max(this->inner2, this->radii2[c - 1]);
+  }
+};
+
 /// A triangle inside the largest sphere of an edge, as collected (small, so
 /// that sorting moves little memory).
 struct Candidate
@@ -351,6 +550,104 @@ struct Candidate
     // The id breaks ties so that the order, hence the result, is unique.
     return priority != o.priority ? priority < o.priority : triangle < o.triangle;
   }
+};
+
+/// Sorts candidates by (priority, triangle), the order of Candidate's <,
+/// without moving them: a stable radix sort of the priorities rounded to
+/// float (rounding is monotone, so it never inverts two of them), then the
+/// runs of equal rounded values, rare, sorted exactly. Several times faster
+/// than a comparison sort on the thousands of candidates of a large sphere.
+class CandidateOrder
+{
+public:
+  /// The indices of the candidates in sorted order (valid until the next call).
+  const std::vector<std::uint64_t>& sort(const std::vector<Candidate>& candidates)
+  {
+    const std::size_t n = candidates.size();
+    this->Keys.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const float rounded = static_cast<float>(candidates[i].priority);
+      std::uint32_t bits;
+      std::memcpy(&bits, &rounded, sizeof bits);
+      this->Keys[i] = (static_cast<std::uint64_t>(bits) << 32) | i;
+    }
+    if (n <= SmallSort)
+    {
+      // Too few for the passes of the radix sort to pay.
+      sortExactly(candidates, this->Keys.begin(), this->Keys.end());
+    }
+    else
+    {
+      this->radixSortHighHalf();
+      for (auto run = this->Keys.begin(); run != this->Keys.end();)
+      {
+        const auto end = std::find_if(
+          run, this->Keys.end(), [&](std::uint64_t key) { return (key >> 32) != (*run >> 32); });
+        sortExactly(candidates, run, end);
+        run = end;
+      }
+    }
+    for (std::uint64_t& key : this->Keys)
+    {
+      key &= 0xffffffffu;
+    }
+    return this->Keys;
+  }
+
+private:
+  static constexpr std::size_t SmallSort = 64;
+
+  /// Sorts keys by the order of the candidates in their low halves.
+  static void sortExactly(const std::vector<Candidate>& candidates,
+    std::vector<std::uint64_t>::iterator begin, std::vector<std::uint64_t>::iterator end)
+  {
+    if (end - begin > 1)
+    {
+      std::sort(begin, end,
+        [&](std::uint64_t a, std::uint64_t b)
+        { return candidates[a & 0xffffffffu] < candidates[b & 0xffffffffu]; });
+    }
+  }
+
+  /// Stable LSD radix sort of Keys by their upper 32 bits, one byte a pass;
+  /// a byte that all keys share needs no pass.
+  void radixSortHighHalf()
+  {
+    const std::size_t n = this->Keys.size();
+    std::array<std::array<std::uint32_t, 256>, 4> counts{};
+    for (std::uint64_t key : this->Keys)
+    {
+      for (int d = 0; d < 4; ++d)
+      {
+        ++counts[d][(key >> (32 + 8 * d)) & 0xffu];
+      }
+    }
+    this->Buffer.resize(n);
+    for (int d = 0; d < 4; ++d)
+    {
+      auto& count = counts[d];
+      if (count[(this->Keys[0] >> (32 + 8 * d)) & 0xffu] == n)
+      {
+        continue;
+      }
+      std::uint32_t offset = 0;
+      for (std::uint32_t& c : count)
+      {
+        const std::uint32_t k = c;
+        c = offset;
+        offset += k;
+      }
+      for (std::uint64_t key : this->Keys)
+      {
+        this->Buffer[count[(key >> (32 + 8 * d)) & 0xffu]++] = key;
+      }
+      this->Keys.swap(this->Buffer);
+    }
+  }
+
+  std::vector<std::uint64_t> Keys;
+  std::vector<std::uint64_t> Buffer;
 };
 
 /// A sorted candidate with what the region growing reads, gathered once per
@@ -399,6 +696,7 @@ struct Acceptance
 struct Scratch
 {
   std::vector<Candidate> candidates;
+  CandidateOrder order;
   std::vector<Visit> visits;   ///< the candidates in visiting order
   std::vector<Region> regions; ///< [2 * scale + side]
   /// Rejected candidates (indices into visits) of [2 * scale + side].
@@ -429,6 +727,7 @@ public:
     , Budget(parameters.sampleBudget)
     , Keys(this->Budget > 0 ? triangleSamplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
     , MeanArea(this->Budget > 0 ? meanPositiveArea(geometry) : 0.0)
+    , CoordinateSlack(coordinateRoundingSlack(mesh))
   {
     this->buildGrids(mesh, edges);
     if (this->Budget > 0 && parameters.flatTolerance > 0.0)
@@ -517,6 +816,7 @@ private:
     const double meanEdge = scaleReferenceLength(mesh, edges, ScaleReference::MeanEdgeLength);
     const double largest = this->Radii.back();
     const int top = this->samplingLevelAt(largest);
+    const std::vector<VertexOffsets> offsets = vertexOffsets(mesh, this->Geometry);
     this->Grids.reserve(static_cast<std::size_t>(top) + 1);
     for (int level = 0; level <= top; ++level)
     {
@@ -531,8 +831,9 @@ private:
       // Half that radius keeps the query box close to the sphere; the mean
       // edge length (times the spacing of the sample) keeps cells from being
       // emptier than one triangle.
-      const double cell = std::max(0.5 * reach, meanEdge * std::sqrt(std::ldexp(1.0, level)));
-      this->Grids.emplace_back(this->Geometry, cell, this->Keys, std::uint64_t(1) << (32 - level));
+      const double cell = std::max(0.25 * reach, meanEdge * std::sqrt(std::ldexp(1.0, level)));
+      this->Grids.emplace_back(
+        this->Geometry, cell, offsets, this->Keys, std::uint64_t(1) << (32 - level));
     }
   }
 
@@ -592,13 +893,14 @@ private:
       this->collectRing(midpoint, planeNormal, seeds, level, inner2, outer2, scratch);
       inner2 = outer2;
     }
-    std::sort(scratch.candidates.begin(), scratch.candidates.end());
-    scratch.visits.resize(scratch.candidates.size());
-    for (std::size_t i = 0; i < scratch.candidates.size(); ++i)
+    const std::vector<std::uint64_t>& order = scratch.order.sort(scratch.candidates);
+    scratch.visits.resize(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
     {
-      const Candidate& c = scratch.candidates[i];
+      const Candidate& c = scratch.candidates[order[i]];
+      // Times 2^level: exact, as the ldexp it stands for.
       scratch.visits[i] = { this->Normals[c.triangle],
-        std::ldexp(this->Geometry.areas[c.triangle], c.level), c.side, c.firstScale };
+        this->Geometry.areas[c.triangle] * LevelWeights[c.level], c.side, c.firstScale };
     }
   }
 
@@ -608,35 +910,61 @@ private:
     const std::array<std::int32_t, 2>& seeds, int level, double inner2, double outer2,
     Scratch& scratch) const
   {
+    const RingClasses classes{ inner2, outer2, scratch.radii2 };
     // A triangle with its three vertices in the sphere has its barycentre
-    // there too, so the barycentre query misses no candidate.
-    this->Grids[level].forEachWithin(midpoint, std::sqrt(outer2),
-      [&](std::int32_t t)
+    // there too, so the barycentre query misses no candidate. One whose
+    // barycentre lies within the inner radius less its reach has its three
+    // vertices within the inner sphere: the query may pass those over.
+    const BarycentreGrid& grid = this->Grids[level];
+    const double hole = inner2 > 0.0 ? (std::sqrt(inner2) - (1.0 + 1e-6) * grid.largestReach()) *
+                                           (1.0 - RoundingSlack) -
+                                         4.0 * this->CoordinateSlack
+                                     : 0.0;
+    const double radius = std::sqrt(outer2);
+    // |far2 - far2 from the float offsets| <= margin: the float rounding of
+    // an offset (2^-24 of the reach) and of the differences of coordinates,
+    // over distances of at most the radius plus the reach.
+    const double span = radius + grid.largestReach();
+    const double error = 1.2e-7 * grid.largestReach() + 4.0 * this->CoordinateSlack;
+    const double margin = 2.0 * span * error + error * error +
+                          8.0 * std::numeric_limits<double>::epsilon() * span * span;
+    grid.forEachInRing(midpoint, hole, radius,
+      radius * (1.0 + RoundingSlack) + 2.0 * this->CoordinateSlack,
+      [&](std::int32_t t, const Vec3& u, const VertexOffsets& offsets)
       {
         if (t == seeds[0] || t == seeds[1])
         {
           return;
         }
-        const Triangle& tri = this->Mesh.triangles[t];
-        double far2 = 0.0;
-        for (std::int32_t v : tri)
+        // The class of the farthest vertex's squared distance far2, from
+        // its float estimate when the margin leaves it no doubt (nearly
+        // every triangle), from far2 otherwise.
+        const double estimate = std::max({ (u + offsets.offset(0)).squaredNorm(),
+          (u + offsets.offset(1)).squaredNorm(), (u + offsets.offset(2)).squaredNorm() });
+        int ring = classes.of(estimate + margin);
+        if (!(estimate - margin > classes.lowerEnd(ring)))
         {
-          far2 = std::max(far2, (this->Mesh.points[v] - midpoint).squaredNorm());
+          ring = classes.of(this->farthestVertex2(t, midpoint));
         }
-        if (far2 > outer2 || far2 <= inner2)
+        if (ring < 0)
         {
           return;
         }
-        std::uint8_t first = 0;
-        while (scratch.radii2[first] < far2)
-        {
-          ++first;
-        }
-        const double distance = planeNormal.dot(this->Geometry.barycentres[t] - midpoint);
+        const double distance = planeNormal.dot(u);
         scratch.candidates.push_back(
-          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1), first,
-            static_cast<std::uint8_t>(level) });
+          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1),
+            static_cast<std::uint8_t>(ring), static_cast<std::uint8_t>(level) });
       });
+  }
+
+  double farthestVertex2(std::int32_t t, const Vec3& centre) const
+  {
+    double far2 = 0.0;
+    for (std::int32_t v : this->Mesh.triangles[t])
+    {
+      far2 = std::max(far2, (this->Mesh.points[v] - centre).squaredNorm());
+    }
+    return far2;
   }
 
   /// Region growing at every scale from firstGrown on, in one pass over the
@@ -730,6 +1058,9 @@ private:
   const std::size_t Budget;
   const std::vector<std::uint32_t> Keys; ///< empty when exact
   const double MeanArea;
+  /// Absolute rounding allowance of a distance between two points of the
+  /// mesh (a few units in the last place of its largest coordinate).
+  const double CoordinateSlack;
   std::vector<BarycentreGrid> Grids; ///< [sampling level]
   std::unique_ptr<FlatSpheres> Flat; ///< null when exact or without a tolerance
   /// Squared radius where the ring of each level but the last ends.
