@@ -6,9 +6,15 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#include <immintrin.h>
+#endif
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace fl
 {
@@ -83,7 +89,162 @@ double kernelSum(const double* dots, const double* svNorms, const double* coeffi
   return total;
 #endif
 }
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define FL_SVM_AVX2 1
+
+/// expNonPositive on four lanes, with fused multiply-adds.
+__attribute__((target("avx2,fma"))) inline __m256d expNonPositive4(__m256d x)
+{
+  const __m256d lowest = _mm256_set1_pd(-708.0);
+  const __m256d inRange = _mm256_cmp_pd(x, lowest, _CMP_GE_OQ);
+  x = _mm256_max_pd(x, lowest);
+  const __m128i n32 = _mm256_cvtpd_epi32(_mm256_mul_pd(x, _mm256_set1_pd(1.4426950408889634)));
+  const __m256d n = _mm256_cvtepi32_pd(n32);
+  __m256d r = _mm256_fnmadd_pd(n, _mm256_set1_pd(6.93145751953125e-1), x);
+  r = _mm256_fnmadd_pd(n, _mm256_set1_pd(1.42860682030941723212e-6), r);
+  static constexpr double taylor[13] = { 1.0, 1.0, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 720,
+    1.0 / 5040, 1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600 };
+  __m256d p = _mm256_set1_pd(taylor[12]);
+  for (int k = 11; k >= 0; --k)
+  {
+    p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(taylor[k]));
+  }
+  const __m128i biased = _mm_add_epi32(n32, _mm_set1_epi32(1023));
+  const __m256i bits = _mm256_slli_epi64(_mm256_cvtepi32_epi64(biased), 52);
+  return _mm256_and_pd(_mm256_mul_pd(p, _mm256_castsi256_pd(bits)), inRange);
+}
+
+/// The support vectors feature-major, padded with zero vectors of zero
+/// coefficient to a multiple of 8, for the AVX2 kernel.
+struct TransposedSupportVectors
+{
+  std::size_t padded = 0;
+  std::vector<double> features; ///< [feature * padded + vector]
+  std::vector<double> norms;
+  std::vector<double> coefficients;
+
+  TransposedSupportVectors(const SvmDecisionFunction& f, std::size_t n)
+  {
+    const std::size_t m = f.size();
+    this->padded = (m + 7) / 8 * 8;
+    this->features.assign(n * this->padded, 0.0);
+    this->norms.assign(this->padded, 0.0);
+    this->coefficients.assign(this->padded, 0.0);
+    for (std::size_t s = 0; s < m; ++s)
+    {
+      double norm = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double v = f.supportVectors[s * n + i];
+        this->features[i * this->padded + s] = v;
+        norm += v * v;
+      }
+      this->norms[s] = norm;
+      this->coefficients[s] = f.coefficients[s];
+    }
+  }
+};
+
+/// sum_s coefficients[s] exp(-gamma max(0, |x|^2 + |s|^2 - 2 x.s)) of rows
+/// rows[0..3] (n features each), four rows against eight support vectors at
+/// a time with the dot products in registers. Each row's sum depends on that
+/// row alone.
+__attribute__((target("avx2,fma"))) void kernelSums4(const std::array<const double*, 4>& rows,
+  std::size_t n, const TransposedSupportVectors& sv, double gamma, double* sums)
+{
+  std::array<double, 4> rowNorms{};
+  for (int k = 0; k < 4; ++k)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      rowNorms[k] += rows[k][i] * rows[k][i];
+    }
+  }
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d negGamma = _mm256_set1_pd(-gamma);
+  const __m256d two = _mm256_set1_pd(2.0);
+  __m256d total[4] = { zero, zero, zero, zero };
+  for (std::size_t s = 0; s < sv.padded; s += 8)
+  {
+    __m256d dot[8] = { zero, zero, zero, zero, zero, zero, zero, zero };
+    const double* column = sv.features.data() + s;
+    for (std::size_t i = 0; i < n; ++i, column += sv.padded)
+    {
+      const __m256d a0 = _mm256_loadu_pd(column);
+      const __m256d a1 = _mm256_loadu_pd(column + 4);
+      for (int k = 0; k < 4; ++k)
+      {
+        const __m256d b = _mm256_broadcast_sd(rows[k] + i);
+        dot[2 * k] = _mm256_fmadd_pd(b, a0, dot[2 * k]);
+        dot[2 * k + 1] = _mm256_fmadd_pd(b, a1, dot[2 * k + 1]);
+      }
+    }
+    for (int half = 0; half < 2; ++half)
+    {
+      const __m256d svNorms = _mm256_loadu_pd(sv.norms.data() + s + 4 * half);
+      const __m256d coefficients = _mm256_loadu_pd(sv.coefficients.data() + s + 4 * half);
+      for (int k = 0; k < 4; ++k)
+      {
+        const __m256d d2 = _mm256_fnmadd_pd(
+          two, dot[2 * k + half], _mm256_add_pd(_mm256_set1_pd(rowNorms[k]), svNorms));
+        const __m256d kernel = expNonPositive4(_mm256_mul_pd(negGamma, _mm256_max_pd(d2, zero)));
+        total[k] = _mm256_fmadd_pd(coefficients, kernel, total[k]);
+      }
+    }
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    alignas(32) double lanes[4];
+    _mm256_store_pd(lanes, total[k]);
+    sums[k] = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+  }
+}
+
+/// AVX2 and FMA on this processor, and FEATURELINES_SVM_KERNEL not set to
+/// "portable" (which gives the same numbers on every x86-64 machine).
+bool useAvx2()
+{
+  static const bool use = []
+  {
+    const char* choice = std::getenv("FEATURELINES_SVM_KERNEL");
+    return !(choice && std::string(choice) == "portable") && __builtin_cpu_supports("avx2") &&
+           __builtin_cpu_supports("fma");
+  }();
+  return use;
+}
+
+/// evaluate() with the AVX2 kernel.
+void evaluateAvx2(const SvmDecisionFunction& f, std::size_t n, const double* scaledRows,
+  std::size_t rows, double* out)
+{
+  const TransposedSupportVectors sv(f, n);
+  const std::vector<double> zeroRow(n, 0.0);
+  for (std::size_t first = 0; first < rows; first += 4)
+  {
+    std::array<const double*, 4> group;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      group[k] = first + k < rows ? scaledRows + (first + k) * n : zeroRow.data();
+    }
+    std::array<double, 4> sums;
+    kernelSums4(group, n, sv, f.gamma, sums.data());
+    for (std::size_t k = 0; k < 4 && first + k < rows; ++k)
+    {
+      out[first + k] = sums[k] - f.rho;
+    }
+  }
+}
+#endif
 } // namespace
+
+bool SvmDecisionFunction::vectorised() const
+{
+#if defined(FL_SVM_AVX2)
+  return !this->portable && useAvx2();
+#else
+  return false;
+#endif
+}
 
 void SvmDecisionFunction::evaluate(const double* scaledRows, std::size_t rows, double* out) const
 {
@@ -93,6 +254,13 @@ void SvmDecisionFunction::evaluate(const double* scaledRows, std::size_t rows, d
     std::fill(out, out + rows, -this->rho);
     return;
   }
+#if defined(FL_SVM_AVX2)
+  if (this->vectorised())
+  {
+    evaluateAvx2(*this, this->supportVectors.size() / m, scaledRows, rows, out);
+    return;
+  }
+#endif
   const std::size_t n = this->supportVectors.size() / m;
   const Eigen::Map<const RowMatrix> sv(
     this->supportVectors.data(), static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));

@@ -37,7 +37,19 @@ struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
   /// blocks of BlockRows from the first one, each block computed the same way
   /// wherever it lies, so a caller that splits its rows at multiples of BlockRows
   /// gets the same numbers however it splits them.
+  ///
+  /// On a processor with AVX2 and FMA (checked at run time) the kernel sums
+  /// run four lanes wide with fused multiply-adds, within rounding (1e-10)
+  /// of the portable SSE2 path; each row's value still depends on that row
+  /// alone. The environment variable FEATURELINES_SVM_KERNEL=portable
+  /// selects the portable path everywhere.
   void evaluate(const double* scaledRows, std::size_t rows, double* out) const;
+
+  /// True when evaluate() takes the AVX2 path.
+  bool vectorised() const;
+
+  /// Forces the portable path (tests and benchmarks compare the two).
+  bool portable = false;
 };
 
 } // namespace fl

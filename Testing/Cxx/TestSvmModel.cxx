@@ -54,3 +54,45 @@ TEST(SvmModel, BatchDecisionsIdenticalForOneAndTwoThreads)
   model.decisionsSequential(test.features.data(), test.labels.size(), sequential.data());
   EXPECT_EQ(one, sequential);
 }
+
+TEST(SvmModel, VectorisedKernelAgreesWithThePortableOne)
+{
+  SvmDecisionFunction function = sharedModel().model.function();
+  if (!function.vectorised())
+  {
+    GTEST_SKIP() << "no AVX2 and FMA on this processor: only the portable kernel runs";
+  }
+  const std::size_t n = function.supportVectors.size() / function.size();
+  const std::size_t rows = 1001; // not a multiple of the 4-row groups
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> scaled(rows * n);
+  for (double& v : scaled)
+  {
+    v = unit(random);
+  }
+  // Some rows on support vectors, where the kernel is 1 and the distance 0.
+  for (std::size_t r = 0; r < 10; ++r)
+  {
+    std::copy_n(function.supportVectors.data() + r * n, n, scaled.data() + r * n);
+  }
+  std::vector<double> vectorised(rows), portable(rows), alone(1);
+  function.evaluate(scaled.data(), rows, vectorised.data());
+  function.portable = true;
+  ASSERT_FALSE(function.vectorised());
+  function.evaluate(scaled.data(), rows, portable.data());
+  double largest = 0.0;
+  for (std::size_t r = 0; r < rows; ++r)
+  {
+    largest = std::max(largest, std::abs(vectorised[r] - portable[r]));
+  }
+  EXPECT_LT(largest, 1e-12);
+  EXPECT_GT(largest, 0.0) << "the two paths are expected to round differently";
+  // Each row's value depends on that row alone.
+  function.portable = false;
+  for (std::size_t r : { std::size_t(0), std::size_t(5), std::size_t(999), std::size_t(1000) })
+  {
+    function.evaluate(scaled.data() + r * n, 1, alone.data());
+    EXPECT_EQ(alone[0], vectorised[r]) << "row " << r;
+  }
+}
