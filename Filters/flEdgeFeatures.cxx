@@ -374,6 +374,7 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // neighbourhoods"); a budget of 0 turns these off too.
     p.tangentPlane.flatTolerance = DefaultTangentPlaneFlatTolerance;
     p.curvature.skipTolerance = DefaultCurvatureSkipTolerance;
+    p.saliency.nodeTolerance = DefaultSaliencyNodeTolerance;
     p.curvatureScales = { 1, 3, 6, 9, 12 };
     p.scaleFreeCurvature = true;
     // Over pi r^2 and without a minimum radius, K r of a straight crease of
@@ -657,9 +658,11 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
   // Without a sample budget every neighbourhood is computed exactly: the
   // reference the approximations are measured against.
   CurvatureParameters curvature = parameters.curvature;
+  SaliencyParameters saliencyParameters = parameters.saliency;
   if (parameters.tangentPlane.sampleBudget == 0)
   {
     curvature.skipTolerance = 0.0;
+    saliencyParameters.nodeTolerance = 0.0;
   }
   Stopwatch watch;
   const NormalCycle cycle(mesh, edges, geometry);
@@ -680,7 +683,7 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
 
     watch.restart();
     const std::vector<double> saliency = computeSaliency(
-      mesh, measure, k.radius, parameters.saliency, report, base + 0.6 * step, base + step);
+      mesh, measure, k.radius, saliencyParameters, report, base + 0.6 * step, base + step);
     watch.addTo(out.timings.saliency, out.cpuTimings.saliency);
 
     watch.restart();

@@ -3,6 +3,7 @@
 
 #include "flBatchedFor.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -17,11 +18,18 @@ std::string checkSaliencyParameters(const SaliencyParameters& p)
     msg << "the saliency scale factor must be a finite number > 0, got " << p.scaleFactor;
     return msg.str();
   }
+  if (!(p.nodeTolerance >= 0.0) || !std::isfinite(p.nodeTolerance))
+  {
+    std::ostringstream msg;
+    msg << "the saliency node tolerance must be a finite number >= 0, got " << p.nodeTolerance;
+    return msg.str();
+  }
   return {};
 }
 
 GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
-  const std::vector<char>& include)
+  const std::vector<char>& include, double nodeTolerance)
+  : NodeTolerance(nodeTolerance)
 {
   std::vector<Vec3> kept;
   std::vector<Box3> boxes;
@@ -43,6 +51,58 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
   {
     Items.push_back({ kept[i], keptValues[i] });
   }
+  if (this->NodeTolerance > 0.0)
+  {
+    this->buildNodeSums();
+  }
+}
+
+void GaussianMean::buildNodeSums()
+{
+  const auto& nodes = this->Tree.nodes();
+  this->Nodes.assign(nodes.size(), NodeSums{});
+  for (std::int32_t k : this->Tree.bottomUpOrder())
+  {
+    const BoxTree::Node& node = nodes[k];
+    NodeSums& sums = this->Nodes[k];
+    if (node.isLeaf())
+    {
+      for (std::int32_t i = node.begin; i < node.end; ++i)
+      {
+        sums.centroid += this->Items[i].point;
+      }
+      sums.count = node.end - node.begin;
+      sums.centroid /= sums.count;
+      for (std::int32_t i = node.begin; i < node.end; ++i)
+      {
+        const Vec3 offset = this->Items[i].point - sums.centroid;
+        const double value = this->Items[i].value;
+        const Eigen::Matrix3d outer = offset * offset.transpose();
+        sums.values += value;
+        sums.moment += offset * value;
+        sums.spread += outer;
+        sums.valueSpread += value * outer;
+        sums.radius = std::max(sums.radius, offset.norm());
+      }
+      continue;
+    }
+    const NodeSums& left = this->Nodes[node.left];
+    const NodeSums& right = this->Nodes[node.right];
+    sums.count = left.count + right.count;
+    sums.centroid = (left.count * left.centroid + right.count * right.centroid) / sums.count;
+    sums.values = left.values + right.values;
+    for (const NodeSums* child : { &left, &right })
+    {
+      // The child's moments moved from its centroid to the node's.
+      const Vec3 shift = child->centroid - sums.centroid;
+      const Eigen::Matrix3d outer = shift * shift.transpose();
+      sums.moment += child->moment + shift * child->values;
+      sums.spread += child->spread + child->count * outer;
+      sums.valueSpread += child->valueSpread + shift * child->moment.transpose() +
+                          child->moment * shift.transpose() + child->values * outer;
+      sums.radius = std::max(sums.radius, shift.norm() + child->radius);
+    }
+  }
 }
 
 namespace
@@ -54,6 +114,21 @@ struct Sums
   double values = 0.0;
   double mean() const { return weights > 0.0 ? values / weights : 0.0; }
 };
+
+/// Adds a node of a GaussianMean, its moments given, to the sums of a
+/// Gaussian exp(scale |x - centre|^2), scale = -1 / (2 sigma^2), to second
+/// order about the node's centroid (GaussianMean::centreAndSurround).
+template <class Node>
+void addNode(const Node& node, const Vec3& centre, double scale, Sums& sums)
+{
+  const Vec3 u = node.centroid - centre;
+  const double w = std::exp(scale * u.squaredNorm());
+  // w(c + d) / w(c) = exp(g.d + scale |d|^2), g = 2 scale u.
+  const Vec3 g = 2.0 * scale * u;
+  sums.weights += w * (node.count + scale * node.spread.trace() + 0.5 * g.dot(node.spread * g));
+  sums.values += w * (node.values + g.dot(node.moment) + scale * node.valueSpread.trace() +
+                       0.5 * g.dot(node.valueSpread * g));
+}
 } // namespace
 
 void GaussianMean::centreAndSurround(
@@ -65,26 +140,72 @@ void GaussianMean::centreAndSurround(
     const double innerCut2 = 4.0 * s * s;       // (2s)^2
     const double outerCut2 = 16.0 * s * s;      // (4s)^2, the cut of G(., 2s)
     const double outerScale = -0.125 / (s * s); // -1 / (2 (2s)^2)
-    Tree.forEachInBall(centre, outerCut2,
-      [&](std::int32_t i)
+    const auto point = [&](std::int32_t i)
+    {
+      const double d2 = (Items[i].point - centre).squaredNorm();
+      if (d2 > outerCut2)
       {
-        const double d2 = (Items[i].point - centre).squaredNorm();
-        if (d2 > outerCut2)
+        return;
+      }
+      const double wOuter = std::exp(outerScale * d2);
+      outer.weights += wOuter;
+      outer.values += wOuter * Items[i].value;
+      if (d2 <= innerCut2)
+      {
+        // exp(-d2 / 2s^2) = exp(-d2 / 8s^2)^4
+        const double w2 = wOuter * wOuter;
+        const double wInner = w2 * w2;
+        inner.weights += wInner;
+        inner.values += wInner * Items[i].value;
+      }
+    };
+    if (this->NodeTolerance > 0.0)
+    {
+      const double innerScale = -0.5 / (s * s);
+      const double innerNode = this->NodeTolerance * s;
+      const double outerNode = 2.0 * innerNode;
+      const auto& nodes = this->Tree.nodes();
+      std::array<std::int32_t, BoxTree::StackSize> stack;
+      int top = 0;
+      stack[top++] = 0;
+      while (top > 0)
+      {
+        const std::int32_t k = stack[--top];
+        const BoxTree::Node& node = nodes[k];
+        const double near2 = node.box.squaredDistance(centre);
+        if (near2 > outerCut2)
         {
-          return;
+          continue;
         }
-        const double wOuter = std::exp(outerScale * d2);
-        outer.weights += wOuter;
-        outer.values += wOuter * Items[i].value;
-        if (d2 <= innerCut2)
+        const NodeSums& sums = this->Nodes[k];
+        const double far2 = node.box.squaredFarthest(centre);
+        if (sums.radius <= innerNode && far2 <= innerCut2)
         {
-          // exp(-d2 / 2s^2) = exp(-d2 / 8s^2)^4
-          const double w2 = wOuter * wOuter;
-          const double wInner = w2 * w2;
-          inner.weights += wInner;
-          inner.values += wInner * Items[i].value;
+          addNode(sums, centre, innerScale, inner);
+          addNode(sums, centre, outerScale, outer);
+          continue;
         }
-      });
+        if (sums.radius <= outerNode && near2 > innerCut2 && far2 <= outerCut2)
+        {
+          addNode(sums, centre, outerScale, outer);
+          continue;
+        }
+        if (!node.isLeaf())
+        {
+          stack[top++] = node.right;
+          stack[top++] = node.left;
+          continue;
+        }
+        for (std::int32_t i = node.begin; i < node.end; ++i)
+        {
+          point(i);
+        }
+      }
+    }
+    else
+    {
+      Tree.forEachInBall(centre, outerCut2, point);
+    }
   }
   centreMean = inner.mean();
   surroundMean = outer.mean();
@@ -108,7 +229,7 @@ std::vector<double> computeSaliency(const TriangleMesh& mesh, const std::vector<
   {
     used[v] = ballRadius[v] > 0.0;
   }
-  const GaussianMean gaussian(mesh.points, curvature, used);
+  const GaussianMean gaussian(mesh.points, curvature, used, parameters.nodeTolerance);
   std::vector<double> saliency(n, 0.0);
   batchedParallelFor(
     n,

@@ -19,7 +19,19 @@ struct FEATURELINESFILTERS_EXPORT SaliencyParameters
   /// radius used there. 0.5 makes the centre Gaussian, cut at 2s, cover the
   /// curvature ball, and the surround one, cut at 4s, twice its radius.
   double scaleFactor = 0.5;
+  /// Approximate Gaussian sums (0: exact). A tree node whose points lie
+  /// within nodeTolerance x s of their centroid, and entirely inside the
+  /// cut of a Gaussian of scale s (or 2s, for twice that radius), enters
+  /// that Gaussian's sums through its moments, to second order
+  /// (GaussianMean::centreAndSurround); the relative error of its weight is
+  /// then at most about 2.3 nodeTolerance^3. The invariant feature set uses
+  /// DefaultSaliencyNodeTolerance.
+  double nodeTolerance = 0.0;
 };
+
+/// The invariant feature set's saliency node tolerance (docs/features.md,
+/// "Approximate neighbourhoods").
+constexpr double DefaultSaliencyNodeTolerance = 0.3;
 
 /// Empty when valid, otherwise what is wrong.
 FEATURELINESFILTERS_EXPORT std::string checkSaliencyParameters(const SaliencyParameters& p);
@@ -35,13 +47,22 @@ public:
   /// points and values must have the same size; only the points with
   /// include[i] != 0 take part (all when include is empty).
   GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
-    const std::vector<char>& include = {});
+    const std::vector<char>& include = {}, double nodeTolerance = 0.0);
 
   /// G(centre, s) for s > 0; 0 when no point lies within 2s.
   double mean(const Vec3& centre, double s) const;
 
   /// G(centre, s) and G(centre, 2s) in one pass over the points within 4s.
-  void centreAndSurround(const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
+  /// With a node tolerance t, a node of radius at most t s about its
+  /// centroid c inside the cut of G(., s), or of radius at most 2 t s inside
+  /// the cut of G(., 2s) and outside that of G(., s), enters that
+  /// Gaussian's sums through its moments: w expanded to second order about
+  /// c, sum w(x) = w(c) (n - a tr S + g^T S g / 2) and sum w(x) value(x) =
+  /// w(c) (V + g.M - a tr T + g^T T g / 2), with a = 1 / (2 sigma^2), g = -2a
+  /// (c - centre), V, M, S and T the sums of value, (x - c) value,
+  /// (x - c)(x - c)^T and value (x - c)(x - c)^T over the node.
+  void centreAndSurround(
+    const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
 
 private:
   struct Item
@@ -49,8 +70,23 @@ private:
     Vec3 point;
     double value;
   };
+  /// Per tree node: what the approximate sums read.
+  struct NodeSums
+  {
+    Vec3 centroid = Vec3::Zero();
+    Vec3 moment = Vec3::Zero();                            ///< sum (x - centroid) value(x)
+    Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();      ///< sum (x - c)(x - c)^T
+    Eigen::Matrix3d valueSpread = Eigen::Matrix3d::Zero(); ///< sum value(x) (x - c)(x - c)^T
+    double count = 0.0;
+    double values = 0.0;
+    double radius = 0.0; ///< bounds |x - centroid|
+  };
+  void buildNodeSums();
+
   BoxTree Tree;
   std::vector<Item> Items; // in the tree's leaf order
+  double NodeTolerance = 0.0;
+  std::vector<NodeSums> Nodes; ///< [tree node], with a node tolerance
 };
 
 /// S(v) = |G(C, v, s_v) - G(C, v, 2 s_v)| at every point v with ballRadius[v] > 0

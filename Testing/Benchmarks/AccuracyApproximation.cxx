@@ -11,7 +11,9 @@
 //   --budget K       the sample budget of the sampled run (default: the
 //                    feature set's); the other run is exact
 //   --no-exact-tpa   both runs with the sampled tangent-plane spheres; the
-//                    other run's curvature balls exact
+//                    other run's curvature balls and saliency sums exact
+//   --saliency-tolerance T  the saliency node tolerance of the approximate
+//                    run (default: the feature set's)
 //   --approximate-only  the sampled features twice (their time only)
 //   --worst K        print the K largest tangent-plane differences
 // For each mesh: wall and CPU seconds of each group, exact and sampled, the
@@ -80,6 +82,7 @@ int main(int argc, char* argv[])
   int worst = 0;
   int budget = -1;
   bool exactTpa = true;
+  double saliencyTolerance = -1.0;
   bool approximateOnly = false;
   std::vector<std::string> meshes;
   for (int i = 1; i < argc; ++i)
@@ -95,6 +98,10 @@ int main(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--approximate-only"))
     {
       approximateOnly = true;
+    }
+    else if (!std::strcmp(argv[i], "--saliency-tolerance") && i + 1 < argc)
+    {
+      saliencyTolerance = std::atof(argv[++i]);
     }
     else if (!std::strcmp(argv[i], "--no-exact-tpa"))
     {
@@ -141,6 +148,10 @@ int main(int argc, char* argv[])
     {
       approximateParameters.tangentPlane.sampleBudget = static_cast<std::size_t>(budget);
     }
+    if (saliencyTolerance >= 0.0)
+    {
+      approximateParameters.saliency.nodeTolerance = saliencyTolerance;
+    }
     fl::EdgeFeatureParameters exactParameters = approximateParameters;
     if (exactTpa)
     {
@@ -148,8 +159,9 @@ int main(int argc, char* argv[])
     }
     else
     {
-      // The same sampled spheres, the curvature balls exact.
+      // The same sampled spheres, the curvature balls and saliency exact.
       exactParameters.curvature.skipTolerance = 0.0;
+      exactParameters.saliency.nodeTolerance = 0.0;
     }
     const fl::EdgeFeatures exact = fl::computeEdgeFeatures(
       p.mesh, p.edges, p.geometry, approximateOnly ? approximateParameters : exactParameters);

@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 using namespace fl;
@@ -569,6 +570,51 @@ TEST(Saliency, GaussianMeanByHand)
   const GaussianMean h(points, values, { 1, 0, 1 });
   EXPECT_NEAR(h.mean(Vec3::Zero(), 2.0), (2 + 100 * w3) / (1 + w3), 1e-12);
   EXPECT_EQ(h.mean(Vec3(50, 0, 0), 1.0), 0.0);
+}
+
+TEST(Saliency, NodeSumsFollowTheExactSums)
+{
+  // A jittered 300 x 300 grid of the unit square with a smooth field and a
+  // crease of it (|x - 0.5|); at s = 0.05 the cut of the surround holds
+  // about 5,600 points, and nodes of up to 0.3 s (inner) and 0.6 s (outer)
+  // enter through their moments.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  const int n = 300;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const Vec3 p((i + 0.5 + jitter(random)) / n, (j + 0.5 + jitter(random)) / n, 0.0);
+      points.push_back(p);
+      values.push_back(std::abs(p.x() - 0.5) + 0.3 * std::sin(6.0 * p.y()));
+    }
+  }
+  const GaussianMean exact(points, values);
+  const GaussianMean approximate(points, values, {}, 0.3);
+  double largest = 0.0;
+  for (int k = 0; k < 50; ++k)
+  {
+    const Vec3 centre = points[(k * 7919) % points.size()];
+    double exactCentre = 0, exactSurround = 0, centre1 = 0, surround1 = 0;
+    exact.centreAndSurround(centre, 0.05, exactCentre, exactSurround);
+    approximate.centreAndSurround(centre, 0.05, centre1, surround1);
+    largest =
+      std::max({ largest, std::abs(centre1 - exactCentre), std::abs(surround1 - exactSurround) });
+  }
+  // The values span about 1.1; the moments' error is far below the
+  // saliency's own scale, but not zero (the nodes were used).
+  EXPECT_LT(largest, 2e-4);
+  EXPECT_GT(largest, 0.0);
+  // A tolerance of 0 is the exact sum, to the bit.
+  const GaussianMean zero(points, values, {}, 0.0);
+  double a = 0, b = 0, c = 0, d = 0;
+  zero.centreAndSurround(points[123], 0.05, a, b);
+  exact.centreAndSurround(points[123], 0.05, c, d);
+  EXPECT_EQ(a, c);
+  EXPECT_EQ(b, d);
 }
 
 TEST(FScore, HandComputedSample)
