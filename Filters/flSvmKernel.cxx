@@ -1,20 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "flSvmKernel.h"
 
+#include "flSimd.h"
+
 #include <Eigen/Core>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#include <immintrin.h>
-#endif
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 
 namespace fl
 {
@@ -89,31 +86,7 @@ double kernelSum(const double* dots, const double* svNorms, const double* coeffi
   return total;
 #endif
 }
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define FL_SVM_AVX2 1
-
-/// expNonPositive on four lanes, with fused multiply-adds.
-__attribute__((target("avx2,fma"))) inline __m256d expNonPositive4(__m256d x)
-{
-  const __m256d lowest = _mm256_set1_pd(-708.0);
-  const __m256d inRange = _mm256_cmp_pd(x, lowest, _CMP_GE_OQ);
-  x = _mm256_max_pd(x, lowest);
-  const __m128i n32 = _mm256_cvtpd_epi32(_mm256_mul_pd(x, _mm256_set1_pd(1.4426950408889634)));
-  const __m256d n = _mm256_cvtepi32_pd(n32);
-  __m256d r = _mm256_fnmadd_pd(n, _mm256_set1_pd(6.93145751953125e-1), x);
-  r = _mm256_fnmadd_pd(n, _mm256_set1_pd(1.42860682030941723212e-6), r);
-  static constexpr double taylor[13] = { 1.0, 1.0, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 720,
-    1.0 / 5040, 1.0 / 40320, 1.0 / 362880, 1.0 / 3628800, 1.0 / 39916800, 1.0 / 479001600 };
-  __m256d p = _mm256_set1_pd(taylor[12]);
-  for (int k = 11; k >= 0; --k)
-  {
-    p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(taylor[k]));
-  }
-  const __m128i biased = _mm_add_epi32(n32, _mm_set1_epi32(1023));
-  const __m256i bits = _mm256_slli_epi64(_mm256_cvtepi32_epi64(biased), 52);
-  return _mm256_and_pd(_mm256_mul_pd(p, _mm256_castsi256_pd(bits)), inRange);
-}
-
+#if defined(FL_SIMD_AVX2)
 /// The support vectors feature-major, padded with zero vectors of zero
 /// coefficient to a multiple of 8, for the AVX2 kernel.
 struct TransposedSupportVectors
@@ -187,30 +160,16 @@ __attribute__((target("avx2,fma"))) void kernelSums4(const std::array<const doub
       {
         const __m256d d2 = _mm256_fnmadd_pd(
           two, dot[2 * k + half], _mm256_add_pd(_mm256_set1_pd(rowNorms[k]), svNorms));
-        const __m256d kernel = expNonPositive4(_mm256_mul_pd(negGamma, _mm256_max_pd(d2, zero)));
+        const __m256d kernel =
+          simd::expNonPositive4(_mm256_mul_pd(negGamma, _mm256_max_pd(d2, zero)));
         total[k] = _mm256_fmadd_pd(coefficients, kernel, total[k]);
       }
     }
   }
   for (int k = 0; k < 4; ++k)
   {
-    alignas(32) double lanes[4];
-    _mm256_store_pd(lanes, total[k]);
-    sums[k] = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+    sums[k] = simd::sumLanes(total[k]);
   }
-}
-
-/// AVX2 and FMA on this processor, and FEATURELINES_SVM_KERNEL not set to
-/// "portable" (which gives the same numbers on every x86-64 machine).
-bool useAvx2()
-{
-  static const bool use = []
-  {
-    const char* choice = std::getenv("FEATURELINES_SVM_KERNEL");
-    return !(choice && std::string(choice) == "portable") && __builtin_cpu_supports("avx2") &&
-           __builtin_cpu_supports("fma");
-  }();
-  return use;
 }
 
 /// evaluate() with the AVX2 kernel.
@@ -239,8 +198,8 @@ void evaluateAvx2(const SvmDecisionFunction& f, std::size_t n, const double* sca
 
 bool SvmDecisionFunction::vectorised() const
 {
-#if defined(FL_SVM_AVX2)
-  return !this->portable && useAvx2();
+#if defined(FL_SIMD_AVX2)
+  return !this->portable && simd::avx2();
 #else
   return false;
 #endif
@@ -254,7 +213,7 @@ void SvmDecisionFunction::evaluate(const double* scaledRows, std::size_t rows, d
     std::fill(out, out + rows, -this->rho);
     return;
   }
-#if defined(FL_SVM_AVX2)
+#if defined(FL_SIMD_AVX2)
   if (this->vectorised())
   {
     evaluateAvx2(*this, this->supportVectors.size() / m, scaledRows, rows, out);

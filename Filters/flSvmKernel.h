@@ -41,8 +41,8 @@ struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
   /// On a processor with AVX2 and FMA (checked at run time) the kernel sums
   /// run four lanes wide with fused multiply-adds, within rounding (1e-10)
   /// of the portable SSE2 path; each row's value still depends on that row
-  /// alone. The environment variable FEATURELINES_SVM_KERNEL=portable
-  /// selects the portable path everywhere.
+  /// alone. The environment variable FEATURELINES_SIMD=portable selects the
+  /// portable path everywhere (flSimd.h).
   void evaluate(const double* scaledRows, std::size_t rows, double* out) const;
 
   /// True when evaluate() takes the AVX2 path.
