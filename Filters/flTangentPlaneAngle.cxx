@@ -828,7 +828,8 @@ private:
           std::ldexp(this->MeanArea * static_cast<double>(this->Budget), level) / Pi);
         reach = std::min(reach, std::sqrt(this->RingEnds2.back()));
       }
-      // Half that radius keeps the query box close to the sphere; the mean
+      // A quarter of that radius keeps the cells read close to the ring
+      // (forEachInRing reads each row only where it meets it); the mean
       // edge length (times the spacing of the sample) keeps cells from being
       // emptier than one triangle.
       const double cell = std::max(0.25 * reach, meanEdge * std::sqrt(std::ldexp(1.0, level)));
