@@ -19,8 +19,8 @@ namespace simd
 {
 
 /// True when the processor has AVX2 and FMA and the environment variable
-/// FEATURELINES_SIMD is not "portable" (which keeps the portable paths, the
-/// same numbers on every x86-64 machine). Checked once.
+/// FEATURELINES_SIMD is not "portable" (which keeps the portable paths on
+/// every machine). Checked once.
 inline bool avx2()
 {
 #if defined(FL_SIMD_AVX2)
