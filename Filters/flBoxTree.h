@@ -116,6 +116,16 @@ public:
     this->visitBall(centre, r2, whole, skip, item);
   }
 
+  /// The same without whole nodes: every node that meets the ball is first
+  /// offered to take(k); when it returns true the node is left out, not
+  /// opened (for users that account for it from their aggregates).
+  template <class Take, class Item>
+  void forEachInBallUnlessTaken(const Vec3& centre, double r2, Take&& take, Item&& item) const
+  {
+    NoWholeNodes none;
+    this->visitBall(centre, r2, none, take, item);
+  }
+
 private:
   struct NoWholeNodes
   {

@@ -3,7 +3,6 @@
 
 #include "flBatchedFor.h"
 
-#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -165,42 +164,27 @@ void GaussianMean::centreAndSurround(
       const double innerNode = this->NodeTolerance * s;
       const double outerNode = 2.0 * innerNode;
       const auto& nodes = this->Tree.nodes();
-      std::array<std::int32_t, BoxTree::StackSize> stack;
-      int top = 0;
-      stack[top++] = 0;
-      while (top > 0)
+      // A node small enough and inside a cut enters through its moments.
+      const auto take = [&](std::int32_t k)
       {
-        const std::int32_t k = stack[--top];
-        const BoxTree::Node& node = nodes[k];
-        const double near2 = node.box.squaredDistance(centre);
-        if (near2 > outerCut2)
-        {
-          continue;
-        }
+        const Box3& box = nodes[k].box;
         const NodeSums& sums = this->Nodes[k];
-        const double far2 = node.box.squaredFarthest(centre);
+        const double far2 = box.squaredFarthest(centre);
         if (sums.radius <= innerNode && far2 <= innerCut2)
         {
           addNode(sums, centre, innerScale, inner);
           addNode(sums, centre, outerScale, outer);
-          continue;
+          return true;
         }
-        if (sums.radius <= outerNode && near2 > innerCut2 && far2 <= outerCut2)
+        if (sums.radius <= outerNode && far2 <= outerCut2 &&
+            box.squaredDistance(centre) > innerCut2)
         {
           addNode(sums, centre, outerScale, outer);
-          continue;
+          return true;
         }
-        if (!node.isLeaf())
-        {
-          stack[top++] = node.right;
-          stack[top++] = node.left;
-          continue;
-        }
-        for (std::int32_t i = node.begin; i < node.end; ++i)
-        {
-          point(i);
-        }
-      }
+        return false;
+      };
+      this->Tree.forEachInBallUnlessTaken(centre, outerCut2, take, point);
     }
     else
     {

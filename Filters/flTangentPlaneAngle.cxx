@@ -44,6 +44,17 @@ double meanPositiveArea(const TriangleGeometry& geometry)
   return count > 0 ? total / static_cast<double>(count) : 0.0;
 }
 
+/// Squared distance from centre to the farthest vertex of triangle t.
+double farthestVertex2(const TriangleMesh& mesh, std::int32_t t, const Vec3& centre)
+{
+  double far2 = 0.0;
+  for (std::int32_t v : mesh.triangles[t])
+  {
+    far2 = std::max(far2, (mesh.points[v] - centre).squaredNorm());
+  }
+  return far2;
+}
+
 /// The vertices of a triangle relative to its barycentre, rounded to float:
 /// the grid keeps them beside the barycentre so that most candidates are
 /// placed in their ring without reading the mesh (collectRing).
@@ -431,7 +442,7 @@ public:
         const std::int32_t t = this->Ids[this->Tree.order()[i]];
         if (t != seeds[0] && t != seeds[1] && (this->Normals[t] - n0).squaredNorm() > this->Limit2)
         {
-          const double far2 = this->farthestVertex2(t, centre);
+          const double far2 = farthestVertex2(this->Mesh, t, centre);
           if (far2 <= best2)
           {
             best2 = far2;
@@ -444,16 +455,6 @@ public:
   }
 
 private:
-  double farthestVertex2(std::int32_t t, const Vec3& centre) const
-  {
-    double far2 = 0.0;
-    for (std::int32_t v : this->Mesh.triangles[t])
-    {
-      far2 = std::max(far2, (this->Mesh.points[v] - centre).squaredNorm());
-    }
-    return far2;
-  }
-
   const TriangleMesh& Mesh;
   const std::vector<Vec3>& Normals;
   double Limit2 = 0.0;
@@ -945,7 +946,7 @@ private:
         int ring = classes.of(estimate + margin);
         if (!(estimate - margin > classes.lowerEnd(ring)))
         {
-          ring = classes.of(this->farthestVertex2(t, midpoint));
+          ring = classes.of(farthestVertex2(this->Mesh, t, midpoint));
         }
         if (ring < 0)
         {
@@ -956,16 +957,6 @@ private:
           { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1),
             static_cast<std::uint8_t>(ring), static_cast<std::uint8_t>(level) });
       });
-  }
-
-  double farthestVertex2(std::int32_t t, const Vec3& centre) const
-  {
-    double far2 = 0.0;
-    for (std::int32_t v : this->Mesh.triangles[t])
-    {
-      far2 = std::max(far2, (this->Mesh.points[v] - centre).squaredNorm());
-    }
-    return far2;
   }
 
   /// Region growing at every scale from firstGrown on, in one pass over the
