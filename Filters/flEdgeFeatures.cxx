@@ -97,52 +97,6 @@ double medianInteriorDihedral(const MeshEdges& edges, const std::vector<double>&
   return *middle;
 }
 
-/// EdgeFeatureParameters::parallelCrease of every edge: the largest
-/// dihedral angle among the edges at the opposite vertices that do not
-/// touch the edge and make at most 45 degrees with it.
-std::vector<double> parallelCreaseAngles(
-  const TriangleMesh& mesh, const MeshEdges& edges, const std::vector<double>& dihedral)
-{
-  const double cos45 = std::sqrt(0.5);
-  std::vector<double> out(edges.size(), 180.0);
-  parallelFor(0, edges.size(),
-    [&](std::size_t begin, std::size_t end)
-    {
-      for (std::size_t e = begin; e < end; ++e)
-      {
-        if (edges.types[e] != InteriorEdge)
-        {
-          continue;
-        }
-        const std::int32_t a = edges.vertices[e][0];
-        const std::int32_t b = edges.vertices[e][1];
-        const Vec3 direction = mesh.points[b] - mesh.points[a];
-        double largest = 0.0;
-        for (int k = 0; k < 2; ++k)
-        {
-          const std::int32_t c = edges.opposite(e, k);
-          for (std::int32_t i = edges.vertexOffsets[c]; i < edges.vertexOffsets[c + 1]; ++i)
-          {
-            const std::int32_t f = edges.vertexEdges[i];
-            const std::int32_t x = edges.vertices[f][0];
-            const std::int32_t y = edges.vertices[f][1];
-            if (x == a || x == b || y == a || y == b || !(dihedral[f] > largest))
-            {
-              continue;
-            }
-            const Vec3 other = mesh.points[y] - mesh.points[x];
-            if (std::abs(other.dot(direction)) >= cos45 * other.norm() * direction.norm())
-            {
-              largest = dihedral[f];
-            }
-          }
-        }
-        out[e] = largest;
-      }
-    });
-  return out;
-}
-
 /// The angle in degrees of a cosine, clamped to [-1, 1].
 double acosDegrees(double c)
 {
@@ -558,7 +512,7 @@ void addFirstFourColumns(const TriangleMesh& mesh, const MeshEdges& edges,
 void addParallelCreaseColumn(
   const TriangleMesh& mesh, const MeshEdges& edges, const ColumnLayout& layout, EdgeFeatures& out)
 {
-  const std::vector<double> parallel = parallelCreaseAngles(mesh, edges, out.dihedralAngles);
+  const std::vector<double> parallel = parallelCreaseAngles(mesh.points, edges, out.dihedralAngles);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     out.values[e * layout.count + layout.parallelCrease] = parallel[e];

@@ -840,9 +840,15 @@ std::string GraphCutSolver::sweepThetaTrue(
   return {};
 }
 
+bool isolatedCrease(double dihedralDegrees, double parallelCreaseDegrees)
+{
+  return parallelCreaseDegrees < IsolatedCreaseParallelShare * dihedralDegrees;
+}
+
 std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegrees,
   const std::vector<double>& tangentPlaneAngles, std::size_t scales, double minimumAngle,
-  double tolerance, const std::vector<double>& bending, std::size_t bendingScales)
+  double tolerance, const std::vector<double>& bending, std::size_t bendingScales,
+  const std::vector<double>& parallel)
 {
   std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
   if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales)
@@ -863,7 +869,8 @@ std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegre
     {
       out[e] = 1;
     }
-    else if (withBending && dihedral >= ShallowCreaseAngle)
+    else if (withBending && dihedral >= ShallowCreaseAngle &&
+             (parallel.size() != out.size() || isolatedCrease(dihedral, parallel[e])))
     {
       const double crease = dihedral / 90.0; // 2 beta / pi, beta in radians
       const double* b = bending.data() + e * bendingScales;
@@ -922,7 +929,8 @@ std::vector<std::int32_t> edgeParts(
 
 std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDegrees,
   const std::vector<double>& tangentPlaneAngles, std::size_t scales,
-  const std::vector<std::array<std::int32_t, 2>>& vertices, double minimumAngle)
+  const std::vector<std::array<std::int32_t, 2>>& vertices, double minimumAngle,
+  const std::vector<double>& parallel)
 {
   std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
   if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales ||
@@ -950,7 +958,15 @@ std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDe
     }
     const double* tpa = tangentPlaneAngles.data() + e * scales;
     const auto [low, high] = std::minmax_element(tpa, tpa + scales);
-    out[e] = *high - *low <= CleanCreaseSpread * dihedral ? 1 : 0;
+    if (!(*high - *low <= CleanCreaseSpread * dihedral))
+    {
+      continue;
+    }
+    // Isolated, and a crease of the minimum angle at every scale: what the
+    // threshold finds, without its facet edges of curved surfaces.
+    const bool isolated = parallel.size() == out.size() && isolatedCrease(dihedral, parallel[e]) &&
+                          *low >= minimumAngle - ThresholdAngleTolerance;
+    out[e] = isolated ? IsolatedCleanCrease : CleanCreaseCandidate;
   }
   return out;
 }

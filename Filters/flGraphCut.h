@@ -86,6 +86,14 @@ FEATURELINESFILTERS_EXPORT std::string checkGraphCutParameters(const GraphCutPar
 /// Kolmogorov-Zabih regularity of a pair term: e00 + e11 <= e01 + e10.
 FEATURELINESFILTERS_EXPORT bool isSubmodular(double e00, double e01, double e10, double e11);
 
+/// Values of GraphCutInput::cleanCreases (fl::cleanPartCreases).
+enum CleanCreaseKind : std::uint8_t
+{
+  NotACleanCrease = 0,
+  CleanCreaseCandidate = 1, ///< a feature edge when d(e) + bias > -margin
+  IsolatedCleanCrease = 2   ///< a feature edge at any decision
+};
+
 /// What the energy reads, one entry per edge (fl::MeshEdges order).
 struct FEATURELINESFILTERS_EXPORT GraphCutInput
 {
@@ -98,8 +106,9 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   std::vector<std::uint8_t> forcedFeatures;
   /// SVM term only, empty or one per edge: creases of clean parts
   /// (fl::cleanPartCreases), feature edges after every solve when their
-  /// decision is within cleanCreaseMargin of the cut: d(e) + bias >
-  /// -cleanCreaseMargin.
+  /// decision is within cleanCreaseMargin of the cut, d(e) + bias >
+  /// -cleanCreaseMargin (CleanCreaseCandidate), or at any decision
+  /// (IsolatedCleanCrease).
   std::vector<std::uint8_t> cleanCreases;
   double cleanCreaseMargin = 0.0;
 
@@ -108,7 +117,7 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   bool cleanCreaseHolds(std::size_t e, double bias) const
   {
     return cleanCreases.size() == size() && svmDecision.size() == size() && cleanCreases[e] &&
-           svmDecision[e] + bias > -cleanCreaseMargin;
+           (cleanCreases[e] == IsolatedCleanCrease || svmDecision[e] + bias > -cleanCreaseMargin);
   }
 };
 
@@ -132,6 +141,14 @@ constexpr double DefaultPlanarCreaseTolerance = 1.0;
 /// dihedral angle, degrees, and relative tolerance of the bending.
 constexpr double ShallowCreaseAngle = 10.0;
 constexpr double ShallowCreaseBendingTolerance = 0.1;
+/// An edge is an isolated crease when its parallel crease
+/// (fl::parallelCreaseAngles: the largest dihedral angle of the edges beside
+/// it one triangle away) is below this share of its own dihedral angle. The
+/// next facet edge of a curved surface tessellated in strips has about the
+/// edge's angle there; a crease between planes has flat edges there.
+constexpr double IsolatedCreaseParallelShare = 0.75;
+FEATURELINESFILTERS_EXPORT bool isolatedCrease(
+  double dihedralDegrees, double parallelCreaseDegrees);
 
 /// The edges that are creases of at least minimumAngle between planar
 /// regions at every scale (not in the paper; docs/graph-cut.md): dihedral
@@ -146,18 +163,23 @@ constexpr double ShallowCreaseBendingTolerance = 0.1;
 /// its angle beta alone would, 2 beta / pi within
 /// ShallowCreaseBendingTolerance of it: an isolated crease between planes,
 /// which neither a curved surface (the bending grows with the ball) nor
-/// noise imitates.
+/// noise imitates. With parallel (one per edge, fl::parallelCreaseAngles),
+/// such an edge must also be isolated at the scale of the mesh
+/// (fl::isolatedCrease), which a curved surface tessellated in strips
+/// narrower than the smallest ball is not.
 FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
   const std::vector<double>& dihedralDegrees, const std::vector<double>& tangentPlaneAngles,
   std::size_t scales, double minimumAngle = DefaultPlanarCreaseAngle,
   double tolerance = DefaultPlanarCreaseTolerance, const std::vector<double>& bending = {},
-  std::size_t bendingScales = 0);
+  std::size_t bendingScales = 0, const std::vector<double>& parallel = {});
 
 /// Clean-part creases (fl::cleanPartCreases): an edge is flat below
 /// CleanPartFlatAngle degrees; a part is clean when at least
 /// CleanPartFlatShare of its edges are flat; a candidate's tangent-plane
 /// angles spread over at most CleanCreaseSpread times its dihedral angle;
-/// it is a feature edge when d(e) + bias > -DefaultCleanCreaseMargin.
+/// it is a feature edge when d(e) + bias > -DefaultCleanCreaseMargin, or
+/// at any decision when it is an isolated crease of minimumAngle at every
+/// scale.
 constexpr double CleanPartFlatAngle = 0.5;
 constexpr double CleanPartFlatShare = 0.1;
 constexpr double CleanCreaseSpread = 0.3;
@@ -171,12 +193,17 @@ constexpr double DefaultCleanCreaseMargin = 0.75;
 /// vertices) where at least CleanPartFlatShare of the edges have a
 /// dihedral angle below CleanPartFlatAngle. Exactly flat edges are what
 /// the planar faces of a CAD tessellation have and what noise of any
-/// amplitude destroys, so the rule is off on noisy parts. vertices is one
-/// pair per edge; scales == 0 gives no edge.
+/// amplitude destroys, so the rule is off on noisy parts. Each such edge is
+/// a CleanCreaseCandidate, or with parallel (one per edge,
+/// fl::parallelCreaseAngles) an IsolatedCleanCrease when it is isolated
+/// (fl::isolatedCrease) and its tangent-plane angles are all at least
+/// minimumAngle: the threshold's crease without its facet edges of coarsely
+/// tessellated curved surfaces, which have the next facet edge beside them.
+/// vertices is one pair per edge; scales == 0 gives no edge.
 FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> cleanPartCreases(
   const std::vector<double>& dihedralDegrees, const std::vector<double>& tangentPlaneAngles,
   std::size_t scales, const std::vector<std::array<std::int32_t, 2>>& vertices,
-  double minimumAngle = DefaultPlanarCreaseAngle);
+  double minimumAngle = DefaultPlanarCreaseAngle, const std::vector<double>& parallel = {});
 
 /// Ed(0) and Ed(1) of one edge.
 struct UnaryEnergy

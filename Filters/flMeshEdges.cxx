@@ -237,6 +237,73 @@ Vec3 orientedNormal(const MeshEdges& edges, const TriangleGeometry& geometry, st
   return flipped ? Vec3(-n) : n;
 }
 
+void appendOppositeVertices(const MeshEdges& edges, std::size_t e, std::vector<std::int32_t>& out)
+{
+  if (!edges.incidentTriangles.empty())
+  {
+    for (int k = 0; k < edges.triangleCount(e); ++k)
+    {
+      out.push_back(edges.opposite(e, k));
+    }
+    return;
+  }
+  const std::int32_t a = edges.vertices[e][0];
+  const std::int32_t b = edges.vertices[e][1];
+  for (std::int32_t i = edges.vertexOffsets[a]; i < edges.vertexOffsets[a + 1]; ++i)
+  {
+    const std::int32_t c = edges.otherVertex(static_cast<std::size_t>(edges.vertexEdges[i]), a);
+    if (c != b && edges.find(b, c) >= 0)
+    {
+      out.push_back(c);
+    }
+  }
+}
+
+std::vector<double> parallelCreaseAngles(
+  const std::vector<Vec3>& points, const MeshEdges& edges, const std::vector<double>& dihedral)
+{
+  const double cos45 = std::sqrt(0.5);
+  std::vector<double> out(edges.size(), 180.0);
+  parallelFor(0, edges.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::int32_t> opposite;
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        if (edges.types[e] != InteriorEdge)
+        {
+          continue;
+        }
+        const std::int32_t a = edges.vertices[e][0];
+        const std::int32_t b = edges.vertices[e][1];
+        const Vec3 direction = points[b] - points[a];
+        opposite.clear();
+        appendOppositeVertices(edges, e, opposite);
+        double largest = 0.0;
+        for (const std::int32_t c : opposite)
+        {
+          for (std::int32_t i = edges.vertexOffsets[c]; i < edges.vertexOffsets[c + 1]; ++i)
+          {
+            const std::int32_t f = edges.vertexEdges[i];
+            const std::int32_t x = edges.vertices[f][0];
+            const std::int32_t y = edges.vertices[f][1];
+            if (x == a || x == b || y == a || y == b || !(dihedral[f] > largest))
+            {
+              continue;
+            }
+            const Vec3 other = points[y] - points[x];
+            if (std::abs(other.dot(direction)) >= cos45 * other.norm() * direction.norm())
+            {
+              largest = dihedral[f];
+            }
+          }
+        }
+        out[e] = largest;
+      }
+    });
+  return out;
+}
+
 std::vector<double> computeDihedralAngles(const MeshEdges& edges, const TriangleGeometry& geometry)
 {
   std::vector<double> angles(edges.size());

@@ -103,6 +103,22 @@ FEATURELINESFILTERS_EXPORT double turningAngle(const Vec3& a, const Vec3& v, con
 FEATURELINESFILTERS_EXPORT std::vector<double> computeDihedralAngles(
   const MeshEdges& edges, const TriangleGeometry& geometry);
 
+/// The vertices opposite to edge e, appended to out: those of its incident
+/// triangles when edges has them (buildMeshEdges), otherwise every common
+/// neighbour of its two endpoints (buildEdgesFromSegments: the triangles of
+/// edge lines, which keep no faces, plus any other 3-cycle through e).
+FEATURELINESFILTERS_EXPORT void appendOppositeVertices(
+  const MeshEdges& edges, std::size_t e, std::vector<std::int32_t>& out);
+
+/// The parallel crease of every edge, degrees: the largest dihedral angle
+/// among the edges at its opposite vertices (appendOppositeVertices) that do
+/// not touch it and run within 45 degrees of its direction; 0 when there is
+/// none, 180 on border and non-manifold edges. A facet edge of a coarsely
+/// tessellated curved surface has the next facet edge there, parallel and
+/// of about its angle; a crease between planes has flat edges there.
+FEATURELINESFILTERS_EXPORT std::vector<double> parallelCreaseAngles(
+  const std::vector<Vec3>& points, const MeshEdges& edges, const std::vector<double>& dihedral);
+
 /// Signed dihedral angle in radians of an interior edge: positive on a convex
 /// crease, negative on a concave one, 0 on a plane and on other edge types.
 /// This is the beta(g) of the normal-cycle curvature tensor.

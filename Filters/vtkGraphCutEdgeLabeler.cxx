@@ -88,9 +88,15 @@ bool ReadTangentPlaneAngles(
 }
 } // namespace
 
-std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::CleanCreaseEdges(vtkPolyData* lines,
-  const fl::MeshEdges& edges, const std::vector<double>& dihedralDegrees, double angle)
+std::vector<double> vtkGraphCutEdgeLabeler::ParallelCreases(const vtkEdgeLinesInput& data)
 {
+  return fl::parallelCreaseAngles(data.Mesh.points, data.Edges, data.DihedralAngles);
+}
+
+std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::CleanCreaseEdges(vtkPolyData* lines,
+  const vtkEdgeLinesInput& data, const std::vector<double>& parallelCreases, double angle)
+{
+  const std::vector<double>& dihedralDegrees = data.DihedralAngles;
   std::vector<double> values;
   std::size_t scales = 0;
   if (!ReadTangentPlaneAngles(
@@ -98,12 +104,15 @@ std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::CleanCreaseEdges(vtkPolyData* 
   {
     return {};
   }
-  return fl::cleanPartCreases(dihedralDegrees, values, scales, edges.vertices, angle);
+  return fl::cleanPartCreases(
+    dihedralDegrees, values, scales, data.Edges.vertices, angle, parallelCreases);
 }
 
-std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
-  vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance)
+std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(vtkPolyData* lines,
+  const vtkEdgeLinesInput& data, const std::vector<double>& parallelCreases, double angle,
+  double tolerance)
 {
+  const std::vector<double>& dihedralDegrees = data.DihedralAngles;
   const auto n = static_cast<vtkIdType>(dihedralDegrees.size());
   std::vector<double> values;
   std::size_t scales = 0;
@@ -149,7 +158,7 @@ std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
     }
   }
   return fl::planarCreases(
-    dihedralDegrees, values, scales, angle, tolerance, bending, pairs.size());
+    dihedralDegrees, values, scales, angle, tolerance, bending, pairs.size(), parallelCreases);
 }
 
 fl::GraphCutParameters vtkGraphCutEdgeLabeler::GetGraphCutParameters() const
@@ -217,15 +226,17 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
   this->UpdateProgress(0.1);
   graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  const std::vector<double> parallel = svm && (this->PlanarCreases || this->CleanPartCreases)
+                                         ? ParallelCreases(data)
+                                         : std::vector<double>();
   if (svm && this->PlanarCreases)
   {
     graphInput.forcedFeatures = PlanarCreaseEdges(
-      input, data.DihedralAngles, this->PlanarCreaseAngle, this->PlanarCreaseTolerance);
+      input, data, parallel, this->PlanarCreaseAngle, this->PlanarCreaseTolerance);
   }
   if (svm && this->CleanPartCreases)
   {
-    graphInput.cleanCreases =
-      CleanCreaseEdges(input, data.Edges, data.DihedralAngles, this->PlanarCreaseAngle);
+    graphInput.cleanCreases = CleanCreaseEdges(input, data, parallel, this->PlanarCreaseAngle);
     graphInput.cleanCreaseMargin = fl::DefaultCleanCreaseMargin;
   }
   return true;

@@ -38,7 +38,10 @@
  * finds and a model can miss where creases crowd (docs/graph-cut.md); and
  * shallow ones, of fl::ShallowCreaseAngle (10 degrees) or more, whose
  * curvature balls (the scale-free kmin/kmax of `EdgeFeatures`) bend as that
- * crease alone would. Field data `PlanarCreaseEdges` counts them.
+ * crease alone would and that are isolated (fl::isolatedCrease: no edge of
+ * about their angle beside them one triangle away, as the facet edges of a
+ * curved surface tessellated in strips have). Field data
+ * `PlanarCreaseEdges` counts them.
  *
  * CleanPartCreases (SVM term, default on; not in the paper): on a clean
  * part, one where at least fl::CleanPartFlatShare of the edges are flat
@@ -46,9 +49,10 @@
  * leaves), an edge of at least PlanarCreaseAngle whose tangent-plane
  * angles spread over at most fl::CleanCreaseSpread times its dihedral angle
  * is a feature edge when its decision is within fl::DefaultCleanCreaseMargin
- * of the cut (d + Bias > -margin; fl::cleanPartCreases). Field data
- * `CleanCreaseEdges` counts those within the margin that are not planar
- * creases.
+ * of the cut (d + Bias > -margin; fl::cleanPartCreases), or at any decision
+ * when it is isolated (fl::isolatedCrease) and its tangent-plane angles are
+ * all at least PlanarCreaseAngle. Field data `CleanCreaseEdges` counts
+ * those labelled so that are not planar creases.
  */
 #ifndef vtkGraphCutEdgeLabeler_h
 #define vtkGraphCutEdgeLabeler_h
@@ -150,17 +154,24 @@ public:
   vtkBooleanMacro(CleanPartCreases, bool);
   ///@}
 
-  /// The clean-part crease candidates (fl::cleanPartCreases) of edge lines
-  /// with a `TangentPlaneAngle` array, edges the mesh edges of lines;
-  /// empty when it has none.
-  static std::vector<std::uint8_t> CleanCreaseEdges(vtkPolyData* lines, const fl::MeshEdges& edges,
-    const std::vector<double>& dihedralDegrees, double angle);
+  /// The clean-part creases (fl::cleanPartCreases) of edge lines with a
+  /// `TangentPlaneAngle` array, data what ReadInput made of them and
+  /// parallelCreases fl::parallelCreaseAngles of data (no isolated ones
+  /// when empty); empty when lines have no tangent-plane angles.
+  static std::vector<std::uint8_t> CleanCreaseEdges(vtkPolyData* lines,
+    const vtkEdgeLinesInput& data, const std::vector<double>& parallelCreases, double angle);
 
   /// The planar creases (fl::planarCreases) of edge lines with
-  /// `DihedralAngle` (dihedralDegrees, one per edge) and a `TangentPlaneAngle`
-  /// array of one component per scale; empty when it has none.
-  static std::vector<std::uint8_t> PlanarCreaseEdges(
-    vtkPolyData* lines, const std::vector<double>& dihedralDegrees, double angle, double tolerance);
+  /// `DihedralAngle` (data.DihedralAngles, one per edge) and a
+  /// `TangentPlaneAngle` array of one component per scale; empty when it has
+  /// none. The shallow ones must be isolated: parallelCreases is
+  /// fl::parallelCreaseAngles of data (none when empty).
+  static std::vector<std::uint8_t> PlanarCreaseEdges(vtkPolyData* lines,
+    const vtkEdgeLinesInput& data, const std::vector<double>& parallelCreases, double angle,
+    double tolerance);
+
+  /// fl::parallelCreaseAngles of what ReadInput made of edge lines.
+  static std::vector<double> ParallelCreases(const vtkEdgeLinesInput& data);
 
   /// The parameters of the current DataTerm as the solver takes them
   /// (angles in radians).

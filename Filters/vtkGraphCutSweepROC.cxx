@@ -142,6 +142,8 @@ int vtkGraphCutSweepROC::RequestData(
   }
   fl::GraphCutInput graphInput =
     fl::makeGraphCutInput(data.Mesh, data.Edges, data.DihedralAngles, std::move(decision));
+  const std::vector<double> parallel =
+    svm ? vtkGraphCutEdgeLabeler::ParallelCreases(data) : std::vector<double>();
   double planar = 0.0, planarAngle = 0.0, planarTolerance = 0.0;
   if (svm && readNumber(input, "PlanarCreases", planar) && planar != 0.0 &&
       readNumber(input, "PlanarCreaseAngle", planarAngle) &&
@@ -149,7 +151,7 @@ int vtkGraphCutSweepROC::RequestData(
   {
     // The labelling's rule at every swept bias, as the labeler applies it.
     graphInput.forcedFeatures = vtkGraphCutEdgeLabeler::PlanarCreaseEdges(
-      input, data.DihedralAngles, planarAngle, planarTolerance);
+      input, data, parallel, planarAngle, planarTolerance);
   }
   double clean = 0.0, cleanMargin = 0.0;
   if (svm && readNumber(input, "CleanPartCreases", clean) && clean != 0.0 &&
@@ -157,7 +159,7 @@ int vtkGraphCutSweepROC::RequestData(
       readNumber(input, "PlanarCreaseAngle", planarAngle))
   {
     graphInput.cleanCreases =
-      vtkGraphCutEdgeLabeler::CleanCreaseEdges(input, data.Edges, data.DihedralAngles, planarAngle);
+      vtkGraphCutEdgeLabeler::CleanCreaseEdges(input, data, parallel, planarAngle);
     graphInput.cleanCreaseMargin = cleanMargin;
   }
   const std::string badInput = fl::checkGraphCutInput(graphInput, p.dataTerm);

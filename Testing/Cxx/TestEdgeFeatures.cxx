@@ -414,6 +414,46 @@ TriangleMesh prism(int n, int layers)
   return mesh;
 }
 
+TEST(EdgeFeatures, ParallelCreaseOfEdgeLinesIsTheMeshOnes)
+{
+  // Edge lines keep no triangles: their opposite vertices are the common
+  // neighbours of the two endpoints. On these meshes those are exactly the
+  // triangles' ones, so the parallel creases are the same to the bit.
+  for (const bool tube : { true, false })
+  {
+    const Prepared mesh(tube ? prism(24, 6) : test::creasedPlane(16, 15.0, 0.0));
+    const std::vector<double> dihedral = computeDihedralAngles(mesh.edges, mesh.geometry);
+    const MeshEdges lines = buildEdgesFromSegments(
+      mesh.mesh.points.size(), mesh.edges.vertices, std::vector<std::uint8_t>(mesh.edges.types));
+    const std::vector<double> fromMesh =
+      parallelCreaseAngles(mesh.mesh.points, mesh.edges, dihedral);
+    EXPECT_EQ(parallelCreaseAngles(mesh.mesh.points, lines, dihedral), fromMesh);
+    std::vector<std::int32_t> a, b;
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+    {
+      a.clear();
+      b.clear();
+      appendOppositeVertices(mesh.edges, e, a);
+      appendOppositeVertices(lines, e, b);
+      std::sort(a.begin(), a.end());
+      ASSERT_EQ(a, b) << "edge " << e;
+    }
+    // The 15-degree facets of the 24-gon read 15 beside each other; the
+    // 15-degree crease between planes reads 0 away from the border.
+    const double largest = *std::max_element(fromMesh.begin(), fromMesh.end());
+    EXPECT_NEAR(largest, 180.0, 1e-9); // border edges
+    int readsItsOwnAngle = 0;
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+    {
+      if (mesh.edges.types[e] == InteriorEdge && std::abs(dihedral[e] - 15.0) < 1e-6)
+      {
+        readsItsOwnAngle += std::abs(fromMesh[e] - 15.0) < 1e-6 ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(readsItsOwnAngle, tube ? 24 * 6 : 0);
+  }
+}
+
 TEST(EdgeFeatures, ParallelCreaseTellsACreaseFromACoarseCylinder)
 {
   EdgeFeatureParameters parameters = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);

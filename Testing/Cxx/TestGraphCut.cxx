@@ -889,6 +889,17 @@ TEST(GraphCut, PlanarCreasesByHand)
   EXPECT_EQ(planarCreases(shallow, shallowTpa, 2, 30.0, 1.0, bending, 2),
     (std::vector<std::uint8_t>{ 1, 0, 0 }));
   EXPECT_EQ(planarCreases(shallow, shallowTpa, 2), std::vector<std::uint8_t>(3, 0));
+  // The same 12-degree crease with the next facet edge of a strip-
+  // tessellated cylinder beside it (a parallel crease of 12 degrees) is not
+  // isolated; just below IsolatedCreaseParallelShare of its angle it is.
+  // The veto is for the shallow ones only.
+  const double justBelow = IsolatedCreaseParallelShare * 12.0 - 1e-9;
+  EXPECT_EQ(planarCreases(shallow, shallowTpa, 2, 30.0, 1.0, bending, 2, { 12.0, 0.0, 0.0 }),
+    (std::vector<std::uint8_t>{ 0, 0, 0 }));
+  EXPECT_EQ(planarCreases(shallow, shallowTpa, 2, 30.0, 1.0, bending, 2, { justBelow, 0.0, 0.0 }),
+    (std::vector<std::uint8_t>{ 1, 0, 0 }));
+  EXPECT_EQ(planarCreases(dihedral, tpa, 3, 30.0, 1.0, {}, 0, std::vector<double>(6, 90.0)),
+    (std::vector<std::uint8_t>{ 1, 0, 0, 0, 1, 0 }));
   // No scales, or sizes that do not match: no edge.
   EXPECT_EQ(planarCreases(dihedral, {}, 0), std::vector<std::uint8_t>(6, 0));
   EXPECT_EQ(planarCreases(dihedral, tpa, 2), std::vector<std::uint8_t>(6, 0));
@@ -978,6 +989,24 @@ TEST(GraphCut, CleanPartCreasesNeedFlatEdgesOnTheirOwnPart)
   EXPECT_EQ(fl::cleanPartCreases(dihedral, tpa, 4, vertices)[0], 0);
   // Sizes that do not match give no edge.
   EXPECT_EQ(fl::cleanPartCreases(dihedral, tpa, 3, vertices), std::vector<std::uint8_t>(20, 0));
+  // Isolated (the parallel crease below 0.75 of its 40 degrees) and a
+  // crease of 30 degrees at every scale (38 to 48): at any decision. The
+  // next facet edge of 30 degrees beside it, or a tangent-plane angle
+  // below 30 at one scale, leave it a candidate.
+  dihedral[9] = 0.1;
+  std::vector<double> parallel(20, 0.0);
+  EXPECT_EQ(
+    fl::cleanPartCreases(dihedral, tpa, 4, vertices, 30.0, parallel)[0], fl::IsolatedCleanCrease);
+  parallel[0] = 0.75 * 40.0;
+  EXPECT_EQ(
+    fl::cleanPartCreases(dihedral, tpa, 4, vertices, 30.0, parallel)[0], fl::CleanCreaseCandidate);
+  parallel[0] = 0.75 * 40.0 - 1e-9;
+  EXPECT_EQ(
+    fl::cleanPartCreases(dihedral, tpa, 4, vertices, 30.0, parallel)[0], fl::IsolatedCleanCrease);
+  const std::vector<double> belowAtOneScale = { 29, 35, 36, 38 }; // spread 9 <= 12
+  std::copy(belowAtOneScale.begin(), belowAtOneScale.end(), tpa.begin());
+  EXPECT_EQ(
+    fl::cleanPartCreases(dihedral, tpa, 4, vertices, 30.0, parallel)[0], fl::CleanCreaseCandidate);
 
   // In the solver: a candidate is a feature edge when d + bias > -margin.
   fl::GraphCutInput in;
@@ -993,4 +1022,9 @@ TEST(GraphCut, CleanPartCreasesNeedFlatEdgesOnTheirOwnPart)
   p.bias = 0.5;
   r = fl::solveGraphCut(in, p);
   EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 1, 1, 0 }));
+  // An isolated clean crease is a feature edge at any decision and bias.
+  in.cleanCreases = { 1, 1, fl::IsolatedCleanCrease };
+  p.bias = -5.0;
+  r = fl::solveGraphCut(in, p);
+  EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 0, 0, 1 }));
 }
