@@ -118,7 +118,8 @@
         <BooleanDomain name="bool"/>
         <Documentation>SVM+G: creases of at least 30 degrees between regions that are planar
           at every tangent-plane scale, and isolated ones of at least 10 degrees whose
-          curvature balls bend as the crease alone, are feature edges whatever the energy
+          curvature balls bend as the crease alone and that have no edge of 0.75 of their
+          angle beside them one triangle away, are feature edges whatever the energy
           says. Not in the paper (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
@@ -130,7 +131,9 @@
         <Documentation>SVM+G: on a clean part (at least 10 % of its edges flat to 0.5 degrees,
           which noise never leaves), creases of at least 30 degrees whose tangent-plane angles
           spread over at most 0.3 times the dihedral angle are feature edges when their SVM
-          decision is within 0.75 of the cut. Not in the paper (docs/graph-cut.md).</Documentation>
+          decision is within 0.75 of the cut, or at any decision when they are isolated (no
+          edge of 0.75 of their angle beside them one triangle away) and their tangent-plane
+          angles are all at least 30 degrees. Not in the paper (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>

@@ -78,7 +78,8 @@
           that are planar at every tangent-plane scale (the TangentPlaneAngle array agrees with
           the dihedral angle within Planar Crease Tolerance) are feature edges whatever the
           energy says; so are isolated ones of at least 10 degrees whose curvature balls bend
-          as the crease alone. Not in the paper (docs/graph-cut.md).</Documentation>
+          as the crease alone and that have no edge of 0.75 of their angle beside them one
+          triangle away. Not in the paper (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
         </Hints>
@@ -89,7 +90,9 @@
         <Documentation>SVM data term: on a clean part (at least 10 % of its edges flat to 0.5
           degrees, which noise never leaves), edges of at least Planar Crease Angle whose
           tangent-plane angles spread over at most 0.3 times the dihedral angle are feature
-          edges when their SVM decision plus Bias is above -0.75. Not in the paper
+          edges when their SVM decision plus Bias is above -0.75, or at any decision when they
+          are isolated (no edge of 0.75 of their angle beside them one triangle away) and their
+          tangent-plane angles are all at least Planar Crease Angle. Not in the paper
           (docs/graph-cut.md).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>

@@ -83,6 +83,7 @@ DEFAULT_DATA = [
     ("chamfer_box", "chamfer_box", "coarse"),
     ("roof_box", "roof_box", "coarse"),
     ("fandisk", "fandisk", "coarse"),
+    ("cylinder_cadlike", "cylinder", "cadlike"),
 ]
 
 

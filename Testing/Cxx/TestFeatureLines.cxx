@@ -796,6 +796,32 @@ TEST(FeatureLines, CleanPartCreasesAreFeatureEdges)
   }
 }
 
+TEST(FeatureLines, TheFacetEdgesOfACadExportCylinderAreNotCreases)
+{
+  // A cylinder of CAD-export-like tessellation (Data/cylinder_cadlike):
+  // its side is strips of long triangles whose facet edges are 12-16
+  // degree creases planar at every tangent-plane scale and bending as one
+  // crease in every curvature ball. Each has the next facet edge beside it
+  // one triangle away, so none is an isolated shallow crease: the default
+  // finds the 356 edges of the two circles and nothing else (13 facet
+  // edges without the isolation, F1 0.982).
+  vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("cylinder_cadlike", true);
+  ASSERT_TRUE(out);
+  std::vector<double> label, truth, dihedral;
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+  int facets = 0, falsePositives = 0;
+  for (std::size_t e = 0; e < label.size(); ++e)
+  {
+    facets += truth[e] == 0.0 && dihedral[e] >= 10.0 ? 1 : 0;
+    falsePositives += truth[e] == 0.0 && label[e] != 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(facets, 100);
+  EXPECT_EQ(falsePositives, 0);
+  EXPECT_EQ(f1Of(label, truth), 1.0);
+}
+
 TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
 {
   // The main job's mesh: its 12-degree crease across the base plate is
