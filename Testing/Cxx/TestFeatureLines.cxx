@@ -208,7 +208,7 @@ double sumOf(vtkPolyData* data, const char* name)
 /// The Feature Lines filter's default method (all edges) on a Data mesh,
 /// with the GroundTruth array of its NAME.edges; null after a failure.
 vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool planarCreases,
-  bool cleanPartCreases = true, double noisePercent = 0.0)
+  bool cleanPartCreases = true, double noisePercent = 0.0, double bias = 0.0)
 {
   std::string error;
   vtkSmartPointer<vtkPolyData> input =
@@ -232,6 +232,7 @@ vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool
   filter->SetOutputMode(vtkFeatureLines::ALL_EDGES);
   filter->SetPlanarCreases(planarCreases);
   filter->SetCleanPartCreases(cleanPartCreases);
+  filter->SetBias(bias);
   vtkNew<vtkEdgeGroundTruth> groundTruth;
   groundTruth->SetInputConnection(filter->GetOutputPort());
   groundTruth->SetFileName(test::dataFile(name + ".edges").c_str());
@@ -792,6 +793,45 @@ TEST(FeatureLines, CleanPartCreasesAreFeatureEdges)
     else
     {
       EXPECT_EQ(labels[true], labels[false]);
+    }
+  }
+}
+
+TEST(FeatureLines, IsolatedCleanCreasesHoldAtAnyDecision)
+{
+  // Every decision 5 below the cut (a model that says "no" everywhere):
+  // the graph cut labels nothing by itself, the planar creases stay, and on
+  // these clean parts the isolated creases of 30 degrees at every
+  // tangent-plane scale stay too (measured: bracket recall 0.986 with them,
+  // 0.750 without; chamfer box 1.000 and 0.817), none of them wrong.
+  const std::vector<std::pair<std::string, double>> parts = { { "bracket", 0.98 },
+    { "chamfer_box", 0.99 } };
+  for (const auto& [name, recall] : parts)
+  {
+    double with = 0.0;
+    for (const bool clean : { true, false })
+    {
+      vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth(name, true, clean, 0.0, -5.0);
+      ASSERT_TRUE(out);
+      std::vector<double> label, truth;
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
+      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+      std::vector<std::uint8_t> predicted(label.size()), expected(truth.size());
+      std::transform(
+        label.begin(), label.end(), predicted.begin(), [](double v) { return v != 0.0; });
+      std::transform(
+        truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
+      const BinaryScores scores = scoreLabels(predicted, expected);
+      EXPECT_EQ(scores.precision, 1.0) << name << (clean ? "" : " without the rule");
+      if (clean)
+      {
+        with = scores.recall;
+        EXPECT_GE(scores.recall, recall) << name;
+      }
+      else
+      {
+        EXPECT_LT(scores.recall, with - 0.15) << name;
+      }
     }
   }
 }
