@@ -70,7 +70,7 @@ int detectCommand(const std::vector<std::string>& argv)
   values.insert({ "-o", "--output" });
   const Arguments args(argv, values,
     { "--all-edges", "--polylines", "--no-planar-creases", "--no-clean-part-creases",
-      "--exact-features", "--timings" });
+      "--no-fragment-removal", "--exact-features", "--timings" });
   if (args.help())
   {
     std::printf(

@@ -95,7 +95,8 @@ int evaluateCommand(const std::vector<std::string>& argv)
   std::set<std::string> values = methodValueOptions();
   values.insert({ "--truth", "--max-fpr", "--curve", "--sweep-values", "--sweep" });
   const Arguments args(argv, values,
-    { "--no-planar-creases", "--no-clean-part-creases", "--exact-features", "--json" });
+    { "--no-planar-creases", "--no-clean-part-creases", "--no-fragment-removal", "--exact-features",
+      "--json" });
   if (args.help())
   {
     std::printf("usage: featurelines evaluate IN --truth IN.edges [--method NAME]\n"

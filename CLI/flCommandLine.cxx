@@ -453,7 +453,9 @@ const char* const MethodOptionsHelp = R"(methods (--method NAME):
                between planar regions at every tangent-plane scale, and isolated
                ones of >= 10 degrees, are feature edges (--no-planar-creases: the
                energy alone; docs/graph-cut.md); on clean parts, creases of >= 30
-               degrees with d(e) + B > -0.75 too (--no-clean-part-creases: not)
+               degrees with d(e) + B > -0.75, and isolated ones at any d(e), too
+               (--no-clean-part-creases: not); then groups of fewer than 3 feature
+               edges lose those with d(e) + B <= 0 (--no-fragment-removal: not)
   svm, svm-graphcut: --exact-features computes the tangent-plane angles over every
                triangle of their spheres (default: a fixed sample of the large ones,
                docs/tangent-plane-angle.md)
@@ -504,6 +506,7 @@ void configureMethod(vtkFeatureLines* filter, const Arguments& args)
   f->SetDihedralSigma(args.number("--sigma", f->GetDihedralSigma()));
   f->SetPlanarCreases(!args.has("--no-planar-creases"));
   f->SetCleanPartCreases(!args.has("--no-clean-part-creases"));
+  f->SetFragmentRemoval(!args.has("--no-fragment-removal"));
   f->SetExactFeatures(args.has("--exact-features"));
 }
 

@@ -797,6 +797,10 @@ GraphCutResult GraphCutSolver::solve(const GraphCutParameters& p)
       }
     }
   }
+  if (p.dataTerm == GraphCutDataTerm::SVM && Input.removeFragments)
+  {
+    result.removedFragmentEdges = removeFragments(Input, p.bias, result.labels);
+  }
   result.energy = energyOf(Input, p, result.labels, [&](std::size_t k) { return net.Alpha[k]; });
   result.flowEnergy = unaryConstant + net.PairConstant + result.maxFlow;
   result.freeEdges = net.Nodes;
@@ -969,6 +973,112 @@ std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDe
     out[e] = isolated ? IsolatedCleanCrease : CleanCreaseCandidate;
   }
   return out;
+}
+
+namespace
+{
+/// Union-find over edge ids.
+struct EdgeGroups
+{
+  std::vector<std::int32_t> root;
+  explicit EdgeGroups(std::size_t n)
+    : root(n)
+  {
+    std::iota(root.begin(), root.end(), 0);
+  }
+  std::int32_t find(std::int32_t x)
+  {
+    while (root[x] != x)
+    {
+      root[x] = root[root[x]];
+      x = root[x];
+    }
+    return x;
+  }
+  void join(std::int32_t a, std::int32_t b)
+  {
+    a = find(a);
+    b = find(b);
+    root[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+/// Whether each edge lies on a clean part (fl::cleanPartCreases): its part,
+/// the edges joined through adjacent pairs, has at least CleanPartFlatShare
+/// of its edges below CleanPartFlatAngle degrees.
+std::vector<std::uint8_t> onCleanParts(const GraphCutInput& input)
+{
+  const std::size_t n = input.size();
+  EdgeGroups parts(n);
+  for (const auto& pair : input.adjacency.pairs)
+  {
+    parts.join(pair[0], pair[1]);
+  }
+  std::vector<std::uint32_t> flat(n, 0), total(n, 0);
+  const double flatRadians = toRadians(CleanPartFlatAngle);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    const std::int32_t r = parts.find(static_cast<std::int32_t>(e));
+    total[r] += 1;
+    flat[r] += input.dihedralAngles[e] < flatRadians ? 1 : 0;
+  }
+  std::vector<std::uint8_t> clean(n);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    const std::int32_t r = parts.find(static_cast<std::int32_t>(e));
+    clean[e] = static_cast<double>(flat[r]) >= CleanPartFlatShare * static_cast<double>(total[r]);
+  }
+  return clean;
+}
+} // namespace
+
+std::size_t removeFragments(
+  const GraphCutInput& input, double bias, std::vector<std::uint8_t>& labels)
+{
+  const std::size_t n = labels.size();
+  if (input.svmDecision.size() != n || input.types.size() != n || input.dihedralAngles.size() != n)
+  {
+    return 0;
+  }
+  EdgeGroups groups(n);
+  for (const auto& pair : input.adjacency.pairs)
+  {
+    if (labels[pair[0]] && labels[pair[1]])
+    {
+      groups.join(pair[0], pair[1]);
+    }
+  }
+  std::vector<std::uint32_t> groupSize(n, 0);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    groupSize[groups.find(static_cast<std::int32_t>(e))] += labels[e] ? 1 : 0;
+  }
+  std::vector<std::uint8_t> clean; // onCleanParts, when a ruled fragment needs it
+  std::size_t removed = 0;
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    if (!labels[e] || input.types[e] != InteriorEdge ||
+        groupSize[groups.find(static_cast<std::int32_t>(e))] >= FragmentEdges ||
+        input.svmDecision[e] + bias > 0.0)
+    {
+      continue;
+    }
+    // On a clean part the geometric rules are trusted alone: a short crease
+    // of a coarse mesh is one or two edges long.
+    const bool ruled = (input.forcedFeatures.size() == n && input.forcedFeatures[e]) ||
+                       input.cleanCreaseHolds(e, bias);
+    if (ruled && clean.empty())
+    {
+      clean = onCleanParts(input);
+    }
+    if (ruled && clean[e])
+    {
+      continue;
+    }
+    labels[e] = 0;
+    ++removed;
+  }
+  return removed;
 }
 
 GraphCutResult solveGraphCut(const GraphCutInput& input, const GraphCutParameters& p)

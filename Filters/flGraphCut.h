@@ -111,6 +111,9 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   /// (IsolatedCleanCrease).
   std::vector<std::uint8_t> cleanCreases;
   double cleanCreaseMargin = 0.0;
+  /// SVM term only: after the rules above, fl::removeFragments at the
+  /// solve's bias (not in the paper; docs/graph-cut.md, "Fragments").
+  bool removeFragments = false;
 
   std::size_t size() const { return types.size(); }
   /// Whether edge e is a clean-part crease within the margin at this bias.
@@ -205,6 +208,20 @@ FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> cleanPartCreases(
   std::size_t scales, const std::vector<std::array<std::int32_t, 2>>& vertices,
   double minimumAngle = DefaultPlanarCreaseAngle, const std::vector<double>& parallel = {});
 
+/// Fragments: groups of fewer than FragmentEdges feature edges joined
+/// through their vertices.
+constexpr std::size_t FragmentEdges = 3;
+
+/// Clears the label of every interior edge that lies in a fragment (its
+/// connected group of labelled edges, through the adjacent pairs of
+/// input.adjacency, has fewer than FragmentEdges edges) and that the SVM
+/// alone would not label, d(e) + bias <= 0: what the rules and the pairwise
+/// term add on their own, one or two edges at a time. Border and
+/// non-manifold edges keep their label and count in their group. Returns
+/// how many labels it cleared.
+FEATURELINESFILTERS_EXPORT std::size_t removeFragments(
+  const GraphCutInput& input, double bias, std::vector<std::uint8_t>& labels);
+
 /// Ed(0) and Ed(1) of one edge.
 struct UnaryEnergy
 {
@@ -243,9 +260,10 @@ struct FEATURELINESFILTERS_EXPORT GraphCutResult
   /// the cut sees it. Equal to energy up to rounding (a consistency check).
   double flowEnergy = 0.0;
   double maxFlow = 0.0;
-  std::size_t freeEdges = 0;  ///< variables of the cut
-  std::size_t fixedEdges = 0; ///< border and non-manifold edges fixed to 1
-  std::size_t graphArcs = 0;  ///< arcs of the flow network, reverse arcs included
+  std::size_t freeEdges = 0;            ///< variables of the cut
+  std::size_t fixedEdges = 0;           ///< border and non-manifold edges fixed to 1
+  std::size_t graphArcs = 0;            ///< arcs of the flow network, reverse arcs included
+  std::size_t removedFragmentEdges = 0; ///< labels fl::removeFragments cleared
   GraphCutTimings timings;
 };
 

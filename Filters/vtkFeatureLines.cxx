@@ -121,6 +121,7 @@ void vtkFeatureLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SVMSigma: " << this->SVMSigma << "\n";
   os << indent << "PlanarCreases: " << this->PlanarCreases << "\n";
   os << indent << "CleanPartCreases: " << this->CleanPartCreases << "\n";
+  os << indent << "FragmentRemoval: " << this->FragmentRemoval << "\n";
   os << indent << "ExactFeatures: " << this->ExactFeatures << "\n";
   os << indent << "DihedralMu: " << this->DihedralMu << "\n";
   os << indent << "DihedralBeta: " << this->DihedralBeta << "\n";
@@ -301,6 +302,7 @@ vtkSmartPointer<vtkPolyData> vtkFeatureLines::RunMethod(vtkPolyData* mesh)
       f->SetSVMSigma(this->SVMSigma);
       f->SetPlanarCreases(this->PlanarCreases);
       f->SetCleanPartCreases(this->CleanPartCreases);
+      f->SetFragmentRemoval(this->FragmentRemoval);
       f->SetBias(this->Bias);
       return this->RunStage(f, lines, "graph cut", 0.8, 0.9);
     }

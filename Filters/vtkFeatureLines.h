@@ -165,6 +165,15 @@ public:
   ///@}
 
   ///@{
+  /// SVM_GRAPHCUT: feature edges in groups of fewer than 3 that the SVM's
+  /// decision alone does not label are normal edges
+  /// (vtkGraphCutEdgeLabeler::FragmentRemoval; default on).
+  vtkSetMacro(FragmentRemoval, bool);
+  vtkGetMacro(FragmentRemoval, bool);
+  vtkBooleanMacro(FragmentRemoval, bool);
+  ///@}
+
+  ///@{
   /// SVM, SVM_GRAPHCUT: the model's features computed exactly (tangent-plane
   /// spheres over every triangle, vtkEdgeFeatureVector::TangentPlaneSampleBudget
   /// 0) instead of with the feature set's sample budget. Default off.
@@ -239,6 +248,7 @@ protected:
   double DihedralMu, DihedralBeta, DihedralLambda, DihedralSigma, ThetaTrue;
   bool PlanarCreases = true;
   bool CleanPartCreases = true;
+  bool FragmentRemoval = true;
   bool ExactFeatures = false;
   double CornerAngle;
 #ifndef __VTK_WRAP__

@@ -61,6 +61,7 @@ void vtkGraphCutEdgeLabeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlanarCreaseAngle: " << this->PlanarCreaseAngle << "\n";
   os << indent << "PlanarCreaseTolerance: " << this->PlanarCreaseTolerance << "\n";
   os << indent << "CleanPartCreases: " << this->CleanPartCreases << "\n";
+  os << indent << "FragmentRemoval: " << this->FragmentRemoval << "\n";
 }
 
 namespace
@@ -239,6 +240,7 @@ bool vtkGraphCutEdgeLabeler::BuildInput(
     graphInput.cleanCreases = CleanCreaseEdges(input, data, parallel, this->PlanarCreaseAngle);
     graphInput.cleanCreaseMargin = fl::DefaultCleanCreaseMargin;
   }
+  graphInput.removeFragments = svm && this->FragmentRemoval;
   return true;
 }
 
@@ -292,6 +294,8 @@ void vtkGraphCutEdgeLabeler::WriteResults(vtkPolyData* output, const fl::GraphCu
       clean += !planar && graphInput.cleanCreaseHolds(e, p.bias) ? 1 : 0;
     }
     AddParameter(output, "CleanCreaseEdges", static_cast<double>(clean));
+    AddParameter(output, "FragmentRemoval", this->FragmentRemoval ? 1.0 : 0.0);
+    AddParameter(output, "RemovedFragmentEdges", static_cast<double>(result.removedFragmentEdges));
   }
   else
   {

@@ -53,6 +53,12 @@
  * when it is isolated (fl::isolatedCrease) and its tangent-plane angles are
  * all at least PlanarCreaseAngle. Field data `CleanCreaseEdges` counts
  * those labelled so that are not planar creases.
+ *
+ * FragmentRemoval (SVM term, default on; not in the paper): after the rules
+ * above, a feature edge in a group of fewer than fl::FragmentEdges (3)
+ * feature edges joined through their vertices whose decision alone does not
+ * make it one (d + Bias <= 0) is a normal edge (fl::removeFragments). Field
+ * data `RemovedFragmentEdges` counts them.
  */
 #ifndef vtkGraphCutEdgeLabeler_h
 #define vtkGraphCutEdgeLabeler_h
@@ -154,6 +160,14 @@ public:
   vtkBooleanMacro(CleanPartCreases, bool);
   ///@}
 
+  ///@{
+  /// The fragment removal of the SVM term (see the class description),
+  /// default on.
+  vtkSetMacro(FragmentRemoval, bool);
+  vtkGetMacro(FragmentRemoval, bool);
+  vtkBooleanMacro(FragmentRemoval, bool);
+  ///@}
+
   /// The clean-part creases (fl::cleanPartCreases) of edge lines with a
   /// `TangentPlaneAngle` array, data what ReadInput made of them and
   /// parallelCreases fl::parallelCreaseAngles of data (no isolated ones
@@ -194,6 +208,7 @@ protected:
   double PlanarCreaseAngle = fl::DefaultPlanarCreaseAngle;
   double PlanarCreaseTolerance = fl::DefaultPlanarCreaseTolerance;
   bool CleanPartCreases = true;
+  bool FragmentRemoval = true;
 
 private:
   vtkGraphCutEdgeLabeler(const vtkGraphCutEdgeLabeler&) = delete;

@@ -162,6 +162,9 @@ int vtkGraphCutSweepROC::RequestData(
       vtkGraphCutEdgeLabeler::CleanCreaseEdges(input, data, parallel, planarAngle);
     graphInput.cleanCreaseMargin = cleanMargin;
   }
+  double fragments = 0.0;
+  graphInput.removeFragments =
+    svm && readNumber(input, "FragmentRemoval", fragments) && fragments != 0.0;
   const std::string badInput = fl::checkGraphCutInput(graphInput, p.dataTerm);
   if (!badInput.empty())
   {

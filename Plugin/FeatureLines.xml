@@ -138,6 +138,17 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="FragmentRemoval" label="Fragment Removal"
+        command="SetFragmentRemoval" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM+G: after the rules above, feature edges in groups of fewer than 3
+          feature edges joined through their vertices are normal edges when their SVM decision
+          alone does not make them feature edges (d + Bias &lt;= 0). Not in the paper
+          (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" values="4"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="ExactFeatures" label="Exact Features" command="SetExactFeatures"
         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -213,6 +224,7 @@
         <Property name="SVMSigma"/>
         <Property name="PlanarCreases"/>
         <Property name="CleanPartCreases"/>
+        <Property name="FragmentRemoval"/>
         <Property name="DihedralMu"/>
         <Property name="DihedralBeta"/>
         <Property name="DihedralLambda"/>

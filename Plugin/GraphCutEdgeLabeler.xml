@@ -98,6 +98,16 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="FragmentRemoval" label="Fragment Removal"
+        command="SetFragmentRemoval" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>SVM data term: after the rules above, feature edges in groups of fewer
+          than 3 feature edges joined through their vertices are normal edges when their SVM
+          decision plus Bias is at most 0. Not in the paper (docs/graph-cut.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="DataTerm" values="0"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="PlanarCreaseAngle" label="Planar Crease Angle"
         command="SetPlanarCreaseAngle" number_of_elements="1" default_values="30"
         panel_visibility="advanced">
@@ -177,6 +187,7 @@
         <Property name="PlanarCreaseAngle"/>
         <Property name="PlanarCreaseTolerance"/>
         <Property name="CleanPartCreases"/>
+        <Property name="FragmentRemoval"/>
       </PropertyGroup>
       <PropertyGroup label="Dihedral data term">
         <Property name="DihedralMu"/>

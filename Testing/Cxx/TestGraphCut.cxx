@@ -1028,3 +1028,63 @@ TEST(GraphCut, CleanPartCreasesNeedFlatEdgesOnTheirOwnPart)
   r = fl::solveGraphCut(in, p);
   EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 0, 0, 1 }));
 }
+
+TEST(GraphCut, RemoveFragmentsByHand)
+{
+  // Nine edges, adjacent pairs as a graph: 0-1-2 a group of three, 3 alone,
+  // 4-5 a pair, 6 alone on a border, 7 alone, 8 unlabelled.
+  fl::GraphCutInput in;
+  in.types = { 0, 0, 0, 0, 0, 0, fl::BorderEdge, 0, 0 };
+  in.dihedralAngles.assign(9, 0.5);
+  in.svmDecision = { -1.0, -1.0, -1.0, -0.5, 0.3, -1.0, -1.0, 0.2, -1.0 };
+  in.adjacency.pairs = { { 0, 1 }, { 1, 2 }, { 4, 5 }, { 2, 8 }, { 7, 8 } };
+  in.adjacency.sharedVertex.assign(in.adjacency.pairs.size(), 0);
+  in.adjacency.turningAngle.assign(in.adjacency.pairs.size(), 0.0);
+  const std::vector<std::uint8_t> all = { 1, 1, 1, 1, 1, 1, 1, 1, 0 };
+  // The group of three stays whatever its decisions; in the fragments only
+  // the edges the SVM alone labels (d > 0) and the border edge stay. Edge 8
+  // is unlabelled, so it joins neither 2 nor 7.
+  std::vector<std::uint8_t> labels = all;
+  EXPECT_EQ(fl::removeFragments(in, 0.0, labels), 2u);
+  EXPECT_EQ(labels, (std::vector<std::uint8_t>{ 1, 1, 1, 0, 1, 0, 1, 1, 0 }));
+  // The bias moves the cut: at +0.6 edge 3 (d = -0.5) is the SVM's own.
+  labels = all;
+  EXPECT_EQ(fl::removeFragments(in, 0.6, labels), 1u);
+  EXPECT_EQ(labels, (std::vector<std::uint8_t>{ 1, 1, 1, 1, 1, 0, 1, 1, 0 }));
+  // At -0.25 edge 7 (d = 0.2) is not: d + bias <= 0.
+  labels = all;
+  EXPECT_EQ(fl::removeFragments(in, -0.25, labels), 3u);
+  EXPECT_EQ(labels, (std::vector<std::uint8_t>{ 1, 1, 1, 0, 1, 0, 1, 0, 0 }));
+  // Labelled edge 8 joins 2 and 7 into the group: a group of five.
+  labels = { 1, 1, 1, 1, 1, 1, 1, 1, 1 };
+  EXPECT_EQ(fl::removeFragments(in, 0.0, labels), 2u);
+  EXPECT_EQ(labels, (std::vector<std::uint8_t>{ 1, 1, 1, 0, 1, 0, 1, 1, 1 }));
+
+  // In the solver, after the rules: a forced edge alone with a negative
+  // decision is removed when the input asks for it, on a part that is not
+  // clean (no flat edge); on a clean part the rules are trusted alone.
+  fl::GraphCutInput one;
+  one.types.assign(3, 0);
+  one.dihedralAngles.assign(3, fl::toRadians(40.0));
+  one.svmDecision = { -2.0, -2.0, -2.0 };
+  one.forcedFeatures = { 0, 1, 0 };
+  one.adjacency.pairs = { { 0, 1 }, { 1, 2 } };
+  one.adjacency.sharedVertex = { 1, 2 };
+  one.adjacency.turningAngle = { 0.0, 0.0 };
+  const fl::GraphCutParameters p = fl::GraphCutParameters::paperDefaults(fl::GraphCutDataTerm::SVM);
+  EXPECT_EQ(fl::solveGraphCut(one, p).labels, (std::vector<std::uint8_t>{ 0, 1, 0 }));
+  one.removeFragments = true;
+  const fl::GraphCutResult r = fl::solveGraphCut(one, p);
+  EXPECT_EQ(r.labels, (std::vector<std::uint8_t>{ 0, 0, 0 }));
+  EXPECT_EQ(r.removedFragmentEdges, 1u);
+  one.dihedralAngles[0] = 0.0; // 1 flat edge in 3: a clean part
+  EXPECT_EQ(fl::solveGraphCut(one, p).labels, (std::vector<std::uint8_t>{ 0, 1, 0 }));
+  one.forcedFeatures = { 0, 0, 0 };
+  one.cleanCreases = { 0, fl::IsolatedCleanCrease, 0 };
+  EXPECT_EQ(fl::solveGraphCut(one, p).labels, (std::vector<std::uint8_t>{ 0, 1, 0 }));
+  one.cleanCreases = { 0, fl::CleanCreaseCandidate, 0 };
+  one.cleanCreaseMargin = 3.0; // a candidate within the margin: kept too
+  EXPECT_EQ(fl::solveGraphCut(one, p).labels, (std::vector<std::uint8_t>{ 0, 1, 0 }));
+  one.cleanCreaseMargin = 1.0; // outside it: not labelled at all
+  EXPECT_EQ(fl::solveGraphCut(one, p).labels, (std::vector<std::uint8_t>{ 0, 0, 0 }));
+}
