@@ -208,7 +208,8 @@ double sumOf(vtkPolyData* data, const char* name)
 /// The Feature Lines filter's default method (all edges) on a Data mesh,
 /// with the GroundTruth array of its NAME.edges; null after a failure.
 vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool planarCreases,
-  bool cleanPartCreases = true, double noisePercent = 0.0, double bias = 0.0)
+  bool cleanPartCreases = true, double noisePercent = 0.0, double bias = 0.0,
+  bool fragmentRemoval = true)
 {
   std::string error;
   vtkSmartPointer<vtkPolyData> input =
@@ -233,6 +234,7 @@ vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool
   filter->SetPlanarCreases(planarCreases);
   filter->SetCleanPartCreases(cleanPartCreases);
   filter->SetBias(bias);
+  filter->SetFragmentRemoval(fragmentRemoval);
   vtkNew<vtkEdgeGroundTruth> groundTruth;
   groundTruth->SetInputConnection(filter->GetOutputPort());
   groundTruth->SetFileName(test::dataFile(name + ".edges").c_str());
@@ -831,6 +833,52 @@ TEST(FeatureLines, IsolatedCleanCreasesHoldAtAnyDecision)
       else
       {
         EXPECT_LT(scores.recall, with - 0.15) << name;
+      }
+    }
+  }
+}
+
+TEST(FeatureLines, FragmentRemovalDropsUnsupportedFragmentsUnderNoise)
+{
+  // Data meshes at 0.5 % noise: the rules and the pairwise term leave
+  // feature edges alone or in pairs that the SVM's decision does not
+  // support; removing them raises precision, not recall (measured: bracket
+  // F1 0.708 -> 0.724, fandisk 0.790 -> 0.818). On the clean meshes nothing
+  // changes.
+  for (const std::string name : { "bracket", "fandisk" })
+  {
+    for (const double noise : { 0.5, 0.0 })
+    {
+      std::array<BinaryScores, 2> scores;
+      std::array<double, 2> removed{};
+      for (const bool removal : { true, false })
+      {
+        vtkSmartPointer<vtkPolyData> out =
+          defaultLinesWithTruth(name, true, true, noise, 0.0, removal);
+        ASSERT_TRUE(out);
+        std::vector<double> label, truth;
+        ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
+        ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+        std::vector<std::uint8_t> predicted(label.size()), expected(truth.size());
+        std::transform(
+          label.begin(), label.end(), predicted.begin(), [](double v) { return v != 0.0; });
+        std::transform(
+          truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
+        scores[removal ? 0 : 1] = scoreLabels(predicted, expected);
+        vtkDataArray* count = out->GetFieldData()->GetArray("RemovedFragmentEdges");
+        ASSERT_NE(count, nullptr);
+        removed[removal ? 0 : 1] = count->GetComponent(0, 0);
+      }
+      EXPECT_EQ(removed[1], 0.0) << name;
+      if (noise > 0.0)
+      {
+        EXPECT_GT(removed[0], 10.0) << name;
+        EXPECT_GT(scores[0].precision, scores[1].precision + 0.02) << name;
+        EXPECT_GT(scores[0].f1, scores[1].f1 + 0.01) << name;
+      }
+      else
+      {
+        EXPECT_EQ(scores[0].f1, scores[1].f1) << name;
       }
     }
   }
