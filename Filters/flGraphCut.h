@@ -116,7 +116,8 @@ struct FEATURELINESFILTERS_EXPORT GraphCutInput
   bool removeFragments = false;
 
   std::size_t size() const { return types.size(); }
-  /// Whether edge e is a clean-part crease within the margin at this bias.
+  /// Whether edge e is a clean-part crease that holds at this bias: an
+  /// isolated one, or a candidate within the margin.
   bool cleanCreaseHolds(std::size_t e, double bias) const
   {
     return cleanCreases.size() == size() && svmDecision.size() == size() && cleanCreases[e] &&
@@ -217,7 +218,10 @@ constexpr std::size_t FragmentEdges = 3;
 /// input.adjacency, has fewer than FragmentEdges edges) and that the SVM
 /// alone would not label, d(e) + bias <= 0: what the rules and the pairwise
 /// term add on their own, one or two edges at a time. Border and
-/// non-manifold edges keep their label and count in their group. Returns
+/// non-manifold edges keep their label and count in their group; so do the
+/// forced features and the clean creases that hold (cleanCreaseHolds) of a
+/// clean part (CleanPartFlatShare of its edges flat, as cleanPartCreases),
+/// where a short crease of a coarse mesh is one or two edges long. Returns
 /// how many labels it cleared.
 FEATURELINESFILTERS_EXPORT std::size_t removeFragments(
   const GraphCutInput& input, double bias, std::vector<std::uint8_t>& labels);
