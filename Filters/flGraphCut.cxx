@@ -890,98 +890,11 @@ std::vector<std::uint8_t> planarCreases(const std::vector<double>& dihedralDegre
 
 namespace
 {
-/// Part (vertex-connected component) of every edge, numbered 0, 1, ...
-std::vector<std::int32_t> edgeParts(
-  const std::vector<std::array<std::int32_t, 2>>& vertices, std::int32_t& parts)
-{
-  std::int32_t points = 0;
-  for (const auto& v : vertices)
-  {
-    points = std::max({ points, v[0] + 1, v[1] + 1 });
-  }
-  std::vector<std::int32_t> root(static_cast<std::size_t>(points));
-  std::iota(root.begin(), root.end(), 0);
-  const auto find = [&](std::int32_t x)
-  {
-    while (root[x] != x)
-    {
-      root[x] = root[root[x]];
-      x = root[x];
-    }
-    return x;
-  };
-  for (const auto& v : vertices)
-  {
-    const std::int32_t a = find(v[0]), b = find(v[1]);
-    root[std::max(a, b)] = std::min(a, b);
-  }
-  std::vector<std::int32_t> number(root.size(), -1);
-  parts = 0;
-  std::vector<std::int32_t> part(vertices.size());
-  for (std::size_t e = 0; e < vertices.size(); ++e)
-  {
-    std::int32_t& n = number[find(vertices[e][0])];
-    if (n < 0)
-    {
-      n = parts++;
-    }
-    part[e] = n;
-  }
-  return part;
-}
-} // namespace
-
-std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDegrees,
-  const std::vector<double>& tangentPlaneAngles, std::size_t scales,
-  const std::vector<std::array<std::int32_t, 2>>& vertices, double minimumAngle,
-  const std::vector<double>& parallel)
-{
-  std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
-  if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales ||
-      vertices.size() != dihedralDegrees.size())
-  {
-    return out;
-  }
-  std::int32_t parts = 0;
-  const std::vector<std::int32_t> part = edgeParts(vertices, parts);
-  std::vector<std::size_t> flat(static_cast<std::size_t>(parts), 0);
-  std::vector<std::size_t> total(static_cast<std::size_t>(parts), 0);
-  for (std::size_t e = 0; e < out.size(); ++e)
-  {
-    total[part[e]] += 1;
-    flat[part[e]] += dihedralDegrees[e] < CleanPartFlatAngle ? 1 : 0;
-  }
-  for (std::size_t e = 0; e < out.size(); ++e)
-  {
-    const double dihedral = dihedralDegrees[e];
-    if (!(dihedral >= minimumAngle - ThresholdAngleTolerance) ||
-        static_cast<double>(flat[part[e]]) <
-          CleanPartFlatShare * static_cast<double>(total[part[e]]))
-    {
-      continue;
-    }
-    const double* tpa = tangentPlaneAngles.data() + e * scales;
-    const auto [low, high] = std::minmax_element(tpa, tpa + scales);
-    if (!(*high - *low <= CleanCreaseSpread * dihedral))
-    {
-      continue;
-    }
-    // Isolated, and a crease of the minimum angle at every scale: what the
-    // threshold finds, without its facet edges of curved surfaces.
-    const bool isolated = parallel.size() == out.size() && isolatedCrease(dihedral, parallel[e]) &&
-                          *low >= minimumAngle - ThresholdAngleTolerance;
-    out[e] = isolated ? IsolatedCleanCrease : CleanCreaseCandidate;
-  }
-  return out;
-}
-
-namespace
-{
-/// Union-find over edge ids.
-struct EdgeGroups
+/// Union-find over ids 0 .. n-1 (vertices or edges), the smaller root kept.
+struct UnionFind
 {
   std::vector<std::int32_t> root;
-  explicit EdgeGroups(std::size_t n)
+  explicit UnionFind(std::size_t n)
     : root(n)
   {
     std::iota(root.begin(), root.end(), 0);
@@ -1003,34 +916,117 @@ struct EdgeGroups
   }
 };
 
-/// Whether each edge lies on a clean part (fl::cleanPartCreases): its part,
-/// the edges joined through adjacent pairs, has at least CleanPartFlatShare
-/// of its edges below CleanPartFlatAngle degrees.
-std::vector<std::uint8_t> onCleanParts(const GraphCutInput& input)
+/// Part (vertex-connected component) of every edge, numbered 0, 1, ...
+std::vector<std::int32_t> edgeParts(
+  const std::vector<std::array<std::int32_t, 2>>& vertices, std::int32_t& parts)
 {
-  const std::size_t n = input.size();
-  EdgeGroups parts(n);
-  for (const auto& pair : input.adjacency.pairs)
+  std::int32_t points = 0;
+  for (const auto& v : vertices)
   {
-    parts.join(pair[0], pair[1]);
+    points = std::max({ points, v[0] + 1, v[1] + 1 });
   }
-  std::vector<std::uint32_t> flat(n, 0), total(n, 0);
-  const double flatRadians = toRadians(CleanPartFlatAngle);
-  for (std::size_t e = 0; e < n; ++e)
+  UnionFind sets(static_cast<std::size_t>(points));
+  for (const auto& v : vertices)
   {
-    const std::int32_t r = parts.find(static_cast<std::int32_t>(e));
-    total[r] += 1;
-    flat[r] += input.dihedralAngles[e] < flatRadians ? 1 : 0;
+    sets.join(v[0], v[1]);
   }
-  std::vector<std::uint8_t> clean(n);
-  for (std::size_t e = 0; e < n; ++e)
+  std::vector<std::int32_t> number(static_cast<std::size_t>(points), -1);
+  parts = 0;
+  std::vector<std::int32_t> part(vertices.size());
+  for (std::size_t e = 0; e < vertices.size(); ++e)
   {
-    const std::int32_t r = parts.find(static_cast<std::int32_t>(e));
-    clean[e] = static_cast<double>(flat[r]) >= CleanPartFlatShare * static_cast<double>(total[r]);
+    std::int32_t& n = number[sets.find(vertices[e][0])];
+    if (n < 0)
+    {
+      n = parts++;
+    }
+    part[e] = n;
+  }
+  return part;
+}
+
+/// Whether the part of each edge (part[e] < parts) is clean: at least
+/// CleanPartFlatShare of its edges flat.
+std::vector<std::uint8_t> cleanParts(const std::vector<std::int32_t>& part, std::size_t parts,
+  const std::vector<std::uint8_t>& flatEdges)
+{
+  std::vector<std::size_t> flat(parts, 0), total(parts, 0);
+  for (std::size_t e = 0; e < part.size(); ++e)
+  {
+    total[part[e]] += 1;
+    flat[part[e]] += flatEdges[e];
+  }
+  std::vector<std::uint8_t> clean(part.size());
+  for (std::size_t e = 0; e < part.size(); ++e)
+  {
+    clean[e] = !(static_cast<double>(flat[part[e]]) <
+                 CleanPartFlatShare * static_cast<double>(total[part[e]]));
   }
   return clean;
 }
+
+/// cleanParts of the edges of input, parts joined through its adjacent pairs
+/// (the same parts as edgeParts) and flat below CleanPartFlatAngle degrees.
+std::vector<std::uint8_t> onCleanParts(const GraphCutInput& input)
+{
+  const std::size_t n = input.size();
+  UnionFind sets(n);
+  for (const auto& pair : input.adjacency.pairs)
+  {
+    sets.join(pair[0], pair[1]);
+  }
+  std::vector<std::int32_t> part(n);
+  std::vector<std::uint8_t> flat(n);
+  const double flatRadians = toRadians(CleanPartFlatAngle);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    part[e] = sets.find(static_cast<std::int32_t>(e));
+    flat[e] = input.dihedralAngles[e] < flatRadians ? 1 : 0;
+  }
+  return cleanParts(part, n, flat);
+}
 } // namespace
+
+std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDegrees,
+  const std::vector<double>& tangentPlaneAngles, std::size_t scales,
+  const std::vector<std::array<std::int32_t, 2>>& vertices, double minimumAngle,
+  const std::vector<double>& parallel)
+{
+  std::vector<std::uint8_t> out(dihedralDegrees.size(), 0);
+  if (scales == 0 || tangentPlaneAngles.size() != dihedralDegrees.size() * scales ||
+      vertices.size() != dihedralDegrees.size())
+  {
+    return out;
+  }
+  std::int32_t parts = 0;
+  const std::vector<std::int32_t> part = edgeParts(vertices, parts);
+  std::vector<std::uint8_t> flat(out.size());
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    flat[e] = dihedralDegrees[e] < CleanPartFlatAngle ? 1 : 0;
+  }
+  const std::vector<std::uint8_t> clean = cleanParts(part, static_cast<std::size_t>(parts), flat);
+  for (std::size_t e = 0; e < out.size(); ++e)
+  {
+    const double dihedral = dihedralDegrees[e];
+    if (!(dihedral >= minimumAngle - ThresholdAngleTolerance) || !clean[e])
+    {
+      continue;
+    }
+    const double* tpa = tangentPlaneAngles.data() + e * scales;
+    const auto [low, high] = std::minmax_element(tpa, tpa + scales);
+    if (!(*high - *low <= CleanCreaseSpread * dihedral))
+    {
+      continue;
+    }
+    // Isolated, and a crease of the minimum angle at every scale: what the
+    // threshold finds, without its facet edges of curved surfaces.
+    const bool isolated = parallel.size() == out.size() && isolatedCrease(dihedral, parallel[e]) &&
+                          *low >= minimumAngle - ThresholdAngleTolerance;
+    out[e] = isolated ? IsolatedCleanCrease : CleanCreaseCandidate;
+  }
+  return out;
+}
 
 std::size_t removeFragments(
   const GraphCutInput& input, double bias, std::vector<std::uint8_t>& labels)
@@ -1040,7 +1036,7 @@ std::size_t removeFragments(
   {
     return 0;
   }
-  EdgeGroups groups(n);
+  UnionFind groups(n);
   for (const auto& pair : input.adjacency.pairs)
   {
     if (labels[pair[0]] && labels[pair[1]])

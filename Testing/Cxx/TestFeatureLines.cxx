@@ -249,15 +249,34 @@ vtkSmartPointer<vtkPolyData> defaultLinesWithTruth(const std::string& name, bool
   return out;
 }
 
-/// F1 of 0/1 labels against 0/1 ground truth (edge arrays as doubles).
-double f1Of(const std::vector<double>& labels, const std::vector<double>& truth)
+/// Scores of 0/1 labels against 0/1 ground truth (edge arrays as doubles).
+BinaryScores scoresOf(const std::vector<double>& labels, const std::vector<double>& truth)
 {
   std::vector<std::uint8_t> predicted(labels.size()), expected(truth.size());
   std::transform(
     labels.begin(), labels.end(), predicted.begin(), [](double v) { return v != 0.0; });
   std::transform(truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
-  return scoreLabels(predicted, expected).f1;
+  return scoreLabels(predicted, expected);
 }
+
+double f1Of(const std::vector<double>& labels, const std::vector<double>& truth)
+{
+  return scoresOf(labels, truth).f1;
+}
+
+/// The FeatureEdge, GroundTruth and DihedralAngle arrays of edge lines
+/// (defaultLinesWithTruth's output); a test failure when one is missing.
+struct LabelledEdges
+{
+  std::vector<double> label, truth, dihedral;
+  explicit LabelledEdges(vtkPolyData* out)
+  {
+    EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
+    EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
+    EXPECT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+  }
+  BinaryScores scores() const { return scoresOf(label, truth); }
+};
 } // namespace
 
 TEST(FeatureLineChains, BoxGivesTwelveLines)
@@ -815,15 +834,7 @@ TEST(FeatureLines, IsolatedCleanCreasesHoldAtAnyDecision)
     {
       vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth(name, true, clean, 0.0, -5.0);
       ASSERT_TRUE(out);
-      std::vector<double> label, truth;
-      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
-      ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
-      std::vector<std::uint8_t> predicted(label.size()), expected(truth.size());
-      std::transform(
-        label.begin(), label.end(), predicted.begin(), [](double v) { return v != 0.0; });
-      std::transform(
-        truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
-      const BinaryScores scores = scoreLabels(predicted, expected);
+      const BinaryScores scores = LabelledEdges(out).scores();
       EXPECT_EQ(scores.precision, 1.0) << name << (clean ? "" : " without the rule");
       if (clean)
       {
@@ -856,15 +867,7 @@ TEST(FeatureLines, FragmentRemovalDropsUnsupportedFragmentsUnderNoise)
         vtkSmartPointer<vtkPolyData> out =
           defaultLinesWithTruth(name, true, true, noise, 0.0, removal);
         ASSERT_TRUE(out);
-        std::vector<double> label, truth;
-        ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
-        ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
-        std::vector<std::uint8_t> predicted(label.size()), expected(truth.size());
-        std::transform(
-          label.begin(), label.end(), predicted.begin(), [](double v) { return v != 0.0; });
-        std::transform(
-          truth.begin(), truth.end(), expected.begin(), [](double v) { return v != 0.0; });
-        scores[removal ? 0 : 1] = scoreLabels(predicted, expected);
+        scores[removal ? 0 : 1] = LabelledEdges(out).scores();
         vtkDataArray* count = out->GetFieldData()->GetArray("RemovedFragmentEdges");
         ASSERT_NE(count, nullptr);
         removed[removal ? 0 : 1] = count->GetComponent(0, 0);
@@ -895,10 +898,8 @@ TEST(FeatureLines, TheFacetEdgesOfACadExportCylinderAreNotCreases)
   // edges without the isolation, F1 0.982).
   vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("cylinder_cadlike", true);
   ASSERT_TRUE(out);
-  std::vector<double> label, truth, dihedral;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+  const LabelledEdges edges(out);
+  const auto& [label, truth, dihedral] = edges;
   int facets = 0, falsePositives = 0;
   for (std::size_t e = 0; e < label.size(); ++e)
   {
@@ -917,10 +918,8 @@ TEST(FeatureLines, TheBracketKeepsItsShallowCrease)
   // without, every crease of 30 degrees or more found either way).
   vtkSmartPointer<vtkPolyData> out = defaultLinesWithTruth("bracket", true);
   ASSERT_TRUE(out);
-  std::vector<double> label, truth, dihedral;
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "FeatureEdge", label));
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "GroundTruth", truth));
-  ASSERT_TRUE(vtkEdgeLinesAlgorithm::GetEdgeArray(out, "DihedralAngle", dihedral));
+  const LabelledEdges edges(out);
+  const auto& [label, truth, dihedral] = edges;
   int shallowTruth = 0, shallowFound = 0;
   for (std::size_t e = 0; e < label.size(); ++e)
   {
