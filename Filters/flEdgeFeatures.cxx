@@ -327,8 +327,10 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
     // cost nothing, within stated bounds (docs/features.md, "Approximate
     // neighbourhoods"); a budget of 0 turns these off too.
     p.tangentPlane.flatTolerance = DefaultTangentPlaneFlatTolerance;
+    p.tangentPlane.ringThinning = DefaultTangentPlaneRingThinning;
     p.curvature.skipTolerance = DefaultCurvatureSkipTolerance;
     p.saliency.nodeTolerance = DefaultSaliencyNodeTolerance;
+    p.saliency.cutTolerance = DefaultSaliencyCutTolerance;
     p.curvatureScales = { 1, 3, 6, 9, 12 };
     p.scaleFreeCurvature = true;
     // Over pi r^2 and without a minimum radius, K r of a straight crease of
@@ -617,6 +619,7 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
   {
     curvature.skipTolerance = 0.0;
     saliencyParameters.nodeTolerance = 0.0;
+    saliencyParameters.cutTolerance = 0.0;
   }
   Stopwatch watch;
   const NormalCycle cycle(mesh, edges, geometry);

@@ -23,12 +23,19 @@ std::string checkSaliencyParameters(const SaliencyParameters& p)
     msg << "the saliency node tolerance must be a finite number >= 0, got " << p.nodeTolerance;
     return msg.str();
   }
+  if (!(p.cutTolerance >= 0.0) || !std::isfinite(p.cutTolerance))
+  {
+    std::ostringstream msg;
+    msg << "the saliency cut tolerance must be a finite number >= 0, got " << p.cutTolerance;
+    return msg.str();
+  }
   return {};
 }
 
 GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
-  const std::vector<char>& include, double nodeTolerance)
+  const std::vector<char>& include, double nodeTolerance, double cutTolerance)
   : NodeTolerance(nodeTolerance)
+  , CutTolerance(nodeTolerance > 0.0 ? cutTolerance : 0.0)
 {
   std::vector<Vec3> kept;
   std::vector<Box3> boxes;
@@ -128,6 +135,70 @@ void addNode(const Node& node, const Vec3& centre, double scale, Sums& sums)
   sums.values += w * (node.values + g.dot(node.moment) + scale * node.valueSpread.trace() +
                        0.5 * g.dot(node.valueSpread * g));
 }
+
+/// Part of sum over a node of f(x) w(x) with |x - centre| <= cut, for the
+/// points' radial offsets t = |x - centre| - |c - centre| spread evenly
+/// over [mean - a, mean + a], a^2 = 3 variance, total the node's sum of f,
+/// and w(x) = w(c) exp(kappa t) (first order along the radius).
+double insideCut(
+  double total, double mean, double variance, double wCentroid, double kappa, double room)
+{
+  const double a = std::sqrt(3.0 * std::max(variance, 0.0));
+  const double low = mean - a;
+  const double high = std::min(mean + a, room);
+  if (high <= low)
+  {
+    return 0.0;
+  }
+  const double width = 2.0 * a;
+  if (width <= 1e-12 * std::abs(room) || std::abs(kappa) * width < 1e-8)
+  {
+    // No spread to speak of, or a flat weight: the part inside, at w(c).
+    return width > 0.0 ? total * wCentroid * (high - low) / width : total * wCentroid;
+  }
+  return total * wCentroid * (std::exp(kappa * high) - std::exp(kappa * low)) / (kappa * width);
+}
+
+/// Adds the part of a node inside the cut |x - centre| <= cut to the sums
+/// of exp(scale |x - centre|^2) (GaussianMean::centreAndSurround).
+template <class Node>
+void addCutNode(const Node& node, const Vec3& centre, double scale, double cut, Sums& sums)
+{
+  const Vec3 u = node.centroid - centre;
+  const double d = u.norm();
+  if (!(d > 0.0))
+  {
+    return; // a node about the centre does not straddle a cut of radius > its own
+  }
+  const Vec3 radial = u / d;
+  const double w = std::exp(scale * d * d);
+  const double kappa = 2.0 * scale * d;
+  const double room = cut - d;
+  // |x - centre| - d = radial.(x - c) + |(x - c)_perp|^2 / (2d) to second order.
+  const double countRadial = radial.dot(node.spread * radial);
+  const double countMean = (node.spread.trace() - countRadial) / (2.0 * d * node.count);
+  const double countVariance = countRadial / node.count;
+  sums.weights += insideCut(node.count, countMean, countVariance, w, kappa, room);
+  if (node.values == 0.0)
+  {
+    return;
+  }
+  // The values' own radial mean and spread when they are weights (positive
+  // sums); otherwise the points' spread, each point carrying the mean value.
+  const double valueRadial = radial.dot(node.valueSpread * radial);
+  const double first = radial.dot(node.moment) / node.values;
+  const double valueMean =
+    first + (node.valueSpread.trace() - valueRadial) / (2.0 * d * node.values);
+  const double valueVariance = valueRadial / node.values - first * first;
+  if (node.values > 0.0 && valueRadial >= 0.0 && valueVariance >= 0.0)
+  {
+    sums.values += insideCut(node.values, valueMean, valueVariance, w, kappa, room);
+  }
+  else
+  {
+    sums.values += insideCut(node.values, countMean, countVariance, w, kappa, room);
+  }
+}
 } // namespace
 
 void GaussianMean::centreAndSurround(
@@ -163,6 +234,8 @@ void GaussianMean::centreAndSurround(
       const double innerScale = -0.5 / (s * s);
       const double innerNode = this->NodeTolerance * s;
       const double outerNode = 2.0 * innerNode;
+      const double innerBand = this->CutTolerance * s;
+      const double outerBand = 2.0 * innerBand;
       const auto& nodes = this->Tree.nodes();
       // A node small enough and inside a cut enters through its moments.
       const auto take = [&](std::int32_t k)
@@ -176,10 +249,23 @@ void GaussianMean::centreAndSurround(
           addNode(sums, centre, outerScale, outer);
           return true;
         }
-        if (sums.radius <= outerNode && far2 <= outerCut2 &&
-            box.squaredDistance(centre) > innerCut2)
+        const double near2 = box.squaredDistance(centre);
+        if (sums.radius <= outerNode && far2 <= outerCut2 && near2 > innerCut2)
         {
           addNode(sums, centre, outerScale, outer);
+          return true;
+        }
+        // Across a cut: the node's part inside it, from its radial spread.
+        if (sums.radius <= innerBand && far2 <= outerCut2 && near2 <= innerCut2 &&
+            sums.radius <= innerNode)
+        {
+          addCutNode(sums, centre, innerScale, 2.0 * s, inner);
+          addNode(sums, centre, outerScale, outer);
+          return true;
+        }
+        if (sums.radius <= outerBand && near2 > innerCut2 && sums.radius <= outerNode)
+        {
+          addCutNode(sums, centre, outerScale, 4.0 * s, outer);
           return true;
         }
         return false;
@@ -213,7 +299,8 @@ std::vector<double> computeSaliency(const TriangleMesh& mesh, const std::vector<
   {
     used[v] = ballRadius[v] > 0.0;
   }
-  const GaussianMean gaussian(mesh.points, curvature, used, parameters.nodeTolerance);
+  const GaussianMean gaussian(
+    mesh.points, curvature, used, parameters.nodeTolerance, parameters.cutTolerance);
   std::vector<double> saliency(n, 0.0);
   batchedParallelFor(
     n,

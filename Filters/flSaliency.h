@@ -27,11 +27,24 @@ struct FEATURELINESFILTERS_EXPORT SaliencyParameters
   /// then at most about 2.3 nodeTolerance^3. The invariant feature set uses
   /// DefaultSaliencyNodeTolerance.
   double nodeTolerance = 0.0;
+  /// Approximate sums across the Gaussians' cuts (0: exact; needs a node
+  /// tolerance). A node within cutTolerance x s of its centroid that
+  /// straddles the cut of G(., s) (at 2s) and lies inside that of G(., 2s),
+  /// or within twice that and straddles the cut of G(., 2s) (at 4s) outside
+  /// the cut of G(., s), enters the cut Gaussian's sums by the part of its
+  /// count and of its values inside the cut, estimated from their radial
+  /// mean and spread (GaussianMean::centreAndSurround). Without it the
+  /// points of a band a leaf wide along each cut are summed one by one,
+  /// and their number per query grows as the square root of the mesh.
+  double cutTolerance = 0.0;
 };
 
 /// The invariant feature set's saliency node tolerance (docs/features.md,
 /// "Approximate neighbourhoods").
 constexpr double DefaultSaliencyNodeTolerance = 0.3;
+/// The invariant feature set's saliency cut tolerance (docs/features.md,
+/// "Approximate neighbourhoods").
+constexpr double DefaultSaliencyCutTolerance = 0.1;
 
 /// Empty when valid, otherwise what is wrong.
 FEATURELINESFILTERS_EXPORT std::string checkSaliencyParameters(const SaliencyParameters& p);
@@ -47,7 +60,7 @@ public:
   /// points and values must have the same size; only the points with
   /// include[i] != 0 take part (all when include is empty).
   GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
-    const std::vector<char>& include = {}, double nodeTolerance = 0.0);
+    const std::vector<char>& include = {}, double nodeTolerance = 0.0, double cutTolerance = 0.0);
 
   /// G(centre, s) for s > 0; 0 when no point lies within 2s.
   double mean(const Vec3& centre, double s) const;
@@ -61,6 +74,13 @@ public:
   /// w(c) (V + g.M - a tr T + g^T T g / 2), with a = 1 / (2 sigma^2), g = -2a
   /// (c - centre), V, M, S and T the sums of value, (x - c) value,
   /// (x - c)(x - c)^T and value (x - c)(x - c)^T over the node.
+  /// With a cut tolerance too, a node of radius at most cutTolerance s
+  /// (2 cutTolerance s) that straddles the cut at 2s (4s) adds to that
+  /// Gaussian the part of it inside the cut: its points' distances to the
+  /// centre, to second order, are taken as spread evenly over the interval
+  /// of their mean and variance, and w, to first order along the radius,
+  /// is integrated over the part of that interval inside the cut; the
+  /// values likewise, from their value-weighted mean and variance.
   void centreAndSurround(
     const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
 
@@ -86,6 +106,7 @@ private:
   BoxTree Tree;
   std::vector<Item> Items; // in the tree's leaf order
   double NodeTolerance = 0.0;
+  double CutTolerance = 0.0;
   std::vector<NodeSums> Nodes; ///< [tree node], with a node tolerance
 };
 

@@ -726,6 +726,7 @@ public:
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
     , Budget(parameters.sampleBudget)
+    , Thinning(parameters.ringThinning)
     , Keys(this->Budget > 0 ? triangleSamplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
     , MeanArea(this->Budget > 0 ? meanPositiveArea(geometry) : 0.0)
     , CoordinateSlack(coordinateRoundingSlack(mesh))
@@ -810,6 +811,17 @@ private:
              : 0;
   }
 
+  /// The sample ring `level` reads: rate 2^-samplingRate(level), that is
+  /// 2^-l thinned by 2^-min(thinning, l - 1). The first sampled ring keeps
+  /// the budget's density, the next ones thin out progressively: a mesh
+  /// just large enough to be sampled moves little, a very fine one saves
+  /// most of its far rings.
+  int samplingRate(int level) const
+  {
+    return level == 0 ? 0
+                      : std::min(MaximumSamplingLevel, level + std::min(this->Thinning, level - 1));
+  }
+
   /// One grid per sampling level up to that of the largest nominal radius;
   /// the grid of level l holds the triangles whose key is below 2^(32 - l).
   void buildGrids(const TriangleMesh& mesh, const MeshEdges& edges)
@@ -833,9 +845,10 @@ private:
       // (forEachInRing reads each row only where it meets it); the mean
       // edge length (times the spacing of the sample) keeps cells from being
       // emptier than one triangle.
-      const double cell = std::max(0.25 * reach, meanEdge * std::sqrt(std::ldexp(1.0, level)));
+      const int rate = this->samplingRate(level);
+      const double cell = std::max(0.25 * reach, meanEdge * std::sqrt(std::ldexp(1.0, rate)));
       this->Grids.emplace_back(
-        this->Geometry, cell, offsets, this->Keys, std::uint64_t(1) << (32 - level));
+        this->Geometry, cell, offsets, this->Keys, std::uint64_t(1) << (32 - rate));
     }
   }
 
@@ -918,6 +931,7 @@ private:
     // barycentre lies within the inner radius less its reach has its three
     // vertices within the inner sphere: the query may pass those over.
     const BarycentreGrid& grid = this->Grids[level];
+    const int rate = this->samplingRate(level);
     const double hole = inner2 > 0.0 ? (std::sqrt(inner2) - (1.0 + 1e-6) * grid.largestReach()) *
                                            (1.0 - RoundingSlack) -
                                          4.0 * this->CoordinateSlack
@@ -955,7 +969,7 @@ private:
         const double distance = planeNormal.dot(u);
         scratch.candidates.push_back(
           { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1),
-            static_cast<std::uint8_t>(ring), static_cast<std::uint8_t>(level) });
+            static_cast<std::uint8_t>(ring), static_cast<std::uint8_t>(rate) });
       });
   }
 
@@ -1048,6 +1062,7 @@ private:
   const double MinimumRadiusFactor;
   const bool Retest;
   const std::size_t Budget;
+  const int Thinning;                    ///< TangentPlaneAngleParameters::ringThinning
   const std::vector<std::uint32_t> Keys; ///< empty when exact
   const double MeanArea;
   /// Absolute rounding allowance of a distance between two points of the
@@ -1226,6 +1241,13 @@ std::string checkTangentPlaneAngleParameters(const TangentPlaneAngleParameters& 
   if (!(std::isfinite(parameters.minimumRadiusFactor) && parameters.minimumRadiusFactor >= 0.0))
   {
     return "the minimum radius factor must be a non-negative number";
+  }
+  if (parameters.ringThinning < 0 || parameters.ringThinning > MaximumRingThinning)
+  {
+    std::ostringstream msg;
+    msg << "the ring thinning (" << parameters.ringThinning << ") must lie in [0, "
+        << MaximumRingThinning << "]";
+    return msg.str();
   }
   if (!(parameters.flatTolerance >= 0.0 && parameters.flatTolerance < 180.0))
   {

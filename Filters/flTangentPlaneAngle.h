@@ -40,6 +40,12 @@ FEATURELINESFILTERS_EXPORT double surfaceGyrationRadius(const TriangleMesh& mesh
 /// of the exact estimator on the evaluation meshes it samples
 /// (docs/tangent-plane-angle.md, "Sampled spheres").
 constexpr std::size_t DefaultTangentPlaneSampleBudget = 512;
+/// The largest TangentPlaneAngleParameters::ringThinning.
+constexpr int MaximumRingThinning = 8;
+/// The ring thinning of the default (invariant) feature set: the second
+/// sampled ring holds half of what the budget alone gives it, the further
+/// ones a quarter (docs/tangent-plane-angle.md, "Thinned rings").
+constexpr int DefaultTangentPlaneRingThinning = 2;
 
 /// The flat-sphere tolerance of the approximate estimator, degrees: far
 /// below any angle the features tell apart, far above the rounding of the
@@ -73,6 +79,10 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
   /// to the part, so they do not change with a rigid motion, a uniform
   /// scaling, renumbering or the orientation.
   std::size_t sampleBudget = 0;
+  /// With a sample budget: ring l >= 1 holds a sample of rate 2^-(l + t),
+  /// t = min(ringThinning, l - 1), weighted by its area x 2^(l + t), about
+  /// budget / 2^(1 + t) candidates; rings 0 and 1 are as without it.
+  int ringThinning = 0;
   /// With a sample budget (the approximate estimator), degrees: at a scale
   /// whose sphere holds only triangles with normals within half this angle
   /// of the edge's first triangle's (the second included), the edge gets

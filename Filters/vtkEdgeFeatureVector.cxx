@@ -197,6 +197,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TangentPlaneMinimumRadiusFactor: " << p.tangentPlane.minimumRadiusFactor << "\n";
   os << indent << "RetestRejected: " << this->GetRetestRejected() << "\n";
   os << indent << "TangentPlaneSampleBudget: " << p.tangentPlane.sampleBudget << "\n";
+  os << indent << "TangentPlaneRingThinning: " << p.tangentPlane.ringThinning << "\n";
   os << indent << "CurvatureMinimumRadiusFactor: " << p.curvature.minimumRadiusFactor << "\n";
   os << indent << "AbsoluteCurvatures: " << this->GetAbsoluteCurvatures() << "\n";
   os << indent << "SaliencyScaleFactor: " << p.saliency.scaleFactor << "\n";
@@ -329,6 +330,8 @@ int vtkEdgeFeatureVector::RequestData(
     output, "EdgeFeaturesRetestRejected", parameters.tangentPlane.retestRejected ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesTangentPlaneSampleBudget",
     static_cast<double>(parameters.tangentPlane.sampleBudget));
+  AddParameter(output, "EdgeFeaturesTangentPlaneRingThinning",
+    static_cast<double>(parameters.tangentPlane.ringThinning));
   AddParameter(
     output, "EdgeFeaturesCurvatureMinimumRadiusFactor", parameters.curvature.minimumRadiusFactor);
   AddParameter(output, "EdgeFeaturesAbsoluteCurvatures",

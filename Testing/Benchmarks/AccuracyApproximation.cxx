@@ -14,6 +14,10 @@
 //                    other run's curvature balls and saliency sums exact
 //   --saliency-tolerance T  the saliency node tolerance of the approximate
 //                    run (default: the feature set's)
+//   --saliency-cut-tolerance T  the saliency cut tolerance of the
+//                    approximate run (default: the feature set's)
+//   --ring-thinning J  the tangent-plane ring thinning of the approximate
+//                    run (default: the feature set's)
 //   --approximate-only  the sampled features twice (their time only)
 //   --worst K        print the K largest tangent-plane differences
 // For each mesh: wall and CPU seconds of each group, exact and sampled, the
@@ -83,6 +87,8 @@ int main(int argc, char* argv[])
   int budget = -1;
   bool exactTpa = true;
   double saliencyTolerance = -1.0;
+  double cutTolerance = -1.0;
+  int ringThinning = -1;
   bool approximateOnly = false;
   std::vector<std::string> meshes;
   for (int i = 1; i < argc; ++i)
@@ -102,6 +108,14 @@ int main(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--saliency-tolerance") && i + 1 < argc)
     {
       saliencyTolerance = std::atof(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--saliency-cut-tolerance") && i + 1 < argc)
+    {
+      cutTolerance = std::atof(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--ring-thinning") && i + 1 < argc)
+    {
+      ringThinning = std::atoi(argv[++i]);
     }
     else if (!std::strcmp(argv[i], "--no-exact-tpa"))
     {
@@ -152,6 +166,14 @@ int main(int argc, char* argv[])
     {
       approximateParameters.saliency.nodeTolerance = saliencyTolerance;
     }
+    if (ringThinning >= 0)
+    {
+      approximateParameters.tangentPlane.ringThinning = ringThinning;
+    }
+    if (cutTolerance >= 0.0)
+    {
+      approximateParameters.saliency.cutTolerance = cutTolerance;
+    }
     fl::EdgeFeatureParameters exactParameters = approximateParameters;
     if (exactTpa)
     {
@@ -162,6 +184,7 @@ int main(int argc, char* argv[])
       // The same sampled spheres, the curvature balls and saliency exact.
       exactParameters.curvature.skipTolerance = 0.0;
       exactParameters.saliency.nodeTolerance = 0.0;
+      exactParameters.saliency.cutTolerance = 0.0;
     }
     const fl::EdgeFeatures exact = fl::computeEdgeFeatures(
       p.mesh, p.edges, p.geometry, approximateOnly ? approximateParameters : exactParameters);

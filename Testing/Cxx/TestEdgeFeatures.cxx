@@ -657,6 +657,65 @@ TEST(Saliency, NodeSumsFollowTheExactSums)
   EXPECT_EQ(b, d);
 }
 
+TEST(Saliency, CutNodesFollowTheExactSums)
+{
+  // The grid of NodeSumsFollowTheExactSums, 600 x 600: at s = 0.05 the cut
+  // of the surround holds about 22,600 points and its band (nodes across
+  // the cuts of up to 0.1 s and 0.2 s) is taken from the nodes' radial
+  // spread instead of point by point.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  const int n = 600;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const Vec3 p((i + 0.5 + jitter(random)) / n, (j + 0.5 + jitter(random)) / n, 0.0);
+      points.push_back(p);
+      // A crease of the field along x = 0.5, where the values jump.
+      values.push_back(std::abs(p.x() - 0.5) + 0.3 * std::sin(6.0 * p.y()) +
+                       (std::abs(p.x() - 0.5) < 0.6 / n ? 1.0 : 0.0));
+    }
+  }
+  const GaussianMean exact(points, values);
+  const GaussianMean nodes(points, values, {}, 0.3);
+  const GaussianMean cut(points, values, {}, 0.3, 0.1);
+  double largestNodes = 0.0, largestCut = 0.0, largestSaliency = 0.0;
+  for (int k = 0; k < 60; ++k)
+  {
+    // Centres over the field, a third of them next to the crease.
+    Vec3 centre = points[(k * 7919) % points.size()];
+    if (k % 3 == 0)
+    {
+      centre.x() = 0.5 + 0.002 * (k % 7);
+    }
+    double e0 = 0, e1 = 0, n0 = 0, n1 = 0, c0 = 0, c1 = 0;
+    exact.centreAndSurround(centre, 0.05, e0, e1);
+    nodes.centreAndSurround(centre, 0.05, n0, n1);
+    cut.centreAndSurround(centre, 0.05, c0, c1);
+    largestNodes = std::max({ largestNodes, std::abs(n0 - e0), std::abs(n1 - e1) });
+    largestCut = std::max({ largestCut, std::abs(c0 - e0), std::abs(c1 - e1) });
+    largestSaliency = std::max(largestSaliency, std::abs(std::abs(c0 - c1) - std::abs(e0 - e1)));
+  }
+  std::printf("largest error: node sums %.3g, with the cut nodes %.3g (saliency %.3g)\n",
+    largestNodes, largestCut, largestSaliency);
+  // The values span about 2: the band's estimate keeps the means within
+  // 2.5e-4 of them (1.7e-4 measured), well above the node sums' own error
+  // (6e-6), so the cut nodes were used.
+  EXPECT_LT(largestCut, 2.5e-4);
+  EXPECT_LT(largestSaliency, 2.5e-4);
+  EXPECT_GT(largestCut, 5.0 * largestNodes);
+  // A cut tolerance without a node tolerance is the exact sum, to the bit.
+  const GaussianMean exactToo(points, values, {}, 0.0, 0.1);
+  double a = 0, b = 0, c = 0, d = 0;
+  exactToo.centreAndSurround(points[123], 0.05, a, b);
+  exact.centreAndSurround(points[123], 0.05, c, d);
+  EXPECT_EQ(a, c);
+  EXPECT_EQ(b, d);
+}
+
 TEST(FScore, HandComputedSample)
 {
   // Column 0: positives 1 2 3, negatives 0 0 1 3. Means 2, 1, 10/7;

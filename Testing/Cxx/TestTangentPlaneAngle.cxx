@@ -913,6 +913,53 @@ TEST(TangentPlaneAngle, SampledSpheresFollowTheExactEstimator)
   EXPECT_LT(sampledErrors(sampledBox, exactBox, box.edges, over5).max(), 1e-9);
 }
 
+TEST(TangentPlaneAngle, ThinnedRingsFollowTheExactEstimator)
+{
+  // The bracket with a budget of 4: its larger spheres (up to ~75
+  // triangles) are read in 5 rings, the third of which is thinned by 2 and
+  // the next ones by 4 with the default thinning: fewer visits than the
+  // same budget without it, errors of the same order.
+  struct Case
+  {
+    double noise, meanError, over5, visits;
+  };
+  for (const Case& c : { Case{ 0.0, 1.6, 0.11, 0.5 }, Case{ 0.25, 7.5, 0.58, 0.5 } })
+  {
+    SCOPED_TRACE("noise " + std::to_string(c.noise) + " %");
+    const TriangleMesh mesh = test::dataMeshWithNoise("bracket.off", c.noise);
+    const Prepared bracket(mesh);
+    const TangentPlaneAngles exact = bracket.estimate(invariantParameters(0));
+    const TangentPlaneAngles sampled = bracket.estimate(invariantParameters(4));
+    TangentPlaneAngleParameters p = invariantParameters(4);
+    p.ringThinning = DefaultTangentPlaneRingThinning;
+    const TangentPlaneAngles thinned = bracket.estimate(p);
+    double over5 = 0.0, over5Sampled = 0.0;
+    const ErrorStats errors = sampledErrors(thinned, exact, bracket.edges, over5);
+    const ErrorStats errorsSampled = sampledErrors(sampled, exact, bracket.edges, over5Sampled);
+    // Measured: clean mean 1.35 degrees (1.26 without the thinning), 9.3 %
+    // over 5 (8.6 %); noisy 6.5 (6.2), 51 % (49 %); 0.43 and 0.45 of the
+    // visits.
+    EXPECT_LT(errors.mean(), c.meanError);
+    EXPECT_LT(errors.mean(), 1.2 * errorsSampled.mean());
+    EXPECT_LT(over5, 1.2 * over5Sampled);
+    EXPECT_LT(over5, c.over5);
+    EXPECT_LT(static_cast<double>(thinned.candidatesVisited),
+      c.visits * static_cast<double>(sampled.candidatesVisited));
+  }
+  // Planar faces stay exact.
+  const Prepared box(test::box(24, 3.0, 2.0, 1.0));
+  const TangentPlaneAngles exactBox = box.estimate(invariantParameters(0));
+  TangentPlaneAngleParameters p = invariantParameters(4);
+  p.ringThinning = 3;
+  double over5 = 0.0;
+  EXPECT_LT(sampledErrors(box.estimate(p), exactBox, box.edges, over5).max(), 1e-9);
+  // Out of range.
+  p.ringThinning = MaximumRingThinning + 1;
+  EXPECT_NE(checkTangentPlaneAngleParameters(p), "");
+  p.ringThinning = -1;
+  EXPECT_NE(checkTangentPlaneAngleParameters(p), "");
+}
+
 TEST(TangentPlaneAngle, FlatSpheresStayWithinTheirTolerance)
 {
   // With a budget no sphere reaches (no sampling), the flat-sphere test
@@ -995,14 +1042,20 @@ TEST(TangentPlaneAngle, SampledSpheresDoNotDependOnPoseUnitOrNumbering)
   const Prepared a(original);
   const Prepared b(moved);
   ASSERT_EQ(a.edges.vertices, b.edges.vertices);
-  const TangentPlaneAngles ta = a.estimate(invariantParameters(16));
-  const TangentPlaneAngles tb = b.estimate(invariantParameters(16));
-  std::size_t different = 0;
-  for (std::size_t k = 0; k < ta.degrees.size(); ++k)
+  for (int thinning : { 0, DefaultTangentPlaneRingThinning })
   {
-    different += std::abs(ta.degrees[k] - tb.degrees[k]) > 1e-6;
+    SCOPED_TRACE("ring thinning " + std::to_string(thinning));
+    TangentPlaneAngleParameters p = invariantParameters(16);
+    p.ringThinning = thinning;
+    const TangentPlaneAngles ta = a.estimate(p);
+    const TangentPlaneAngles tb = b.estimate(p);
+    std::size_t different = 0;
+    for (std::size_t k = 0; k < ta.degrees.size(); ++k)
+    {
+      different += std::abs(ta.degrees[k] - tb.degrees[k]) > 1e-6;
+    }
+    EXPECT_LE(different, ta.degrees.size() / 1000) << different << " of " << ta.degrees.size();
   }
-  EXPECT_LE(different, ta.degrees.size() / 1000) << different << " of " << ta.degrees.size();
 }
 
 TEST(TangentPlaneAngle, CoordinatesNear1e308DoNotOverflowTheGrid)
