@@ -3,6 +3,7 @@
 
 #include "flBatchedFor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -35,7 +36,8 @@ std::string checkSaliencyParameters(const SaliencyParameters& p)
 GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
   const std::vector<char>& include, double nodeTolerance, double cutTolerance)
   : NodeTolerance(nodeTolerance)
-  , CutTolerance(nodeTolerance > 0.0 ? cutTolerance : 0.0)
+  // A cut node must be small enough for the moments too.
+  , CutTolerance(nodeTolerance > 0.0 ? std::min(cutTolerance, nodeTolerance) : 0.0)
 {
   std::vector<Vec3> kept;
   std::vector<Box3> boxes;
@@ -256,14 +258,13 @@ void GaussianMean::centreAndSurround(
           return true;
         }
         // Across a cut: the node's part inside it, from its radial spread.
-        if (sums.radius <= innerBand && far2 <= outerCut2 && near2 <= innerCut2 &&
-            sums.radius <= innerNode)
+        if (sums.radius <= innerBand && far2 <= outerCut2 && near2 <= innerCut2)
         {
           addCutNode(sums, centre, innerScale, 2.0 * s, inner);
           addNode(sums, centre, outerScale, outer);
           return true;
         }
-        if (sums.radius <= outerBand && near2 > innerCut2 && sums.radius <= outerNode)
+        if (sums.radius <= outerBand && near2 > innerCut2)
         {
           addCutNode(sums, centre, outerScale, 4.0 * s, outer);
           return true;

@@ -544,7 +544,7 @@ struct Candidate
   std::int32_t triangle;
   std::uint8_t side;       ///< 0: right (signed distance >= 0), 1: left
   std::uint8_t firstScale; ///< smallest scale whose sphere contains all three vertices
-  std::uint8_t level;      ///< sampling level of its ring: its area counts 2^level times
+  std::uint8_t rate;       ///< its ring's sample has rate 2^-rate: its area counts 2^rate times
 
   bool operator<(const Candidate& o) const
   {
@@ -915,7 +915,7 @@ private:
       const Candidate& c = scratch.candidates[order[i]];
       // Times 2^level: exact, as the ldexp it stands for.
       scratch.visits[i] = { this->Normals[c.triangle],
-        this->Geometry.areas[c.triangle] * LevelWeights[c.level], c.side, c.firstScale };
+        this->Geometry.areas[c.triangle] * LevelWeights[c.rate], c.side, c.firstScale };
     }
   }
 

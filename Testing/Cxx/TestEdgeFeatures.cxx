@@ -612,26 +612,38 @@ TEST(Saliency, GaussianMeanByHand)
   EXPECT_EQ(h.mean(Vec3(50, 0, 0), 1.0), 0.0);
 }
 
-TEST(Saliency, NodeSumsFollowTheExactSums)
+namespace
 {
-  // A jittered 300 x 300 grid of the unit square with a smooth field and a
-  // crease of it (|x - 0.5|); at s = 0.05 the cut of the surround holds
-  // about 5,600 points, and nodes of up to 0.3 s (inner) and 0.6 s (outer)
-  // enter through their moments.
+/// A jittered n x n grid of the unit square with the field
+/// |x - 0.5| + 0.3 sin(6 y), a crease of it along x = 0.5; with jump, the
+/// values also step up by 1 within 0.6 / n of that line.
+void jitteredSquare(int n, bool jump, std::vector<Vec3>& points, std::vector<double>& values)
+{
   std::mt19937 random(11);
   std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  std::vector<Vec3> points;
-  std::vector<double> values;
-  const int n = 300;
   for (int i = 0; i < n; ++i)
   {
     for (int j = 0; j < n; ++j)
     {
       const Vec3 p((i + 0.5 + jitter(random)) / n, (j + 0.5 + jitter(random)) / n, 0.0);
       points.push_back(p);
-      values.push_back(std::abs(p.x() - 0.5) + 0.3 * std::sin(6.0 * p.y()));
+      const double crease = std::abs(p.x() - 0.5);
+      values.push_back(
+        crease + 0.3 * std::sin(6.0 * p.y()) + (jump && crease < 0.6 / n ? 1.0 : 0.0));
     }
   }
+}
+} // namespace
+
+TEST(Saliency, NodeSumsFollowTheExactSums)
+{
+  // A jittered 300 x 300 grid of the unit square with a smooth field and a
+  // crease of it (|x - 0.5|); at s = 0.05 the cut of the surround holds
+  // about 5,600 points, and nodes of up to 0.3 s (inner) and 0.6 s (outer)
+  // enter through their moments.
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  jitteredSquare(300, false, points, values);
   const GaussianMean exact(points, values);
   const GaussianMean approximate(points, values, {}, 0.3);
   double largest = 0.0;
@@ -663,22 +675,9 @@ TEST(Saliency, CutNodesFollowTheExactSums)
   // of the surround holds about 22,600 points and its band (nodes across
   // the cuts of up to 0.1 s and 0.2 s) is taken from the nodes' radial
   // spread instead of point by point.
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
   std::vector<Vec3> points;
   std::vector<double> values;
-  const int n = 600;
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      const Vec3 p((i + 0.5 + jitter(random)) / n, (j + 0.5 + jitter(random)) / n, 0.0);
-      points.push_back(p);
-      // A crease of the field along x = 0.5, where the values jump.
-      values.push_back(std::abs(p.x() - 0.5) + 0.3 * std::sin(6.0 * p.y()) +
-                       (std::abs(p.x() - 0.5) < 0.6 / n ? 1.0 : 0.0));
-    }
-  }
+  jitteredSquare(600, true, points, values);
   const GaussianMean exact(points, values);
   const GaussianMean nodes(points, values, {}, 0.3);
   const GaussianMean cut(points, values, {}, 0.3, 0.1);
