@@ -2,6 +2,7 @@
 #include "flBoxTree.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace fl
@@ -64,6 +65,58 @@ void BoxTree::build(const std::vector<Vec3>& points, const std::vector<Box3>& bo
   {
     BottomUp[k] = static_cast<std::int32_t>(Nodes.size() - 1 - k);
   }
+}
+
+namespace
+{
+/// The 21 low bits of v spread to every third bit.
+std::uint64_t spreadBits(std::uint64_t v)
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+} // namespace
+
+std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& points)
+{
+  // Points that are not finite (unused ones may be) rank with the lowest
+  // corner of the finite ones' box.
+  Box3 bounds;
+  for (const Vec3& p : points)
+  {
+    if (p.allFinite())
+    {
+      bounds.extend(p);
+    }
+  }
+  // Halved, so that the extent of coordinates near +-1e308 stays finite.
+  const Vec3 low = 0.5 * bounds.min;
+  const double halfExtent = (0.5 * bounds.max - low).maxCoeff();
+  const double cells = static_cast<double>((1 << 21) - 1);
+  const double toCell = halfExtent > 0.0 ? cells / halfExtent : 0.0;
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    std::uint64_t code = 0;
+    for (int axis = 0; axis < 3 && points[i].allFinite(); ++axis)
+    {
+      const double cell = std::clamp((0.5 * points[i][axis] - low[axis]) * toCell, 0.0, cells);
+      code |= spreadBits(static_cast<std::uint64_t>(cell)) << axis;
+    }
+    keys[i] = { code, static_cast<std::int32_t>(i) };
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::int32_t> order(points.size());
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    order[i] = keys[i].second;
+  }
+  return order;
 }
 
 } // namespace fl

@@ -126,6 +126,25 @@ public:
     this->visitBall(centre, r2, none, take, item);
   }
 
+  /// forEachInBallUnlessTaken, handing each leaf reached whole to
+  /// leaf(begin, end), its items' positions in order(), instead of item by
+  /// item (for users that sum a leaf's items in vector lanes).
+  template <class Take, class Leaf>
+  void forEachLeafInBallUnlessTaken(const Vec3& centre, double r2, Take&& take, Leaf&& leaf) const
+  {
+    NoWholeNodes none;
+    this->visitLeaves(centre, r2, none, take, leaf);
+  }
+
+  /// forEachInBall, leaf by leaf (forEachLeafInBallUnlessTaken).
+  template <class Leaf>
+  void forEachLeafInBall(const Vec3& centre, double r2, Leaf&& leaf) const
+  {
+    NoWholeNodes none;
+    NoSkip keep;
+    this->visitLeaves(centre, r2, none, keep, leaf);
+  }
+
 private:
   struct NoWholeNodes
   {
@@ -143,6 +162,19 @@ private:
 
   template <class Whole, class Skip, class Item>
   void visitBall(const Vec3& centre, double r2, Whole& whole, Skip& skip, Item& item) const
+  {
+    const auto leaf = [&item](std::int32_t begin, std::int32_t end)
+    {
+      for (std::int32_t i = begin; i < end; ++i)
+      {
+        item(i);
+      }
+    };
+    this->visitLeaves(centre, r2, whole, skip, leaf);
+  }
+
+  template <class Whole, class Skip, class Leaf>
+  void visitLeaves(const Vec3& centre, double r2, Whole& whole, Skip& skip, Leaf& leaf) const
   {
     if (this->Nodes.empty())
     {
@@ -180,10 +212,7 @@ private:
         stack[top++] = node.left;
         continue;
       }
-      for (std::int32_t i = node.begin; i < node.end; ++i)
-      {
-        item(i);
-      }
+      leaf(node.begin, node.end);
     }
   }
 
@@ -191,6 +220,12 @@ private:
   std::vector<std::int32_t> Order;
   std::vector<std::int32_t> BottomUp;
 };
+
+/// The positions 0 .. n-1 of the points sorted along a Morton (Z-order)
+/// curve of their bounding box, ties by position: loops that query a tree
+/// or a grid around each point run faster in this order, as neighbouring
+/// queries read the same memory. Depends on the points only.
+FEATURELINESFILTERS_EXPORT std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& points);
 
 } // namespace fl
 

@@ -122,6 +122,7 @@ NormalCycle::NormalCycle(
   const TriangleMesh& mesh, const MeshEdges& edges, const TriangleGeometry& geometry)
 {
   LongestEdge.assign(mesh.points.size(), 0.0);
+  VertexOrder = spatialOrder(mesh.points);
   Segments.reserve(edges.size());
   std::vector<Vec3> midpoints;
   std::vector<Box3> boxes;
@@ -251,12 +252,14 @@ VertexCurvatures computeVertexCurvatures(const TriangleMesh& mesh, const NormalC
   out.kmax.assign(n, 0.0);
   out.radius.assign(n, 0.0);
   const std::vector<double>& longest = cycle.longestEdge();
+  const std::vector<std::int32_t>& order = cycle.vertexOrder();
   batchedParallelFor(
     n,
     [&](std::size_t begin, std::size_t end)
     {
-      for (std::size_t v = begin; v < end; ++v)
+      for (std::size_t q = begin; q < end; ++q)
       {
+        const std::int32_t v = order[q];
         if (longest[v] == 0.0)
         {
           continue; // not on any edge

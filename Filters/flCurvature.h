@@ -125,6 +125,9 @@ public:
 
   /// Longest edge at each vertex (0 for isolated points).
   const std::vector<double>& longestEdge() const { return LongestEdge; }
+  /// The mesh's vertices in a spatial order (spatialOrder): per-vertex
+  /// queries made in this order read the tree from the cache.
+  const std::vector<std::int32_t>& vertexOrder() const { return VertexOrder; }
 
 private:
   struct Segment
@@ -143,6 +146,7 @@ private:
   std::vector<Sums> NodeSums;
   std::vector<double> NodeTurning; ///< sum of |beta| x length over each node
   std::vector<double> LongestEdge;
+  std::vector<std::int32_t> VertexOrder;
 };
 
 /// Per-vertex curvatures at one radius.

@@ -2,6 +2,7 @@
 #include "flSaliency.h"
 
 #include "flBatchedFor.h"
+#include "flSimd.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,10 +43,12 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
   std::vector<Vec3> kept;
   std::vector<Box3> boxes;
   std::vector<double> keptValues;
+  std::vector<std::int32_t> keptIds;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     if (include.empty() || include[i])
     {
+      keptIds.push_back(static_cast<std::int32_t>(i));
       kept.push_back(points[i]);
       keptValues.push_back(values[i]);
       Box3 box;
@@ -54,10 +57,22 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
     }
   }
   Tree.build(kept, boxes, 16);
-  Items.reserve(kept.size());
+  for (std::vector<double>* lane : { &X, &Y, &Z, &Values })
+  {
+    lane->reserve(kept.size() + LanePadding);
+  }
+  LeafOrder.reserve(kept.size());
   for (std::int32_t i : Tree.order())
   {
-    Items.push_back({ kept[i], keptValues[i] });
+    LeafOrder.push_back(keptIds[i]);
+    X.push_back(kept[i].x());
+    Y.push_back(kept[i].y());
+    Z.push_back(kept[i].z());
+    Values.push_back(keptValues[i]);
+  }
+  for (std::vector<double>* lane : { &X, &Y, &Z, &Values })
+  {
+    lane->resize(kept.size() + LanePadding, 0.0);
   }
   if (this->NodeTolerance > 0.0)
   {
@@ -77,14 +92,14 @@ void GaussianMean::buildNodeSums()
     {
       for (std::int32_t i = node.begin; i < node.end; ++i)
       {
-        sums.centroid += this->Items[i].point;
+        sums.centroid += this->point(i);
       }
       sums.count = node.end - node.begin;
       sums.centroid /= sums.count;
       for (std::int32_t i = node.begin; i < node.end; ++i)
       {
-        const Vec3 offset = this->Items[i].point - sums.centroid;
-        const double value = this->Items[i].value;
+        const Vec3 offset = this->point(i) - sums.centroid;
+        const double value = this->Values[i];
         const Eigen::Matrix3d outer = offset * offset.transpose();
         sums.values += value;
         sums.moment += offset * value;
@@ -201,6 +216,110 @@ void addCutNode(const Node& node, const Vec3& centre, double scale, double cut, 
     sums.values += insideCut(node.values, countMean, countVariance, w, kappa, room);
   }
 }
+
+/// The vector lanes' share of a query's point sums (AVX2 path), added to
+/// the scalar sums once at the end, lane by lane in a fixed order.
+struct LaneSums
+{
+  alignas(32) double outerWeights[4] = { 0, 0, 0, 0 };
+  alignas(32) double outerValues[4] = { 0, 0, 0, 0 };
+  alignas(32) double innerWeights[4] = { 0, 0, 0, 0 };
+  alignas(32) double innerValues[4] = { 0, 0, 0, 0 };
+
+  void addTo(Sums& inner, Sums& outer) const
+  {
+    const auto total = [](const double* a) { return (a[0] + a[1]) + (a[2] + a[3]); };
+    outer.weights += total(outerWeights);
+    outer.values += total(outerValues);
+    inner.weights += total(innerWeights);
+    inner.values += total(innerValues);
+  }
+};
+
+/// One query's sums over single points: G(., 2s) cut at 4s, and G(., s) =
+/// its weight to the fourth power, cut at 2s.
+struct PointSums
+{
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* values;
+  Vec3 centre;
+  double outerScale; ///< -1 / (2 (2s)^2)
+  double innerCut2;
+  double outerCut2;
+
+  void add(std::int32_t begin, std::int32_t end, Sums& inner, Sums& outer) const
+  {
+    for (std::int32_t i = begin; i < end; ++i)
+    {
+      const double d2 = (Vec3(x[i], y[i], z[i]) - centre).squaredNorm();
+      if (d2 > outerCut2)
+      {
+        continue;
+      }
+      const double wOuter = std::exp(outerScale * d2);
+      outer.weights += wOuter;
+      outer.values += wOuter * values[i];
+      if (d2 <= innerCut2)
+      {
+        // exp(-d2 / 2s^2) = exp(-d2 / 8s^2)^4
+        const double w2 = wOuter * wOuter;
+        const double wInner = w2 * w2;
+        inner.weights += wInner;
+        inner.values += wInner * values[i];
+      }
+    }
+  }
+
+#if defined(FL_SIMD_AVX2)
+  /// add() four points at a time; the lanes past end (the arrays are
+  /// padded) are masked out.
+  __attribute__((target("avx2,fma"))) void addAvx2(
+    std::int32_t begin, std::int32_t end, LaneSums& lanes) const
+  {
+    __m256d ow = _mm256_load_pd(lanes.outerWeights);
+    __m256d ov = _mm256_load_pd(lanes.outerValues);
+    __m256d iw = _mm256_load_pd(lanes.innerWeights);
+    __m256d iv = _mm256_load_pd(lanes.innerValues);
+    const __m256d cx = _mm256_set1_pd(centre.x());
+    const __m256d cy = _mm256_set1_pd(centre.y());
+    const __m256d cz = _mm256_set1_pd(centre.z());
+    const __m256d scale = _mm256_set1_pd(outerScale);
+    const __m256d inCut2 = _mm256_set1_pd(innerCut2);
+    const __m256d outCut2 = _mm256_set1_pd(outerCut2);
+    const __m256d lane = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
+    const __m256d last = _mm256_set1_pd(static_cast<double>(end));
+    for (std::int32_t i = begin; i < end; i += 4)
+    {
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + i), cx);
+      const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + i), cy);
+      const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + i), cz);
+      const __m256d d2 = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
+      const __m256d index = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(i)), lane);
+      const __m256d kept = _mm256_and_pd(
+        _mm256_cmp_pd(index, last, _CMP_LT_OQ), _mm256_cmp_pd(d2, outCut2, _CMP_LE_OQ));
+      if (_mm256_movemask_pd(kept) == 0)
+      {
+        continue;
+      }
+      const __m256d value = _mm256_loadu_pd(values + i);
+      const __m256d w = _mm256_and_pd(simd::expNonPositive4(_mm256_mul_pd(scale, d2)), kept);
+      ow = _mm256_add_pd(ow, w);
+      ov = _mm256_fmadd_pd(w, value, ov);
+      const __m256d w2 = _mm256_mul_pd(w, w);
+      const __m256d wInner =
+        _mm256_and_pd(_mm256_mul_pd(w2, w2), _mm256_cmp_pd(d2, inCut2, _CMP_LE_OQ));
+      iw = _mm256_add_pd(iw, wInner);
+      iv = _mm256_fmadd_pd(wInner, value, iv);
+    }
+    _mm256_store_pd(lanes.outerWeights, ow);
+    _mm256_store_pd(lanes.outerValues, ov);
+    _mm256_store_pd(lanes.innerWeights, iw);
+    _mm256_store_pd(lanes.innerValues, iv);
+  }
+#endif
+};
 } // namespace
 
 void GaussianMean::centreAndSurround(
@@ -212,24 +331,22 @@ void GaussianMean::centreAndSurround(
     const double innerCut2 = 4.0 * s * s;       // (2s)^2
     const double outerCut2 = 16.0 * s * s;      // (4s)^2, the cut of G(., 2s)
     const double outerScale = -0.125 / (s * s); // -1 / (2 (2s)^2)
-    const auto point = [&](std::int32_t i)
+    const PointSums points{ X.data(), Y.data(), Z.data(), Values.data(), centre, outerScale,
+      innerCut2, outerCut2 };
+    LaneSums lanes;
+#if defined(FL_SIMD_AVX2)
+    const bool vectorised = !this->Portable && simd::avx2();
+#endif
+    const auto leaf = [&](std::int32_t begin, std::int32_t end)
     {
-      const double d2 = (Items[i].point - centre).squaredNorm();
-      if (d2 > outerCut2)
+#if defined(FL_SIMD_AVX2)
+      if (vectorised)
       {
+        points.addAvx2(begin, end, lanes);
         return;
       }
-      const double wOuter = std::exp(outerScale * d2);
-      outer.weights += wOuter;
-      outer.values += wOuter * Items[i].value;
-      if (d2 <= innerCut2)
-      {
-        // exp(-d2 / 2s^2) = exp(-d2 / 8s^2)^4
-        const double w2 = wOuter * wOuter;
-        const double wInner = w2 * w2;
-        inner.weights += wInner;
-        inner.values += wInner * Items[i].value;
-      }
+#endif
+      points.add(begin, end, inner, outer);
     };
     if (this->NodeTolerance > 0.0)
     {
@@ -271,12 +388,13 @@ void GaussianMean::centreAndSurround(
         }
         return false;
       };
-      this->Tree.forEachInBallUnlessTaken(centre, outerCut2, take, point);
+      this->Tree.forEachLeafInBallUnlessTaken(centre, outerCut2, take, leaf);
     }
     else
     {
-      Tree.forEachInBall(centre, outerCut2, point);
+      Tree.forEachLeafInBall(centre, outerCut2, leaf);
     }
+    lanes.addTo(inner, outer);
   }
   centreMean = inner.mean();
   surroundMean = outer.mean();
@@ -303,16 +421,16 @@ std::vector<double> computeSaliency(const TriangleMesh& mesh, const std::vector<
   const GaussianMean gaussian(
     mesh.points, curvature, used, parameters.nodeTolerance, parameters.cutTolerance);
   std::vector<double> saliency(n, 0.0);
+  // Queries in the tree's leaf order: neighbouring queries read the same
+  // nodes.
+  const std::vector<std::int32_t>& order = gaussian.leafOrder();
   batchedParallelFor(
-    n,
+    order.size(),
     [&](std::size_t begin, std::size_t end)
     {
-      for (std::size_t v = begin; v < end; ++v)
+      for (std::size_t q = begin; q < end; ++q)
       {
-        if (!used[v])
-        {
-          continue;
-        }
+        const std::int32_t v = order[q];
         double centre = 0.0, surround = 0.0;
         gaussian.centreAndSurround(
           mesh.points[v], parameters.scaleFactor * ballRadius[v], centre, surround);

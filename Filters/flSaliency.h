@@ -81,15 +81,20 @@ public:
   /// of their mean and variance, and w, to first order along the radius,
   /// is integrated over the part of that interval inside the cut; the
   /// values likewise, from their value-weighted mean and variance.
+  /// The single points are summed four at a time on processors with AVX2
+  /// (flSimd.h), in a fixed order: the results differ from the portable
+  /// path's only by rounding.
   void centreAndSurround(
     const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
 
+  /// The ids (in the points given) of the points taking part, in the tree's
+  /// leaf order: queries made in this order read the tree from the cache.
+  const std::vector<std::int32_t>& leafOrder() const { return LeafOrder; }
+
+  /// Forces the portable point sums (tests compare the two paths).
+  void setPortable(bool portable) { this->Portable = portable; }
+
 private:
-  struct Item
-  {
-    Vec3 point;
-    double value;
-  };
   /// Per tree node: what the approximate sums read.
   struct NodeSums
   {
@@ -102,11 +107,18 @@ private:
     double radius = 0.0; ///< bounds |x - centroid|
   };
   void buildNodeSums();
+  Vec3 point(std::int32_t i) const { return Vec3(X[i], Y[i], Z[i]); }
 
   BoxTree Tree;
-  std::vector<Item> Items; // in the tree's leaf order
+  /// The points' coordinates and values in the tree's leaf order, one array
+  /// each so that a leaf's points load into vector lanes; padded by
+  /// LanePadding zeros.
+  std::vector<double> X, Y, Z, Values;
+  std::vector<std::int32_t> LeafOrder;
+  static constexpr std::size_t LanePadding = 3;
   double NodeTolerance = 0.0;
   double CutTolerance = 0.0;
+  bool Portable = false;
   std::vector<NodeSums> Nodes; ///< [tree node], with a node tolerance
 };
 

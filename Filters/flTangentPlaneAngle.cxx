@@ -1300,6 +1300,17 @@ TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
   result.numberOfScales = estimator.numberOfScales();
   result.degrees.resize(n * result.numberOfScales);
 
+  // Edges in a spatial order of their midpoints: neighbouring edges read
+  // the same grid cells and triangles. Each value goes to its edge's slot.
+  std::vector<Vec3> midpoints(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto& ends = edges.vertices[edgeAt(i)];
+    midpoints[i] = 0.5 * (mesh.points[ends[0]] + mesh.points[ends[1]]);
+  }
+  const std::vector<std::int32_t> order = spatialOrder(midpoints);
+  midpoints = {};
+
   vtkSMPThreadLocal<Scratch> scratch;
   // Progress may only be reported from this thread: edges go in blocks, each
   // block in parallel, with a report between blocks. Without a callback one
@@ -1312,8 +1323,9 @@ TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
       [&](std::size_t first, std::size_t last)
       {
         Scratch& local = scratch.Local();
-        for (std::size_t i = first; i < last; ++i)
+        for (std::size_t j = first; j < last; ++j)
         {
+          const std::size_t i = order[j];
           estimator.estimate(edgeAt(i), local, &result.degrees[i * result.numberOfScales]);
         }
       });

@@ -6,6 +6,7 @@
 #include "flMath.h"
 #include "flMeshIO.h"
 #include "flParallel.h"
+#include "flSimd.h"
 #include "flTestMeshes.h"
 #include "flTestMeshesFeatures.h"
 #include "flTestMeshesTPA.h"
@@ -713,6 +714,90 @@ TEST(Saliency, CutNodesFollowTheExactSums)
   exact.centreAndSurround(points[123], 0.05, c, d);
   EXPECT_EQ(a, c);
   EXPECT_EQ(b, d);
+}
+
+TEST(Saliency, VectorLanesFollowThePortableSums)
+{
+  // The single points summed four at a time (AVX2) against one at a time,
+  // with and without the node sums: the same means to rounding.
+  if (!simd::avx2())
+  {
+    GTEST_SKIP() << "no AVX2 on this processor: only the portable sums run";
+  }
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  jitteredSquare(300, true, points, values);
+  for (const double tolerance : { 0.0, 0.3 })
+  {
+    GaussianMean lanes(points, values, {}, tolerance, 0.1);
+    GaussianMean portable(points, values, {}, tolerance, 0.1);
+    portable.setPortable(true);
+    double largest = 0.0, differing = 0.0;
+    for (int k = 0; k < 50; ++k)
+    {
+      const Vec3 centre = points[(k * 7919) % points.size()];
+      for (const double s : { 0.004, 0.05 })
+      {
+        double a0 = 0, a1 = 0, b0 = 0, b1 = 0;
+        lanes.centreAndSurround(centre, s, a0, a1);
+        portable.centreAndSurround(centre, s, b0, b1);
+        largest = std::max({ largest, std::abs(a0 - b0), std::abs(a1 - b1) });
+        differing += (a0 != b0) + (a1 != b1);
+      }
+    }
+    // The values span about 2; the two paths add in different orders, so
+    // most means differ, in the last bits only.
+    EXPECT_LT(largest, 1e-13) << "node tolerance " << tolerance;
+    EXPECT_GT(differing, 0.0) << "node tolerance " << tolerance;
+  }
+}
+
+TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursTogether)
+{
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  jitteredSquare(200, false, points, values);
+  // Shuffled, so that the input order carries no locality.
+  std::mt19937 random(5);
+  std::shuffle(points.begin(), points.end(), random);
+  const std::vector<std::int32_t> order = spatialOrder(points);
+  ASSERT_EQ(order.size(), points.size());
+  std::vector<char> seen(points.size(), 0);
+  for (std::int32_t i : order)
+  {
+    ASSERT_GE(i, 0);
+    ASSERT_LT(static_cast<std::size_t>(i), points.size());
+    EXPECT_FALSE(seen[i]);
+    seen[i] = 1;
+  }
+  // Mean step between consecutive points: about one grid spacing (1/200)
+  // along the curve, against about 0.52 in the shuffled order.
+  const auto meanStep = [&](const auto& at)
+  {
+    double total = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+    {
+      total += (points[at(i)] - points[at(i - 1)]).norm();
+    }
+    return total / static_cast<double>(points.size() - 1);
+  };
+  const double ordered = meanStep([&](std::size_t i) { return order[i]; });
+  const double shuffled = meanStep([](std::size_t i) { return i; });
+  EXPECT_LT(ordered, 2.5 / 200);
+  EXPECT_GT(shuffled, 0.4);
+  // Depends on the points only; no points, no order.
+  EXPECT_EQ(spatialOrder(points), order);
+  EXPECT_TRUE(spatialOrder({}).empty());
+  EXPECT_EQ(spatialOrder({ Vec3(1, 2, 3) }), std::vector<std::int32_t>{ 0 });
+  // Points that are not finite (unused ones may be) rank with the lowest
+  // corner of the finite ones' box, ties by position.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(spatialOrder({ Vec3(1, 1, 1), Vec3(nan, 0, 0), Vec3(0, 0, 0), Vec3(0, inf, 0) }),
+    (std::vector<std::int32_t>{ 1, 2, 3, 0 }));
+  const double huge = std::numeric_limits<double>::max();
+  EXPECT_EQ(spatialOrder({ Vec3(huge, huge, huge), Vec3(-huge, -huge, -huge) }),
+    (std::vector<std::int32_t>{ 1, 0 }));
 }
 
 TEST(FScore, HandComputedSample)
