@@ -5,6 +5,7 @@
 #include "flMath.h"
 #include "flParallel.h"
 #include "flSamplingKeys.h"
+#include "flSimd.h"
 
 #include <vtkSMPThreadLocal.h>
 
@@ -661,20 +662,53 @@ struct Visit
   std::uint8_t firstScale;
 };
 
-/// A growing region: the area-weighted sum of its normals and its unit mean.
-/// The region normal is sum / |sum|; the acceptance test compares with the
-/// sum directly, without normalising it after every addition (a square root
-/// and a division on the critical path of the growing).
-struct Region
+/// The growing regions of one edge, per side (0: right, 1: left) and scale:
+/// the area-weighted sum of their normals. The region normal is
+/// sum / |sum|; the acceptance test compares with the sum directly, without
+/// normalising it after every addition (a square root and a division on the
+/// critical path of the growing). Stored by component (the x of every
+/// scale, then y, then z, per side) so that four scales load into one
+/// vector.
+struct RegionSums
 {
-  Vec3 sum = Vec3::Zero();
+  std::size_t stride = 0;     ///< the scales, rounded up to a multiple of 4
+  std::vector<double> values; ///< [(3 side + component) stride + scale], and 3 more
 
-  void seed(const Vec3& n, double area) { this->sum = area * n; }
-  void add(const Vec3& n, double area) { this->sum += area * n; }
-  Vec3 normal() const
+  void reset(std::size_t scales)
   {
-    const double length = this->sum.norm();
-    return length > 0.0 ? Vec3(this->sum / length) : Vec3::Zero();
+    this->stride = (scales + 3) / 4 * 4;
+    // A vector of four from the last scale reads 3 values past the end.
+    this->values.assign(6 * this->stride + 3, 0.0);
+  }
+  double* component(int side, int c) { return this->values.data() + (3 * side + c) * this->stride; }
+  const double* component(int side, int c) const
+  {
+    return this->values.data() + (3 * side + c) * this->stride;
+  }
+  Vec3 sum(int side, std::size_t s) const
+  {
+    return Vec3(
+      this->component(side, 0)[s], this->component(side, 1)[s], this->component(side, 2)[s]);
+  }
+  void seed(int side, std::size_t s, const Vec3& n, double area)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->component(side, c)[s] = area * n[c];
+    }
+  }
+  void add(int side, std::size_t s, const Vec3& n, double area)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->component(side, c)[s] += area * n[c];
+    }
+  }
+  Vec3 normal(int side, std::size_t s) const
+  {
+    const Vec3 v = this->sum(side, s);
+    const double length = v.norm();
+    return length > 0.0 ? Vec3(v / length) : Vec3::Zero();
   }
 };
 
@@ -698,8 +732,8 @@ struct Scratch
 {
   std::vector<Candidate> candidates;
   CandidateOrder order;
-  std::vector<Visit> visits;   ///< the candidates in visiting order
-  std::vector<Region> regions; ///< [2 * scale + side]
+  std::vector<Visit> visits; ///< the candidates in visiting order
+  RegionSums regions;
   /// Rejected candidates (indices into visits) of [2 * scale + side].
   std::vector<std::vector<std::int32_t>> rejected;
   std::vector<double> radii2;
@@ -984,32 +1018,42 @@ private:
     std::size_t firstGrown, Scratch& scratch, double* out) const
   {
     const std::size_t nScales = this->Radii.size();
-    scratch.regions.resize(2 * nScales);
+    RegionSums& regions = scratch.regions;
+    regions.reset(nScales);
     scratch.rejected.resize(2 * nScales);
     for (std::size_t s = firstGrown; s < nScales; ++s)
     {
-      scratch.regions[2 * s].seed(n0, this->Geometry.areas[seeds[0]]);
-      scratch.regions[2 * s + 1].seed(n1, this->Geometry.areas[seeds[1]]);
+      regions.seed(0, s, n0, this->Geometry.areas[seeds[0]]);
+      regions.seed(1, s, n1, this->Geometry.areas[seeds[1]]);
       scratch.rejected[2 * s].clear();
       scratch.rejected[2 * s + 1].clear();
     }
     std::uint64_t visited = 0;
     const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
+#if defined(FL_SIMD_AVX2)
+    const bool vectorised = simd::avx2();
+#endif
     for (std::int32_t i = 0; i < nVisits; ++i)
     {
       const Visit& c = scratch.visits[i];
       const std::size_t first = std::max<std::size_t>(c.firstScale, firstGrown);
       visited += nScales - first;
-      for (std::size_t k = 2 * first + c.side; k < 2 * nScales; k += 2)
+#if defined(FL_SIMD_AVX2)
+      if (vectorised)
       {
-        Region& region = scratch.regions[k];
-        if (this->Accepts(c.normal, region.sum))
+        this->offerAvx2(c, i, first, nScales, scratch);
+        continue;
+      }
+#endif
+      for (std::size_t s = first; s < nScales; ++s)
+      {
+        if (this->Accepts(c.normal, regions.sum(c.side, s)))
         {
-          region.add(c.normal, c.area);
+          regions.add(c.side, s, c.normal, c.area);
         }
         else
         {
-          scratch.rejected[k].push_back(i);
+          scratch.rejected[2 * s + c.side].push_back(i);
         }
       }
     }
@@ -1019,13 +1063,15 @@ private:
       {
         // Against the normal the growing ended with, so that the re-test
         // does not depend on the order of the rejected triangles.
-        const Vec3 final = scratch.regions[k].normal();
+        const int side = static_cast<int>(k % 2);
+        const std::size_t s = k / 2;
+        const Vec3 final = regions.normal(side, s);
         for (std::int32_t i : scratch.rejected[k])
         {
           const Visit& c = scratch.visits[i];
           if (c.normal.dot(final) > this->CosAcceptance)
           {
-            scratch.regions[k].add(c.normal, c.area);
+            regions.add(side, s, c.normal, c.area);
           }
         }
         visited += scratch.rejected[k].size();
@@ -1034,10 +1080,64 @@ private:
     scratch.visited += visited;
     for (std::size_t s = firstGrown; s < nScales; ++s)
     {
-      out[s] = angleBetween(scratch.regions[2 * s].normal(), scratch.regions[2 * s + 1].normal()) *
-               DegreesPerRadian;
+      out[s] = angleBetween(regions.normal(0, s), regions.normal(1, s)) * DegreesPerRadian;
     }
   }
+
+#if defined(FL_SIMD_AVX2)
+  /// Offers visit c (index i) to the regions of its side at scales first to
+  /// nScales - 1, four scales at a time: the acceptance test and the sums of
+  /// the portable loop, operation for operation (products and sums rounded
+  /// apart, as without FMA), so that both give the same bits.
+  __attribute__((target("avx2"))) void offerAvx2(
+    const Visit& c, std::int32_t i, std::size_t first, std::size_t nScales, Scratch& scratch) const
+  {
+    double* x = scratch.regions.component(c.side, 0);
+    double* y = scratch.regions.component(c.side, 1);
+    double* z = scratch.regions.component(c.side, 2);
+    const __m256d nx = _mm256_set1_pd(c.normal.x());
+    const __m256d ny = _mm256_set1_pd(c.normal.y());
+    const __m256d nz = _mm256_set1_pd(c.normal.z());
+    const __m256d ax = _mm256_set1_pd(c.area * c.normal.x());
+    const __m256d ay = _mm256_set1_pd(c.area * c.normal.y());
+    const __m256d az = _mm256_set1_pd(c.area * c.normal.z());
+    const __m256d cos2 = _mm256_set1_pd(this->Accepts.cos2);
+    const __m256d zero = _mm256_setzero_pd();
+    const bool acute = this->Accepts.cos >= 0.0;
+    for (std::size_t s = first; s < nScales; s += 4)
+    {
+      const __m256d sx = _mm256_loadu_pd(x + s);
+      const __m256d sy = _mm256_loadu_pd(y + s);
+      const __m256d sz = _mm256_loadu_pd(z + s);
+      const __m256d d = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(nx, sx), _mm256_mul_pd(ny, sy)), _mm256_mul_pd(nz, sz));
+      const __m256d norm2 = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)), _mm256_mul_pd(sz, sz));
+      const __m256d limit2 = _mm256_mul_pd(cos2, norm2);
+      const __m256d d2 = _mm256_mul_pd(d, d);
+      const __m256d accept =
+        acute
+          ? _mm256_and_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ), _mm256_cmp_pd(d2, limit2, _CMP_GT_OQ))
+          : _mm256_or_pd(_mm256_cmp_pd(d, zero, _CMP_GE_OQ), _mm256_cmp_pd(d2, limit2, _CMP_LT_OQ));
+      // Lanes past the last scale (the next component's, or padding) are
+      // written back as they were and not rejected.
+      const int lanes = static_cast<int>(std::min<std::size_t>(4, nScales - s));
+      const int valid = (1 << lanes) - 1;
+      const __m256d inRange = _mm256_cmp_pd(
+        _mm256_set_pd(3.0, 2.0, 1.0, 0.0), _mm256_set1_pd(static_cast<double>(lanes)), _CMP_LT_OQ);
+      const __m256d add = _mm256_and_pd(accept, inRange);
+      const int accepted = _mm256_movemask_pd(add);
+      _mm256_storeu_pd(x + s, _mm256_blendv_pd(sx, _mm256_add_pd(sx, ax), add));
+      _mm256_storeu_pd(y + s, _mm256_blendv_pd(sy, _mm256_add_pd(sy, ay), add));
+      _mm256_storeu_pd(z + s, _mm256_blendv_pd(sz, _mm256_add_pd(sz, az), add));
+      for (int rejected = valid & ~accepted; rejected != 0; rejected &= rejected - 1)
+      {
+        const std::size_t scale = s + static_cast<std::size_t>(__builtin_ctz(rejected));
+        scratch.rejected[2 * scale + c.side].push_back(i);
+      }
+    }
+  }
+#endif
 
   double shortestSeedEdge(std::size_t e) const
   {
