@@ -136,6 +136,56 @@ public:
     this->visitLeaves(centre, r2, none, take, leaf);
   }
 
+  /// forEachLeafInBallUnlessTaken for several queries at once (lanes 0 to
+  /// lanes - 1, at most 32), in one walk that loads each node once for all
+  /// of them: outside(l, k) tells that node k lies outside lane l's ball,
+  /// take(l, k) and leaf(l, begin, end) are lane l's take and leaf. Each
+  /// lane gets the calls, in the order, of its own query alone.
+  template <class Outside, class Take, class Leaf>
+  void forEachLeafInBallsUnlessTaken(int lanes, Outside&& outside, Take&& take, Leaf&& leaf) const
+  {
+    if (this->Nodes.empty() || lanes <= 0)
+    {
+      return;
+    }
+    struct Entry
+    {
+      std::int32_t node;
+      std::uint32_t lanes;
+    };
+    std::array<Entry, StackSize> stack;
+    int top = 0;
+    stack[top++] = { 0, lanes >= 32 ? ~0u : (1u << lanes) - 1u };
+    while (top > 0)
+    {
+      const Entry entry = stack[--top];
+      const Node& node = this->Nodes[entry.node];
+      std::uint32_t open = 0;
+      for (std::uint32_t m = entry.lanes; m != 0; m &= m - 1)
+      {
+        const int l = __builtin_ctz(m);
+        if (!outside(l, entry.node) && !take(l, entry.node))
+        {
+          open |= 1u << l;
+        }
+      }
+      if (open == 0)
+      {
+        continue;
+      }
+      if (!node.isLeaf())
+      {
+        stack[top++] = { node.right, open };
+        stack[top++] = { node.left, open };
+        continue;
+      }
+      for (std::uint32_t m = open; m != 0; m &= m - 1)
+      {
+        leaf(__builtin_ctz(m), node.begin, node.end);
+      }
+    }
+  }
+
   /// forEachInBall, leaf by leaf (forEachLeafInBallUnlessTaken).
   template <class Leaf>
   void forEachLeafInBall(const Vec3& centre, double r2, Leaf&& leaf) const

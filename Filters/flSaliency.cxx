@@ -5,8 +5,11 @@
 #include "flSimd.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace fl
 {
@@ -77,6 +80,11 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
   if (this->NodeTolerance > 0.0)
   {
     this->buildNodeSums();
+    this->NodeRadii.reserve(this->Nodes.size());
+    for (const NodeSums& sums : this->Nodes)
+    {
+      this->NodeRadii.push_back(sums.radius);
+    }
   }
 }
 
@@ -140,17 +148,36 @@ struct Sums
 
 /// Adds a node of a GaussianMean, its moments given, to the sums of a
 /// Gaussian exp(scale |x - centre|^2), scale = -1 / (2 sigma^2), to second
-/// order about the node's centroid (GaussianMean::centreAndSurround).
+/// order about the node's centroid (GaussianMean::centreAndSurround); u is
+/// centroid - centre and w the Gaussian there.
 template <class Node>
-void addNode(const Node& node, const Vec3& centre, double scale, Sums& sums)
+void addNodeAt(const Node& node, const Vec3& u, double w, double scale, Sums& sums)
 {
-  const Vec3 u = node.centroid - centre;
-  const double w = std::exp(scale * u.squaredNorm());
   // w(c + d) / w(c) = exp(g.d + scale |d|^2), g = 2 scale u.
   const Vec3 g = 2.0 * scale * u;
   sums.weights += w * (node.count + scale * node.spread.trace() + 0.5 * g.dot(node.spread * g));
   sums.values += w * (node.values + g.dot(node.moment) + scale * node.valueSpread.trace() +
                        0.5 * g.dot(node.valueSpread * g));
+}
+
+template <class Node>
+void addNode(const Node& node, const Vec3& centre, double scale, Sums& sums)
+{
+  const Vec3 u = node.centroid - centre;
+  addNodeAt(node, u, std::exp(scale * u.squaredNorm()), scale, sums);
+}
+
+/// addNode to both Gaussians of a pair, G(., s) and G(., 2s): the inner
+/// weight is the outer one to the fourth power (one exponential).
+template <class Node>
+void addNodeToBoth(
+  const Node& node, const Vec3& centre, double outerScale, Sums& inner, Sums& outer)
+{
+  const Vec3 u = node.centroid - centre;
+  const double wOuter = std::exp(outerScale * u.squaredNorm());
+  const double w2 = wOuter * wOuter;
+  addNodeAt(node, u, w2 * w2, 4.0 * outerScale, inner);
+  addNodeAt(node, u, wOuter, outerScale, outer);
 }
 
 /// Part of sum over a node of f(x) w(x) with |x - centre| <= cut, for the
@@ -322,82 +349,138 @@ struct PointSums
 };
 } // namespace
 
+namespace
+{
+/// One centre of a walk of GaussianMean::centresAndSurrounds, with the
+/// constants of its scale and its sums.
+struct Query
+{
+  double s = 0.0;
+  double innerCut2 = 0.0;  ///< (2s)^2
+  double outerCut2 = 0.0;  ///< (4s)^2, the cut of G(., 2s)
+  double innerScale = 0.0; ///< -1 / (2 s^2)
+  double innerNode = 0.0;
+  double outerNode = 0.0;
+  double innerBand = 0.0;
+  double outerBand = 0.0;
+  double near2 = 0.0; ///< squared distance to the box of the node being looked at
+  PointSums points{};
+  Sums inner, outer;
+  LaneSums lanes;
+};
+} // namespace
+
 void GaussianMean::centreAndSurround(
   const Vec3& centre, double s, double& centreMean, double& surroundMean) const
 {
-  Sums inner, outer;
-  if (!Tree.empty() && s > 0.0)
+  this->centresAndSurrounds(1, &centre, &s, &centreMean, &surroundMean);
+}
+
+void GaussianMean::centresAndSurrounds(int count, const Vec3* centres, const double* scales,
+  double* centreMeans, double* surroundMeans) const
+{
+  if (count < 1 || count > MaximumLanes)
   {
-    const double innerCut2 = 4.0 * s * s;       // (2s)^2
-    const double outerCut2 = 16.0 * s * s;      // (4s)^2, the cut of G(., 2s)
-    const double outerScale = -0.125 / (s * s); // -1 / (2 (2s)^2)
-    const PointSums points{ X.data(), Y.data(), Z.data(), Values.data(), centre, outerScale,
-      innerCut2, outerCut2 };
-    LaneSums lanes;
+    throw std::invalid_argument("GaussianMean: 1 to " + std::to_string(MaximumLanes) +
+                                " centres at a time, got " + std::to_string(count));
+  }
+  std::array<Query, MaximumLanes> queries;
+  for (int l = 0; l < count; ++l)
+  {
+    Query& q = queries[l];
+    const double s = scales[l];
+    q.s = s > 0.0 ? s : 0.0;
+    q.innerCut2 = 4.0 * s * s;
+    q.outerCut2 = 16.0 * s * s;
+    q.innerScale = -0.5 / (s * s);
+    q.innerNode = this->NodeTolerance * s;
+    q.outerNode = 2.0 * q.innerNode;
+    q.innerBand = this->CutTolerance * s;
+    q.outerBand = 2.0 * q.innerBand;
+    q.points = PointSums{ X.data(), Y.data(), Z.data(), Values.data(), centres[l], -0.125 / (s * s),
+      q.innerCut2, q.outerCut2 };
+  }
+  if (!Tree.empty())
+  {
 #if defined(FL_SIMD_AVX2)
     const bool vectorised = !this->Portable && simd::avx2();
 #endif
-    const auto leaf = [&](std::int32_t begin, std::int32_t end)
+    const auto& nodes = this->Tree.nodes();
+    const auto outside = [&](int l, std::int32_t k)
     {
+      Query& q = queries[l];
+      q.near2 = nodes[k].box.squaredDistance(q.points.centre);
+      return !(q.s > 0.0) || q.near2 > q.outerCut2;
+    };
+    const auto leaf = [&](int l, std::int32_t begin, std::int32_t end)
+    {
+      Query& q = queries[l];
 #if defined(FL_SIMD_AVX2)
       if (vectorised)
       {
-        points.addAvx2(begin, end, lanes);
+        q.points.addAvx2(begin, end, q.lanes);
         return;
       }
 #endif
-      points.add(begin, end, inner, outer);
+      q.points.add(begin, end, q.inner, q.outer);
     };
     if (this->NodeTolerance > 0.0)
     {
-      const double innerScale = -0.5 / (s * s);
-      const double innerNode = this->NodeTolerance * s;
-      const double outerNode = 2.0 * innerNode;
-      const double innerBand = this->CutTolerance * s;
-      const double outerBand = 2.0 * innerBand;
-      const auto& nodes = this->Tree.nodes();
       // A node small enough and inside a cut enters through its moments.
-      const auto take = [&](std::int32_t k)
+      const auto take = [&](int l, std::int32_t k)
       {
+        Query& q = queries[l];
+        // The radius alone rules out most nodes the query opens: it is read
+        // from its own array, the node's sums only when they are added.
+        const double radius = this->NodeRadii[k];
+        if (radius > q.outerNode)
+        {
+          return false;
+        }
+        const Vec3& centre = q.points.centre;
         const Box3& box = nodes[k].box;
         const NodeSums& sums = this->Nodes[k];
         const double far2 = box.squaredFarthest(centre);
-        if (sums.radius <= innerNode && far2 <= innerCut2)
+        if (radius <= q.innerNode && far2 <= q.innerCut2)
         {
-          addNode(sums, centre, innerScale, inner);
-          addNode(sums, centre, outerScale, outer);
+          addNodeToBoth(sums, centre, q.points.outerScale, q.inner, q.outer);
           return true;
         }
-        const double near2 = box.squaredDistance(centre);
-        if (sums.radius <= outerNode && far2 <= outerCut2 && near2 > innerCut2)
+        const double near2 = q.near2; // of node k: outside(l, k) comes first
+        if (far2 <= q.outerCut2 && near2 > q.innerCut2)
         {
-          addNode(sums, centre, outerScale, outer);
+          addNode(sums, centre, q.points.outerScale, q.outer);
           return true;
         }
         // Across a cut: the node's part inside it, from its radial spread.
-        if (sums.radius <= innerBand && far2 <= outerCut2 && near2 <= innerCut2)
+        if (radius <= q.innerBand && far2 <= q.outerCut2 && near2 <= q.innerCut2)
         {
-          addCutNode(sums, centre, innerScale, 2.0 * s, inner);
-          addNode(sums, centre, outerScale, outer);
+          addCutNode(sums, centre, q.innerScale, 2.0 * q.s, q.inner);
+          addNode(sums, centre, q.points.outerScale, q.outer);
           return true;
         }
-        if (sums.radius <= outerBand && near2 > innerCut2)
+        if (radius <= q.outerBand && near2 > q.innerCut2)
         {
-          addCutNode(sums, centre, outerScale, 4.0 * s, outer);
+          addCutNode(sums, centre, q.points.outerScale, 4.0 * q.s, q.outer);
           return true;
         }
         return false;
       };
-      this->Tree.forEachLeafInBallUnlessTaken(centre, outerCut2, take, leaf);
+      this->Tree.forEachLeafInBallsUnlessTaken(count, outside, take, leaf);
     }
     else
     {
-      Tree.forEachLeafInBall(centre, outerCut2, leaf);
+      this->Tree.forEachLeafInBallsUnlessTaken(
+        count, outside, [](int, std::int32_t) { return false; }, leaf);
     }
-    lanes.addTo(inner, outer);
   }
-  centreMean = inner.mean();
-  surroundMean = outer.mean();
+  for (int l = 0; l < count; ++l)
+  {
+    Query& q = queries[l];
+    q.lanes.addTo(q.inner, q.outer);
+    centreMeans[l] = q.inner.mean();
+    surroundMeans[l] = q.outer.mean();
+  }
 }
 
 double GaussianMean::mean(const Vec3& centre, double s) const
@@ -428,13 +511,25 @@ std::vector<double> computeSaliency(const TriangleMesh& mesh, const std::vector<
     order.size(),
     [&](std::size_t begin, std::size_t end)
     {
-      for (std::size_t q = begin; q < end; ++q)
+      // Neighbouring centres walk the tree together.
+      constexpr int lanes = GaussianMean::MaximumLanes;
+      std::array<Vec3, lanes> centres;
+      std::array<double, lanes> scales, centreMeans, surroundMeans;
+      for (std::size_t group = begin; group < end; group += lanes)
       {
-        const std::int32_t v = order[q];
-        double centre = 0.0, surround = 0.0;
-        gaussian.centreAndSurround(
-          mesh.points[v], parameters.scaleFactor * ballRadius[v], centre, surround);
-        saliency[v] = std::abs(centre - surround);
+        const int count = static_cast<int>(std::min<std::size_t>(lanes, end - group));
+        for (int l = 0; l < count; ++l)
+        {
+          const std::int32_t v = order[group + l];
+          centres[l] = mesh.points[v];
+          scales[l] = parameters.scaleFactor * ballRadius[v];
+        }
+        gaussian.centresAndSurrounds(
+          count, centres.data(), scales.data(), centreMeans.data(), surroundMeans.data());
+        for (int l = 0; l < count; ++l)
+        {
+          saliency[order[group + l]] = std::abs(centreMeans[l] - surroundMeans[l]);
+        }
       }
     },
     progress, first, last);

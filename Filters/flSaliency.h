@@ -87,6 +87,16 @@ public:
   void centreAndSurround(
     const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
 
+  /// The most centres centresAndSurrounds takes at once.
+  static constexpr int MaximumLanes = 8;
+
+  /// centreAndSurround at count (1 to MaximumLanes) centres, each with its
+  /// own s, in one walk of the tree that loads each node once for all of
+  /// them: the same results as one centre at a time. Nearby centres share
+  /// most of their walk.
+  void centresAndSurrounds(int count, const Vec3* centres, const double* scales,
+    double* centreMeans, double* surroundMeans) const;
+
   /// The ids (in the points given) of the points taking part, in the tree's
   /// leaf order: queries made in this order read the tree from the cache.
   const std::vector<std::int32_t>& leafOrder() const { return LeafOrder; }
@@ -119,7 +129,8 @@ private:
   double NodeTolerance = 0.0;
   double CutTolerance = 0.0;
   bool Portable = false;
-  std::vector<NodeSums> Nodes; ///< [tree node], with a node tolerance
+  std::vector<NodeSums> Nodes;   ///< [tree node], with a node tolerance
+  std::vector<double> NodeRadii; ///< [tree node]: Nodes[k].radius
 };
 
 /// S(v) = |G(C, v, s_v) - G(C, v, 2 s_v)| at every point v with ballRadius[v] > 0

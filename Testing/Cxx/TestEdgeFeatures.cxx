@@ -752,6 +752,57 @@ TEST(Saliency, VectorLanesFollowThePortableSums)
   }
 }
 
+TEST(Saliency, CentresWalkingTogetherGetTheirOwnSums)
+{
+  // Up to MaximumLanes centres in one walk of the tree, each with its own
+  // scale (one of them 0, one far outside the points): the same bits as
+  // one centre at a time, exact and approximate.
+  std::vector<Vec3> points;
+  std::vector<double> values;
+  jitteredSquare(200, true, points, values);
+  for (const double tolerance : { 0.0, 0.3 })
+  {
+    const GaussianMean gaussian(points, values, {}, tolerance, 0.1);
+    constexpr int lanes = GaussianMean::MaximumLanes;
+    std::array<Vec3, lanes> centres;
+    std::array<double, lanes> scales, inner, outer;
+    for (int l = 0; l < lanes; ++l)
+    {
+      centres[l] = points[(l * 7919 + 100) % points.size()];
+      scales[l] = 0.01 + 0.01 * l;
+    }
+    scales[2] = 0.0;
+    centres[5] = Vec3(40, 0, 0);
+    for (int count = 1; count <= lanes; ++count)
+    {
+      gaussian.centresAndSurrounds(
+        count, centres.data(), scales.data(), inner.data(), outer.data());
+      for (int l = 0; l < count; ++l)
+      {
+        double one = -1, two = -1;
+        gaussian.centreAndSurround(centres[l], scales[l], one, two);
+        EXPECT_EQ(inner[l], one) << "lane " << l << " of " << count;
+        EXPECT_EQ(outer[l], two) << "lane " << l << " of " << count;
+        if (l == 2 || l == 5)
+        {
+          EXPECT_EQ(one, 0.0);
+          EXPECT_EQ(two, 0.0);
+        }
+        else
+        {
+          EXPECT_GT(std::abs(one - two), 0.0);
+        }
+      }
+    }
+    EXPECT_THROW(
+      gaussian.centresAndSurrounds(0, centres.data(), scales.data(), inner.data(), outer.data()),
+      std::invalid_argument);
+    EXPECT_THROW(gaussian.centresAndSurrounds(
+                   lanes + 1, centres.data(), scales.data(), inner.data(), outer.data()),
+      std::invalid_argument);
+  }
+}
+
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursTogether)
 {
   std::vector<Vec3> points;
