@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -628,6 +629,9 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
   const std::size_t nScales = parameters.curvatureScales.size();
   std::vector<double> perVertex(np * NumberOfCurvatureMeasures);
   std::vector<double> measure(np);
+  // The saliency's tree is built at the first scale, its values replaced at
+  // the next ones: every scale's balls have the same centres.
+  std::unique_ptr<GaussianMean> gaussian;
   const double step = span / static_cast<double>(nScales);
   for (std::size_t s = 0; s < nScales; ++s)
   {
@@ -639,8 +643,17 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
     watch.addTo(out.timings.curvature, out.cpuTimings.curvature);
 
     watch.restart();
+    if (!gaussian)
+    {
+      gaussian = std::make_unique<GaussianMean>(mesh.points, measure, saliencyPoints(k.radius),
+        saliencyParameters.nodeTolerance, saliencyParameters.cutTolerance);
+    }
+    else
+    {
+      gaussian->setValues(measure);
+    }
     const std::vector<double> saliency = computeSaliency(
-      mesh, measure, k.radius, saliencyParameters, report, base + 0.6 * step, base + step);
+      mesh, *gaussian, k.radius, saliencyParameters, report, base + 0.6 * step, base + step);
     watch.addTo(out.timings.saliency, out.cpuTimings.saliency);
 
     watch.restart();

@@ -88,6 +88,22 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
   }
 }
 
+void GaussianMean::setValues(const std::vector<double>& values)
+{
+  for (std::size_t i = 0; i < this->LeafOrder.size(); ++i)
+  {
+    if (static_cast<std::size_t>(this->LeafOrder[i]) >= values.size())
+    {
+      throw std::invalid_argument("GaussianMean::setValues: fewer values than points");
+    }
+    this->Values[i] = values[this->LeafOrder[i]];
+  }
+  if (this->NodeTolerance > 0.0)
+  {
+    this->buildNodeSums();
+  }
+}
+
 void GaussianMean::buildNodeSums()
 {
   const auto& nodes = this->Tree.nodes();
@@ -491,22 +507,41 @@ double GaussianMean::mean(const Vec3& centre, double s) const
   return outer;
 }
 
+std::vector<char> saliencyPoints(const std::vector<double>& ballRadius)
+{
+  std::vector<char> used(ballRadius.size(), 0);
+  for (std::size_t v = 0; v < ballRadius.size(); ++v)
+  {
+    used[v] = ballRadius[v] > 0.0;
+  }
+  return used;
+}
+
 std::vector<double> computeSaliency(const TriangleMesh& mesh, const std::vector<double>& curvature,
   const std::vector<double>& ballRadius, const SaliencyParameters& parameters,
   const std::function<void(double)>& progress, double first, double last)
 {
+  const GaussianMean gaussian(mesh.points, curvature, saliencyPoints(ballRadius),
+    parameters.nodeTolerance, parameters.cutTolerance);
+  return computeSaliency(mesh, gaussian, ballRadius, parameters, progress, first, last);
+}
+
+std::vector<double> computeSaliency(const TriangleMesh& mesh, const GaussianMean& gaussian,
+  const std::vector<double>& ballRadius, const SaliencyParameters& parameters,
+  const std::function<void(double)>& progress, double first, double last)
+{
   const std::size_t n = mesh.points.size();
-  std::vector<char> used(n, 0);
-  for (std::size_t v = 0; v < n; ++v)
+  const std::vector<std::int32_t>& order = gaussian.leafOrder();
+  if (ballRadius.size() != n ||
+      static_cast<std::size_t>(std::count_if(
+        ballRadius.begin(), ballRadius.end(), [](double r) { return r > 0.0; })) != order.size())
   {
-    used[v] = ballRadius[v] > 0.0;
+    throw std::invalid_argument(
+      "computeSaliency: the Gaussians were not built over the points with a ball radius");
   }
-  const GaussianMean gaussian(
-    mesh.points, curvature, used, parameters.nodeTolerance, parameters.cutTolerance);
   std::vector<double> saliency(n, 0.0);
   // Queries in the tree's leaf order: neighbouring queries read the same
   // nodes.
-  const std::vector<std::int32_t>& order = gaussian.leafOrder();
   batchedParallelFor(
     order.size(),
     [&](std::size_t begin, std::size_t end)

@@ -62,6 +62,11 @@ public:
   GaussianMean(const std::vector<Vec3>& points, const std::vector<double>& values,
     const std::vector<char>& include = {}, double nodeTolerance = 0.0, double cutTolerance = 0.0);
 
+  /// Replaces the values (one per point given to the constructor) and the
+  /// sums over them, keeping the tree: the same results as a GaussianMean
+  /// built anew over the same points with these values.
+  void setValues(const std::vector<double>& values);
+
   /// G(centre, s) for s > 0; 0 when no point lies within 2s.
   double mean(const Vec3& centre, double s) const;
 
@@ -138,6 +143,18 @@ private:
 /// in parallel; progress (calling thread) goes from first to last.
 FEATURELINESFILTERS_EXPORT std::vector<double> computeSaliency(const TriangleMesh& mesh,
   const std::vector<double>& curvature, const std::vector<double>& ballRadius,
+  const SaliencyParameters& parameters, const std::function<void(double)>& progress = {},
+  double first = 0.0, double last = 1.0);
+
+/// The points the saliency is computed at: ballRadius[v] > 0.
+FEATURELINESFILTERS_EXPORT std::vector<char> saliencyPoints(const std::vector<double>& ballRadius);
+
+/// computeSaliency with the Gaussians of a GaussianMean built over
+/// mesh.points with include = saliencyPoints(ballRadius), its tolerances
+/// those of the parameters and its values the curvature (setValues): the
+/// tree is built once for several scales.
+FEATURELINESFILTERS_EXPORT std::vector<double> computeSaliency(const TriangleMesh& mesh,
+  const GaussianMean& gaussian, const std::vector<double>& ballRadius,
   const SaliencyParameters& parameters, const std::function<void(double)>& progress = {},
   double first = 0.0, double last = 1.0);
 

@@ -803,6 +803,53 @@ TEST(Saliency, CentresWalkingTogetherGetTheirOwnSums)
   }
 }
 
+TEST(Saliency, NewValuesOnTheSameTreeGiveTheSameSums)
+{
+  // setValues keeps the tree and redoes the sums: the same bits as a
+  // GaussianMean built anew with the new values (some points left out).
+  std::vector<Vec3> points;
+  std::vector<double> first, second;
+  jitteredSquare(150, false, points, first);
+  jitteredSquare(150, true, points, second);
+  points.resize(first.size());
+  std::vector<char> include(points.size(), 1);
+  for (std::size_t i = 0; i < include.size(); i += 7)
+  {
+    include[i] = 0;
+  }
+  for (const double tolerance : { 0.0, 0.3 })
+  {
+    GaussianMean reused(points, first, include, tolerance, 0.1);
+    reused.setValues(second);
+    const GaussianMean fresh(points, second, include, tolerance, 0.1);
+    for (int k = 0; k < 20; ++k)
+    {
+      const Vec3 centre = points[(k * 7919) % points.size()];
+      double a0 = 0, a1 = 0, b0 = 0, b1 = 0;
+      reused.centreAndSurround(centre, 0.05, a0, a1);
+      fresh.centreAndSurround(centre, 0.05, b0, b1);
+      EXPECT_EQ(a0, b0);
+      EXPECT_EQ(a1, b1);
+    }
+    EXPECT_THROW(reused.setValues(std::vector<double>(10, 0.0)), std::invalid_argument);
+  }
+  // The per-mesh entry point refuses Gaussians built over other points.
+  const TriangleMesh cube = fl::test::box(4);
+  std::vector<double> radius(cube.points.size(), 0.5), values(cube.points.size());
+  for (std::size_t v = 0; v < values.size(); ++v)
+  {
+    values[v] = cube.points[v].x() * cube.points[v].y();
+  }
+  std::vector<char> some(cube.points.size(), 1);
+  some[0] = 0;
+  const GaussianMean other(cube.points, values, some);
+  EXPECT_THROW(computeSaliency(cube, other, radius, SaliencyParameters{}), std::invalid_argument);
+  const GaussianMean all(cube.points, values, saliencyPoints(radius));
+  const std::vector<double> once = computeSaliency(cube, all, radius, SaliencyParameters{});
+  EXPECT_EQ(once, computeSaliency(cube, values, radius, SaliencyParameters{}));
+  EXPECT_GT(*std::max_element(once.begin(), once.end()), 0.0);
+}
+
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursTogether)
 {
   std::vector<Vec3> points;
