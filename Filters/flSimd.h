@@ -61,6 +61,30 @@ __attribute__((target("avx2,fma"))) inline __m256d expNonPositive4(__m256d x)
   return _mm256_and_pd(_mm256_mul_pd(p, _mm256_castsi256_pd(bits)), inRange);
 }
 
+/// exp(x) on eight float lanes with x <= 0: Cody-Waite reduction by ln 2
+/// and a degree-7 Taylor polynomial, within 2e-7 (relative) of std::exp,
+/// 0 below -87.
+__attribute__((target("avx2,fma"))) inline __m256 expNonPositive8(__m256 x)
+{
+  const __m256 lowest = _mm256_set1_ps(-87.0f);
+  const __m256 inRange = _mm256_cmp_ps(x, lowest, _CMP_GE_OQ);
+  x = _mm256_max_ps(x, lowest);
+  const __m256i n32 = _mm256_cvtps_epi32(_mm256_mul_ps(x, _mm256_set1_ps(1.44269504f)));
+  const __m256 n = _mm256_cvtepi32_ps(n32);
+  __m256 r = _mm256_fnmadd_ps(n, _mm256_set1_ps(0.693359375f), x);
+  r = _mm256_fnmadd_ps(n, _mm256_set1_ps(-2.12194440e-4f), r);
+  static constexpr float taylor[8] = { 1.0f, 1.0f, 1.0f / 2, 1.0f / 6, 1.0f / 24, 1.0f / 120,
+    1.0f / 720, 1.0f / 5040 };
+  __m256 p = _mm256_set1_ps(taylor[7]);
+  for (int k = 6; k >= 0; --k)
+  {
+    p = _mm256_fmadd_ps(p, r, _mm256_set1_ps(taylor[k]));
+  }
+  // 2^n built in the exponent bits.
+  const __m256i bits = _mm256_slli_epi32(_mm256_add_epi32(n32, _mm256_set1_epi32(127)), 23);
+  return _mm256_and_ps(_mm256_mul_ps(p, _mm256_castsi256_ps(bits)), inRange);
+}
+
 /// (a[0] + a[1]) + (a[2] + a[3]).
 __attribute__((target("avx2,fma"))) inline double sumLanes(__m256d a)
 {

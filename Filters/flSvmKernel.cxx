@@ -87,20 +87,21 @@ double kernelSum(const double* dots, const double* svNorms, const double* coeffi
 #endif
 }
 #if defined(FL_SIMD_AVX2)
-/// The support vectors feature-major, padded with zero vectors of zero
-/// coefficient to a multiple of 8, for the AVX2 kernel.
+/// The support vectors feature-major in float, padded with zero vectors of
+/// zero coefficient to a multiple of 16, for the AVX2 kernel; their squared
+/// norms and coefficients in double.
 struct TransposedSupportVectors
 {
   std::size_t padded = 0;
-  std::vector<double> features; ///< [feature * padded + vector]
-  std::vector<double> norms;
+  std::vector<float> features; ///< [feature * padded + vector]
+  std::vector<double> norms;   ///< of the float-rounded vectors
   std::vector<double> coefficients;
 
   TransposedSupportVectors(const SvmDecisionFunction& f, std::size_t n)
   {
     const std::size_t m = f.size();
-    this->padded = (m + 7) / 8 * 8;
-    this->features.assign(n * this->padded, 0.0);
+    this->padded = (m + 15) / 16 * 16;
+    this->features.assign(n * this->padded, 0.0f);
     this->norms.assign(this->padded, 0.0);
     this->coefficients.assign(this->padded, 0.0);
     for (std::size_t s = 0; s < m; ++s)
@@ -108,9 +109,9 @@ struct TransposedSupportVectors
       double norm = 0.0;
       for (std::size_t i = 0; i < n; ++i)
       {
-        const double v = f.supportVectors[s * n + i];
+        const float v = static_cast<float>(f.supportVectors[s * n + i]);
         this->features[i * this->padded + s] = v;
-        norm += v * v;
+        norm += static_cast<double>(v) * v;
       }
       this->norms[s] = norm;
       this->coefficients[s] = f.coefficients[s];
@@ -119,50 +120,74 @@ struct TransposedSupportVectors
 };
 
 /// sum_s coefficients[s] exp(-gamma max(0, |x|^2 + |s|^2 - 2 x.s)) of rows
-/// rows[0..3] (n features each), four rows against eight support vectors at
-/// a time with the dot products in registers. Each row's sum depends on that
-/// row alone.
+/// rows[0..3] (n features each), four rows against sixteen support vectors
+/// at a time with the dot products in registers: the dot products of the
+/// float-rounded rows and vectors in float (eight lanes, the bulk of the
+/// work), the rest in double. Each row's sum depends on that row alone.
 __attribute__((target("avx2,fma"))) void kernelSums4(const std::array<const double*, 4>& rows,
   std::size_t n, const TransposedSupportVectors& sv, double gamma, double* sums)
 {
   std::array<double, 4> rowNorms{};
+  std::vector<float> rowFloats(4 * n);
   for (int k = 0; k < 4; ++k)
   {
     for (std::size_t i = 0; i < n; ++i)
     {
-      rowNorms[k] += rows[k][i] * rows[k][i];
+      const float v = static_cast<float>(rows[k][i]);
+      rowFloats[k * n + i] = v;
+      rowNorms[k] += static_cast<double>(v) * v;
     }
   }
   const __m256d zero = _mm256_setzero_pd();
   const __m256d negGamma = _mm256_set1_pd(-gamma);
   const __m256d two = _mm256_set1_pd(2.0);
   __m256d total[4] = { zero, zero, zero, zero };
-  for (std::size_t s = 0; s < sv.padded; s += 8)
+  for (std::size_t s = 0; s < sv.padded; s += 16)
   {
-    __m256d dot[8] = { zero, zero, zero, zero, zero, zero, zero, zero };
-    const double* column = sv.features.data() + s;
+    __m256 dot[8];
+    for (__m256& d : dot)
+    {
+      d = _mm256_setzero_ps();
+    }
+    const float* column = sv.features.data() + s;
     for (std::size_t i = 0; i < n; ++i, column += sv.padded)
     {
-      const __m256d a0 = _mm256_loadu_pd(column);
-      const __m256d a1 = _mm256_loadu_pd(column + 4);
+      const __m256 a0 = _mm256_loadu_ps(column);
+      const __m256 a1 = _mm256_loadu_ps(column + 8);
       for (int k = 0; k < 4; ++k)
       {
-        const __m256d b = _mm256_broadcast_sd(rows[k] + i);
-        dot[2 * k] = _mm256_fmadd_pd(b, a0, dot[2 * k]);
-        dot[2 * k + 1] = _mm256_fmadd_pd(b, a1, dot[2 * k + 1]);
+        const __m256 b = _mm256_broadcast_ss(&rowFloats[k * n + i]);
+        dot[2 * k] = _mm256_fmadd_ps(b, a0, dot[2 * k]);
+        dot[2 * k + 1] = _mm256_fmadd_ps(b, a1, dot[2 * k + 1]);
       }
     }
     for (int half = 0; half < 2; ++half)
     {
-      const __m256d svNorms = _mm256_loadu_pd(sv.norms.data() + s + 4 * half);
-      const __m256d coefficients = _mm256_loadu_pd(sv.coefficients.data() + s + 4 * half);
+      const std::size_t first = s + 8 * static_cast<std::size_t>(half);
+      const __m256d svNorms[2] = { _mm256_loadu_pd(sv.norms.data() + first),
+        _mm256_loadu_pd(sv.norms.data() + first + 4) };
+      const __m256d coefficients[2] = { _mm256_loadu_pd(sv.coefficients.data() + first),
+        _mm256_loadu_pd(sv.coefficients.data() + first + 4) };
       for (int k = 0; k < 4; ++k)
       {
-        const __m256d d2 = _mm256_fnmadd_pd(
-          two, dot[2 * k + half], _mm256_add_pd(_mm256_set1_pd(rowNorms[k]), svNorms));
-        const __m256d kernel =
-          simd::expNonPositive4(_mm256_mul_pd(negGamma, _mm256_max_pd(d2, zero)));
-        total[k] = _mm256_fmadd_pd(coefficients, kernel, total[k]);
+        // -gamma |x - s|^2 in double (the norms cancel), then the
+        // exponentials of eight in float.
+        const __m256 eight = dot[2 * k + half];
+        __m128 exponents[2];
+        for (int q = 0; q < 2; ++q)
+        {
+          const __m256d dots = _mm256_cvtps_pd(
+            q == 0 ? _mm256_castps256_ps128(eight) : _mm256_extractf128_ps(eight, 1));
+          const __m256d d2 =
+            _mm256_fnmadd_pd(two, dots, _mm256_add_pd(_mm256_set1_pd(rowNorms[k]), svNorms[q]));
+          exponents[q] = _mm256_cvtpd_ps(_mm256_mul_pd(negGamma, _mm256_max_pd(d2, zero)));
+        }
+        const __m256 kernels = simd::expNonPositive8(
+          _mm256_insertf128_ps(_mm256_castps128_ps256(exponents[0]), exponents[1], 1));
+        total[k] = _mm256_fmadd_pd(
+          coefficients[0], _mm256_cvtps_pd(_mm256_castps256_ps128(kernels)), total[k]);
+        total[k] = _mm256_fmadd_pd(
+          coefficients[1], _mm256_cvtps_pd(_mm256_extractf128_ps(kernels, 1)), total[k]);
       }
     }
   }

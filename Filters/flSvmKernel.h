@@ -17,6 +17,11 @@ namespace fl
 /// f(x) = sum_i coefficients[i] exp(-gamma |x - sv_i|^2) - rho, f > 0 meaning
 /// labels[0] (libsvm's convention: the first label is the first class met in
 /// the training data).
+/// The largest difference of a decision value of the AVX2 kernel from the
+/// portable one that the tests allow (6e-7 measured on the shipped model
+/// over random rows of the training range; docs/svm.md).
+constexpr double VectorisedKernelTolerance = 1e-5;
+
 struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
 {
   double gamma = 0.0;
@@ -38,11 +43,13 @@ struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
   /// wherever it lies, so a caller that splits its rows at multiples of BlockRows
   /// gets the same numbers however it splits them.
   ///
-  /// On a processor with AVX2 and FMA (checked at run time) the kernel sums
-  /// run four lanes wide with fused multiply-adds, within rounding (1e-10)
-  /// of the portable SSE2 path; each row's value still depends on that row
-  /// alone. The environment variable FEATURELINES_SIMD=portable selects the
-  /// portable path everywhere (flSimd.h).
+  /// On a processor with AVX2 and FMA (checked at run time) the dot
+  /// products and the exponentials run eight float lanes wide, the
+  /// distances and the sums in double: within VectorisedKernelTolerance of
+  /// the portable SSE2 path (which agrees with libsvm to 1e-12); each row's
+  /// value still depends on that row alone. The environment variable
+  /// FEATURELINES_SIMD=portable selects the portable path everywhere
+  /// (flSimd.h).
   void evaluate(const double* scaledRows, std::size_t rows, double* out) const;
 
   /// True when evaluate() takes the AVX2 path.

@@ -312,7 +312,9 @@ TEST(SvmCalibration, ContextTermInTheModelAndItsFile)
   for (std::size_t r = 0; r < d0.size(); ++r)
   {
     ASSERT_NEAR(d1[r], d0[r] + context.model.contextBias(test.features[r * Features + 2]), 1e-9);
-    ASSERT_NEAR(d1[r], context.model.decision(&test.features[r * Features]), 1e-9);
+    // One row at a time is the portable kernel, a batch the AVX2 one.
+    ASSERT_NEAR(
+      d1[r], context.model.decision(&test.features[r * Features]), VectorisedKernelTolerance);
   }
   std::ostringstream text;
   context.model.write(text);

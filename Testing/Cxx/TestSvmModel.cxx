@@ -28,6 +28,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flSimd.h"
 #include "flTestSvm.h"
 #include <cmath>
 #include <cstdio>
@@ -54,6 +55,69 @@ TEST(SvmModel, BatchDecisionsIdenticalForOneAndTwoThreads)
   model.decisionsSequential(test.features.data(), test.labels.size(), sequential.data());
   EXPECT_EQ(one, sequential);
 }
+
+#if defined(FL_SIMD_AVX2)
+namespace
+{
+__attribute__((target("avx2,fma"))) void exponentials(
+  const float* x8, const double* x4, float* e8, double* e4)
+{
+  _mm256_storeu_ps(e8, simd::expNonPositive8(_mm256_loadu_ps(x8)));
+  _mm256_storeu_pd(e4, simd::expNonPositive4(_mm256_loadu_pd(x4)));
+}
+} // namespace
+
+TEST(Simd, ExponentialsFollowStdExp)
+{
+  // The kernel's exponentials over x <= 0: relative error below 2e-7
+  // (float, eight lanes) and 4e-16 (double, four), 0 far below the range.
+  if (!simd::avx2())
+  {
+    GTEST_SKIP() << "no AVX2 and FMA on this processor";
+  }
+  double worstFloat = 0.0, worstDouble = 0.0;
+  for (int i = 0; i <= 80000; i += 8)
+  {
+    float x8[8], e8[8];
+    double x4[4], e4[4];
+    for (int k = 0; k < 8; ++k)
+    {
+      x8[k] = -0.001f * static_cast<float>(i + k);
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      x4[k] = -0.009 * (i + 2 * k);
+    }
+    exponentials(x8, x4, e8, e4);
+    for (int k = 0; k < 8; ++k)
+    {
+      const double exact = std::exp(static_cast<double>(x8[k]));
+      worstFloat = std::max(worstFloat, std::abs(e8[k] - exact) / exact);
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const double exact = std::exp(x4[k]);
+      if (exact > 1e-300)
+      {
+        worstDouble = std::max(worstDouble, std::abs(e4[k] - exact) / exact);
+      }
+    }
+  }
+  std::printf("largest relative error: float %.3g, double %.3g\n", worstFloat, worstDouble);
+  EXPECT_LT(worstFloat, 2e-7);
+  EXPECT_LT(worstDouble, 4e-16);
+  float x8[8] = { -90, -200, -1e30f, 0, -87, -1, -2, -3 }, e8[8];
+  double x4[4] = { -710, -1e300, 0, -1 }, e4[4];
+  exponentials(x8, x4, e8, e4);
+  EXPECT_EQ(e8[0], 0.0f);
+  EXPECT_EQ(e8[1], 0.0f);
+  EXPECT_EQ(e8[2], 0.0f);
+  EXPECT_FLOAT_EQ(e8[3], 1.0f);
+  EXPECT_EQ(e4[0], 0.0);
+  EXPECT_EQ(e4[1], 0.0);
+  EXPECT_DOUBLE_EQ(e4[2], 1.0);
+}
+#endif
 
 TEST(SvmModel, VectorisedKernelAgreesWithThePortableOne)
 {
@@ -86,7 +150,8 @@ TEST(SvmModel, VectorisedKernelAgreesWithThePortableOne)
   {
     largest = std::max(largest, std::abs(vectorised[r] - portable[r]));
   }
-  EXPECT_LT(largest, 1e-12);
+  std::printf("largest difference, vectorised - portable: %.3g\n", largest);
+  EXPECT_LT(largest, VectorisedKernelTolerance);
   EXPECT_GT(largest, 0.0) << "the two paths are expected to round differently";
   // Each row's value depends on that row alone.
   function.portable = false;

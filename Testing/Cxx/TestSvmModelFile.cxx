@@ -102,7 +102,8 @@ TEST(SvmModel, LibsvmSectionIsLibsvmsFormatAndDecisionsAgree)
       double value = 0.0;
       svm_predict_values(libsvm, x.data(), &value);
       EXPECT_NEAR(sign * value, model->decision(&test.features[k * Features]), 1e-12);
-      EXPECT_NEAR(sign * value, batch[k], 1e-9);
+      // The batch takes the AVX2 kernel where the processor has it.
+      EXPECT_NEAR(sign * value, batch[k], VectorisedKernelTolerance);
     }
     svm_free_and_destroy_model(&libsvm);
   }
