@@ -98,14 +98,15 @@ std::vector<std::int32_t> spatialOrder(const std::vector<Vec3>& points)
   const Vec3 low = 0.5 * bounds.min;
   const double halfExtent = (0.5 * bounds.max - low).maxCoeff();
   const double cells = static_cast<double>((1 << 21) - 1);
-  const double toCell = halfExtent > 0.0 ? cells / halfExtent : 0.0;
   std::vector<std::pair<std::uint64_t, std::int32_t>> keys(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     std::uint64_t code = 0;
-    for (int axis = 0; axis < 3 && points[i].allFinite(); ++axis)
+    for (int axis = 0; axis < 3 && points[i].allFinite() && halfExtent > 0.0; ++axis)
     {
-      const double cell = std::clamp((0.5 * points[i][axis] - low[axis]) * toCell, 0.0, cells);
+      // The fraction first: cells / halfExtent overflows on a tiny extent.
+      const double fraction = (0.5 * points[i][axis] - low[axis]) / halfExtent;
+      const double cell = std::clamp(fraction * cells, 0.0, cells);
       code |= spreadBits(static_cast<std::uint64_t>(cell)) << axis;
     }
     keys[i] = { code, static_cast<std::int32_t>(i) };

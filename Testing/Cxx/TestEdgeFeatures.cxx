@@ -893,6 +893,9 @@ TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursTogether)
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(spatialOrder({ Vec3(1, 1, 1), Vec3(nan, 0, 0), Vec3(0, 0, 0), Vec3(0, inf, 0) }),
     (std::vector<std::int32_t>{ 1, 2, 3, 0 }));
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  EXPECT_EQ(spatialOrder({ Vec3(1000 * tiny, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0) }),
+    (std::vector<std::int32_t>{ 1, 2, 0 }));
   const double huge = std::numeric_limits<double>::max();
   EXPECT_EQ(spatialOrder({ Vec3(huge, huge, huge), Vec3(-huge, -huge, -huge) }),
     (std::vector<std::int32_t>{ 1, 0 }));
