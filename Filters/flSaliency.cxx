@@ -59,7 +59,11 @@ GaussianMean::GaussianMean(const std::vector<Vec3>& points, const std::vector<do
       boxes.push_back(box);
     }
   }
-  Tree.build(kept, boxes, 16);
+  // Leaves of up to 48 points (24 to 48): with the points summed in vector
+  // lanes, a larger leaf costs less than the walk down to smaller ones, and
+  // fewer, larger leaves qualify for the moments, so the sums are closer to
+  // the exact ones too (docs/features.md, "How the sums run").
+  Tree.build(kept, boxes, 48);
   for (std::vector<double>* lane : { &X, &Y, &Z, &Values })
   {
     lane->reserve(kept.size() + LanePadding);
