@@ -513,10 +513,12 @@ struct RingClasses
     {
       return -1;
     }
+    // The number of radii below far2 (sorted; the last is >= far2 here),
+    // counted without a branch per radius.
     int first = 0;
-    while (this->radii2[first] < far2)
+    for (double r2 : this->radii2)
     {
-      ++first;
+      first += r2 < far2;
     }
     return first;
   }
