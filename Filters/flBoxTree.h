@@ -126,21 +126,13 @@ public:
     this->visitBall(centre, r2, none, take, item);
   }
 
-  /// forEachInBallUnlessTaken, handing each leaf reached whole to
-  /// leaf(begin, end), its items' positions in order(), instead of item by
-  /// item (for users that sum a leaf's items in vector lanes).
-  template <class Take, class Leaf>
-  void forEachLeafInBallUnlessTaken(const Vec3& centre, double r2, Take&& take, Leaf&& leaf) const
-  {
-    NoWholeNodes none;
-    this->visitLeaves(centre, r2, none, take, leaf);
-  }
-
-  /// forEachLeafInBallUnlessTaken for several queries at once (lanes 0 to
+  /// forEachInBallUnlessTaken for several queries at once (lanes 0 to
   /// lanes - 1, at most 32), in one walk that loads each node once for all
-  /// of them: outside(l, k) tells that node k lies outside lane l's ball,
-  /// take(l, k) and leaf(l, begin, end) are lane l's take and leaf. Each
-  /// lane gets the calls, in the order, of its own query alone.
+  /// of them, handing each leaf reached whole: outside(l, k) tells that
+  /// node k lies outside lane l's ball, take(l, k) is lane l's take, and
+  /// leaf(l, begin, end) gets the positions in order() of a leaf's items
+  /// (for users that sum them in vector lanes). Each lane gets the calls,
+  /// in the order, of its own query alone.
   template <class Outside, class Take, class Leaf>
   void forEachLeafInBallsUnlessTaken(int lanes, Outside&& outside, Take&& take, Leaf&& leaf) const
   {
@@ -186,15 +178,6 @@ public:
     }
   }
 
-  /// forEachInBall, leaf by leaf (forEachLeafInBallUnlessTaken).
-  template <class Leaf>
-  void forEachLeafInBall(const Vec3& centre, double r2, Leaf&& leaf) const
-  {
-    NoWholeNodes none;
-    NoSkip keep;
-    this->visitLeaves(centre, r2, none, keep, leaf);
-  }
-
 private:
   struct NoWholeNodes
   {
@@ -212,19 +195,6 @@ private:
 
   template <class Whole, class Skip, class Item>
   void visitBall(const Vec3& centre, double r2, Whole& whole, Skip& skip, Item& item) const
-  {
-    const auto leaf = [&item](std::int32_t begin, std::int32_t end)
-    {
-      for (std::int32_t i = begin; i < end; ++i)
-      {
-        item(i);
-      }
-    };
-    this->visitLeaves(centre, r2, whole, skip, leaf);
-  }
-
-  template <class Whole, class Skip, class Leaf>
-  void visitLeaves(const Vec3& centre, double r2, Whole& whole, Skip& skip, Leaf& leaf) const
   {
     if (this->Nodes.empty())
     {
@@ -262,7 +232,10 @@ private:
         stack[top++] = node.left;
         continue;
       }
-      leaf(node.begin, node.end);
+      for (std::int32_t i = node.begin; i < node.end; ++i)
+      {
+        item(i);
+      }
     }
   }
 

@@ -376,15 +376,12 @@ namespace
 struct Query
 {
   double s = 0.0;
-  double innerCut2 = 0.0;  ///< (2s)^2
-  double outerCut2 = 0.0;  ///< (4s)^2, the cut of G(., 2s)
-  double innerScale = 0.0; ///< -1 / (2 s^2)
   double innerNode = 0.0;
   double outerNode = 0.0;
   double innerBand = 0.0;
   double outerBand = 0.0;
   double near2 = 0.0; ///< squared distance to the box of the node being looked at
-  PointSums points{};
+  PointSums points{}; ///< the centre, the cuts and the outer Gaussian's scale
   Sums inner, outer;
   LaneSums lanes;
 };
@@ -410,15 +407,13 @@ void GaussianMean::centresAndSurrounds(int count, const Vec3* centres, const dou
     Query& q = queries[l];
     const double s = scales[l];
     q.s = s > 0.0 ? s : 0.0;
-    q.innerCut2 = 4.0 * s * s;
-    q.outerCut2 = 16.0 * s * s;
-    q.innerScale = -0.5 / (s * s);
     q.innerNode = this->NodeTolerance * s;
     q.outerNode = 2.0 * q.innerNode;
     q.innerBand = this->CutTolerance * s;
     q.outerBand = 2.0 * q.innerBand;
+    // -1 / (2 (2s)^2), and the cuts (2s)^2 and (4s)^2.
     q.points = PointSums{ X.data(), Y.data(), Z.data(), Values.data(), centres[l], -0.125 / (s * s),
-      q.innerCut2, q.outerCut2 };
+      4.0 * s * s, 16.0 * s * s };
   }
   if (!Tree.empty())
   {
@@ -430,7 +425,7 @@ void GaussianMean::centresAndSurrounds(int count, const Vec3* centres, const dou
     {
       Query& q = queries[l];
       q.near2 = nodes[k].box.squaredDistance(q.points.centre);
-      return !(q.s > 0.0) || q.near2 > q.outerCut2;
+      return !(q.s > 0.0) || q.near2 > q.points.outerCut2;
     };
     const auto leaf = [&](int l, std::int32_t begin, std::int32_t end)
     {
@@ -458,30 +453,31 @@ void GaussianMean::centresAndSurrounds(int count, const Vec3* centres, const dou
           return false;
         }
         const Vec3& centre = q.points.centre;
+        const double outerScale = q.points.outerScale;
         const Box3& box = nodes[k].box;
         const NodeSums& sums = this->Nodes[k];
         const double far2 = box.squaredFarthest(centre);
-        if (radius <= q.innerNode && far2 <= q.innerCut2)
+        if (radius <= q.innerNode && far2 <= q.points.innerCut2)
         {
-          addNodeToBoth(sums, centre, q.points.outerScale, q.inner, q.outer);
+          addNodeToBoth(sums, centre, outerScale, q.inner, q.outer);
           return true;
         }
         const double near2 = q.near2; // of node k: outside(l, k) comes first
-        if (far2 <= q.outerCut2 && near2 > q.innerCut2)
+        if (far2 <= q.points.outerCut2 && near2 > q.points.innerCut2)
         {
-          addNode(sums, centre, q.points.outerScale, q.outer);
+          addNode(sums, centre, outerScale, q.outer);
           return true;
         }
         // Across a cut: the node's part inside it, from its radial spread.
-        if (radius <= q.innerBand && far2 <= q.outerCut2 && near2 <= q.innerCut2)
+        if (radius <= q.innerBand && far2 <= q.points.outerCut2 && near2 <= q.points.innerCut2)
         {
-          addCutNode(sums, centre, q.innerScale, 2.0 * q.s, q.inner);
-          addNode(sums, centre, q.points.outerScale, q.outer);
+          addCutNode(sums, centre, 4.0 * outerScale, 2.0 * q.s, q.inner);
+          addNode(sums, centre, outerScale, q.outer);
           return true;
         }
-        if (radius <= q.outerBand && near2 > q.innerCut2)
+        if (radius <= q.outerBand && near2 > q.points.innerCut2)
         {
-          addCutNode(sums, centre, q.points.outerScale, 4.0 * q.s, q.outer);
+          addCutNode(sums, centre, outerScale, 4.0 * q.s, q.outer);
           return true;
         }
         return false;

@@ -123,12 +123,12 @@ struct TransposedSupportVectors
 /// rows[0..3] (n features each), four rows against sixteen support vectors
 /// at a time with the dot products in registers: the dot products of the
 /// float-rounded rows and vectors in float (eight lanes, the bulk of the
-/// work), the rest in double. Each row's sum depends on that row alone.
+/// work), the rest in double; rowFloats (4 n floats) is the caller's
+/// buffer for the rounded rows. Each row's sum depends on that row alone.
 __attribute__((target("avx2,fma"))) void kernelSums4(const std::array<const double*, 4>& rows,
-  std::size_t n, const TransposedSupportVectors& sv, double gamma, double* sums)
+  std::size_t n, const TransposedSupportVectors& sv, double gamma, float* rowFloats, double* sums)
 {
   std::array<double, 4> rowNorms{};
-  std::vector<float> rowFloats(4 * n);
   for (int k = 0; k < 4; ++k)
   {
     for (std::size_t i = 0; i < n; ++i)
@@ -203,6 +203,7 @@ void evaluateAvx2(const SvmDecisionFunction& f, std::size_t n, const double* sca
 {
   const TransposedSupportVectors sv(f, n);
   const std::vector<double> zeroRow(n, 0.0);
+  std::vector<float> rowFloats(4 * n);
   for (std::size_t first = 0; first < rows; first += 4)
   {
     std::array<const double*, 4> group;
@@ -211,7 +212,7 @@ void evaluateAvx2(const SvmDecisionFunction& f, std::size_t n, const double* sca
       group[k] = first + k < rows ? scaledRows + (first + k) * n : zeroRow.data();
     }
     std::array<double, 4> sums;
-    kernelSums4(group, n, sv, f.gamma, sums.data());
+    kernelSums4(group, n, sv, f.gamma, rowFloats.data(), sums.data());
     for (std::size_t k = 0; k < 4 && first + k < rows; ++k)
     {
       out[first + k] = sums[k] - f.rho;

@@ -634,6 +634,16 @@ void jitteredSquare(int n, bool jump, std::vector<Vec3>& points, std::vector<dou
     }
   }
 }
+
+/// Both GaussianMeans give the same bits at this centre and s.
+void expectSameSums(const GaussianMean& a, const GaussianMean& b, const Vec3& centre, double s)
+{
+  double a0 = 0, a1 = 0, b0 = 0, b1 = 0;
+  a.centreAndSurround(centre, s, a0, a1);
+  b.centreAndSurround(centre, s, b0, b1);
+  EXPECT_EQ(a0, b0);
+  EXPECT_EQ(a1, b1);
+}
 } // namespace
 
 TEST(Saliency, NodeSumsFollowTheExactSums)
@@ -662,12 +672,7 @@ TEST(Saliency, NodeSumsFollowTheExactSums)
   EXPECT_LT(largest, 2e-4);
   EXPECT_GT(largest, 0.0);
   // A tolerance of 0 is the exact sum, to the bit.
-  const GaussianMean zero(points, values, {}, 0.0);
-  double a = 0, b = 0, c = 0, d = 0;
-  zero.centreAndSurround(points[123], 0.05, a, b);
-  exact.centreAndSurround(points[123], 0.05, c, d);
-  EXPECT_EQ(a, c);
-  EXPECT_EQ(b, d);
+  expectSameSums(GaussianMean(points, values, {}, 0.0), exact, points[123], 0.05);
 }
 
 TEST(Saliency, CutNodesFollowTheExactSums)
@@ -708,12 +713,7 @@ TEST(Saliency, CutNodesFollowTheExactSums)
   EXPECT_LT(largestSaliency, 2.5e-4);
   EXPECT_GT(largestCut, 5.0 * largestNodes);
   // A cut tolerance without a node tolerance is the exact sum, to the bit.
-  const GaussianMean exactToo(points, values, {}, 0.0, 0.1);
-  double a = 0, b = 0, c = 0, d = 0;
-  exactToo.centreAndSurround(points[123], 0.05, a, b);
-  exact.centreAndSurround(points[123], 0.05, c, d);
-  EXPECT_EQ(a, c);
-  EXPECT_EQ(b, d);
+  expectSameSums(GaussianMean(points, values, {}, 0.0, 0.1), exact, points[123], 0.05);
 }
 
 TEST(Saliency, VectorLanesFollowThePortableSums)
@@ -824,12 +824,7 @@ TEST(Saliency, NewValuesOnTheSameTreeGiveTheSameSums)
     const GaussianMean fresh(points, second, include, tolerance, 0.1);
     for (int k = 0; k < 20; ++k)
     {
-      const Vec3 centre = points[(k * 7919) % points.size()];
-      double a0 = 0, a1 = 0, b0 = 0, b1 = 0;
-      reused.centreAndSurround(centre, 0.05, a0, a1);
-      fresh.centreAndSurround(centre, 0.05, b0, b1);
-      EXPECT_EQ(a0, b0);
-      EXPECT_EQ(a1, b1);
+      expectSameSums(reused, fresh, points[(k * 7919) % points.size()], 0.05);
     }
     EXPECT_THROW(reused.setValues(std::vector<double>(10, 0.0)), std::invalid_argument);
   }
