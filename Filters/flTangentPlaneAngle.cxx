@@ -100,10 +100,10 @@ class BarycentreGrid
 public:
   /// Indexes the triangles of non-zero area whose sampling key is below
   /// keyLimit (all of them with an empty keys vector), each with its vertex
-  /// offsets.
+  /// offsets, its normal and its area times weight.
   BarycentreGrid(const TriangleGeometry& geometry, double cellSize,
-    const std::vector<VertexOffsets>& offsets, const std::vector<std::uint32_t>& keys,
-    std::uint64_t keyLimit)
+    const std::vector<VertexOffsets>& offsets, const std::vector<Vec3>& normals, double weight,
+    const std::vector<std::uint32_t>& keys, std::uint64_t keyLimit)
     : Keys(keys)
     , KeyLimit(keyLimit)
   {
@@ -126,19 +126,19 @@ public:
     }
     this->Origin = lo;
     this->chooseDimensions(hi - lo, cellSize, indexed);
-    this->fill(geometry, offsets);
+    this->fill(geometry, offsets, normals, weight);
   }
 
-  /// Calls visit(t, u, offsets) for every indexed triangle t whose
-  /// barycentre lies within radius of centre (u = barycentre - centre,
-  /// offsets t's as given to the constructor), except that the cells entirely
-  /// within hole of centre may be passed over. Each (y, z) row of cells is
-  /// read only over the cells that meet the ball and miss the hole.
-  /// reach: a radius slightly above radius that the cells read must cover
-  /// (so that rounding in the bounds of the cells never drops a point).
-  template <typename Visit>
-  void forEachInRing(
-    const Vec3& centre, double hole, double radius, double reach, Visit&& visit) const
+  /// Calls visitRun(begin, end) for runs of slots [begin, end) that hold
+  /// every indexed triangle whose barycentre lies within reach of centre,
+  /// except that the cells entirely within hole of centre may be passed
+  /// over. Each (y, z) row of cells is read only over the cells that meet
+  /// the ball and miss the hole; the caller tests the slots of a run (they
+  /// are contiguous in memory, so that they can be tested several at a
+  /// time). reach: a radius slightly above the one the caller tests, so
+  /// that rounding in the bounds of the cells never drops a point.
+  template <typename VisitRun>
+  void forEachRunInRing(const Vec3& centre, double hole, double reach, VisitRun&& visitRun) const
   {
     std::array<int, 3> lo, hi;
     for (int k = 0; k < 3; ++k)
@@ -146,7 +146,6 @@ public:
       lo[k] = this->cellCoordinate(centre[k] - reach, k);
       hi[k] = this->cellCoordinate(centre[k] + reach, k);
     }
-    const double radius2 = radius * radius;
     const double reach2 = reach * reach;
     const double hole2 = hole > 0.0 ? hole * hole : -1.0;
     for (int z = lo[2]; z <= hi[2]; ++z)
@@ -184,8 +183,8 @@ public:
           }
         }
         const std::size_t row = (static_cast<std::size_t>(z) * this->Dims[1] + y) * this->Dims[0];
-        this->visitCells(row, first, holeFirst - 1, centre, radius2, visit);
-        this->visitCells(row, holeLast + 1, last, centre, radius2, visit);
+        this->visitCells(row, first, holeFirst - 1, visitRun);
+        this->visitCells(row, holeLast + 1, last, visitRun);
       }
     }
   }
@@ -193,25 +192,32 @@ public:
   /// The largest reach of the offsets given to the constructor.
   double largestReach() const { return this->LargestReach; }
 
-private:
-  template <typename Visit>
-  void visitCells(
-    std::size_t row, int first, int last, const Vec3& centre, double radius2, Visit& visit) const
+  /// The triangle in a slot, its barycentre by coordinate, and component c
+  /// of the offset of its vertex k, rounded to float, at [3 k + c].
+  std::int32_t id(std::int32_t slot) const { return this->Ids[slot]; }
+  const double* coordinates(int c) const { return this->Barycentres[c].data(); }
+  const float* offsets(int kc) const { return this->Offsets[kc].data(); }
+  Vec3 barycentre(std::int32_t slot) const
   {
-    if (first > last)
+    return { this->Barycentres[0][slot], this->Barycentres[1][slot], this->Barycentres[2][slot] };
+  }
+  /// What the region growing reads of the triangle in a slot, in slot
+  /// order (near in memory for triangles near in space).
+  const Vec3& normal(std::int32_t slot) const { return this->Normals[slot]; }
+  double weightedArea(std::int32_t slot) const { return this->WeightedAreas[slot]; }
+  Vec3 offset(std::int32_t slot, int k) const
+  {
+    return { this->Offsets[3 * k][slot], this->Offsets[3 * k + 1][slot],
+      this->Offsets[3 * k + 2][slot] };
+  }
+
+private:
+  template <typename VisitRun>
+  void visitCells(std::size_t row, int first, int last, VisitRun& visitRun) const
+  {
+    if (first <= last)
     {
-      return;
-    }
-    const std::int32_t begin = this->Start[row + first];
-    const std::int32_t end = this->Start[row + last + 1];
-    for (std::int32_t i = begin; i < end; ++i)
-    {
-      const Vec3 u = this->Points[i] - centre;
-      const double d2 = u.squaredNorm();
-      if (d2 <= radius2)
-      {
-        visit(this->Ids[i], u, this->Offsets[i]);
-      }
+      visitRun(this->Start[row + first], this->Start[row + last + 1]);
     }
   }
 
@@ -273,7 +279,8 @@ private:
     this->InverseCellSize = 1.0 / h;
   }
 
-  void fill(const TriangleGeometry& geometry, const std::vector<VertexOffsets>& offsets)
+  void fill(const TriangleGeometry& geometry, const std::vector<VertexOffsets>& offsets,
+    const std::vector<Vec3>& normals, double weight)
   {
     const std::size_t cells =
       static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
@@ -293,8 +300,16 @@ private:
       this->Start[c + 1] += this->Start[c];
     }
     this->Ids.resize(this->Start[cells]);
-    this->Points.resize(this->Start[cells]);
-    this->Offsets.resize(this->Start[cells]);
+    this->Normals.resize(this->Start[cells]);
+    this->WeightedAreas.resize(this->Start[cells]);
+    for (std::vector<double>& coordinate : this->Barycentres)
+    {
+      coordinate.resize(this->Start[cells]);
+    }
+    for (std::vector<float>& component : this->Offsets)
+    {
+      component.resize(this->Start[cells]);
+    }
     std::vector<std::int32_t> next(this->Start.begin(), this->Start.end() - 1);
     for (std::size_t t = 0; t < n; ++t)
     {
@@ -302,8 +317,17 @@ private:
       {
         const std::int32_t slot = next[cellOf[t]]++;
         this->Ids[slot] = static_cast<std::int32_t>(t);
-        this->Points[slot] = geometry.barycentres[t];
-        this->Offsets[slot] = offsets[t];
+        this->Normals[slot] = normals[t];
+        // Times a power of two: exact.
+        this->WeightedAreas[slot] = geometry.areas[t] * weight;
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Barycentres[c][slot] = geometry.barycentres[t][c];
+        }
+        for (int kc = 0; kc < 9; ++kc)
+        {
+          this->Offsets[kc][slot] = offsets[t].xyz[kc];
+        }
         this->LargestReach = std::max(this->LargestReach, offsets[t].reach());
       }
     }
@@ -331,8 +355,11 @@ private:
   std::array<int, 3> Dims = { 1, 1, 1 };
   std::vector<std::int32_t> Start;
   std::vector<std::int32_t> Ids;
-  std::vector<Vec3> Points;
-  std::vector<VertexOffsets> Offsets; ///< [slot]
+  /// By coordinate and by slot, so that slots load several to a vector.
+  std::array<std::vector<double>, 3> Barycentres;
+  std::array<std::vector<float>, 9> Offsets; ///< [3 k + c][slot]
+  std::vector<Vec3> Normals;
+  std::vector<double> WeightedAreas;
   double LargestReach = 0.0;
 };
 
@@ -545,15 +572,40 @@ struct Candidate
 {
   double priority; ///< |distance of its barycentre to the separating plane|
   std::int32_t triangle;
+  std::int32_t slot;       ///< in the grid of its sampling level
   std::uint8_t side;       ///< 0: right (signed distance >= 0), 1: left
   std::uint8_t firstScale; ///< smallest scale whose sphere contains all three vertices
-  std::uint8_t rate;       ///< its ring's sample has rate 2^-rate: its area counts 2^rate times
+  std::uint8_t level;      ///< its sampling level
 
   bool operator<(const Candidate& o) const
   {
     // The id breaks ties so that the order, hence the result, is unique.
     return priority != o.priority ? priority < o.priority : triangle < o.triangle;
   }
+};
+
+/// The candidates of an edge, in a buffer that only grows: room is made
+/// once per run of grid slots, so that adding one is a store.
+class CandidateList
+{
+public:
+  void clear() { this->Count = 0; }
+  /// Makes room for n more.
+  void reserve(std::size_t n)
+  {
+    if (this->Count + n > this->Items.size())
+    {
+      this->Items.resize(std::max(2 * this->Items.size(), this->Count + n));
+    }
+  }
+  /// After reserve().
+  void add(const Candidate& c) { this->Items[this->Count++] = c; }
+  std::size_t size() const { return this->Count; }
+  const Candidate& operator[](std::size_t i) const { return this->Items[i]; }
+
+private:
+  std::vector<Candidate> Items;
+  std::size_t Count = 0;
 };
 
 /// Sorts candidates by (priority, triangle), the order of Candidate's <,
@@ -565,7 +617,7 @@ class CandidateOrder
 {
 public:
   /// The indices of the candidates in sorted order (valid until the next call).
-  const std::vector<std::uint64_t>& sort(const std::vector<Candidate>& candidates)
+  const std::vector<std::uint64_t>& sort(const CandidateList& candidates)
   {
     const std::size_t n = candidates.size();
     this->Keys.resize(n);
@@ -603,7 +655,7 @@ private:
   static constexpr std::size_t SmallSort = 64;
 
   /// Sorts keys by the order of the candidates in their low halves.
-  static void sortExactly(const std::vector<Candidate>& candidates,
+  static void sortExactly(const CandidateList& candidates,
     std::vector<std::uint64_t>::iterator begin, std::vector<std::uint64_t>::iterator end)
   {
     if (end - begin > 1)
@@ -652,6 +704,171 @@ private:
 
   std::vector<std::uint64_t> Keys;
   std::vector<std::uint64_t> Buffer;
+};
+
+/// The candidates of one ring of an edge's spheres, taken from the runs of
+/// grid slots that its query reads: the triangles (seeds aside) whose
+/// barycentre lies within the ball and whose farthest vertex falls in the
+/// ring. The farthest vertex's squared distance far2 is estimated from the
+/// float offsets; its class in the ring is taken from the estimate when the
+/// margin leaves no doubt (nearly every triangle), from far2 otherwise, so
+/// the class is always far2's. On a processor with AVX2 four slots are
+/// tested at a time; both paths give the same candidates.
+struct RingCollector
+{
+  const TriangleMesh& mesh;
+  const BarycentreGrid& grid;
+  const RingClasses classes;
+  const Vec3& centre;
+  const Vec3& planeNormal;
+  const std::array<std::int32_t, 2>& seeds;
+  const double radius2; ///< of the ball that barycentres must lie in
+  const double margin;  ///< bound of |far2 - its estimate|
+  const std::uint8_t level;
+  CandidateList& candidates;
+
+  /// A class of add(): the estimate left the class in doubt.
+  static constexpr int Unsettled = -3;
+
+  void collect(std::int32_t begin, std::int32_t end)
+  {
+    this->candidates.reserve(static_cast<std::size_t>(end - begin));
+#if defined(FL_SIMD_AVX2)
+    if (simd::avx2())
+    {
+      begin = this->collectAvx2(begin, end);
+    }
+#endif
+    for (std::int32_t slot = begin; slot < end; ++slot)
+    {
+      const Vec3 u = this->grid.barycentre(slot) - this->centre;
+      if (squaredLength(u) > this->radius2)
+      {
+        continue;
+      }
+      double estimate = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        estimate = std::max(estimate, squaredLength(u + this->grid.offset(slot, k)));
+      }
+      const int ring = this->classes.of(estimate + this->margin);
+      this->add(slot, u, estimate - this->margin > this->classes.lowerEnd(ring) ? ring : Unsettled);
+    }
+  }
+
+private:
+  /// The squared length in the order the vector path sums it.
+  static double squaredLength(const Vec3& v)
+  {
+    return (v.x() * v.x() + v.y() * v.y()) + v.z() * v.z();
+  }
+
+  /// Adds the triangle of slot (u: its barycentre - centre, ring: the class
+  /// of its far2 or Unsettled) if it is a candidate of the ring.
+  void add(std::int32_t slot, const Vec3& u, int ring)
+  {
+    const std::int32_t t = this->grid.id(slot);
+    if (t == this->seeds[0] || t == this->seeds[1])
+    {
+      return;
+    }
+    if (ring == Unsettled)
+    {
+      ring = this->classes.of(farthestVertex2(this->mesh, t, this->centre));
+    }
+    if (ring < 0)
+    {
+      return;
+    }
+    const double distance = this->planeNormal.dot(u);
+    this->candidates.add(
+      { std::abs(distance), t, slot, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1),
+        static_cast<std::uint8_t>(ring), this->level });
+  }
+
+#if defined(FL_SIMD_AVX2)
+  __attribute__((target("avx2"))) static __m256d squaredLength(__m256d x, __m256d y, __m256d z)
+  {
+    return _mm256_add_pd(
+      _mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z));
+  }
+
+  /// The scalar loop of collect() on four slots at a time, up to the last
+  /// full group of four; returns where it stopped. Each lane computes what
+  /// the scalar loop does, in the same order, without FMA; a lane goes on to
+  /// add() unless it is outside the ball, or settled outside the ring.
+  __attribute__((target("avx2"))) std::int32_t collectAvx2(std::int32_t begin, std::int32_t end)
+  {
+    const double* x = this->grid.coordinates(0);
+    const double* y = this->grid.coordinates(1);
+    const double* z = this->grid.coordinates(2);
+    const __m256d cx = _mm256_set1_pd(this->centre.x());
+    const __m256d cy = _mm256_set1_pd(this->centre.y());
+    const __m256d cz = _mm256_set1_pd(this->centre.z());
+    const __m256d radius2 = _mm256_set1_pd(this->radius2);
+    const __m256d margin = _mm256_set1_pd(this->margin);
+    const __m256d inner2 = _mm256_set1_pd(this->classes.inner2);
+    const __m256d outer2 = _mm256_set1_pd(this->classes.outer2);
+    const __m256d below = _mm256_set1_pd(-std::numeric_limits<double>::infinity());
+    const __m256d one = _mm256_set1_pd(1.0);
+    std::int32_t slot = begin;
+    for (; slot + 4 <= end; slot += 4)
+    {
+      const __m256d ux = _mm256_sub_pd(_mm256_loadu_pd(x + slot), cx);
+      const __m256d uy = _mm256_sub_pd(_mm256_loadu_pd(y + slot), cy);
+      const __m256d uz = _mm256_sub_pd(_mm256_loadu_pd(z + slot), cz);
+      const int inBall =
+        _mm256_movemask_pd(_mm256_cmp_pd(squaredLength(ux, uy, uz), radius2, _CMP_LE_OQ));
+      if (inBall == 0)
+      {
+        continue;
+      }
+      __m256d estimate = _mm256_setzero_pd();
+      for (int k = 0; k < 3; ++k)
+      {
+        const __m256d ox = _mm256_cvtps_pd(_mm_loadu_ps(this->grid.offsets(3 * k) + slot));
+        const __m256d oy = _mm256_cvtps_pd(_mm_loadu_ps(this->grid.offsets(3 * k + 1) + slot));
+        const __m256d oz = _mm256_cvtps_pd(_mm_loadu_ps(this->grid.offsets(3 * k + 2) + slot));
+        estimate = _mm256_max_pd(estimate,
+          squaredLength(_mm256_add_pd(ux, ox), _mm256_add_pd(uy, oy), _mm256_add_pd(uz, oz)));
+      }
+      // RingClasses::of(high) and lowerEnd of that class, lane by lane.
+      const __m256d high = _mm256_add_pd(estimate, margin);
+      __m256d count = _mm256_setzero_pd();
+      __m256d lowerEnd = inner2;
+      for (double r2 : this->classes.radii2)
+      {
+        const __m256d radius = _mm256_set1_pd(r2);
+        const __m256d under = _mm256_cmp_pd(radius, high, _CMP_LT_OQ);
+        count = _mm256_add_pd(count, _mm256_and_pd(under, one));
+        lowerEnd = _mm256_max_pd(lowerEnd, _mm256_blendv_pd(below, radius, under));
+      }
+      const __m256d beyond = _mm256_cmp_pd(high, outer2, _CMP_GT_OQ);
+      const __m256d inside = _mm256_cmp_pd(high, inner2, _CMP_LE_OQ);
+      lowerEnd = _mm256_blendv_pd(lowerEnd, outer2, beyond);
+      lowerEnd = _mm256_blendv_pd(lowerEnd, below, inside);
+      const __m256d settled = _mm256_cmp_pd(_mm256_sub_pd(estimate, margin), lowerEnd, _CMP_GT_OQ);
+      const int settledOutside =
+        _mm256_movemask_pd(_mm256_and_pd(settled, _mm256_or_pd(beyond, inside)));
+      int lanes = inBall & ~settledOutside;
+      if (lanes == 0)
+      {
+        continue;
+      }
+      alignas(32) double counts[4];
+      _mm256_store_pd(counts, count);
+      const int settledLanes = _mm256_movemask_pd(settled);
+      for (; lanes != 0; lanes &= lanes - 1)
+      {
+        const int lane = __builtin_ctz(lanes);
+        const Vec3 u = this->grid.barycentre(slot + lane) - this->centre;
+        this->add(
+          slot + lane, u, (settledLanes >> lane) & 1 ? static_cast<int>(counts[lane]) : Unsettled);
+      }
+    }
+    return slot;
+  }
+#endif
 };
 
 /// A sorted candidate with what the region growing reads, gathered once per
@@ -732,7 +949,7 @@ struct Acceptance
 /// Per-thread buffers, reused by every edge the thread processes.
 struct Scratch
 {
-  std::vector<Candidate> candidates;
+  CandidateList candidates;
   CandidateOrder order;
   std::vector<Visit> visits; ///< the candidates in visiting order
   RegionSums regions;
@@ -883,8 +1100,9 @@ private:
       // emptier than one triangle.
       const int rate = this->samplingRate(level);
       const double cell = std::max(0.25 * reach, meanEdge * std::sqrt(std::ldexp(1.0, rate)));
-      this->Grids.emplace_back(
-        this->Geometry, cell, offsets, this->Keys, std::uint64_t(1) << (32 - rate));
+      // A sample of rate 2^-rate weights its areas by 2^rate.
+      this->Grids.emplace_back(this->Geometry, cell, offsets, this->Normals, LevelWeights[rate],
+        this->Keys, std::uint64_t(1) << (32 - rate));
     }
   }
 
@@ -949,9 +1167,8 @@ private:
     for (std::size_t i = 0; i < order.size(); ++i)
     {
       const Candidate& c = scratch.candidates[order[i]];
-      // Times 2^level: exact, as the ldexp it stands for.
-      scratch.visits[i] = { this->Normals[c.triangle],
-        this->Geometry.areas[c.triangle] * LevelWeights[c.rate], c.side, c.firstScale };
+      const BarycentreGrid& grid = this->Grids[c.level];
+      scratch.visits[i] = { grid.normal(c.slot), grid.weightedArea(c.slot), c.side, c.firstScale };
     }
   }
 
@@ -967,7 +1184,6 @@ private:
     // barycentre lies within the inner radius less its reach has its three
     // vertices within the inner sphere: the query may pass those over.
     const BarycentreGrid& grid = this->Grids[level];
-    const int rate = this->samplingRate(level);
     const double hole = inner2 > 0.0 ? (std::sqrt(inner2) - (1.0 + 1e-6) * grid.largestReach()) *
                                            (1.0 - RoundingSlack) -
                                          4.0 * this->CoordinateSlack
@@ -980,33 +1196,11 @@ private:
     const double error = 1.2e-7 * grid.largestReach() + 4.0 * this->CoordinateSlack;
     const double margin = 2.0 * span * error + error * error +
                           8.0 * std::numeric_limits<double>::epsilon() * span * span;
-    grid.forEachInRing(midpoint, hole, radius,
+    RingCollector collector{ this->Mesh, grid, classes, midpoint, planeNormal, seeds,
+      radius * radius, margin, static_cast<std::uint8_t>(level), scratch.candidates };
+    grid.forEachRunInRing(midpoint, hole,
       radius * (1.0 + RoundingSlack) + 2.0 * this->CoordinateSlack,
-      [&](std::int32_t t, const Vec3& u, const VertexOffsets& offsets)
-      {
-        if (t == seeds[0] || t == seeds[1])
-        {
-          return;
-        }
-        // The class of the farthest vertex's squared distance far2, from
-        // its float estimate when the margin leaves it no doubt (nearly
-        // every triangle), from far2 otherwise.
-        const double estimate = std::max({ (u + offsets.offset(0)).squaredNorm(),
-          (u + offsets.offset(1)).squaredNorm(), (u + offsets.offset(2)).squaredNorm() });
-        int ring = classes.of(estimate + margin);
-        if (!(estimate - margin > classes.lowerEnd(ring)))
-        {
-          ring = classes.of(farthestVertex2(this->Mesh, t, midpoint));
-        }
-        if (ring < 0)
-        {
-          return;
-        }
-        const double distance = planeNormal.dot(u);
-        scratch.candidates.push_back(
-          { std::abs(distance), t, static_cast<std::uint8_t>(distance >= 0.0 ? 0 : 1),
-            static_cast<std::uint8_t>(ring), static_cast<std::uint8_t>(rate) });
-      });
+      [&](std::int32_t begin, std::int32_t end) { collector.collect(begin, end); });
   }
 
   /// Region growing at every scale from firstGrown on, in one pass over the
