@@ -1225,33 +1225,15 @@ private:
       scratch.rejected[2 * s + 1].clear();
     }
     std::uint64_t visited = 0;
-    const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
 #if defined(FL_SIMD_AVX2)
-    const bool vectorised = simd::avx2();
-#endif
-    for (std::int32_t i = 0; i < nVisits; ++i)
+    if (simd::avx2())
     {
-      const Visit& c = scratch.visits[i];
-      const std::size_t first = std::max<std::size_t>(c.firstScale, firstGrown);
-      visited += nScales - first;
-#if defined(FL_SIMD_AVX2)
-      if (vectorised)
-      {
-        this->offerAvx2(c, i, first, nScales, scratch);
-        continue;
-      }
+      visited = this->growAvx2(firstGrown, scratch);
+    }
+    else
 #endif
-      for (std::size_t s = first; s < nScales; ++s)
-      {
-        if (this->Accepts(c.normal, regions.sum(c.side, s)))
-        {
-          regions.add(c.side, s, c.normal, c.area);
-        }
-        else
-        {
-          scratch.rejected[2 * s + c.side].push_back(i);
-        }
-      }
+    {
+      visited = this->grow(firstGrown, scratch);
     }
     if (this->Retest)
     {
@@ -1280,58 +1262,95 @@ private:
     }
   }
 
-#if defined(FL_SIMD_AVX2)
-  /// Offers visit c (index i) to the regions of its side at scales first to
-  /// nScales - 1, four scales at a time: the acceptance test and the sums of
-  /// the portable loop, operation for operation (products and sums rounded
-  /// apart, as without FMA), so that both give the same bits.
-  __attribute__((target("avx2"))) void offerAvx2(
-    const Visit& c, std::int32_t i, std::size_t first, std::size_t nScales, Scratch& scratch) const
+  /// The growing of growRegions over the sorted candidates (scratch.visits),
+  /// at the scales from firstGrown on; returns the number of offers.
+  std::uint64_t grow(std::size_t firstGrown, Scratch& scratch) const
   {
-    double* x = scratch.regions.component(c.side, 0);
-    double* y = scratch.regions.component(c.side, 1);
-    double* z = scratch.regions.component(c.side, 2);
-    const __m256d nx = _mm256_set1_pd(c.normal.x());
-    const __m256d ny = _mm256_set1_pd(c.normal.y());
-    const __m256d nz = _mm256_set1_pd(c.normal.z());
-    const __m256d ax = _mm256_set1_pd(c.area * c.normal.x());
-    const __m256d ay = _mm256_set1_pd(c.area * c.normal.y());
-    const __m256d az = _mm256_set1_pd(c.area * c.normal.z());
-    const __m256d cos2 = _mm256_set1_pd(this->Accepts.cos2);
-    const __m256d zero = _mm256_setzero_pd();
-    const bool acute = this->Accepts.cos >= 0.0;
-    for (std::size_t s = first; s < nScales; s += 4)
+    const std::size_t nScales = this->Radii.size();
+    RegionSums& regions = scratch.regions;
+    std::uint64_t visited = 0;
+    const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
+    for (std::int32_t i = 0; i < nVisits; ++i)
     {
-      const __m256d sx = _mm256_loadu_pd(x + s);
-      const __m256d sy = _mm256_loadu_pd(y + s);
-      const __m256d sz = _mm256_loadu_pd(z + s);
-      const __m256d d = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(nx, sx), _mm256_mul_pd(ny, sy)), _mm256_mul_pd(nz, sz));
-      const __m256d norm2 = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)), _mm256_mul_pd(sz, sz));
-      const __m256d limit2 = _mm256_mul_pd(cos2, norm2);
-      const __m256d d2 = _mm256_mul_pd(d, d);
-      const __m256d accept =
-        acute
-          ? _mm256_and_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ), _mm256_cmp_pd(d2, limit2, _CMP_GT_OQ))
-          : _mm256_or_pd(_mm256_cmp_pd(d, zero, _CMP_GE_OQ), _mm256_cmp_pd(d2, limit2, _CMP_LT_OQ));
-      // Lanes past the last scale (the next component's, or padding) are
-      // written back as they were and not rejected.
-      const int lanes = static_cast<int>(std::min<std::size_t>(4, nScales - s));
-      const int valid = (1 << lanes) - 1;
-      const __m256d inRange = _mm256_cmp_pd(
-        _mm256_set_pd(3.0, 2.0, 1.0, 0.0), _mm256_set1_pd(static_cast<double>(lanes)), _CMP_LT_OQ);
-      const __m256d add = _mm256_and_pd(accept, inRange);
-      const int accepted = _mm256_movemask_pd(add);
-      _mm256_storeu_pd(x + s, _mm256_blendv_pd(sx, _mm256_add_pd(sx, ax), add));
-      _mm256_storeu_pd(y + s, _mm256_blendv_pd(sy, _mm256_add_pd(sy, ay), add));
-      _mm256_storeu_pd(z + s, _mm256_blendv_pd(sz, _mm256_add_pd(sz, az), add));
-      for (int rejected = valid & ~accepted; rejected != 0; rejected &= rejected - 1)
+      const Visit& c = scratch.visits[i];
+      const std::size_t first = std::max<std::size_t>(c.firstScale, firstGrown);
+      visited += nScales - first;
+      for (std::size_t s = first; s < nScales; ++s)
       {
-        const std::size_t scale = s + static_cast<std::size_t>(__builtin_ctz(rejected));
-        scratch.rejected[2 * scale + c.side].push_back(i);
+        if (this->Accepts(c.normal, regions.sum(c.side, s)))
+        {
+          regions.add(c.side, s, c.normal, c.area);
+        }
+        else
+        {
+          scratch.rejected[2 * s + c.side].push_back(i);
+        }
       }
     }
+    return visited;
+  }
+
+#if defined(FL_SIMD_AVX2)
+  /// grow() with each candidate offered to four scales at a time: the
+  /// acceptance test and the sums of the portable loop, operation for
+  /// operation (products and sums rounded apart, as without FMA), so that
+  /// both give the same bits.
+  __attribute__((target("avx2"))) std::uint64_t growAvx2(
+    std::size_t firstGrown, Scratch& scratch) const
+  {
+    const std::size_t nScales = this->Radii.size();
+    const __m256d cos2 = _mm256_set1_pd(this->Accepts.cos2);
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d laneIndices = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
+    const bool acute = this->Accepts.cos >= 0.0;
+    std::uint64_t visited = 0;
+    const auto nVisits = static_cast<std::int32_t>(scratch.visits.size());
+    for (std::int32_t i = 0; i < nVisits; ++i)
+    {
+      const Visit& c = scratch.visits[i];
+      const std::size_t first = std::max<std::size_t>(c.firstScale, firstGrown);
+      visited += nScales - first;
+      double* x = scratch.regions.component(c.side, 0);
+      double* y = scratch.regions.component(c.side, 1);
+      double* z = scratch.regions.component(c.side, 2);
+      const __m256d nx = _mm256_set1_pd(c.normal.x());
+      const __m256d ny = _mm256_set1_pd(c.normal.y());
+      const __m256d nz = _mm256_set1_pd(c.normal.z());
+      const __m256d ax = _mm256_set1_pd(c.area * c.normal.x());
+      const __m256d ay = _mm256_set1_pd(c.area * c.normal.y());
+      const __m256d az = _mm256_set1_pd(c.area * c.normal.z());
+      for (std::size_t s = first; s < nScales; s += 4)
+      {
+        const __m256d sx = _mm256_loadu_pd(x + s);
+        const __m256d sy = _mm256_loadu_pd(y + s);
+        const __m256d sz = _mm256_loadu_pd(z + s);
+        const __m256d d = _mm256_add_pd(
+          _mm256_add_pd(_mm256_mul_pd(nx, sx), _mm256_mul_pd(ny, sy)), _mm256_mul_pd(nz, sz));
+        const __m256d norm2 = _mm256_add_pd(
+          _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sy, sy)), _mm256_mul_pd(sz, sz));
+        const __m256d limit2 = _mm256_mul_pd(cos2, norm2);
+        const __m256d d2 = _mm256_mul_pd(d, d);
+        const __m256d accept = acute ? _mm256_and_pd(_mm256_cmp_pd(d, zero, _CMP_GT_OQ),
+                                         _mm256_cmp_pd(d2, limit2, _CMP_GT_OQ))
+                                     : _mm256_or_pd(_mm256_cmp_pd(d, zero, _CMP_GE_OQ),
+                                         _mm256_cmp_pd(d2, limit2, _CMP_LT_OQ));
+        // Lanes past the last scale (the next component's, or padding) are
+        // written back as they were and not rejected.
+        const __m256d inRange =
+          _mm256_cmp_pd(laneIndices, _mm256_set1_pd(static_cast<double>(nScales - s)), _CMP_LT_OQ);
+        const __m256d add = _mm256_and_pd(accept, inRange);
+        _mm256_storeu_pd(x + s, _mm256_blendv_pd(sx, _mm256_add_pd(sx, ax), add));
+        _mm256_storeu_pd(y + s, _mm256_blendv_pd(sy, _mm256_add_pd(sy, ay), add));
+        _mm256_storeu_pd(z + s, _mm256_blendv_pd(sz, _mm256_add_pd(sz, az), add));
+        const int rejected = _mm256_movemask_pd(_mm256_andnot_pd(accept, inRange));
+        for (int lanes = rejected; lanes != 0; lanes &= lanes - 1)
+        {
+          const std::size_t scale = s + static_cast<std::size_t>(__builtin_ctz(lanes));
+          scratch.rejected[2 * scale + c.side].push_back(i);
+        }
+      }
+    }
+    return visited;
   }
 #endif
 
