@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <random>
+
+#include <unistd.h>
 
 using namespace fl;
 
@@ -97,11 +100,14 @@ void writeText(const std::string& path, const std::string& text)
 
 std::string loadError(const std::string& text)
 {
-  const std::string path = test::tempFile("svm-corrupt.model");
+  // One file per process: CTest runs the tests that call this in parallel.
+  const std::string path =
+    test::tempFile("svm-corrupt-" + std::to_string(static_cast<long>(getpid())) + ".model");
   writeText(path, text);
   SvmModel model;
   std::string error;
   EXPECT_FALSE(SvmModel::load(path, model, error)) << "loaded:\n" << text.substr(0, 400);
+  std::remove(path.c_str());
   return error;
 }
 
