@@ -305,9 +305,15 @@ void SvmModel::decisionsSequential(
 std::vector<double> SvmModel::decisions(const std::vector<double>& features, std::size_t* nonFinite,
   const std::function<void(double)>& progress) const
 {
+  const std::size_t n = this->featureCount();
+  return this->decisions(features.data(), n ? features.size() / n : 0, nonFinite, progress);
+}
+
+std::vector<double> SvmModel::decisions(const double* features, std::size_t rows,
+  std::size_t* nonFinite, const std::function<void(double)>& progress) const
+{
   constexpr std::size_t BlockRows = SvmDecisionFunction::BlockRows;
   const std::size_t n = this->featureCount();
-  const std::size_t rows = n ? features.size() / n : 0;
   std::vector<double> out(rows, 0.0);
   const std::size_t blocks = (rows + BlockRows - 1) / BlockRows;
   std::vector<std::size_t> badPerBlock(blocks, 0); // counted at each chunk's first block
@@ -321,7 +327,7 @@ std::vector<double> SvmModel::decisions(const std::vector<double>& features, std
       const std::size_t first = begin * BlockRows;
       const std::size_t count = std::min(end * BlockRows, rows) - first;
       this->decisionsSequential(
-        features.data() + first * n, count, out.data() + first, &badPerBlock[begin]);
+        features + first * n, count, out.data() + first, &badPerBlock[begin]);
     },
     progress, 0.0, 1.0, 20, 16);
   if (nonFinite)

@@ -172,6 +172,9 @@ public:
   /// fl::Cancelled to stop.
   std::vector<double> decisions(const std::vector<double>& features,
     std::size_t* nonFinite = nullptr, const std::function<void(double)>& progress = {}) const;
+  /// The same on rows x featureCount() values read in place.
+  std::vector<double> decisions(const double* features, std::size_t rows,
+    std::size_t* nonFinite = nullptr, const std::function<void(double)>& progress = {}) const;
 
   /// The same, on the calling thread only (for callers that are already
   /// parallel, like the grid search).

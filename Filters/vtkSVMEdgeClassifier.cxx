@@ -6,6 +6,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
@@ -41,21 +42,25 @@ long long modificationTime(const std::string& path)
 
 } // namespace
 
-bool vtkSVMEdgeClassifier::ReadEdgeFeatures(vtkPolyData* input, std::vector<double>& values,
-  std::vector<std::string>& names, int& version, std::string& error)
+namespace
+{
+/// The `EdgeFeatures` array of edge lines after the checks of
+/// ReadEdgeFeatures (null with error set), with its names and version.
+vtkDataArray* edgeFeatureArray(
+  vtkPolyData* input, std::vector<std::string>& names, int& version, std::string& error)
 {
   vtkDataArray* array = input->GetCellData()->GetArray("EdgeFeatures");
   if (array == nullptr)
   {
     error = "the input has no 'EdgeFeatures' cell array: connect the output of the Edge "
             "Feature Vector filter (vtkEdgeFeatureVector)";
-    return false;
+    return nullptr;
   }
   if (array->GetNumberOfTuples() != input->GetNumberOfCells())
   {
     error = "'EdgeFeatures' has " + std::to_string(array->GetNumberOfTuples()) + " tuples for " +
             std::to_string(input->GetNumberOfCells()) + " edges";
-    return false;
+    return nullptr;
   }
   const int components = array->GetNumberOfComponents();
   names.clear();
@@ -66,7 +71,7 @@ bool vtkSVMEdgeClassifier::ReadEdgeFeatures(vtkPolyData* input, std::vector<doub
     {
       error = "component " + std::to_string(c + 1) +
               " of 'EdgeFeatures' has no name (the names identify the features)";
-      return false;
+      return nullptr;
     }
     names.emplace_back(name);
   }
@@ -75,18 +80,53 @@ bool vtkSVMEdgeClassifier::ReadEdgeFeatures(vtkPolyData* input, std::vector<doub
   {
     error = "the input has no 'EdgeFeaturesVersion' field-data array (it comes with "
             "'EdgeFeatures' from vtkEdgeFeatureVector)";
-    return false;
+    return nullptr;
   }
   version = static_cast<int>(versionArray->GetComponent(0, 0));
+  return array;
+}
+} // namespace
+
+bool vtkSVMEdgeClassifier::ReadEdgeFeatures(vtkPolyData* input, std::vector<double>& values,
+  std::vector<std::string>& names, int& version, std::string& error)
+{
+  const double* view = nullptr;
+  if (!ViewEdgeFeatures(input, values, view, names, version, error))
+  {
+    return false;
+  }
+  if (view != values.data())
+  {
+    values.assign(view, view + input->GetNumberOfCells() * names.size());
+  }
+  return true;
+}
+
+bool vtkSVMEdgeClassifier::ViewEdgeFeatures(vtkPolyData* input, std::vector<double>& copy,
+  const double*& values, std::vector<std::string>& names, int& version, std::string& error)
+{
+  vtkDataArray* array = edgeFeatureArray(input, names, version, error);
+  if (array == nullptr)
+  {
+    return false;
+  }
+  if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    copy.clear();
+    values = doubles->GetPointer(0);
+    return true;
+  }
   const vtkIdType rows = array->GetNumberOfTuples();
-  values.resize(static_cast<std::size_t>(rows) * components);
+  const int components = array->GetNumberOfComponents();
+  copy.resize(static_cast<std::size_t>(rows) * components);
   for (vtkIdType r = 0; r < rows; ++r)
   {
     for (int c = 0; c < components; ++c)
     {
-      values[static_cast<std::size_t>(r) * components + c] = array->GetComponent(r, c);
+      copy[static_cast<std::size_t>(r) * components + c] = array->GetComponent(r, c);
     }
   }
+  values = copy.data();
   return true;
 }
 
@@ -121,11 +161,12 @@ int vtkSVMEdgeClassifier::RequestData(
   vtkPolyData* output = nullptr;
   GetPolyData(inputVector, outputVector, input, output);
   this->UsedModelFile.clear();
-  std::vector<double> features;
+  std::vector<double> copy;
+  const double* features = nullptr;
   std::vector<std::string> names;
   int version = 0;
   std::string error;
-  if (input == nullptr || !ReadEdgeFeatures(input, features, names, version, error))
+  if (input == nullptr || !ViewEdgeFeatures(input, copy, features, names, version, error))
   {
     vtkErrorMacro(<< (input ? error : std::string("no input")));
     return 0;
@@ -153,8 +194,9 @@ int vtkSVMEdgeClassifier::RequestData(
       !this->RunReportingErrors(output,
         [&]
         {
-          decisions = this->Model->decisions(
-            features, &nonFinite, vtkFeatureLinesAbort::Progress(this, 0.1, 0.9));
+          decisions =
+            this->Model->decisions(features, static_cast<std::size_t>(input->GetNumberOfCells()),
+              &nonFinite, vtkFeatureLinesAbort::Progress(this, 0.1, 0.9));
         }))
   {
     return 0;

@@ -65,6 +65,12 @@ public:
   static bool ReadEdgeFeatures(vtkPolyData* edgeLines, std::vector<double>& values,
     std::vector<std::string>& names, int& version, std::string& error);
 
+  /// ReadEdgeFeatures without a copy where it can: values points into the
+  /// `EdgeFeatures` array when it is a vtkDoubleArray (valid while the
+  /// edge lines keep it), else into copy, which then holds the values.
+  static bool ViewEdgeFeatures(vtkPolyData* edgeLines, std::vector<double>& copy,
+    const double*& values, std::vector<std::string>& names, int& version, std::string& error);
+
   /// The model file used by the last run (the default model's path when
   /// ModelFileName is empty); empty before a successful run.
   const std::string& GetUsedModelFile() const { return this->UsedModelFile; }
