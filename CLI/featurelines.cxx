@@ -5,10 +5,16 @@
 #include "flAtomicFile.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <new>
 #include <string>
 #include <vector>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
 
 using namespace fl::cli;
 
@@ -29,6 +35,40 @@ commands:
 
 Meshes: .vtp .vtk .stl .ply .obj .off. Run 'featurelines COMMAND --help'.
 )";
+
+/// Runs the tool again, once, with glibc's malloc backing its large blocks
+/// by transparent huge pages (the tunable glibc.malloc.hugetlb=1, read
+/// only when a process starts). The arrays of a large mesh are touched for
+/// the first time in every stage, and on virtual machines a page fault can
+/// cost about 9 us per 4 KiB page: at 1M triangles this saves about 5 s of
+/// 60 (docs/benchmarks.md). Nothing changes when FEATURELINES_HUGE_PAGES is
+/// 0, when the environment already sets the tunable, or when the exec
+/// fails; on a kernel whose huge pages are off, or an older glibc, the
+/// tunable does nothing.
+void restartWithHugePages(char* argv[])
+{
+#if defined(__linux__) && defined(__GLIBC__)
+  const char* choice = std::getenv("FEATURELINES_HUGE_PAGES");
+  if (choice != nullptr && std::strcmp(choice, "0") == 0)
+  {
+    return;
+  }
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  std::string value = tunables != nullptr ? tunables : "";
+  if (value.find("glibc.malloc.hugetlb") != std::string::npos)
+  {
+    return;
+  }
+  value += std::string(value.empty() ? "" : ":") + "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0)
+  {
+    execv("/proc/self/exe", argv);
+  }
+  // Still here: the exec failed; run as started.
+#else
+  (void)argv;
+#endif
+}
 
 } // namespace
 
@@ -53,6 +93,7 @@ int main(int argc, char* argv[])
     printDiagnostic("error", std::string("unknown command '") + argv[1] + "' (see --help)");
     return 2;
   }
+  restartWithHugePages(argv);
   // An interrupted command leaves no temporary file behind.
   fl::removeTemporaryFilesOnSignals();
   try
