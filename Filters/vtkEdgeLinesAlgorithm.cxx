@@ -3,10 +3,12 @@
 
 #include "flBatchedFor.h"
 
+#include <vtkArrayDispatch.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataArrayRange.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -261,12 +263,22 @@ bool vtkEdgeLinesAlgorithm::GetEdgeArray(
   {
     return false;
   }
-  values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-  {
-    values[i] = array->GetComponent(i, 0);
-  }
+  ReadValues(array, values);
   return true;
+}
+
+void vtkEdgeLinesAlgorithm::ReadValues(vtkDataArray* array, std::vector<double>& values)
+{
+  values.resize(static_cast<std::size_t>(array->GetNumberOfValues()));
+  auto copy = [&](auto* typed)
+  {
+    const auto range = vtk::DataArrayValueRange(typed);
+    std::copy(range.cbegin(), range.cend(), values.begin());
+  };
+  if (!vtkArrayDispatch::Dispatch::Execute(array, copy))
+  {
+    copy(array);
+  }
 }
 
 namespace

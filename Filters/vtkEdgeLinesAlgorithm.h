@@ -95,6 +95,10 @@ public:
   /// it is missing or its size is not the number of edges.
   static bool GetEdgeArray(vtkPolyData* edgeLines, const char* name, std::vector<double>& values);
 
+  /// Every value of array as doubles, tuple by tuple (tuples x components),
+  /// read through its own value type rather than one virtual call each.
+  static void ReadValues(vtkDataArray* array, std::vector<double>& values);
+
 protected:
   vtkEdgeLinesAlgorithm();
   ~vtkEdgeLinesAlgorithm() override;

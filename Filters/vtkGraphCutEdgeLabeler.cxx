@@ -5,6 +5,7 @@
 #include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
@@ -77,14 +78,7 @@ bool ReadTangentPlaneAngles(
     return false;
   }
   scales = static_cast<std::size_t>(tpa->GetNumberOfComponents());
-  values.resize(static_cast<std::size_t>(n) * scales);
-  for (vtkIdType e = 0; e < n; ++e)
-  {
-    for (std::size_t k = 0; k < scales; ++k)
-    {
-      values[static_cast<std::size_t>(e) * scales + k] = tpa->GetComponent(e, static_cast<int>(k));
-    }
-  }
+  vtkEdgeLinesAlgorithm::ReadValues(tpa, values);
   return true;
 }
 } // namespace
@@ -149,13 +143,25 @@ std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(vtkPolyData*
     }
   }
   std::vector<double> bending(pairs.empty() ? 0 : dihedralDegrees.size() * pairs.size());
-  for (vtkIdType e = 0; e < n && !pairs.empty(); ++e)
+  if (!pairs.empty())
   {
-    for (std::size_t k = 0; k < pairs.size(); ++k)
+    // In place when the array holds doubles (the feature vector's output).
+    std::vector<double> copy;
+    auto* doubles = vtkDoubleArray::FastDownCast(features);
+    if (doubles == nullptr)
     {
-      bending[static_cast<std::size_t>(e) * pairs.size() + k] =
-        std::max(std::abs(features->GetComponent(e, pairs[k][0])),
-          std::abs(features->GetComponent(e, pairs[k][1])));
+      ReadValues(features, copy);
+    }
+    const double* values = doubles ? doubles->GetPointer(0) : copy.data();
+    const auto components = static_cast<std::size_t>(features->GetNumberOfComponents());
+    for (std::size_t e = 0; e < static_cast<std::size_t>(n); ++e)
+    {
+      const double* row = values + e * components;
+      for (std::size_t k = 0; k < pairs.size(); ++k)
+      {
+        bending[e * pairs.size() + k] =
+          std::max(std::abs(row[pairs[k][0]]), std::abs(row[pairs[k][1]]));
+      }
     }
   }
   return fl::planarCreases(

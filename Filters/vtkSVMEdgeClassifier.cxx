@@ -116,16 +116,7 @@ bool vtkSVMEdgeClassifier::ViewEdgeFeatures(vtkPolyData* input, std::vector<doub
     values = doubles->GetPointer(0);
     return true;
   }
-  const vtkIdType rows = array->GetNumberOfTuples();
-  const int components = array->GetNumberOfComponents();
-  copy.resize(static_cast<std::size_t>(rows) * components);
-  for (vtkIdType r = 0; r < rows; ++r)
-  {
-    for (int c = 0; c < components; ++c)
-    {
-      copy[static_cast<std::size_t>(r) * components + c] = array->GetComponent(r, c);
-    }
-  }
+  ReadValues(array, copy);
   values = copy.data();
   return true;
 }
