@@ -320,8 +320,8 @@ struct PointSums
   }
 
 #if defined(FL_SIMD_AVX2)
-  /// add() four points at a time; the lanes past end (the arrays are
-  /// padded) are masked out.
+  /// add() eight points at a time, with float exponentials; the lanes past
+  /// end (the arrays are padded) are masked out.
   __attribute__((target("avx2,fma"))) void addAvx2(
     std::int32_t begin, std::int32_t end, LaneSums& lanes) const
   {
@@ -337,28 +337,46 @@ struct PointSums
     const __m256d outCut2 = _mm256_set1_pd(outerCut2);
     const __m256d lane = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
     const __m256d last = _mm256_set1_pd(static_cast<double>(end));
-    for (std::int32_t i = begin; i < end; i += 4)
+    // Eight points a step: their distances in double, four at a time, and
+    // their weights' exponentials in eight float lanes (the arguments lie
+    // in [-2, 0], where the float exponential is within 2e-7 of std::exp).
+    for (std::int32_t i = begin; i < end; i += 8)
     {
-      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + i), cx);
-      const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + i), cy);
-      const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + i), cz);
-      const __m256d d2 = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
-      const __m256d index = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(i)), lane);
-      const __m256d kept = _mm256_and_pd(
-        _mm256_cmp_pd(index, last, _CMP_LT_OQ), _mm256_cmp_pd(d2, outCut2, _CMP_LE_OQ));
-      if (_mm256_movemask_pd(kept) == 0)
+      __m256d d2[2], kept[2];
+      int anyKept = 0;
+      for (int h = 0; h < 2; ++h)
+      {
+        const std::int32_t k = i + 4 * h;
+        const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + k), cx);
+        const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + k), cy);
+        const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(z + k), cz);
+        d2[h] = _mm256_fmadd_pd(dx, dx, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dz, dz)));
+        const __m256d index = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(k)), lane);
+        kept[h] = _mm256_and_pd(
+          _mm256_cmp_pd(index, last, _CMP_LT_OQ), _mm256_cmp_pd(d2[h], outCut2, _CMP_LE_OQ));
+        anyKept |= _mm256_movemask_pd(kept[h]);
+      }
+      if (anyKept == 0)
       {
         continue;
       }
-      const __m256d value = _mm256_loadu_pd(values + i);
-      const __m256d w = _mm256_and_pd(simd::expNonPositive4(_mm256_mul_pd(scale, d2)), kept);
-      ow = _mm256_add_pd(ow, w);
-      ov = _mm256_fmadd_pd(w, value, ov);
-      const __m256d w2 = _mm256_mul_pd(w, w);
-      const __m256d wInner =
-        _mm256_and_pd(_mm256_mul_pd(w2, w2), _mm256_cmp_pd(d2, inCut2, _CMP_LE_OQ));
-      iw = _mm256_add_pd(iw, wInner);
-      iv = _mm256_fmadd_pd(wInner, value, iv);
+      const __m256 exponentials =
+        simd::expNonPositive8(_mm256_set_m128(_mm256_cvtpd_ps(_mm256_mul_pd(scale, d2[1])),
+          _mm256_cvtpd_ps(_mm256_mul_pd(scale, d2[0]))));
+      for (int h = 0; h < 2; ++h)
+      {
+        const __m256d value = _mm256_loadu_pd(values + i + 4 * h);
+        const __m128 half =
+          h == 0 ? _mm256_castps256_ps128(exponentials) : _mm256_extractf128_ps(exponentials, 1);
+        const __m256d w = _mm256_and_pd(_mm256_cvtps_pd(half), kept[h]);
+        ow = _mm256_add_pd(ow, w);
+        ov = _mm256_fmadd_pd(w, value, ov);
+        const __m256d w2 = _mm256_mul_pd(w, w);
+        const __m256d wInner =
+          _mm256_and_pd(_mm256_mul_pd(w2, w2), _mm256_cmp_pd(d2[h], inCut2, _CMP_LE_OQ));
+        iw = _mm256_add_pd(iw, wInner);
+        iv = _mm256_fmadd_pd(wInner, value, iv);
+      }
     }
     _mm256_store_pd(lanes.outerWeights, ow);
     _mm256_store_pd(lanes.outerValues, ov);

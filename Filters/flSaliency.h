@@ -39,6 +39,11 @@ struct FEATURELINESFILTERS_EXPORT SaliencyParameters
   double cutTolerance = 0.0;
 };
 
+/// Bound, relative to the range of the values, of the difference between
+/// the AVX2 and portable Gaussian means (float exponentials; 3e-9
+/// measured in Saliency.VectorLanesFollowThePortableSums).
+constexpr double VectorisedSaliencyTolerance = 1e-6;
+
 /// The invariant feature set's saliency node tolerance (docs/features.md,
 /// "Approximate neighbourhoods").
 constexpr double DefaultSaliencyNodeTolerance = 0.3;
@@ -87,8 +92,10 @@ public:
   /// is integrated over the part of that interval inside the cut; the
   /// values likewise, from their value-weighted mean and variance.
   /// The single points are summed four at a time on processors with AVX2
-  /// (flSimd.h), in a fixed order: the results differ from the portable
-  /// path's only by rounding.
+  /// (flSimd.h), in a fixed order, their weights' exponentials taken in
+  /// float (within 2e-7 of std::exp): the means differ from the portable
+  /// path's by less than 1e-6 of the values' range
+  /// (VectorisedSaliencyTolerance).
   void centreAndSurround(
     const Vec3& centre, double s, double& centreMean, double& surroundMean) const;
 
@@ -130,7 +137,7 @@ private:
   /// LanePadding zeros.
   std::vector<double> X, Y, Z, Values;
   std::vector<std::int32_t> LeafOrder;
-  static constexpr std::size_t LanePadding = 3;
+  static constexpr std::size_t LanePadding = 7;
   double NodeTolerance = 0.0;
   double CutTolerance = 0.0;
   bool Portable = false;

@@ -597,7 +597,16 @@ TEST(Saliency, GaussianMeanByHand)
   // the cut at 2s drops the third, weights 1 and exp(-1/2).
   const std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 3, 0 } };
   const std::vector<double> values = { 2, 5, 100 };
-  const GaussianMean g(points, values);
+  // The portable sums, to the last bits; the vector ones (float
+  // exponentials) within their tolerance of the values' range.
+  GaussianMean g(points, values);
+  g.setPortable(true);
+  const GaussianMean vector(points, values);
+  for (const double s : { 1.0, 2.0 })
+  {
+    EXPECT_NEAR(
+      vector.mean(Vec3::Zero(), s), g.mean(Vec3::Zero(), s), 98.0 * VectorisedSaliencyTolerance);
+  }
   const double w = std::exp(-0.5);
   EXPECT_NEAR(g.mean(Vec3::Zero(), 1.0), (2 + 5 * w) / (1 + w), 1e-14);
   // s = 2: all three within 4, weights 1, exp(-1/8), exp(-9/8).
@@ -608,7 +617,8 @@ TEST(Saliency, GaussianMeanByHand)
   EXPECT_NEAR(centre, g.mean(Vec3::Zero(), 1.0), 1e-14);
   EXPECT_NEAR(surround, g.mean(Vec3::Zero(), 2.0), 1e-12);
   // Excluded points take no part.
-  const GaussianMean h(points, values, { 1, 0, 1 });
+  GaussianMean h(points, values, { 1, 0, 1 });
+  h.setPortable(true);
   EXPECT_NEAR(h.mean(Vec3::Zero(), 2.0), (2 + 100 * w3) / (1 + w3), 1e-12);
   EXPECT_EQ(h.mean(Vec3(50, 0, 0), 1.0), 0.0);
 }
@@ -745,9 +755,9 @@ TEST(Saliency, VectorLanesFollowThePortableSums)
         differing += (a0 != b0) + (a1 != b1);
       }
     }
-    // The values span about 2; the two paths add in different orders, so
-    // most means differ, in the last bits only.
-    EXPECT_LT(largest, 1e-13) << "node tolerance " << tolerance;
+    // The values span about 2; the two paths add in different orders and
+    // the vector one takes its exponentials in float.
+    EXPECT_LT(largest, 2.0 * VectorisedSaliencyTolerance) << "node tolerance " << tolerance;
     EXPECT_GT(differing, 0.0) << "node tolerance " << tolerance;
   }
 }
