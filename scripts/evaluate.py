@@ -155,6 +155,7 @@ def run_key(a, r, cli_sha1, model_sha1):
     the two input files (a result stored under another key is not reused)."""
     files = [(os.path.getsize(p), os.path.getmtime(p)) for p in (r["off"], r["truth"])]
     return dict(cli_sha1=cli_sha1, model_sha1=model_sha1, sweep=a.sweep,
+                exact_features=a.exact_features,
                 sweep_values=a.sweep_values, max_fpr=a.max_fpr, files=files)
 
 
@@ -172,6 +173,8 @@ def evaluate_mesh(a, r, work, key):
     for label, name, method, extra in METHODS:
         if extra is None:
             extra = ["--model", a.model, "--sweep", a.sweep]
+            if a.exact_features:
+                extra.append("--exact-features")
         curve = os.path.join(work, "curves", "%s.%s.%s.csv" % (r["dataset"], r["name"], name))
         m = table2.evaluate(a.cli, r["off"], r["truth"], method, extra, curve, a.threads,
                             a.sweep_values, a.max_fpr)
@@ -368,6 +371,9 @@ def main(argv=None):
     ap.add_argument("--sweep", default="extended", choices=["paper", "extended"],
                     help="bias sweep of the default method's ROC (default extended)")
     ap.add_argument("--sweep-values", type=int, default=200)
+    ap.add_argument("--exact-features", action="store_true",
+                    help="the default method without its approximate neighbourhoods (the "
+                         "reference they are measured against)")
     ap.add_argument("--max-fpr", type=float, default=0.01)
     ap.add_argument("--markdown", default=os.path.join(ROOT, "docs", "results-real-cad.md"))
     ap.add_argument("--csv", help="CSV of every row (default: --markdown with .csv)")
