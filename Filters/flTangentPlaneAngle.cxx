@@ -58,7 +58,7 @@ double farthestVertex2(const TriangleMesh& mesh, std::int32_t t, const Vec3& cen
 
 /// The vertices of a triangle relative to its barycentre, rounded to float:
 /// the grid keeps them beside the barycentre so that most candidates are
-/// placed in their ring without reading the mesh (collectRing).
+/// placed in their ring without reading the mesh (RingCollector).
 struct VertexOffsets
 {
   std::array<float, 9> xyz;
