@@ -13,15 +13,15 @@
 namespace fl
 {
 
-/// A two-class libsvm RBF decision function, in scaled feature space:
-/// f(x) = sum_i coefficients[i] exp(-gamma |x - sv_i|^2) - rho, f > 0 meaning
-/// labels[0] (libsvm's convention: the first label is the first class met in
-/// the training data).
 /// The largest difference of a decision value of the AVX2 kernel from the
 /// portable one that the tests allow (6e-7 measured on the shipped model
 /// over random rows of the training range; docs/svm.md).
 constexpr double VectorisedKernelTolerance = 1e-5;
 
+/// A two-class libsvm RBF decision function, in scaled feature space:
+/// f(x) = sum_i coefficients[i] exp(-gamma |x - sv_i|^2) - rho, f > 0 meaning
+/// labels[0] (libsvm's convention: the first label is the first class met in
+/// the training data).
 struct FEATURELINESFILTERS_EXPORT SvmDecisionFunction
 {
   double gamma = 0.0;

@@ -281,6 +281,17 @@ void vtkEdgeLinesAlgorithm::ReadValues(vtkDataArray* array, std::vector<double>&
   }
 }
 
+const double* vtkEdgeLinesAlgorithm::ViewValues(vtkDataArray* array, std::vector<double>& copy)
+{
+  if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    copy.clear();
+    return doubles->GetPointer(0);
+  }
+  ReadValues(array, copy);
+  return copy.data();
+}
+
 namespace
 {
 bool readEdgeLines(vtkPolyData* input, vtkEdgeLinesInput& data, std::string& error)

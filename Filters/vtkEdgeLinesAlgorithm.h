@@ -99,6 +99,10 @@ public:
   /// read through its own value type rather than one virtual call each.
   static void ReadValues(vtkDataArray* array, std::vector<double>& values);
 
+  /// The values of array in the same order without a copy where it can: a
+  /// pointer into a vtkDoubleArray, else into copy, filled by ReadValues.
+  static const double* ViewValues(vtkDataArray* array, std::vector<double>& copy);
+
 protected:
   vtkEdgeLinesAlgorithm();
   ~vtkEdgeLinesAlgorithm() override;

@@ -5,7 +5,6 @@
 #include "vtkFeatureLinesAbort.h"
 
 #include <vtkCellData.h>
-#include <vtkDoubleArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
@@ -145,14 +144,8 @@ std::vector<std::uint8_t> vtkGraphCutEdgeLabeler::PlanarCreaseEdges(vtkPolyData*
   std::vector<double> bending(pairs.empty() ? 0 : dihedralDegrees.size() * pairs.size());
   if (!pairs.empty())
   {
-    // In place when the array holds doubles (the feature vector's output).
     std::vector<double> copy;
-    auto* doubles = vtkDoubleArray::FastDownCast(features);
-    if (doubles == nullptr)
-    {
-      ReadValues(features, copy);
-    }
-    const double* values = doubles ? doubles->GetPointer(0) : copy.data();
+    const double* values = ViewValues(features, copy);
     const auto components = static_cast<std::size_t>(features->GetNumberOfComponents());
     for (std::size_t e = 0; e < static_cast<std::size_t>(n); ++e)
     {

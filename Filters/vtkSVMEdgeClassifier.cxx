@@ -6,7 +6,6 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
@@ -110,14 +109,7 @@ bool vtkSVMEdgeClassifier::ViewEdgeFeatures(vtkPolyData* input, std::vector<doub
   {
     return false;
   }
-  if (auto* doubles = vtkDoubleArray::FastDownCast(array))
-  {
-    copy.clear();
-    values = doubles->GetPointer(0);
-    return true;
-  }
-  ReadValues(array, copy);
-  values = copy.data();
+  values = ViewValues(array, copy);
   return true;
 }
 
