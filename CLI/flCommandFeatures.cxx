@@ -48,6 +48,8 @@ options:
                           a fixed sample of them (default: the set's, 512 for
                           invariant, 0 for the others; 0: every triangle)
   --exact-features        the same as --sample-budget 0
+  --mean-normal-angle     add the mean-normal angles mna_RR_deg to EdgeFeatures,
+                          one per tangent-plane scale (docs/features.md)
   --threads N             worker threads (0 or absent: all cores)
 )";
 
@@ -163,6 +165,10 @@ vtkSmartPointer<vtkEdgeFeatureVector> featureVectorFilter(const Arguments& args)
     }
     filter->SetTangentPlaneSampleBudget(static_cast<int>(budget));
   }
+  if (args.has("--mean-normal-angle"))
+  {
+    filter->SetMeanNormalAngle(1);
+  }
   return filter;
 }
 
@@ -173,7 +179,7 @@ int featuresCommand(const std::vector<std::string>& argv)
   const Arguments args(argv,
     { "-o", "--output", "--scales", "--reference", "--acceptance", "--min-radius-factor",
       "--threads", "--features", "--sample-budget" },
-    { "--no-retest", "--exact-features" });
+    { "--no-retest", "--exact-features", "--mean-normal-angle" });
   if (args.help())
   {
     std::fputs(FeaturesUsage, stdout);

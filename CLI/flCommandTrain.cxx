@@ -69,6 +69,7 @@ options:
   --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
                             (with --features paper: the paper's 43 features)
   --parallel-crease         add the feature parallel_crease_deg (docs/features.md)
+  --mean-normal-angle       add the mean-normal angles mna_RR_deg (docs/features.md)
   --exact-features          tangent-plane angles over every triangle of the spheres
                             (default: the set's sample budget; docs/tangent-plane-angle.md)
   --cache DIR               keep each mesh's features in DIR and reuse them
@@ -206,6 +207,8 @@ struct FeatureOptions
   bool meshContext = true;
   /// Off unless --parallel-crease (in no set).
   bool parallelCrease = false;
+  /// The set's own, or on with --mean-normal-angle.
+  bool meanNormalAngle = false;
   /// The set's own unless --curvatures.
   bool absoluteCurvatures = false;
   /// The set's own; 0 with --exact-features.
@@ -213,7 +216,7 @@ struct FeatureOptions
 
   FeatureOptions() = default;
   FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext, bool parallel,
-    const std::string& curvatures, bool exactFeatures)
+    bool meanNormal, const std::string& curvatures, bool exactFeatures)
     : set(featureSet)
   {
     vtkNew<vtkEdgeFeatureVector> features;
@@ -223,6 +226,7 @@ struct FeatureOptions
                                                 : vtkEdgeFeatureVector::ANGLES_COSINE;
     this->meshContext = features->GetMeshContext() && !noMeshContext;
     this->parallelCrease = parallel;
+    this->meanNormalAngle = features->GetMeanNormalAngle() || meanNormal;
     this->absoluteCurvatures =
       curvatures.empty() ? features->GetAbsoluteCurvatures() != 0 : curvatures == "absolute";
     this->sampleBudget = exactFeatures ? 0 : features->GetTangentPlaneSampleBudget();
@@ -234,6 +238,7 @@ struct FeatureOptions
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
     features->SetParallelCrease(this->parallelCrease);
+    features->SetMeanNormalAngle(this->meanNormalAngle);
     features->SetAbsoluteCurvatures(this->absoluteCurvatures);
     features->SetTangentPlaneSampleBudget(this->sampleBudget);
   }
@@ -377,8 +382,8 @@ int trainCommand(const std::vector<std::string>& argv)
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures",
       "--creased-share" },
-    { "--group-folds", "--no-mesh-context", "--parallel-crease", "--no-calibration",
-      "--no-context-calibration", "--exact-features" });
+    { "--group-folds", "--no-mesh-context", "--parallel-crease", "--mean-normal-angle",
+      "--no-calibration", "--no-context-calibration", "--exact-features" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -447,7 +452,8 @@ int trainCommand(const std::vector<std::string>& argv)
     throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
   }
   const FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
-    args.has("--parallel-crease"), curvatures, args.has("--exact-features"));
+    args.has("--parallel-crease"), args.has("--mean-normal-angle"), curvatures,
+    args.has("--exact-features"));
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

@@ -113,8 +113,11 @@ struct ColumnLayout
   std::size_t curvature = 0;      ///< NumberOfCurvatureMeasures per curvature scale
   std::size_t saliency = 0;       ///< one per curvature scale
   std::size_t parallelCrease = 0; ///< when hasParallelCrease
-  std::size_t meshContext = 0;    ///< when hasMeshContext
+  std::size_t meanNormal = 0;     ///< meanNormalCount columns, when hasMeanNormal
+  std::size_t meanNormalCount = 0;
+  std::size_t meshContext = 0; ///< when hasMeshContext
   bool hasParallelCrease = false;
+  bool hasMeanNormal = false;
   bool hasMeshContext = false;
   std::size_t count = 0; ///< columns in a row
 
@@ -124,6 +127,13 @@ struct ColumnLayout
     return this->curvature + s * NumberOfCurvatureMeasures + c;
   }
 };
+
+/// The mean-normal angles are features at the smallest tangent-plane
+/// scales only (EdgeFeatureParameters::meanNormalAngle).
+std::size_t meanNormalScales(const EdgeFeatureParameters& parameters)
+{
+  return std::min(MeanNormalFeatureScales, parameters.tangentPlane.scales.size());
+}
 
 ColumnLayout columnLayout(const EdgeFeatureParameters& parameters)
 {
@@ -138,6 +148,13 @@ ColumnLayout columnLayout(const EdgeFeatureParameters& parameters)
   if (layout.hasParallelCrease)
   {
     layout.parallelCrease = next++;
+  }
+  layout.hasMeanNormal = parameters.meanNormalAngle;
+  if (layout.hasMeanNormal)
+  {
+    layout.meanNormal = next;
+    layout.meanNormalCount = meanNormalScales(parameters);
+    next += layout.meanNormalCount;
   }
   layout.hasMeshContext = parameters.meshContext;
   if (layout.hasMeshContext)
@@ -163,6 +180,8 @@ const char* edgeFeatureGroupName(EdgeFeatureGroup group)
       return "saliency";
     case EdgeFeatureGroup::ParallelCrease:
       return "parallel crease";
+    case EdgeFeatureGroup::MeanNormal:
+      return "mean normal";
     case EdgeFeatureGroup::MeshContext:
       return "mesh context";
   }
@@ -216,16 +235,22 @@ bool matchFeatureNames(
         {
           for (bool parallel : { true, false })
           {
-            EdgeFeatureParameters p = edgeFeatureSetParameters(candidate);
-            p.angles = angles;
-            p.meshContext = context;
-            p.curvature.sign = sign;
-            p.parallelCrease = parallel;
-            if (names == edgeFeatureNames(p))
+            const EdgeFeatureParameters own = edgeFeatureSetParameters(candidate);
+            for (bool meanNormal : { own.meanNormalAngle, !own.meanNormalAngle })
             {
-              set = candidate;
-              parameters = p;
-              return true;
+              EdgeFeatureParameters p = own;
+              p.angles = angles;
+              p.meshContext = context;
+              p.curvature.sign = sign;
+              p.parallelCrease = parallel;
+              p.meanNormalAngle = meanNormal;
+              p.tangentPlane.meanNormalAngles = meanNormal;
+              if (names == edgeFeatureNames(p))
+              {
+                set = candidate;
+                parameters = p;
+                return true;
+              }
             }
           }
         }
@@ -268,6 +293,15 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
   if (parameters.parallelCrease)
   {
     names.emplace_back("parallel_crease_deg");
+  }
+  if (parameters.meanNormalAngle)
+  {
+    for (std::size_t k = 0; k < meanNormalScales(parameters); ++k)
+    {
+      const double s = parameters.tangentPlane.scales[k];
+      names.push_back(
+        degrees ? "mna_" + scaleTag(s, reference) + "_deg" : "cos_mna_" + scaleTag(s, reference));
+    }
   }
   if (parameters.meshContext)
   {
@@ -367,6 +401,11 @@ std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& par
   if (layout.hasParallelCrease)
   {
     groups[layout.parallelCrease] = EdgeFeatureGroup::ParallelCrease;
+  }
+  if (layout.hasMeanNormal)
+  {
+    std::fill_n(groups.begin() + static_cast<std::ptrdiff_t>(layout.meanNormal),
+      layout.meanNormalCount, EdgeFeatureGroup::MeanNormal);
   }
   if (layout.hasMeshContext)
   {
@@ -531,8 +570,10 @@ void addTangentPlaneColumns(const TriangleMesh& mesh, const MeshEdges& edges,
   const std::size_t nf = layout.count;
   const std::size_t nScales = parameters.tangentPlane.scales.size();
   const bool degrees = parameters.angles == AngleEncoding::Degrees;
-  out.tangentPlaneAngles =
-    estimateTangentPlaneAngles(mesh, edges, geometry, parameters.tangentPlane, progress);
+  TangentPlaneAngleParameters estimator = parameters.tangentPlane;
+  estimator.meanNormalAngles = layout.hasMeanNormal;
+  out.tangentPlaneAngles = estimateTangentPlaneAngles(mesh, edges, geometry, estimator, progress);
+  const std::vector<double>& mean = out.tangentPlaneAngles.meanNormalDegrees;
   parallelFor(0, edges.size(),
     [&](std::size_t begin, std::size_t end)
     {
@@ -542,6 +583,11 @@ void addTangentPlaneColumns(const TriangleMesh& mesh, const MeshEdges& edges,
         {
           const double angle = out.tangentPlaneAngles.at(e, s);
           out.values[e * nf + layout.tangentPlane + s] = degrees ? angle : cosDegrees(angle);
+          if (s < layout.meanNormalCount)
+          {
+            const double m = mean[e * nScales + s];
+            out.values[e * nf + layout.meanNormal + s] = degrees ? m : cosDegrees(m);
+          }
         }
       }
     });

@@ -23,6 +23,10 @@ namespace fl
 /// name (a formula, a default parameter, a border convention).
 constexpr int EdgeFeatureVersion = 1;
 
+/// How many of the smallest tangent-plane scales give a mean-normal angle
+/// feature (EdgeFeatureParameters::meanNormalAngle).
+constexpr std::size_t MeanNormalFeatureScales = 3;
+
 /// The four groups of the vector, in the order they appear in it.
 enum class EdgeFeatureGroup
 {
@@ -31,6 +35,7 @@ enum class EdgeFeatureGroup
   Curvature,      ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
   Saliency,       ///< centre-surround measure, one per curvature scale
   ParallelCrease, ///< EdgeFeatureParameters::parallelCrease
+  MeanNormal,     ///< EdgeFeatureParameters::meanNormalAngle, one per tangent-plane scale
   MeshContext     ///< one value per mesh (EdgeFeatureParameters::meshContext)
 };
 
@@ -89,6 +94,15 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// them apart (not in the paper; in no feature set: measured in
   /// docs/features.md, "Parallel crease").
   bool parallelCrease = false;
+  /// Add the mean-normal angles (after the parallel crease, before the mesh
+  /// context), one per tangent-plane scale: mna_RR_deg (cos_mna_RR with
+  /// cosines), fl::TangentPlaneAngles::meanNormalDegrees. The growing of
+  /// the tangent-plane angle stops at its seeds where noise tilts single
+  /// triangles by more than the acceptance angle (long skinny triangles,
+  /// fine meshes), and there gives the dihedral angle at every scale; the
+  /// angle of the vector areas of the two sides does not (not in the paper;
+  /// docs/features.md, "Mean-normal angle").
+  bool meanNormalAngle = false;
   /// Multiply every curvature by the radius of the ball it was measured in
   /// (Kmin r, Kmax r, Kmin Kmax r^2, ...) and compute the saliency on
   /// max(|Kmin| r, |Kmax| r): dimensionless values that do not change with

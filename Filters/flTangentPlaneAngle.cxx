@@ -25,6 +25,9 @@ namespace
 {
 /// The first scale a candidate belongs to is stored in a byte.
 constexpr std::size_t MaximumScales = 255;
+/// How many times the mean-normal angle's plane is turned to bisect the
+/// two sides' mean normals (Estimator::meanNormalAngles).
+constexpr int MeanNormalSplits = 4;
 
 /// Total area over the number of triangles of non-zero area: the mean
 /// number of triangles per unit area is its inverse (the median would
@@ -956,6 +959,10 @@ struct Scratch
   /// Rejected candidates (indices into visits) of [2 * scale + side].
   std::vector<std::vector<std::int32_t>> rejected;
   std::vector<double> radii2;
+  /// Estimator::meanNormalAngles: per visit, its barycentre less the
+  /// edge's midpoint; sums per first scale and side.
+  std::vector<Vec3> offsets;
+  std::vector<Vec3> meanSums;
   std::uint64_t visited = 0;
   std::uint64_t degenerate = 0;
   std::uint64_t flat = 0;
@@ -978,6 +985,7 @@ public:
     , Accepts{ CosAcceptance, CosAcceptance * CosAcceptance }
     , MinimumRadiusFactor(parameters.minimumRadiusFactor)
     , Retest(parameters.retestRejected)
+    , MeanNormals(parameters.meanNormalAngles)
     , Budget(parameters.sampleBudget)
     , Thinning(parameters.ringThinning)
     , Keys(this->Budget > 0 ? triangleSamplingKeys(mesh, geometry) : std::vector<std::uint32_t>{})
@@ -994,13 +1002,16 @@ public:
 
   std::size_t numberOfScales() const { return this->Radii.size(); }
 
-  /// Writes the angle (degrees) of edge e at every scale into out.
-  void estimate(std::size_t e, Scratch& scratch, double* out) const
+  /// Writes the angle (degrees) of edge e at every scale into out, and
+  /// when meanOut is not null its mean-normal angles
+  /// (TangentPlaneAngleParameters::meanNormalAngles) into meanOut.
+  void estimate(std::size_t e, Scratch& scratch, double* out, double* meanOut) const
   {
     const std::size_t nScales = this->Radii.size();
     if (this->Edges.types[e] != InteriorEdge)
     {
       std::fill(out, out + nScales, 180.0);
+      fillMean(meanOut, 0, nScales, 180.0);
       return;
     }
     const std::array<std::int32_t, 2> seeds = { this->Edges.triangle(e, 0),
@@ -1023,6 +1034,7 @@ public:
                                 ? 0.0
                                 : angleBetween(n0, n1) * DegreesPerRadian;
       std::fill(out, out + nScales, dihedral);
+      fillMean(meanOut, 0, nScales, dihedral);
       return;
     }
     this->sphereRadii(e, scratch);
@@ -1036,6 +1048,7 @@ public:
         ++firstGrown;
       }
       std::fill(out, out + firstGrown, angleBetween(n0, n1) * DegreesPerRadian);
+      fillMean(meanOut, 0, firstGrown, angleBetween(n0, n1) * DegreesPerRadian);
       scratch.flatValues += firstGrown;
       if (firstGrown == nScales)
       {
@@ -1045,9 +1058,93 @@ public:
     }
     this->collectCandidates(midpoint, planeNormal, seeds, scratch);
     this->growRegions(seeds, n0, n1, firstGrown, scratch, out);
+    if (meanOut)
+    {
+      this->meanNormalAngles(seeds, n0, n1, planeNormal, firstGrown, scratch, meanOut);
+    }
   }
 
 private:
+  static void fillMean(double* meanOut, std::size_t first, std::size_t last, double value)
+  {
+    if (meanOut)
+    {
+      std::fill(meanOut + first, meanOut + last, value);
+    }
+  }
+
+  /// The angle between the area-weighted sums of the normals of the
+  /// candidates on each side of a plane through the edge's midpoint (seeds
+  /// included), at the scales from firstGrown on, in degrees: no
+  /// acceptance test. The sum of area-weighted normals over a patch is its
+  /// vector area, which depends on the patch's boundary alone, so noise
+  /// inside the sphere averages out however much it tilts single triangles
+  /// (long skinny ones included), where the growing stops at its seeds.
+  /// The plane is not the seeds' bisector: noise tilts the seeds and the
+  /// edge itself, and a plane through a tilted edge cuts into both faces
+  /// further out. It is made the bisector of the two sides' mean normals
+  /// at the smallest grown scale (normal m0 - m1), MeanNormalSplits times,
+  /// starting from the separating plane of the growing.
+  void meanNormalAngles(const std::array<std::int32_t, 2>& seeds, const Vec3& n0, const Vec3& n1,
+    const Vec3& planeNormal, std::size_t firstGrown, Scratch& scratch, double* meanOut) const
+  {
+    const std::size_t nScales = this->Radii.size();
+    const std::array<Vec3, 2> seedSums = { Vec3(this->Geometry.areas[seeds[0]] * n0),
+      Vec3(this->Geometry.areas[seeds[1]] * n1) };
+    Vec3 plane = planeNormal;
+    const auto sideOf = [&](std::size_t i) { return scratch.offsets[i].dot(plane) >= 0.0 ? 0 : 1; };
+    for (int split = 0; split < MeanNormalSplits; ++split)
+    {
+      std::array<Vec3, 2> sums = seedSums;
+      std::array<Vec3, 2> moments = { Vec3::Zero(), Vec3::Zero() };
+      std::array<double, 2> areas = { 0.0, 0.0 };
+      for (std::size_t i = 0; i < scratch.visits.size(); ++i)
+      {
+        const Visit& v = scratch.visits[i];
+        if (v.firstScale <= firstGrown)
+        {
+          const int side = sideOf(i);
+          sums[side] += v.area * v.normal;
+          moments[side] += v.area * scratch.offsets[i];
+          areas[side] += v.area;
+        }
+      }
+      const double l0 = sums[0].norm(), l1 = sums[1].norm();
+      if (!(l0 > 0.0 && l1 > 0.0 && areas[0] > 0.0 && areas[1] > 0.0))
+      {
+        break;
+      }
+      Vec3 next = sums[0] / l0 - sums[1] / l1;
+      const double length = next.norm();
+      if (!(length > 1e-9))
+      {
+        break; // the sides are parallel: no bisector to turn to
+      }
+      next /= length;
+      // Side 0 stays the side of sums[0]: its centroid on the positive side.
+      if ((moments[0] / areas[0] - moments[1] / areas[1]).dot(next) < 0.0)
+      {
+        next = -next;
+      }
+      plane = next;
+    }
+    // Sums of the candidates whose first scale is s, per side: [2 s + side].
+    std::vector<Vec3>& added = scratch.meanSums;
+    added.assign(2 * nScales, Vec3::Zero());
+    for (std::size_t i = 0; i < scratch.visits.size(); ++i)
+    {
+      const Visit& v = scratch.visits[i];
+      added[2 * std::max<std::size_t>(v.firstScale, firstGrown) + sideOf(i)] += v.area * v.normal;
+    }
+    std::array<Vec3, 2> sums = seedSums;
+    for (std::size_t s = firstGrown; s < nScales; ++s)
+    {
+      sums[0] += added[2 * s];
+      sums[1] += added[2 * s + 1];
+      meanOut[s] = angleBetween(sums[0], sums[1]) * DegreesPerRadian;
+    }
+  }
+
   /// The sampling level at this distance from the edge: the smallest l with
   /// pi r^2 / (mean area 2^l) <= budget (at most MaximumSamplingLevel); 0
   /// when exact.
@@ -1169,6 +1266,15 @@ private:
       const Candidate& c = scratch.candidates[order[i]];
       const BarycentreGrid& grid = this->Grids[c.level];
       scratch.visits[i] = { grid.normal(c.slot), grid.weightedArea(c.slot), c.side, c.firstScale };
+    }
+    if (this->MeanNormals)
+    {
+      scratch.offsets.resize(order.size());
+      for (std::size_t i = 0; i < order.size(); ++i)
+      {
+        const Candidate& c = scratch.candidates[order[i]];
+        scratch.offsets[i] = this->Grids[c.level].barycentre(c.slot) - midpoint;
+      }
     }
   }
 
@@ -1376,6 +1482,7 @@ private:
   const Acceptance Accepts;
   const double MinimumRadiusFactor;
   const bool Retest;
+  const bool MeanNormals; ///< TangentPlaneAngleParameters::meanNormalAngles
   const std::size_t Budget;
   const int Thinning;                    ///< TangentPlaneAngleParameters::ringThinning
   const std::vector<std::uint32_t> Keys; ///< empty when exact
@@ -1614,6 +1721,11 @@ TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
   TangentPlaneAngles result;
   result.numberOfScales = estimator.numberOfScales();
   result.degrees.resize(n * result.numberOfScales);
+  if (parameters.meanNormalAngles)
+  {
+    result.meanNormalDegrees.resize(n * result.numberOfScales);
+  }
+  double* meanDegrees = parameters.meanNormalAngles ? result.meanNormalDegrees.data() : nullptr;
 
   // Edges in a spatial order of their midpoints: neighbouring edges read
   // the same grid cells and triangles. Each value goes to its edge's slot.
@@ -1641,7 +1753,8 @@ TangentPlaneAngles run(const TriangleMesh& mesh, const MeshEdges& edges,
         for (std::size_t j = first; j < last; ++j)
         {
           const std::size_t i = order[j];
-          estimator.estimate(edgeAt(i), local, &result.degrees[i * result.numberOfScales]);
+          estimator.estimate(edgeAt(i), local, &result.degrees[i * result.numberOfScales],
+            meanDegrees ? meanDegrees + i * result.numberOfScales : nullptr);
         }
       });
     if (progress)

@@ -92,6 +92,8 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngleParameters
   /// spheres"). 0 disables it; the exact estimator (budget 0) never uses
   /// it. The invariant feature set uses DefaultTangentPlaneFlatTolerance.
   double flatTolerance = 0.0;
+  /// Also compute TangentPlaneAngles::meanNormalDegrees (not in the paper).
+  bool meanNormalAngles = false;
 };
 
 /// Length in mesh units that the scales refer to (smallest bbox side, bbox
@@ -121,6 +123,16 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
   /// Edge-major: degrees[e * numberOfScales + s]; 180 on border (and
   /// non-manifold) edges.
   std::vector<double> degrees;
+  /// With TangentPlaneAngleParameters::meanNormalAngles, the same layout:
+  /// the angle between the area-weighted mean normals of all the triangles
+  /// on each side of the separating plane in the sphere, seeds included,
+  /// without the acceptance test (the sums of the sampled rings weighted as
+  /// in the growing); the dihedral angle where the estimator gives it
+  /// (degenerate edges, flat spheres), 180 on border and non-manifold
+  /// edges. Noise tilts single triangles but hardly the vector area of a
+  /// patch, so this angle stays that of the two faces where the growing
+  /// stops at its seeds; a second crease in the sphere bends it.
+  std::vector<double> meanNormalDegrees;
   /// Total candidate triangles tested, re-tests included (for the benchmark).
   std::uint64_t candidatesVisited = 0;
   /// Interior edges where two regions cannot be set up: an incident triangle

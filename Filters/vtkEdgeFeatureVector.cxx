@@ -174,6 +174,11 @@ void vtkEdgeFeatureVector::SetParallelCrease(vtkTypeBool parallel)
   vtkFeatureLinesSetField(this, this->Parameters.parallelCrease, parallel != 0);
 }
 
+void vtkEdgeFeatureVector::SetMeanNormalAngle(vtkTypeBool mean)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.meanNormalAngle, mean != 0);
+}
+
 bool vtkEdgeFeatureVector::MatchModel(const char* modelFileName)
 {
   fl::EdgeFeatureParameters matched;
@@ -205,6 +210,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AngleEncoding: " << this->GetAngleEncoding() << "\n";
   os << indent << "MeshContext: " << this->GetMeshContext() << "\n";
   os << indent << "ParallelCrease: " << this->GetParallelCrease() << "\n";
+  os << indent << "MeanNormalAngle: " << this->GetMeanNormalAngle() << "\n";
   os << indent << "ScaleFreeCurvature: " << this->GetScaleFreeCurvature() << "\n";
   os << indent << "CurvatureBallArea: " << this->GetCurvatureBallArea() << "\n";
 }
@@ -344,6 +350,7 @@ int vtkEdgeFeatureVector::RequestData(
     std::string(parameters.angles == fl::AngleEncoding::Degrees ? "degrees" : "cosine"));
   AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesParallelCrease", parameters.parallelCrease ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesMeanNormalAngle", parameters.meanNormalAngle ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesScaleFreeCurvature", parameters.scaleFreeCurvature ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesCurvatureBallArea",
     std::string(parameters.curvature.area == fl::BallArea::Disc ? "disc" : "mesh"));

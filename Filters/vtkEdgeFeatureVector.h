@@ -249,6 +249,16 @@ public:
   void ParallelCreaseOff() { this->SetParallelCrease(0); }
   ///@}
 
+  ///@{
+  /// Add the mean-normal angles mna_RR_deg, one per tangent-plane scale,
+  /// before the mesh context (fl::EdgeFeatureParameters::meanNormalAngle;
+  /// docs/features.md, "Mean-normal angle").
+  void SetMeanNormalAngle(vtkTypeBool mean);
+  vtkTypeBool GetMeanNormalAngle() const { return this->Parameters.meanNormalAngle ? 1 : 0; }
+  void MeanNormalAngleOn() { this->SetMeanNormalAngle(1); }
+  void MeanNormalAngleOff() { this->SetMeanNormalAngle(0); }
+  ///@}
+
   /// Sets the parameters to those a model file was trained with, when its
   /// feature names are those of a feature set (SetFeatureSet) or of the
   /// paper's or the degree set with the other angle encoding or mesh

@@ -149,6 +149,17 @@
           neighbour, a facet edge of a coarsely tessellated cylinder has the next facet edge.
           Off by default: it did not help the shipped model (docs/features.md).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MeanNormalAngle" label="Mean-Normal Angle" command="SetMeanNormalAngle"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the features mna_RR_deg at the three smallest tangent-plane scales:
+          the angle between the area-weighted mean normals of all the triangles on each side
+          of the edge in the sphere, without the acceptance test of the region growing, split
+          by the plane that bisects them. Where noise tilts single triangles beyond the
+          acceptance angle the growing stops at its seeds and gives the dihedral angle; the
+          mean normals do not. Off by default: it did not raise the shipped model's F1 on
+          held-out parts (docs/features.md, "Mean-normal angle").</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="CurvatureBallArea" label="Curvature Ball Area"
         command="SetCurvatureBallArea" number_of_elements="1" default_values="1"
         panel_visibility="advanced">
@@ -197,6 +208,7 @@
         <Property name="AngleEncoding"/>
         <Property name="MeshContext"/>
         <Property name="ParallelCrease"/>
+        <Property name="MeanNormalAngle"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Feature Lines"/>

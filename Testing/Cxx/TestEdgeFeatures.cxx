@@ -520,6 +520,46 @@ TEST(EdgeFeatures, ParallelCreaseTellsACreaseFromACoarseCylinder)
   }
 }
 
+TEST(EdgeFeatures, MeanNormalAnglesAreTheEstimatorsAtTheSmallestScales)
+{
+  EdgeFeatureParameters parameters = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+  const Prepared crease(test::creasedPlane(24, 40.0, 0.3));
+  const EdgeFeatures without = crease.features(parameters);
+  parameters.meanNormalAngle = true;
+  const EdgeFeatures with = crease.features(parameters);
+  ASSERT_EQ(with.numberOfFeatures, without.numberOfFeatures + MeanNormalFeatureScales);
+  // After the other groups, before the mesh context, which stays last.
+  const std::vector<EdgeFeatureGroup> groups = edgeFeatureGroups(parameters);
+  const std::size_t first = without.numberOfFeatures - 1;
+  for (std::size_t k = 0; k < MeanNormalFeatureScales; ++k)
+  {
+    const std::string scale = k == 0 ? "02" : k == 1 ? "04" : "06";
+    EXPECT_EQ(with.names[first + k], "mna_" + scale + "_rg_deg");
+    EXPECT_EQ(groups[first + k], EdgeFeatureGroup::MeanNormal);
+  }
+  EXPECT_STREQ(edgeFeatureGroupName(EdgeFeatureGroup::MeanNormal), "mean normal");
+  EXPECT_EQ(with.names.back(), "mesh_median_dihedral_deg");
+  const std::size_t nScales = parameters.tangentPlane.scales.size();
+  ASSERT_EQ(with.tangentPlaneAngles.meanNormalDegrees.size(), crease.edges.size() * nScales);
+  for (std::size_t e = 0; e < crease.edges.size(); ++e)
+  {
+    for (std::size_t i = 0; i < without.numberOfFeatures; ++i)
+    {
+      const std::size_t j = i < first ? i : i + MeanNormalFeatureScales;
+      ASSERT_EQ(without.at(e, i), with.at(e, j)) << e << " " << i;
+    }
+    for (std::size_t k = 0; k < MeanNormalFeatureScales; ++k)
+    {
+      ASSERT_EQ(with.at(e, first + k), with.tangentPlaneAngles.meanNormalDegrees[e * nScales + k]);
+    }
+  }
+  for (EdgeFeatureSet set :
+    { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
+  {
+    EXPECT_FALSE(edgeFeatureSetParameters(set).meanNormalAngle) << edgeFeatureSetName(set);
+  }
+}
+
 TEST(EdgeFeatures, SaliencyIsPositiveNextToACreaseAndZeroFarFromIt)
 {
   const Prepared p(test::creasedPlane(80, 60.0, 0.3));
@@ -1076,10 +1116,12 @@ TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
   for (EdgeFeatureSet set :
     { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
   {
-    for (bool parallel : { false, true })
+    for (int variant = 0; variant < 4; ++variant)
     {
+      const bool parallel = (variant & 1) != 0, meanNormal = (variant & 2) != 0;
       EdgeFeatureParameters written = edgeFeatureSetParameters(set);
       written.parallelCrease = parallel;
+      written.meanNormalAngle = meanNormal;
       EdgeFeatureSet found = EdgeFeatureSet::Paper;
       EdgeFeatureParameters read;
       ASSERT_TRUE(matchFeatureNames(edgeFeatureNames(written), found, read))
@@ -1091,6 +1133,7 @@ TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
         << edgeFeatureSetName(set);
       EXPECT_EQ(edgeFeatureNames(read), edgeFeatureNames(written));
       EXPECT_EQ(read.parallelCrease, parallel);
+      EXPECT_EQ(read.meanNormalAngle, meanNormal);
       EXPECT_EQ(read.angles, written.angles);
       EXPECT_EQ(read.meshContext, written.meshContext);
     }

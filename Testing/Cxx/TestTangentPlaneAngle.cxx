@@ -377,6 +377,69 @@ TEST(TangentPlaneAngle, SecondCreaseInsideTheSphereStopsTheGrowth)
   EXPECT_GT(crossed.all.mean(), 10.0);
 }
 
+/// The mean-normal angles of an estimate, in the layout of its angles, so
+/// that creaseErrors reads them.
+TangentPlaneAngles meanNormalsOf(const TangentPlaneAngles& tpa)
+{
+  TangentPlaneAngles mean = tpa;
+  mean.degrees = tpa.meanNormalDegrees;
+  return mean;
+}
+
+TEST(TangentPlaneAngle, MeanNormalAnglesHoldWhereNoiseStopsTheGrowing)
+{
+  // Noise of about half the edge length (sigma 0.6 % of the largest side,
+  // 2, against edges of 0.025): single triangles tilt by tens of degrees,
+  // beyond the acceptance angle, and the growing stops at its seeds.
+  const double turn = 45.0;
+  const Prepared clean(test::foldedStrip(40, { 0.0 }, { turn }));
+  const Prepared noisy(test::withNoise(test::foldedStrip(40, { 0.0 }, { turn }), 0.6));
+  TangentPlaneAngleParameters p = diagonalReference();
+  p.scales = { 4, 8, 12 };
+  const std::vector<double> radii = noisy.radii(p);
+
+  const TangentPlaneAngles without = clean.estimate(p);
+  EXPECT_TRUE(without.meanNormalDegrees.empty());
+  p.meanNormalAngles = true;
+  const TangentPlaneAngles exact = clean.estimate(p);
+  ASSERT_EQ(exact.meanNormalDegrees.size(), exact.degrees.size());
+  EXPECT_EQ(exact.degrees, without.degrees); // the option changes nothing else
+  const TangentPlaneAngles tpa = noisy.estimate(p);
+  for (std::size_t s = 0; s < p.scales.size(); ++s)
+  {
+    SCOPED_TRACE("scale " + std::to_string(p.scales[s]) + " %");
+    // Between two planes both angles are the crease's.
+    const CreaseErrors cleanErrors =
+      creaseErrors(clean, meanNormalsOf(exact), s, radii[s], 0.0, 0.0, turn);
+    ASSERT_EQ(cleanErrors.all.count(), 80u);
+    EXPECT_LT(cleanErrors.all.max(), 1e-6);
+    const CreaseErrors grown = creaseErrors(clean, tpa, s, radii[s], 0.0, 0.0, turn);
+    const CreaseErrors mean = creaseErrors(clean, meanNormalsOf(tpa), s, radii[s], 0.0, 0.0, turn);
+    std::printf("scale %g %%: crease edges, mean |error| of the tangent-plane angle %.2f, "
+                "of the mean-normal angle %.2f (%.2f away from the ends, at most %.2f) degrees\n",
+      p.scales[s], grown.all.mean(), mean.all.mean(), mean.inner.mean(), mean.inner.max());
+    // The growing gives about the seeds' angle, the mean normals the crease's.
+    EXPECT_GT(grown.all.mean(), 30.0);
+    EXPECT_LT(mean.all.mean(), grown.all.mean() / 4.0);
+    EXPECT_LT(mean.inner.mean(), s == 0 ? 8.0 : 5.0);
+  }
+  // Away from the crease, the mean normals of both sides agree.
+  ErrorStats far;
+  for (std::size_t e = 0; e < noisy.edges.size(); ++e)
+  {
+    const Vec3 m = clean.midpoint(e);
+    const double r = radii.back();
+    if (noisy.edges.types[e] == InteriorEdge &&
+        test::distanceToLine(m, Vec3::Zero(), Vec3::UnitY()) > r + 0.1 && m.y() > r &&
+        m.y() < 2.0 - r && std::abs(m.x()) < 1.0 - r)
+    {
+      far.add(tpa.meanNormalDegrees[e * p.scales.size() + p.scales.size() - 1]);
+    }
+  }
+  ASSERT_GE(far.count(), 100u);
+  EXPECT_LT(far.mean(), 3.0);
+}
+
 TEST(TangentPlaneAngle, MatchesTheLiteralMethod)
 {
   // Noisy meshes with creases, every edge, every scale, with the per-edge
