@@ -219,6 +219,27 @@ check(parallel_array.GetNumberOfComponents() == 45
       and np.all(parallel_values[efv_type != 0, 43] == 180),
       "Parallel Crease: parallel_crease_deg 0 on %.0f %% of the bracket's creases, 180 on "
       "borders" % (100 * isolated))
+# Mean-Normal Angle (off by default): three more components before the
+# mesh context, mna_02/04/06_rg_deg. The bracket is clean and its creases
+# lie between planes: on most crease edges (>= 60 degrees, interior) the
+# mean normals of the two sides meet at the crease's angle, as the
+# tangent-plane angle does; border edges have 180.
+check(efv.MeanNormalAngle == 0
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesMeanNormalAngle").GetValue(0) == 0,
+      "Mean-Normal Angle off by default, EdgeFeaturesMeanNormalAngle 0")
+mean_data = servermanager.Fetch(EdgeFeatureVector(Input=reader, MeanNormalAngle=1))
+mean_array = mean_data.GetCellData().GetArray("EdgeFeatures")
+mean_values = vtk_to_numpy(mean_array)
+agree = np.mean(np.abs(mean_values[creases, 43] - efv_tpa[creases, 0]) < 2.0)
+check(mean_array.GetNumberOfComponents() == 47
+      and [mean_array.GetComponentName(i) for i in (43, 44, 45)]
+      == ["mna_02_rg_deg", "mna_04_rg_deg", "mna_06_rg_deg"]
+      and np.array_equal(mean_values[:, 46], efv_values[:, 43])
+      and np.array_equal(mean_values[:, :43], efv_values[:, :43])
+      and agree > 0.5 and np.all(mean_values[efv_type != 0, 43] == 180)
+      and mean_data.GetFieldData().GetArray("EdgeFeaturesMeanNormalAngle").GetValue(0) == 1,
+      "Mean-Normal Angle: mna_02_rg_deg within 2 degrees of tpa_02_rg_deg on %.0f %% of the "
+      "bracket's creases, 180 on borders" % (100 * agree))
 # Tangent Plane Sample Budget: the default's spheres hold fewer triangles
 # than the budget on the bracket (exact but for the flat spheres, within
 # their tolerance, fl::DefaultTangentPlaneFlatTolerance); a budget of 8
