@@ -49,7 +49,7 @@ options:
                           invariant, 0 for the others; 0: every triangle)
   --exact-features        the same as --sample-budget 0
   --mean-normal-angle     add the mean-normal angles mna_RR_deg to EdgeFeatures,
-                          one per tangent-plane scale (docs/features.md)
+                          at the 3 smallest tangent-plane scales (docs/features.md)
   --threads N             worker threads (0 or absent: all cores)
 )";
 

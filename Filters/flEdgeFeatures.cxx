@@ -108,16 +108,15 @@ double acosDegrees(double c)
 /// vector order (the order of edgeFeatureNames and edgeFeatureGroups).
 struct ColumnLayout
 {
-  std::size_t firstFour = 0;      ///< NumberOfFirstFeatures columns
-  std::size_t tangentPlane = 0;   ///< one per tangent-plane scale
-  std::size_t curvature = 0;      ///< NumberOfCurvatureMeasures per curvature scale
-  std::size_t saliency = 0;       ///< one per curvature scale
-  std::size_t parallelCrease = 0; ///< when hasParallelCrease
-  std::size_t meanNormal = 0;     ///< meanNormalCount columns, when hasMeanNormal
-  std::size_t meanNormalCount = 0;
-  std::size_t meshContext = 0; ///< when hasMeshContext
+  std::size_t firstFour = 0;       ///< NumberOfFirstFeatures columns
+  std::size_t tangentPlane = 0;    ///< one per tangent-plane scale
+  std::size_t curvature = 0;       ///< NumberOfCurvatureMeasures per curvature scale
+  std::size_t saliency = 0;        ///< one per curvature scale
+  std::size_t parallelCrease = 0;  ///< when hasParallelCrease
+  std::size_t meanNormal = 0;      ///< meanNormalCount columns
+  std::size_t meanNormalCount = 0; ///< 0 without the mean-normal angles
+  std::size_t meshContext = 0;     ///< when hasMeshContext
   bool hasParallelCrease = false;
-  bool hasMeanNormal = false;
   bool hasMeshContext = false;
   std::size_t count = 0; ///< columns in a row
 
@@ -149,13 +148,9 @@ ColumnLayout columnLayout(const EdgeFeatureParameters& parameters)
   {
     layout.parallelCrease = next++;
   }
-  layout.hasMeanNormal = parameters.meanNormalAngle;
-  if (layout.hasMeanNormal)
-  {
-    layout.meanNormal = next;
-    layout.meanNormalCount = meanNormalScales(parameters);
-    next += layout.meanNormalCount;
-  }
+  layout.meanNormal = next;
+  layout.meanNormalCount = parameters.meanNormalAngle ? meanNormalScales(parameters) : 0;
+  next += layout.meanNormalCount;
   layout.hasMeshContext = parameters.meshContext;
   if (layout.hasMeshContext)
   {
@@ -227,6 +222,7 @@ bool matchFeatureNames(
   for (EdgeFeatureSet candidate :
     { EdgeFeatureSet::Invariant, EdgeFeatureSet::Degrees, EdgeFeatureSet::Paper })
   {
+    const EdgeFeatureParameters own = edgeFeatureSetParameters(candidate);
     for (AngleEncoding angles : { AngleEncoding::Degrees, AngleEncoding::Cosine })
     {
       for (bool context : { true, false })
@@ -235,7 +231,6 @@ bool matchFeatureNames(
         {
           for (bool parallel : { true, false })
           {
-            const EdgeFeatureParameters own = edgeFeatureSetParameters(candidate);
             for (bool meanNormal : { own.meanNormalAngle, !own.meanNormalAngle })
             {
               EdgeFeatureParameters p = own;
@@ -244,7 +239,6 @@ bool matchFeatureNames(
               p.curvature.sign = sign;
               p.parallelCrease = parallel;
               p.meanNormalAngle = meanNormal;
-              p.tangentPlane.meanNormalAngles = meanNormal;
               if (names == edgeFeatureNames(p))
               {
                 set = candidate;
@@ -402,11 +396,8 @@ std::vector<EdgeFeatureGroup> edgeFeatureGroups(const EdgeFeatureParameters& par
   {
     groups[layout.parallelCrease] = EdgeFeatureGroup::ParallelCrease;
   }
-  if (layout.hasMeanNormal)
-  {
-    std::fill_n(groups.begin() + static_cast<std::ptrdiff_t>(layout.meanNormal),
-      layout.meanNormalCount, EdgeFeatureGroup::MeanNormal);
-  }
+  std::fill_n(groups.begin() + static_cast<std::ptrdiff_t>(layout.meanNormal),
+    layout.meanNormalCount, EdgeFeatureGroup::MeanNormal);
   if (layout.hasMeshContext)
   {
     groups[layout.meshContext] = EdgeFeatureGroup::MeshContext;
@@ -571,7 +562,7 @@ void addTangentPlaneColumns(const TriangleMesh& mesh, const MeshEdges& edges,
   const std::size_t nScales = parameters.tangentPlane.scales.size();
   const bool degrees = parameters.angles == AngleEncoding::Degrees;
   TangentPlaneAngleParameters estimator = parameters.tangentPlane;
-  estimator.meanNormalAngles = layout.hasMeanNormal;
+  estimator.meanNormalAngles = layout.meanNormalCount > 0;
   out.tangentPlaneAngles = estimateTangentPlaneAngles(mesh, edges, geometry, estimator, progress);
   const std::vector<double>& mean = out.tangentPlaneAngles.meanNormalDegrees;
   parallelFor(0, edges.size(),

@@ -35,7 +35,7 @@ enum class EdgeFeatureGroup
   Curvature,      ///< Kmin, Kmax, Kmin Kmax, (Kmin + Kmax) / 2, Kmax - Kmin, per curvature scale
   Saliency,       ///< centre-surround measure, one per curvature scale
   ParallelCrease, ///< EdgeFeatureParameters::parallelCrease
-  MeanNormal,     ///< EdgeFeatureParameters::meanNormalAngle, one per tangent-plane scale
+  MeanNormal,     ///< EdgeFeatureParameters::meanNormalAngle, MeanNormalFeatureScales of them
   MeshContext     ///< one value per mesh (EdgeFeatureParameters::meshContext)
 };
 
@@ -95,8 +95,9 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// docs/features.md, "Parallel crease").
   bool parallelCrease = false;
   /// Add the mean-normal angles (after the parallel crease, before the mesh
-  /// context), one per tangent-plane scale: mna_RR_deg (cos_mna_RR with
-  /// cosines), fl::TangentPlaneAngles::meanNormalDegrees. The growing of
+  /// context), at the MeanNormalFeatureScales smallest tangent-plane
+  /// scales: mna_RR_deg (cos_mna_RR with cosines),
+  /// fl::TangentPlaneAngles::meanNormalDegrees. The growing of
   /// the tangent-plane angle stops at its seeds where noise tilts single
   /// triangles by more than the acceptance angle (long skinny triangles,
   /// fine meshes), and there gives the dihedral angle at every scale; the

@@ -125,8 +125,8 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
   std::vector<double> degrees;
   /// With TangentPlaneAngleParameters::meanNormalAngles, the same layout:
   /// the angle between the area-weighted mean normals of all the triangles
-  /// on each side of the separating plane in the sphere, seeds included,
-  /// without the acceptance test (the sums of the sampled rings weighted as
+  /// in the sphere on each side of a plane through the edge's midpoint that
+  /// bisects those two normals, seeds included, without the acceptance test (the sums of the sampled rings weighted as
   /// in the growing); the dihedral angle where the estimator gives it
   /// (degenerate edges, flat spheres), 180 on border and non-manifold
   /// edges. Noise tilts single triangles but hardly the vector area of a

@@ -200,16 +200,24 @@ check(efv_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetV
       "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1")
 check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
       "EdgeFeaturesVersion is 1")
+def optional_features(prop, label, field):
+    """Checks that the Edge Feature Vector's option prop is off by default
+    (field data field 0) and returns the EdgeFeatures array and its values
+    with it on."""
+    check(getattr(efv, prop) == 0
+          and efv_data.GetFieldData().GetArray(field).GetValue(0) == 0,
+          "%s off by default, %s 0" % (label, field))
+    data = servermanager.Fetch(EdgeFeatureVector(Input=reader, **{prop: 1}))
+    array = data.GetCellData().GetArray("EdgeFeatures")
+    return data, array, vtk_to_numpy(array)
+
+
 # Parallel Crease (off by default): one more component before the mesh
 # context. The bracket's creases lie between planes: most of its crease
 # edges (>= 60 degrees, interior) have no parallel crease at their opposite
 # vertices; border edges have 180.
-check(efv.ParallelCrease == 0
-      and efv_data.GetFieldData().GetArray("EdgeFeaturesParallelCrease").GetValue(0) == 0,
-      "Parallel Crease off by default, EdgeFeaturesParallelCrease 0")
-parallel_data = servermanager.Fetch(EdgeFeatureVector(Input=reader, ParallelCrease=1))
-parallel_array = parallel_data.GetCellData().GetArray("EdgeFeatures")
-parallel_values = vtk_to_numpy(parallel_array)
+_, parallel_array, parallel_values = optional_features(
+    "ParallelCrease", "Parallel Crease", "EdgeFeaturesParallelCrease")
 creases = (efv_type == 0) & (efv_dihedral >= 60)
 isolated = np.mean(parallel_values[creases, 43] == 0)
 check(parallel_array.GetNumberOfComponents() == 45
@@ -224,12 +232,8 @@ check(parallel_array.GetNumberOfComponents() == 45
 # lie between planes: on most crease edges (>= 60 degrees, interior) the
 # mean normals of the two sides meet at the crease's angle, as the
 # tangent-plane angle does; border edges have 180.
-check(efv.MeanNormalAngle == 0
-      and efv_data.GetFieldData().GetArray("EdgeFeaturesMeanNormalAngle").GetValue(0) == 0,
-      "Mean-Normal Angle off by default, EdgeFeaturesMeanNormalAngle 0")
-mean_data = servermanager.Fetch(EdgeFeatureVector(Input=reader, MeanNormalAngle=1))
-mean_array = mean_data.GetCellData().GetArray("EdgeFeatures")
-mean_values = vtk_to_numpy(mean_array)
+mean_data, mean_array, mean_values = optional_features(
+    "MeanNormalAngle", "Mean-Normal Angle", "EdgeFeaturesMeanNormalAngle")
 agree = np.mean(np.abs(mean_values[creases, 43] - efv_tpa[creases, 0]) < 2.0)
 check(mean_array.GetNumberOfComponents() == 47
       and [mean_array.GetComponentName(i) for i in (43, 44, 45)]
