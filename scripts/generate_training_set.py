@@ -47,6 +47,16 @@ TARGET_EDGES = dict(frontal=(3000, 50000), delaunay=(3000, 50000),
                     cadlike=(2000, 8000), stretched=(3000, 15000))
 TARGET_POWER = 2.5
 CALIBRATION_MESHINGS = dict(frontal=3, delaunay=3, cadlike=2, stretched=3)
+# --dense: one more mesh per part (mesh index DENSE_MESH, the same part and
+# the same plan rules as the others), Frontal-Delaunay or Delaunay at a
+# target edge count log-uniform in DENSE_TARGET_EDGES. Noise of a fixed
+# fraction of the part is a larger angle on a finer mesh (the noise over the
+# edge length grows as the square root of the triangle count): the meshes
+# above cover what 0.25 % noise does to a part of 100k to 200k triangles.
+DENSE_MESH = 2
+DENSE_TARGET_EDGES = (60000, 300000)
+CALIBRATION_MESHINGS["dense"] = 2
+MESH_INDICES = list(range(MESHES_PER_PART))
 SCALE_LOG10 = (-3.0, 3.0)
 TRANSLATION = 5.0     # translation components: uniform +-5 scaled sizes
 NOISE_PCT = gd.NOISE_PCT
@@ -66,10 +76,19 @@ def mesh_plan(seed, k):
     `seed`, drawn from numpy's PCG64 seeded with [seed, k] (independent of
     the alternate, so that an alternate part gets the same plan)."""
     rng = np.random.Generator(np.random.PCG64([int(seed), int(k)]))
-    kind = KINDS[int(rng.choice(len(KINDS), p=KIND_P))]
-    lo, hi = TARGET_EDGES[kind]
-    target = int(round(lo * (hi / lo) ** (rng.random() ** TARGET_POWER)))
-    if kind in ("frontal", "delaunay"):
+    if k == DENSE_MESH:
+        kind = "dense"
+        lo, hi = DENSE_TARGET_EDGES
+        target = int(round(lo * (hi / lo) ** rng.random()))
+        settings = dict(algorithm=6 if rng.random() < 0.5 else 5,
+                        curvature=int(rng.integers(10, 25)))
+    else:
+        kind = KINDS[int(rng.choice(len(KINDS), p=KIND_P))]
+        lo, hi = TARGET_EDGES[kind]
+        target = int(round(lo * (hi / lo) ** (rng.random() ** TARGET_POWER)))
+    if kind == "dense":
+        pass
+    elif kind in ("frontal", "delaunay"):
         settings = dict(algorithm=6 if kind == "frontal" else 5,
                         curvature=int(rng.integers(10, 25)))
     elif kind == "cadlike":
@@ -193,8 +212,10 @@ def make_mesh(job):
     R = np.asarray(job["rotation"])
     s = job["scale"]
     extra = [
-        "# training_part: %s, mesh %d of %d, build seed %d (alternate %d)" % (
-            part, job["mesh"], MESHES_PER_PART, bseed, job["alternate"]),
+        "# training_part: %s, mesh %s, build seed %d (alternate %d)" % (
+            part, "%d (the dense one)" % job["mesh"] if job["mesh"] ==
+            DENSE_MESH else "%d of %d" % (job["mesh"], MESHES_PER_PART),
+            bseed, job["alternate"]),
         "# mesher_settings: %s" % json.dumps(job["settings"],
                                              sort_keys=True),
         "# brep_volume_mm3: %.10g" % brep["volume"],
@@ -279,7 +300,7 @@ def make_part(seed, out):
     for alt in range(ALTERNATES):
         bseed = alternate_seed(seed, alt)
         rows, reason = [], None
-        for k in range(MESHES_PER_PART):
+        for k in MESH_INDICES:
             job = dict(mesh_plan(seed, k), name="%s_m%d" % (part, k),
                        part=part, mesh=k, build_seed=bseed, alternate=alt,
                        out=out)
@@ -299,7 +320,7 @@ def make_part(seed, out):
                         .replace("\n", " ")))
         sys.stderr.write("%s: alternate %d (seed %d) rejected: %s\n" % (
             part, alt, bseed, reason))
-        for k in range(MESHES_PER_PART):
+        for k in MESH_INDICES:
             for p in outputs(out, "%s_m%d" % (part, k),
                              mesh_plan(seed, k)["noise_pct"]):
                 if os.path.exists(p):
@@ -449,10 +470,10 @@ def check_dir(out, rows):
             print("%s: %s" % (r["name"], "; ".join(bad)))
             nbad += 1
     for p, rr in sorted(per_part.items()):
-        if len(rr) != 2 * MESHES_PER_PART or any(
+        if len(rr) != 2 * len(MESH_INDICES) or any(
                 not x["name"].startswith(p + "_") for x in rr):
             print("%s: %d meshes (expected %d named %s_*)" % (
-                p, len(rr), 2 * MESHES_PER_PART, p))
+                p, len(rr), 2 * len(MESH_INDICES), p))
             nbad += 1
     print("file check: %d meshes, %d parts, %d problems" % (
         len(rows), len(per_part), nbad))
@@ -474,8 +495,14 @@ def main(argv=None):
                     help="check every file written (exit 1 on a problem)")
     ap.add_argument("--check-only", metavar="DIR",
                     help="only check the meshes listed in DIR/manifest.tsv")
+    ap.add_argument("--dense", action="store_true",
+                    help="only the dense mesh of each part (mesh %d: %d to "
+                    "%d target edges, Frontal-Delaunay or Delaunay), clean "
+                    "and noisy" % ((DENSE_MESH,) + DENSE_TARGET_EDGES))
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
+    if a.dense:
+        MESH_INDICES[:] = [DENSE_MESH]
 
     if a.worker:  # child process of gd.run_job
         rows = make_mesh(json.loads(a.worker))

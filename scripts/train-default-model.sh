@@ -11,6 +11,10 @@
 #                         clean and one noisy copy), of which the meshes of
 #                         the first TRAINED_PARTS parts (rp0000, rp0001, ...;
 #                         default 105, the shipped model's) are used
+#   build/training-dense  with TRAIN_DENSE=1 (not the shipped model: docs/svm.md): one
+#                         dense mesh (60,000 to 300,000 target edges) of
+#                         each of the TRAINED_PARTS parts, clean and noisy
+#                         (generate_training_set.py --dense)
 #   build/realcad-train   with TRAIN_REAL_CAD=1 (the shipped model's): the
 #                         real CAD models that may be trained on
 #                         (../shared/cad, voron0_/voron2_ files;
@@ -23,7 +27,8 @@
 # Features are cached in each data folder's features/. Environment:
 # FEATURELINES (the CLI, default build/bin/featurelines),
 # FEATURELINES_THREADS (default 2), TRAINING_PARTS (parts generated,
-# default 520), TRAINED_PARTS (default 105), TRAIN_REAL_CAD (default 1).
+# default 520), TRAINED_PARTS (default 105), TRAIN_DENSE (default 0),
+# TRAIN_REAL_CAD (default 1).
 # One bias for every mesh (--no-context-calibration): on held-out random
 # parts the bias per mesh-context bin lowered the clean mean F1 (docs/svm.md).
 # Half of each mesh's samples come from its edges of >= 10 degrees
@@ -36,6 +41,7 @@ threads=${FEATURELINES_THREADS:-2}
 parts=${TRAINING_PARTS:-520}
 trained=${TRAINED_PARTS:-105}
 random=$here/build/training
+dense=$here/build/training-dense
 real=$here/build/realcad-train
 cad=$here/../shared/cad/models
 
@@ -54,9 +60,17 @@ if [ "${TRAIN_REAL_CAD:-1}" = 1 ] && [ -d "$cad" ]; then
   fi
   dirs+=("$real")
 fi
+if [ "${TRAIN_DENSE:-0}" = 1 ]; then
+  if [ ! -f "$dense/manifest.tsv" ]; then
+    /usr/bin/python3 "$here/scripts/generate_training_set.py" --out "$dense" --parts "$trained" \
+      --dense --jobs "$threads"
+  fi
+  dirs+=("$dense")
+fi
 
 # The list file: MESH TRUTH GROUP, one line per manifest row, grouped by part
-# (the part names of the two folders do not overlap: rpNNNN and voron*).
+# (the random parts' names, rpNNNN, are those of their dense meshes too, so
+# that both are in one group; the real models are voron*).
 list="$here/build/training.list"
 : > "$list"
 for dir in "${dirs[@]}"; do

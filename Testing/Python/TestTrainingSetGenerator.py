@@ -207,6 +207,39 @@ corrupted("a wrong scale in the manifest", wrong_scale, "header scale")
 corrupted("a ground-truth pair that is not a mesh edge", not_an_edge,
           "not mesh edges")
 
+# --dense: the dense mesh of the first part, the same part as its other
+# meshes (the same sharp curves), at the dense target edge count
+dense = os.path.join(args.out, "dense")
+rc, log = run("--out", dense, "--parts", "1", "--first-seed",
+              str(FIRST_SEED), "--dense", "--check")
+check(rc == 0, "--dense --check exits 0")
+drows = gt.read_manifest(os.path.join(dense, "manifest.tsv")) if rc == 0 \
+    else []
+dclean = [r for r in drows if float(r["noise_pct"]) == 0]
+check(len(drows) == 2 and len(dclean) == 1
+      and dclean[0]["name"] == "%s_m%d" % (parts[0], gt.DENSE_MESH)
+      and dclean[0]["variant"] == "dense",
+      "--dense writes %s_m%d, clean and noisy (%s)" % (
+          parts[0], gt.DENSE_MESH, ",".join(r["name"] for r in drows)))
+if dclean:
+    lo_edges = gt.DENSE_TARGET_EDGES[0]
+    check(int(dclean[0]["edges"]) >= 0.8 * lo_edges
+          and int(dclean[0]["edges"]) > 4 * max(
+              int(r["edges"]) for r in part0),
+          "the dense mesh has %s edges (target >= %d, the part's other "
+          "meshes %s)" % (dclean[0]["edges"], lo_edges,
+                          ",".join(r["edges"] for r in part0
+                                   if float(r["noise_pct"]) == 0)))
+    Vd, Fd = gd.read_off(os.path.join(dense, dclean[0]["name"] + ".off"))
+    hd, Pd = gd.read_edges(os.path.join(dense, dclean[0]["name"] + ".edges"))
+    Ld = float(np.sum(np.linalg.norm(Vd[Pd[:, 0]] - Vd[Pd[:, 1]],
+                                     axis=1))) / float(hd["scale"])
+    L0 = flen[parts[0]]
+    check(abs(Ld - max(L0)) < 0.05 * max(L0),
+          "the dense mesh is the same part: feature edges %.6g mm long "
+          "(the other meshes %s mm)" % (Ld, ", ".join("%.6g" % x
+                                                       for x in L0)))
+
 # determinism, whatever the number of jobs
 out2 = os.path.join(args.out, "b")
 rc, log = run("--out", out2, "--parts", str(PARTS), "--first-seed",
