@@ -47,15 +47,18 @@ TARGET_EDGES = dict(frontal=(3000, 50000), delaunay=(3000, 50000),
                     cadlike=(2000, 8000), stretched=(3000, 15000))
 TARGET_POWER = 2.5
 CALIBRATION_MESHINGS = dict(frontal=3, delaunay=3, cadlike=2, stretched=3)
-# --dense: one more mesh per part (mesh index DENSE_MESH, the same part and
-# the same plan rules as the others), Frontal-Delaunay or Delaunay at a
+# --dense: one more mesh per part (mesh index DENSE_MESH: the same part, its
+# own plan drawn as the others' are), Frontal-Delaunay or Delaunay at a
 # target edge count log-uniform in DENSE_TARGET_EDGES. Noise of a fixed
 # fraction of the part is a larger angle on a finer mesh (the noise over the
-# edge length grows as the square root of the triangle count): the meshes
-# above cover what 0.25 % noise does to a part of 100k to 200k triangles.
+# edge length grows as the square root of the triangle count): TARGET_EDGES
+# stop where 0.25 % noise is still a small angle, these reach what it does
+# to a part of 100k to 200k triangles (docs/dataset.md, "Dense meshes").
 DENSE_MESH = 2
 DENSE_TARGET_EDGES = (60000, 300000)
 CALIBRATION_MESHINGS["dense"] = 2
+# The mesh indices this run makes: 0 .. MESHES_PER_PART - 1, or DENSE_MESH
+# alone with --dense (set by main before any part is made).
 MESH_INDICES = list(range(MESHES_PER_PART))
 SCALE_LOG10 = (-3.0, 3.0)
 TRANSLATION = 5.0     # translation components: uniform +-5 scaled sizes
@@ -80,14 +83,13 @@ def mesh_plan(seed, k):
         kind = "dense"
         lo, hi = DENSE_TARGET_EDGES
         target = int(round(lo * (hi / lo) ** rng.random()))
-        settings = dict(algorithm=6 if rng.random() < 0.5 else 5,
-                        curvature=int(rng.integers(10, 25)))
     else:
         kind = KINDS[int(rng.choice(len(KINDS), p=KIND_P))]
         lo, hi = TARGET_EDGES[kind]
         target = int(round(lo * (hi / lo) ** (rng.random() ** TARGET_POWER)))
     if kind == "dense":
-        pass
+        settings = dict(algorithm=6 if rng.random() < 0.5 else 5,
+                        curvature=int(rng.integers(10, 25)))
     elif kind in ("frontal", "delaunay"):
         settings = dict(algorithm=6 if kind == "frontal" else 5,
                         curvature=int(rng.integers(10, 25)))
