@@ -1047,8 +1047,9 @@ public:
       {
         ++firstGrown;
       }
-      std::fill(out, out + firstGrown, angleBetween(n0, n1) * DegreesPerRadian);
-      fillMean(meanOut, 0, firstGrown, angleBetween(n0, n1) * DegreesPerRadian);
+      const double seedsAngle = angleBetween(n0, n1) * DegreesPerRadian;
+      std::fill(out, out + firstGrown, seedsAngle);
+      fillMean(meanOut, 0, firstGrown, seedsAngle);
       scratch.flatValues += firstGrown;
       if (firstGrown == nScales)
       {

@@ -126,10 +126,10 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
   /// With TangentPlaneAngleParameters::meanNormalAngles, the same layout:
   /// the angle between the area-weighted mean normals of all the triangles
   /// in the sphere on each side of a plane through the edge's midpoint that
-  /// bisects those two normals, seeds included, without the acceptance test (the sums of the sampled rings weighted as
-  /// in the growing); the dihedral angle where the estimator gives it
-  /// (degenerate edges, flat spheres), 180 on border and non-manifold
-  /// edges. Noise tilts single triangles but hardly the vector area of a
+  /// bisects those two normals, seeds included, without the acceptance
+  /// test (the sums of the sampled rings weighted as in the growing); the
+  /// dihedral angle where the estimator gives it (degenerate edges, flat
+  /// spheres), 180 on border and non-manifold edges. Noise tilts single triangles but hardly the vector area of a
   /// patch, so this angle stays that of the two faces where the growing
   /// stops at its seeds; a second crease in the sphere bends it.
   std::vector<double> meanNormalDegrees;

@@ -250,8 +250,9 @@ public:
   ///@}
 
   ///@{
-  /// Add the mean-normal angles mna_RR_deg, one per tangent-plane scale,
-  /// before the mesh context (fl::EdgeFeatureParameters::meanNormalAngle;
+  /// Add the mean-normal angles mna_RR_deg, one at each of the
+  /// fl::MeanNormalFeatureScales smallest tangent-plane scales, before the
+  /// mesh context (fl::EdgeFeatureParameters::meanNormalAngle;
   /// docs/features.md, "Mean-normal angle").
   void SetMeanNormalAngle(vtkTypeBool mean);
   vtkTypeBool GetMeanNormalAngle() const { return this->Parameters.meanNormalAngle ? 1 : 0; }

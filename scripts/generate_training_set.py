@@ -500,7 +500,8 @@ def main(argv=None):
     ap.add_argument("--dense", action="store_true",
                     help="only the dense mesh of each part (mesh %d: %d to "
                     "%d target edges, Frontal-Delaunay or Delaunay), clean "
-                    "and noisy" % ((DENSE_MESH,) + DENSE_TARGET_EDGES))
+                    "and noisy; with --check-only: check a folder written "
+                    "with --dense" % ((DENSE_MESH,) + DENSE_TARGET_EDGES))
     ap.add_argument("--worker", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
     if a.dense:

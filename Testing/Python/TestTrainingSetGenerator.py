@@ -90,10 +90,15 @@ check(set(r["variant"] for r in rows) >= {"cadlike", "stretched"}
       % ",".join(sorted(set(r["variant"] for r in rows))))
 
 
-def load(name):
-    V, F = gd.read_off(os.path.join(out, name + ".off"))
-    h, P = gd.read_edges(os.path.join(out, name + ".edges"))
+def load(name, folder=out):
+    V, F = gd.read_off(os.path.join(folder, name + ".off"))
+    h, P = gd.read_edges(os.path.join(folder, name + ".edges"))
     return V, F, h, P
+
+
+def feature_length(V, P, scale):
+    """Length of the feature edges P in the part's unit (mm)."""
+    return float(np.sum(np.linalg.norm(V[P[:, 0]] - V[P[:, 1]], axis=1))) / scale
 
 
 def back(V, h):
@@ -137,7 +142,7 @@ for r in rows:
         check(abs(abs(vol) / s ** 3 - bvol) < vtol * bvol,
               "%s: |volume| / scale^3 %.6g mm3 = B-rep volume %.6g (%.3g %%)"
               % (name, abs(vol) / s ** 3, bvol, 100 * vtol))
-        L = float(np.sum(np.linalg.norm(V[P[:, 0]] - V[P[:, 1]], axis=1))) / s
+        L = feature_length(V, P, s)
         Lb = float(h["brep_curves"].split("length ")[1].split()[0])
         check(0.95 * Lb <= L <= Lb * (1 + 1e-6), "%s: feature edges %.6g mm "
               "long, B-rep sharp curves %.6g mm" % (name, L, Lb))
@@ -230,10 +235,8 @@ if dclean:
           "meshes %s)" % (dclean[0]["edges"], lo_edges,
                           ",".join(r["edges"] for r in part0
                                    if float(r["noise_pct"]) == 0)))
-    Vd, Fd = gd.read_off(os.path.join(dense, dclean[0]["name"] + ".off"))
-    hd, Pd = gd.read_edges(os.path.join(dense, dclean[0]["name"] + ".edges"))
-    Ld = float(np.sum(np.linalg.norm(Vd[Pd[:, 0]] - Vd[Pd[:, 1]],
-                                     axis=1))) / float(hd["scale"])
+    Vd, _, hd, Pd = load(dclean[0]["name"], dense)
+    Ld = feature_length(Vd, Pd, float(hd["scale"]))
     L0 = flen[parts[0]]
     check(abs(Ld - max(L0)) < 0.05 * max(L0),
           "the dense mesh is the same part: feature edges %.6g mm long "
