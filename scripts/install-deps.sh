@@ -25,6 +25,8 @@ PACKAGES=(
   libgl1-mesa-dri
   # data set generation (gmsh with OpenCASCADE) and plots
   python3-gmsh python3-numpy python3-matplotlib
+  # the localisation bound's nearest-point queries (scipy.spatial.cKDTree)
+  python3-scipy
 )
 
 missing=()

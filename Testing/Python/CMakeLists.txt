@@ -59,3 +59,12 @@ add_test(NAME Python.TestEvaluateScript
     --data "${PROJECT_SOURCE_DIR}/Data"
     --work "${CMAKE_CURRENT_BINARY_DIR}/evaluate-test")
 set_tests_properties(Python.TestEvaluateScript PROPERTIES TIMEOUT 300 LABELS python)
+
+# The localisation bound (scripts/localisation-bound.py) on Data's bracket
+# and noisy copies of it, into the build tree (docs/evaluation.md).
+add_test(NAME Python.TestLocalisationBound
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLocalisationBound.py"
+    --script "${PROJECT_SOURCE_DIR}/scripts/localisation-bound.py"
+    --data "${PROJECT_SOURCE_DIR}/Data"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/localisation-bound-test")
+set_tests_properties(Python.TestLocalisationBound PROPERTIES TIMEOUT 120 LABELS python)
