@@ -66,8 +66,11 @@ options:
                             degrees except for paper; docs/features.md)
   --curvatures signed|absolute  principal curvatures signed (convex > 0) or
                             as |Kmin| <= |Kmax| (default: the set's; docs/features.md)
-  --no-mesh-context         leave out the mesh-context feature mesh_median_dihedral_deg
-                            (with --features paper: the paper's 43 features)
+  --no-mesh-context         leave out the mesh-context feature (with --features paper:
+                            the paper's 43 features)
+  --global-context          the mesh context as one median for the whole mesh,
+                            mesh_median_dihedral_deg (default with --features invariant:
+                            local_median_dihedral_deg, around each edge; docs/features.md)
   --parallel-crease         add the feature parallel_crease_deg (docs/features.md)
   --mean-normal-angle       add the mean-normal angles mna_RR_deg (docs/features.md)
   --exact-features          tangent-plane angles over every triangle of the spheres
@@ -205,6 +208,8 @@ struct FeatureOptions
   /// The set's own encoding and context unless --angles / --no-mesh-context.
   int angleEncoding = vtkEdgeFeatureVector::ANGLES_DEGREES;
   bool meshContext = true;
+  /// The set's own (local in the invariant set) unless --global-context.
+  bool localContext = false;
   /// Off unless --parallel-crease (in no set).
   bool parallelCrease = false;
   /// The set's own, or on with --mean-normal-angle.
@@ -215,8 +220,8 @@ struct FeatureOptions
   int sampleBudget = 0;
 
   FeatureOptions() = default;
-  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext, bool parallel,
-    bool meanNormal, const std::string& curvatures, bool exactFeatures)
+  FeatureOptions(int featureSet, const std::string& angles, bool noMeshContext, bool globalContext,
+    bool parallel, bool meanNormal, const std::string& curvatures, bool exactFeatures)
     : set(featureSet)
   {
     vtkNew<vtkEdgeFeatureVector> features;
@@ -225,6 +230,7 @@ struct FeatureOptions
                           : angles == "degrees" ? vtkEdgeFeatureVector::ANGLES_DEGREES
                                                 : vtkEdgeFeatureVector::ANGLES_COSINE;
     this->meshContext = features->GetMeshContext() && !noMeshContext;
+    this->localContext = features->GetLocalContext() && !globalContext;
     this->parallelCrease = parallel;
     this->meanNormalAngle = features->GetMeanNormalAngle() || meanNormal;
     this->absoluteCurvatures =
@@ -237,6 +243,7 @@ struct FeatureOptions
     features->SetFeatureSet(this->set);
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
+    features->SetLocalContext(this->localContext);
     features->SetParallelCrease(this->parallelCrease);
     features->SetMeanNormalAngle(this->meanNormalAngle);
     features->SetAbsoluteCurvatures(this->absoluteCurvatures);
@@ -382,8 +389,8 @@ int trainCommand(const std::vector<std::string>& argv)
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures",
       "--creased-share" },
-    { "--group-folds", "--no-mesh-context", "--parallel-crease", "--mean-normal-angle",
-      "--no-calibration", "--no-context-calibration", "--exact-features" });
+    { "--group-folds", "--no-mesh-context", "--global-context", "--parallel-crease",
+      "--mean-normal-angle", "--no-calibration", "--no-context-calibration", "--exact-features" });
   if (args.help())
   {
     std::fputs(TrainUsage, stdout);
@@ -452,8 +459,8 @@ int trainCommand(const std::vector<std::string>& argv)
     throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
   }
   const FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
-    args.has("--parallel-crease"), args.has("--mean-normal-angle"), curvatures,
-    args.has("--exact-features"));
+    args.has("--global-context"), args.has("--parallel-crease"), args.has("--mean-normal-angle"),
+    curvatures, args.has("--exact-features"));
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

@@ -233,17 +233,21 @@ bool matchFeatureNames(
           {
             for (bool meanNormal : { own.meanNormalAngle, !own.meanNormalAngle })
             {
-              EdgeFeatureParameters p = own;
-              p.angles = angles;
-              p.meshContext = context;
-              p.curvature.sign = sign;
-              p.parallelCrease = parallel;
-              p.meanNormalAngle = meanNormal;
-              if (names == edgeFeatureNames(p))
+              for (bool local : { own.localContext, !own.localContext })
               {
-                set = candidate;
-                parameters = p;
-                return true;
+                EdgeFeatureParameters p = own;
+                p.angles = angles;
+                p.meshContext = context;
+                p.localContext = local;
+                p.curvature.sign = sign;
+                p.parallelCrease = parallel;
+                p.meanNormalAngle = meanNormal;
+                if (names == edgeFeatureNames(p))
+                {
+                  set = candidate;
+                  parameters = p;
+                  return true;
+                }
               }
             }
           }
@@ -299,7 +303,8 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
   }
   if (parameters.meshContext)
   {
-    names.emplace_back("mesh_median_dihedral_deg");
+    names.emplace_back(
+      parameters.localContext ? "local_median_dihedral_deg" : "mesh_median_dihedral_deg");
   }
   return names;
 }
@@ -343,6 +348,10 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
   p.meshContext = true;
   if (set == EdgeFeatureSet::Invariant)
   {
+    // The noise around each edge rather than over the whole mesh: finely
+    // meshed places of a part are noisier than its long creases (docs/
+    // features.md, "Mesh context").
+    p.localContext = true;
     // About the paper's balls on a compact part (the radius of gyration of a
     // cube's surface is 0.65 times its side), without its collapse on thin
     // ones (docs/features.md, "Scale reference").
@@ -699,9 +708,20 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
   }
 }
 
-/// EdgeFeatureParameters::meshContext, from out.dihedralAngles.
-void addMeshContextColumn(const MeshEdges& edges, const ColumnLayout& layout, EdgeFeatures& out)
+/// EdgeFeatureParameters::meshContext (and localContext), from
+/// out.dihedralAngles.
+void addMeshContextColumn(
+  const MeshEdges& edges, bool local, const ColumnLayout& layout, EdgeFeatures& out)
 {
+  if (local)
+  {
+    const std::vector<double> median = localMedianDihedral(edges, out.dihedralAngles);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      out.values[e * layout.count + layout.meshContext] = median[e];
+    }
+    return;
+  }
   const double median = medianInteriorDihedral(edges, out.dihedralAngles);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
@@ -709,6 +729,57 @@ void addMeshContextColumn(const MeshEdges& edges, const ColumnLayout& layout, Ed
   }
 }
 } // namespace
+
+std::vector<double> localMedianDihedral(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees)
+{
+  const double fallback = medianInteriorDihedral(edges, dihedralDegrees);
+  std::vector<double> out(edges.size(), fallback);
+  parallelFor(0, edges.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::int32_t> vertices;
+      std::vector<std::int32_t> ring;
+      std::vector<double> angles;
+      for (std::size_t e = begin; e < end; ++e)
+      {
+        const std::array<std::int32_t, 2> ends = edges.vertices[e];
+        vertices.assign(ends.begin(), ends.end());
+        for (std::int32_t v : ends)
+        {
+          for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
+          {
+            vertices.push_back(edges.otherVertex(edges.vertexEdges[k], v));
+          }
+        }
+        std::sort(vertices.begin(), vertices.end());
+        vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+        ring.clear();
+        for (std::int32_t v : vertices)
+        {
+          ring.insert(ring.end(), edges.vertexEdges.begin() + edges.vertexOffsets[v],
+            edges.vertexEdges.begin() + edges.vertexOffsets[v + 1]);
+        }
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        angles.clear();
+        for (std::int32_t f : ring)
+        {
+          if (edges.types[f] == InteriorEdge)
+          {
+            angles.push_back(dihedralDegrees[f]);
+          }
+        }
+        if (!angles.empty())
+        {
+          const auto middle = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2);
+          std::nth_element(angles.begin(), middle, angles.end());
+          out[e] = *middle;
+        }
+      }
+    });
+  return out;
+}
 
 EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edges,
   const TriangleGeometry& geometry, const EdgeFeatureParameters& parameters,
@@ -762,7 +833,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
   addCurvatureAndSaliency(mesh, edges, geometry, parameters, layout, out, report, 0.7, 0.3);
   if (layout.hasMeshContext)
   {
-    addMeshContextColumn(edges, layout, out);
+    addMeshContextColumn(edges, parameters.localContext, layout, out);
   }
   report(1.0);
   return out;

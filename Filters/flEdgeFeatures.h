@@ -84,6 +84,15 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// 20-degree edge stands out on this mesh (not in the paper;
   /// docs/features.md, "Mesh context").
   bool meshContext = false;
+  /// With meshContext, make the context local: local_median_dihedral_deg
+  /// instead of mesh_median_dihedral_deg, the median dihedral angle
+  /// (degrees) of the interior edges at the edge's endpoints and at their
+  /// neighbours (fl::localMedianDihedral). A mesh meshed finely in places
+  /// (small fillets and holes of a CAD part) is noisier there, against its
+  /// edge length, than along its long creases, which one median for the
+  /// whole mesh cannot tell (not in the paper; docs/features.md, "Mesh
+  /// context").
+  bool localContext = false;
   /// Add parallel_crease_deg (before the mesh context): the largest
   /// dihedral angle, degrees, of the edges at the two opposite vertices
   /// that run within 45 degrees of the edge's direction without touching
@@ -157,6 +166,15 @@ FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
   const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters);
 
 /// The feature names, in vector order. With the default parameters, the 43
+/// Per edge, the median (the upper one of an even count) of the dihedral
+/// angles (degrees, dihedralDegrees[e]) of the interior edges that touch
+/// the edge's endpoints or a neighbour of them; the edge itself counts. An
+/// edge without such an interior edge gets the mesh's median interior
+/// dihedral angle (0 when there is none). Depends on the topology and the
+/// angles only: invariant by rigid motion, scale and renumbering.
+FEATURELINESFILTERS_EXPORT std::vector<double> localMedianDihedral(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees);
+
 /// names of version EdgeFeatureVersion:
 ///   cos_dihedral, cos_opposite_vertex_normals, min_cos_dihedral_at_vertices,
 ///   normal_variation, cos_tpa_04, cos_tpa_07, ..., cos_tpa_28, then for each
@@ -171,7 +189,7 @@ FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
 /// kinds are dihedral_deg, opposite_vertex_normals_deg,
 /// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
 /// parallelCrease appends parallel_crease_deg and meshContext then
-/// mesh_median_dihedral_deg. Names thus change with the scales, their
+/// mesh_median_dihedral_deg (local_median_dihedral_deg with localContext). Names thus change with the scales, their
 /// reference and the variant of a measure, and a model refuses such
 /// features; the finer parameters (acceptance angle, minimum radii, ...) are
 /// recorded in the field data of vtkEdgeFeatureVector's output.

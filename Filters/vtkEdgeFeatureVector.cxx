@@ -169,6 +169,11 @@ void vtkEdgeFeatureVector::SetMeshContext(vtkTypeBool context)
   vtkFeatureLinesSetField(this, this->Parameters.meshContext, context != 0);
 }
 
+void vtkEdgeFeatureVector::SetLocalContext(vtkTypeBool local)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.localContext, local != 0);
+}
+
 void vtkEdgeFeatureVector::SetParallelCrease(vtkTypeBool parallel)
 {
   vtkFeatureLinesSetField(this, this->Parameters.parallelCrease, parallel != 0);
@@ -209,6 +214,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SaliencyCurvature: " << this->GetSaliencyCurvature() << "\n";
   os << indent << "AngleEncoding: " << this->GetAngleEncoding() << "\n";
   os << indent << "MeshContext: " << this->GetMeshContext() << "\n";
+  os << indent << "LocalContext: " << this->GetLocalContext() << "\n";
   os << indent << "ParallelCrease: " << this->GetParallelCrease() << "\n";
   os << indent << "MeanNormalAngle: " << this->GetMeanNormalAngle() << "\n";
   os << indent << "ScaleFreeCurvature: " << this->GetScaleFreeCurvature() << "\n";
@@ -349,6 +355,8 @@ int vtkEdgeFeatureVector::RequestData(
   AddParameter(output, "EdgeFeaturesAngleEncoding",
     std::string(parameters.angles == fl::AngleEncoding::Degrees ? "degrees" : "cosine"));
   AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesLocalContext",
+    parameters.meshContext && parameters.localContext ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesParallelCrease", parameters.parallelCrease ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesMeanNormalAngle", parameters.meanNormalAngle ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesScaleFreeCurvature", parameters.scaleFreeCurvature ? 1.0 : 0.0);

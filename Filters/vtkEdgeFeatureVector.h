@@ -229,14 +229,27 @@ public:
   ///@}
 
   ///@{
-  /// Append the mesh-context feature mesh_median_dihedral_deg (the median
-  /// dihedral angle of the mesh, fl::EdgeFeatureParameters::meshContext).
+  /// Append the mesh-context feature: mesh_median_dihedral_deg (the median
+  /// dihedral angle of the mesh, fl::EdgeFeatureParameters::meshContext),
+  /// or local_median_dihedral_deg with LocalContext.
   /// Default on (the shipped model's); off with ANGLES_COSINE gives the
   /// paper's 43 features.
   void SetMeshContext(vtkTypeBool context);
   vtkTypeBool GetMeshContext() const { return this->Parameters.meshContext ? 1 : 0; }
   void MeshContextOn() { this->SetMeshContext(1); }
   void MeshContextOff() { this->SetMeshContext(0); }
+  ///@}
+
+  ///@{
+  /// Make the mesh context local: local_median_dihedral_deg, the median
+  /// dihedral angle of the edges at the edge's endpoints and their
+  /// neighbours, instead of mesh_median_dihedral_deg
+  /// (fl::EdgeFeatureParameters::localContext). On in FEATURES_INVARIANT
+  /// (the shipped model's), off in the other sets.
+  void SetLocalContext(vtkTypeBool local);
+  vtkTypeBool GetLocalContext() const { return this->Parameters.localContext ? 1 : 0; }
+  void LocalContextOn() { this->SetLocalContext(1); }
+  void LocalContextOff() { this->SetLocalContext(0); }
   ///@}
 
   ///@{

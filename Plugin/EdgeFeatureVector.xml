@@ -134,11 +134,12 @@
       <IntVectorProperty name="MeshContext" label="Mesh Context" command="SetMeshContext"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Append the feature mesh_median_dihedral_deg: the median dihedral
-          angle (degrees) of the mesh's interior edges, the same for every edge. It tells
-          the classifier the background angle of the mesh's noise and tessellation. On by
-          default (the shipped model's); off with Angle Encoding Cosine gives the paper's
-          43 features.</Documentation>
+        <Documentation>Append the mesh-context feature: with the invariant feature set
+          local_median_dihedral_deg, the median dihedral angle (degrees) of the interior
+          edges around each edge (at its endpoints and their neighbours); with the others
+          mesh_median_dihedral_deg, the median of the whole mesh. It tells the classifier
+          the background angle of the noise and tessellation. On by default (the shipped
+          model's); off with Angle Encoding Cosine gives the paper's 43 features.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ParallelCrease" label="Parallel Crease" command="SetParallelCrease"
         number_of_elements="1" default_values="0" panel_visibility="advanced">

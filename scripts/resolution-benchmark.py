@@ -15,10 +15,13 @@ are defined at scales relative to the part (docs/features.md).
       [--noise 0.25] [--out build/resolution] [--sweep-values 200] [--markdown FILE]
 
 Prints one row per mesh and method, then the spread (max - min) of each
-method's F1 over the densities.  See docs/benchmarks.md.
+method's F1 over the densities.  On the noisy copies, "bound F1" is the
+F1 an oracle that knows the true curves reaches from the noisy vertex
+positions (scripts/localisation-bound.py).  See docs/benchmarks.md.
 """
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
@@ -84,6 +87,15 @@ def evaluate(cli, mesh, method, threads, sweep_values=200):
     return values
 
 
+def localisation_bound(path):
+    """Bound F1 of a noisy copy (scripts/localisation-bound.py)."""
+    spec = importlib.util.spec_from_file_location(
+        "localisation_bound", os.path.join(HERE, "localisation-bound.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.bound(path + ".off")["bound_f1"]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--parts", default="bracket,slotted_plate")
@@ -131,31 +143,36 @@ def main(argv=None):
         return 0
     lines = ["| part | noise % | triangles | edges | feature edges | "
              + " | ".join("%s F1" % label for label, _ in METHODS)
-             + " | default AUC | default s |",
-             "|---|---|---|---|---|" + "---|" * len(METHODS) + "---|---|"]
+             + " | default AUC | default s | bound F1 |",
+             "|---|---|---|---|---|" + "---|" * len(METHODS) + "---|---|---|"]
     spread = {}
     for m in meshes:
         path = os.path.join(a.out, m["name"])
         r = {label: evaluate(a.cli, path, method, a.threads, a.sweep_values)
              for label, method in METHODS}
-        lines.append("| %s | %g | %d | %d | %d | %s | %.4f | %.1f |" % (
+        bound = localisation_bound(path) if m["noise"] > 0 else None
+        lines.append("| %s | %g | %d | %d | %d | %s | %.4f | %.1f | %s |" % (
             m["part"], m["noise"], m["triangles"], m["edges"],
             m["feature_edges"],
             " | ".join("%.4f" % r[label]["F1"] for label, _ in METHODS),
-            r["default"]["AUC"], r["default"]["seconds"]))
+            r["default"]["AUC"], r["default"]["seconds"],
+            "-" if bound is None else "%.4f" % bound))
         print(lines[-1], flush=True)
         for label, _ in METHODS:
             spread.setdefault((m["part"], m["noise"], label), []).append(
                 r[label]["F1"])
+        if bound is not None:
+            spread.setdefault((m["part"], m["noise"], "bound"), []).append(bound)
+    labels = [label for label, _ in METHODS] + ["bound"]
     lines += ["", "| part | noise % | " + " | ".join(
-        "%s F1 spread" % label for label, _ in METHODS) + " |",
-        "|---|---|" + "---|" * len(METHODS)]
+        "%s F1 spread" % label for label in labels) + " |",
+        "|---|---|" + "---|" * len(labels)]
     keys = sorted({(p, n) for p, n, _ in spread})
     for part, noise in keys:
         lines.append("| %s | %g | %s |" % (part, noise, " | ".join(
             "%.4f" % (max(spread[(part, noise, label)]) -
                       min(spread[(part, noise, label)]))
-            for label, _ in METHODS)))
+            if (part, noise, label) in spread else "-" for label in labels)))
     text = "\n".join(lines)
     print("\n" + text)
     if a.markdown:

@@ -269,9 +269,12 @@ TEST(MeshContext, MedianOfTheInteriorDihedralAnglesOnEveryEdge)
   EXPECT_GT(median, 0.5);
   EXPECT_LT(median, 60.0);
 
-  // fandisk (closed), against the sorted angles.
+  // fandisk (closed), against the sorted angles, with the invariant set's
+  // context made mesh-wide again (its default is local: TestEdgeFeatures).
+  EdgeFeatureParameters meshWide = filterDefaults();
+  meshWide.localContext = false;
   const Prepared fandisk(test::dataMesh("fandisk.off"));
-  const EdgeFeatures f = fandisk.features(filterDefaults());
+  const EdgeFeatures f = fandisk.features(meshWide);
   const std::size_t last = f.numberOfFeatures - 1;
   EXPECT_EQ(f.names[last], "mesh_median_dihedral_deg");
   EXPECT_EQ(f.at(0, last), sortedMedian(interiorDihedralAngles(fandisk)));
@@ -279,10 +282,10 @@ TEST(MeshContext, MedianOfTheInteriorDihedralAnglesOnEveryEdge)
 
   // A clean box: its faces are flat, so the median is 0; noise raises it.
   const Prepared box(test::box(8));
-  const double clean = box.features(filterDefaults()).at(0, last);
+  const double clean = box.features(meshWide).at(0, last);
   EXPECT_LT(clean, 1e-6);
   const Prepared noisy(test::withNoise(test::box(8), 0.5, 5));
-  const EdgeFeatures n = noisy.features(filterDefaults());
+  const EdgeFeatures n = noisy.features(meshWide);
   EXPECT_EQ(n.at(0, last), sortedMedian(interiorDihedralAngles(noisy)));
   EXPECT_GT(n.at(0, last), 1.0);
 }

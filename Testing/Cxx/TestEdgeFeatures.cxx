@@ -538,7 +538,7 @@ TEST(EdgeFeatures, MeanNormalAnglesAreTheEstimatorsAtTheSmallestScales)
     EXPECT_EQ(groups[first + k], EdgeFeatureGroup::MeanNormal);
   }
   EXPECT_STREQ(edgeFeatureGroupName(EdgeFeatureGroup::MeanNormal), "mean normal");
-  EXPECT_EQ(with.names.back(), "mesh_median_dihedral_deg");
+  EXPECT_EQ(with.names.back(), "local_median_dihedral_deg");
   const std::size_t nScales = parameters.tangentPlane.scales.size();
   ASSERT_EQ(with.tangentPlaneAngles.meanNormalDegrees.size(), crease.edges.size() * nScales);
   for (std::size_t e = 0; e < crease.edges.size(); ++e)
@@ -1111,17 +1111,129 @@ TEST(EdgeFeatures, NonManifoldAndDegenerateTrianglesGiveFiniteValues)
   }
 }
 
+TEST(EdgeFeatures, LocalMedianDihedralIsTheMedianOverTheNeighboursEdges)
+{
+  // Distinct made-up angles, so that the median names the neighbourhood.
+  const Prepared p(test::irregularPlane(7));
+  const std::size_t n = p.edges.size();
+  std::vector<double> angles(n);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0.0, 90.0);
+  for (double& a : angles)
+  {
+    a = uniform(rng);
+  }
+  const std::vector<double> local = localMedianDihedral(p.edges, angles);
+  ASSERT_EQ(local.size(), n);
+  // Reference by brute force over the edge list: the endpoints and every
+  // vertex joined to one of them, then every interior edge touching those.
+  int borderOnly = 0;
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    std::vector<char> near(p.mesh.points.size(), 0);
+    near[p.edges.vertices[e][0]] = near[p.edges.vertices[e][1]] = 1;
+    for (const auto& v : p.edges.vertices)
+    {
+      for (int k = 0; k < 2; ++k)
+      {
+        if (v[k] == p.edges.vertices[e][0] || v[k] == p.edges.vertices[e][1])
+        {
+          near[v[1 - k]] = 1;
+        }
+      }
+    }
+    std::vector<double> ring;
+    for (std::size_t f = 0; f < n; ++f)
+    {
+      if (p.edges.types[f] == InteriorEdge &&
+          (near[p.edges.vertices[f][0]] || near[p.edges.vertices[f][1]]))
+      {
+        ring.push_back(angles[f]);
+      }
+    }
+    ASSERT_FALSE(ring.empty());
+    std::sort(ring.begin(), ring.end());
+    EXPECT_EQ(local[e], ring[ring.size() / 2]) << "edge " << e;
+    borderOnly += p.edges.types[e] != InteriorEdge ? 1 : 0;
+  }
+  EXPECT_GT(borderOnly, 0); // border edges get their interior neighbours' median too
+
+  // A clean 40-degree crease between two planes: the flat edges outnumber
+  // it everywhere, so the context is 0 on the crease as elsewhere, while
+  // the mesh-wide median of a noisy copy's patch would not be.
+  const Prepared creased(test::creasedPlane(24, 40.0));
+  const EdgeFeatures f = creased.features(edgeFeatureSetParameters(EdgeFeatureSet::Invariant));
+  const std::size_t c = column(f, "local_median_dihedral_deg");
+  EXPECT_EQ(c + 1, f.numberOfFeatures);
+  double largest = 0.0;
+  for (std::size_t e = 0; e < creased.edges.size(); ++e)
+  {
+    largest = std::max(largest, f.values[e * f.numberOfFeatures + c]);
+  }
+  EXPECT_LT(largest, 1e-6);
+}
+
+TEST(EdgeFeatures, LocalContextFollowsTheNoiseOfItsPlace)
+{
+  // Half of a plane moved by noise: the context is high there and 0 on the
+  // clean half, where a mesh-wide median gives one value to both.
+  TriangleMesh mesh = test::irregularPlane(30);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (Vec3& point : mesh.points)
+  {
+    if (point.x() > 0.6)
+    {
+      point.z() += noise(rng);
+    }
+  }
+  const Prepared p(mesh);
+  EdgeFeatureParameters local = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+  EdgeFeatureParameters global = local;
+  global.localContext = false;
+  const EdgeFeatures fl = p.features(local), fg = p.features(global);
+  const std::size_t cl = column(fl, "local_median_dihedral_deg");
+  const std::size_t cg = column(fg, "mesh_median_dihedral_deg");
+  double cleanMax = 0.0, noisyMin = 180.0;
+  for (std::size_t e = 0; e < p.edges.size(); ++e)
+  {
+    const double x0 = p.point(e, 0).x(), x1 = p.point(e, 1).x();
+    const double value = fl.values[e * fl.numberOfFeatures + cl];
+    if (std::max(x0, x1) < 0.4)
+    {
+      cleanMax = std::max(cleanMax, value);
+    }
+    if (std::min(x0, x1) > 0.8)
+    {
+      noisyMin = std::min(noisyMin, value);
+    }
+    EXPECT_EQ(fg.values[e * fg.numberOfFeatures + cg], fg.values[cg]);
+  }
+  EXPECT_LT(cleanMax, 1e-6);
+  EXPECT_GT(noisyMin, 5.0); // noise of 0.3 grid spacings
+}
+
 TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
 {
   for (EdgeFeatureSet set :
     { EdgeFeatureSet::Paper, EdgeFeatureSet::Degrees, EdgeFeatureSet::Invariant })
   {
-    for (int variant = 0; variant < 4; ++variant)
+    for (int variant = 0; variant < 8; ++variant)
     {
       const bool parallel = (variant & 1) != 0, meanNormal = (variant & 2) != 0;
       EdgeFeatureParameters written = edgeFeatureSetParameters(set);
       written.parallelCrease = parallel;
       written.meanNormalAngle = meanNormal;
+      // The invariant set's models before the local context named the
+      // mesh-wide one; the other sets have only that.
+      if ((variant & 4) != 0)
+      {
+        if (set != EdgeFeatureSet::Invariant)
+        {
+          continue;
+        }
+        written.localContext = false;
+      }
       EdgeFeatureSet found = EdgeFeatureSet::Paper;
       EdgeFeatureParameters read;
       ASSERT_TRUE(matchFeatureNames(edgeFeatureNames(written), found, read))
@@ -1136,8 +1248,13 @@ TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
       EXPECT_EQ(read.meanNormalAngle, meanNormal);
       EXPECT_EQ(read.angles, written.angles);
       EXPECT_EQ(read.meshContext, written.meshContext);
+      EXPECT_EQ(read.localContext, written.localContext);
     }
   }
+  EXPECT_EQ(edgeFeatureNames(edgeFeatureSetParameters(EdgeFeatureSet::Invariant)).back(),
+    "local_median_dihedral_deg");
+  EXPECT_EQ(edgeFeatureNames(edgeFeatureSetParameters(EdgeFeatureSet::Degrees)).back(),
+    "mesh_median_dihedral_deg");
   std::vector<std::string> names =
     edgeFeatureNames(edgeFeatureSetParameters(EdgeFeatureSet::Invariant));
   names.erase(names.begin()); // no set lacks the dihedral angle

@@ -146,9 +146,9 @@ if os.path.exists(default_model):
     # MatchModel picks them): its names say which variant.
     shipped_text = open(default_model).read()
     shipped_degrees = " dihedral_deg\n" in shipped_text
-    shipped_context = " mesh_median_dihedral_deg\n" in shipped_text
+    shipped_context = " local_median_dihedral_deg\n" in shipped_text
     check(shipped_degrees and shipped_context,
-          "the shipped model is trained on the Edge Feature Vector's defaults (degrees, mesh context)")
+          "the shipped model is trained on the Edge Feature Vector's defaults (degrees, local context)")
     shipped_features = EdgeFeatureVector(
         Input=reader, AngleEncoding="Degrees" if shipped_degrees else "Cosine",
         MeshContext=1 if shipped_context else 0)
@@ -180,7 +180,7 @@ check(efv_names[:4] == ["dihedral_deg", "opposite_vertex_normals_deg",
                         "max_dihedral_at_vertices_deg", "normal_variation_deg"]
       and efv_names[4] == "tpa_02_rg_deg" and efv_names[12] == "tpa_18_rg_deg"
       and efv_names[13] == "kmin_01_rg_abs_kr" and efv_names[42] == "saliency_12_rg_abs_kr"
-      and efv_names[43] == "mesh_median_dihedral_deg",
+      and efv_names[43] == "local_median_dihedral_deg",
       "degree features are named in the documented order")
 efv_values = vtk_to_numpy(efv_array)
 efv_dihedral = vtk_to_numpy(efv_data.GetCellData().GetArray("DihedralAngle"))
@@ -191,13 +191,30 @@ check(np.allclose(efv_values[:, 0], efv_dihedral, rtol=0, atol=1e-9),
       "dihedral_deg == DihedralAngle")
 check(np.allclose(efv_values[:, 4:13], efv_tpa, rtol=0, atol=1e-9),
       "tpa_XX_deg == TangentPlaneAngle")
-interior = np.sort(efv_dihedral[efv_type == 0])
-median = interior[len(interior) // 2]
-check(np.all(efv_values[:, 43] == median),
-      "mesh_median_dihedral_deg is the median interior DihedralAngle on every edge (%.4g)" % median)
+# local_median_dihedral_deg by its definition: the median (upper middle)
+# interior DihedralAngle of the edges touching the edge's endpoints or their
+# neighbours, from the edge lines' own connectivity.
+efv_lines = vtk_to_numpy(efv_data.GetLines().GetConnectivityArray()).reshape(-1, 2)
+vertex_edges = {}
+for e, (a, b) in enumerate(efv_lines.tolist()):
+    vertex_edges.setdefault(a, []).append(e)
+    vertex_edges.setdefault(b, []).append(e)
+local_ok = 0
+for e, (a, b) in enumerate(efv_lines.tolist()):
+    near = {a, b}
+    for v in (a, b):
+        near.update(x for f in vertex_edges[v] for x in efv_lines[f].tolist())
+    ring = sorted({f for v in near for f in vertex_edges[v] if efv_type[f] == 0})
+    angles = sorted(efv_dihedral[f] for f in ring)
+    local_ok += int(efv_values[e, 43] == angles[len(angles) // 2])
+check(local_ok == len(efv_lines),
+      "local_median_dihedral_deg is the median interior DihedralAngle around each edge "
+      "(%d of %d)" % (local_ok, len(efv_lines)))
 check(efv_data.GetFieldData().GetAbstractArray("EdgeFeaturesAngleEncoding").GetValue(0) == "degrees"
-      and efv_data.GetFieldData().GetArray("EdgeFeaturesMeshContext").GetValue(0) == 1,
-      "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1")
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesMeshContext").GetValue(0) == 1
+      and efv_data.GetFieldData().GetArray("EdgeFeaturesLocalContext").GetValue(0) == 1,
+      "field data EdgeFeaturesAngleEncoding degrees, EdgeFeaturesMeshContext 1, "
+      "EdgeFeaturesLocalContext 1")
 check(efv_data.GetFieldData().GetArray("EdgeFeaturesVersion").GetValue(0) == 1,
       "EdgeFeaturesVersion is 1")
 def optional_features(prop, label, field):

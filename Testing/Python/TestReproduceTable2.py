@@ -112,8 +112,8 @@ for part in ["box", "cut_cone"]:
             if line.startswith("calibrated_bias")]
     check(len(bias) == 1 and -3.0 <= bias[0] <= 3.0, "model without %s: calibrated_bias %s"
           % (part, bias))
-    check("mesh_median_dihedral_deg" in model and "dihedral_deg" in model,
-          "model without %s lacks the degree features with mesh context" % part)
+    check("local_median_dihedral_deg" in model and "dihedral_deg" in model,
+          "model without %s lacks the degree features with the local context" % part)
 
 # The per-mesh rows: docs/results.csv, one row per mesh with every figure of results.json.
 rows = list(csv.DictReader(open(os.path.join(out_dir, "results.csv"))))
