@@ -349,8 +349,8 @@ EdgeFeatureParameters edgeFeatureSetParameters(EdgeFeatureSet set)
   if (set == EdgeFeatureSet::Invariant)
   {
     // The noise around each edge rather than over the whole mesh: finely
-    // meshed places of a part are noisier than its long creases (docs/
-    // features.md, "Mesh context").
+    // meshed places of a part are noisier than its long creases
+    // (docs/features.md, "Local context").
     p.localContext = true;
     // About the paper's balls on a compact part (the radius of gyration of a
     // cube's surface is 0.65 times its side), without its collapse on thin
@@ -730,6 +730,35 @@ void addMeshContextColumn(
 }
 } // namespace
 
+namespace
+{
+/// The edges that touch e's endpoints or a vertex joined to one of them,
+/// sorted and unique, into ring (vertices is scratch space).
+void neighbourhoodEdges(const MeshEdges& edges, std::size_t e, std::vector<std::int32_t>& vertices,
+  std::vector<std::int32_t>& ring)
+{
+  const std::array<std::int32_t, 2> ends = edges.vertices[e];
+  vertices.assign(ends.begin(), ends.end());
+  for (std::int32_t v : ends)
+  {
+    for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
+    {
+      vertices.push_back(edges.otherVertex(edges.vertexEdges[k], v));
+    }
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  ring.clear();
+  for (std::int32_t v : vertices)
+  {
+    ring.insert(ring.end(), edges.vertexEdges.begin() + edges.vertexOffsets[v],
+      edges.vertexEdges.begin() + edges.vertexOffsets[v + 1]);
+  }
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+}
+} // namespace
+
 std::vector<double> localMedianDihedral(
   const MeshEdges& edges, const std::vector<double>& dihedralDegrees)
 {
@@ -743,25 +772,7 @@ std::vector<double> localMedianDihedral(
       std::vector<double> angles;
       for (std::size_t e = begin; e < end; ++e)
       {
-        const std::array<std::int32_t, 2> ends = edges.vertices[e];
-        vertices.assign(ends.begin(), ends.end());
-        for (std::int32_t v : ends)
-        {
-          for (std::int32_t k = edges.vertexOffsets[v]; k < edges.vertexOffsets[v + 1]; ++k)
-          {
-            vertices.push_back(edges.otherVertex(edges.vertexEdges[k], v));
-          }
-        }
-        std::sort(vertices.begin(), vertices.end());
-        vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-        ring.clear();
-        for (std::int32_t v : vertices)
-        {
-          ring.insert(ring.end(), edges.vertexEdges.begin() + edges.vertexOffsets[v],
-            edges.vertexEdges.begin() + edges.vertexOffsets[v + 1]);
-        }
-        std::sort(ring.begin(), ring.end());
-        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        neighbourhoodEdges(edges, e, vertices, ring);
         angles.clear();
         for (std::int32_t f : ring)
         {
@@ -772,6 +783,7 @@ std::vector<double> localMedianDihedral(
         }
         if (!angles.empty())
         {
+          // The upper middle, as medianInteriorDihedral.
           const auto middle = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2);
           std::nth_element(angles.begin(), middle, angles.end());
           out[e] = *middle;

@@ -90,7 +90,7 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// neighbours (fl::localMedianDihedral). A mesh meshed finely in places
   /// (small fillets and holes of a CAD part) is noisier there, against its
   /// edge length, than along its long creases, which one median for the
-  /// whole mesh cannot tell (not in the paper; docs/features.md, "Mesh
+  /// whole mesh cannot tell (not in the paper; docs/features.md, "Local
   /// context").
   bool localContext = false;
   /// Add parallel_crease_deg (before the mesh context): the largest
