@@ -857,7 +857,7 @@ TEST(FeatureLines, FragmentRemovalDropsUnsupportedFragmentsUnderNoise)
   // Data meshes at 0.5 % noise: the rules and the pairwise term leave
   // feature edges alone or in pairs that the SVM's decision does not
   // support; removing them raises precision, not recall (measured: bracket
-  // F1 0.708 -> 0.724, fandisk 0.790 -> 0.818). On the clean meshes nothing
+  // F1 0.714 -> 0.731, fandisk 0.815 -> 0.849). On the clean meshes nothing
   // changes.
   for (const std::string name : { "bracket", "fandisk" })
   {
