@@ -157,15 +157,15 @@ FEATURELINESFILTERS_EXPORT EdgeFeatureParameters edgeFeatureSetParameters(EdgeFe
 /// Empty when valid, else why not.
 FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p);
 
-/// The feature set and the variant of it (angle encoding, mesh context,
-/// curvature sign, parallel crease) whose edgeFeatureNames are names, as a
-/// model file lists them; false when no set gives these names. Sets are
-/// tried invariant, degrees, paper; within a set, the set's own variant
-/// first wins when two give the same names.
+/// The feature set and the variant of it (angle encoding, mesh context and
+/// whether it is local, curvature sign, parallel crease, mean-normal angle)
+/// whose edgeFeatureNames are names, as a model file lists them; false when
+/// no set gives these names. Sets are tried invariant, degrees, paper;
+/// within a set, the set's own variant first wins when two give the same
+/// names.
 FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
   const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters);
 
-/// The feature names, in vector order. With the default parameters, the 43
 /// Per edge, the median (the upper one of an even count) of the dihedral
 /// angles (degrees, dihedralDegrees[e]) of the interior edges that touch
 /// the edge's endpoints or a neighbour of them; the edge itself counts. An
@@ -175,6 +175,7 @@ FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
 FEATURELINESFILTERS_EXPORT std::vector<double> localMedianDihedral(
   const MeshEdges& edges, const std::vector<double>& dihedralDegrees);
 
+/// The feature names, in vector order. With the default parameters, the 43
 /// names of version EdgeFeatureVersion:
 ///   cos_dihedral, cos_opposite_vertex_normals, min_cos_dihedral_at_vertices,
 ///   normal_variation, cos_tpa_04, cos_tpa_07, ..., cos_tpa_28, then for each
@@ -189,8 +190,9 @@ FEATURELINESFILTERS_EXPORT std::vector<double> localMedianDihedral(
 /// kinds are dihedral_deg, opposite_vertex_normals_deg,
 /// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
 /// parallelCrease appends parallel_crease_deg and meshContext then
-/// mesh_median_dihedral_deg (local_median_dihedral_deg with localContext). Names thus change with the scales, their
-/// reference and the variant of a measure, and a model refuses such
+/// mesh_median_dihedral_deg (local_median_dihedral_deg with localContext).
+/// Names thus change with the scales, their reference and the variant of a
+/// measure, and a model refuses such
 /// features; the finer parameters (acceptance angle, minimum radii, ...) are
 /// recorded in the field data of vtkEdgeFeatureVector's output.
 FEATURELINESFILTERS_EXPORT std::vector<std::string> edgeFeatureNames(

@@ -66,8 +66,9 @@ def mesh_edges(F):
 
 
 def best_f1(score, truth):
-    """Best F1 over every threshold of score (ties broken in the truth's
-    favour cannot happen: the order is a stable sort of the scores)."""
+    """Best F1 over every threshold of score. Equal scores are taken in
+    edge order, so a threshold may split a tie: an oracle's figure may be
+    that much optimistic, never pessimistic."""
     order = np.argsort(-score, kind="mergesort")
     tp = np.cumsum(truth[order])
     labelled = np.arange(1, len(score) + 1)

@@ -87,13 +87,13 @@ def evaluate(cli, mesh, method, threads, sweep_values=200):
     return values
 
 
-def localisation_bound(path):
-    """Bound F1 of a noisy copy (scripts/localisation-bound.py)."""
+def load_localisation_bound():
+    """scripts/localisation-bound.py as a module (its name has a hyphen)."""
     spec = importlib.util.spec_from_file_location(
         "localisation_bound", os.path.join(HERE, "localisation-bound.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return module.bound(path + ".off")["bound_f1"]
+    return module
 
 
 def main(argv=None):
@@ -146,11 +146,12 @@ def main(argv=None):
              + " | default AUC | default s | bound F1 |",
              "|---|---|---|---|---|" + "---|" * len(METHODS) + "---|---|---|"]
     spread = {}
+    localisation = load_localisation_bound()
     for m in meshes:
         path = os.path.join(a.out, m["name"])
         r = {label: evaluate(a.cli, path, method, a.threads, a.sweep_values)
              for label, method in METHODS}
-        bound = localisation_bound(path) if m["noise"] > 0 else None
+        bound = localisation.bound(path + ".off")["bound_f1"] if m["noise"] > 0 else None
         lines.append("| %s | %g | %d | %d | %d | %s | %.4f | %.1f | %s |" % (
             m["part"], m["noise"], m["triangles"], m["edges"],
             m["feature_edges"],
