@@ -762,8 +762,10 @@ void neighbourhoodEdges(const MeshEdges& edges, std::size_t e, std::vector<std::
 std::vector<double> localMedianDihedral(
   const MeshEdges& edges, const std::vector<double>& dihedralDegrees)
 {
-  const double fallback = medianInteriorDihedral(edges, dihedralDegrees);
-  std::vector<double> out(edges.size(), fallback);
+  // NaN until the edge's neighbourhood gives a median: the mesh's median,
+  // which copies every angle, is computed only for the rare edges whose
+  // neighbourhood has no interior edge.
+  std::vector<double> out(edges.size(), std::numeric_limits<double>::quiet_NaN());
   parallelFor(0, edges.size(),
     [&](std::size_t begin, std::size_t end)
     {
@@ -790,6 +792,12 @@ std::vector<double> localMedianDihedral(
         }
       }
     });
+  if (std::any_of(out.begin(), out.end(), [](double m) { return std::isnan(m); }))
+  {
+    const double fallback = medianInteriorDihedral(edges, dihedralDegrees);
+    std::replace_if(
+      out.begin(), out.end(), [](double m) { return std::isnan(m); }, fallback);
+  }
   return out;
 }
 

@@ -129,9 +129,10 @@ struct FEATURELINESFILTERS_EXPORT TangentPlaneAngles
   /// bisects those two normals, seeds included, without the acceptance
   /// test (the sums of the sampled rings weighted as in the growing); the
   /// dihedral angle where the estimator gives it (degenerate edges, flat
-  /// spheres), 180 on border and non-manifold edges. Noise tilts single triangles but hardly the vector area of a
-  /// patch, so this angle stays that of the two faces where the growing
-  /// stops at its seeds; a second crease in the sphere bends it.
+  /// spheres), 180 on border and non-manifold edges. Noise tilts single
+  /// triangles but hardly the vector area of a patch, so this angle stays
+  /// that of the two faces where the growing stops at its seeds; a second
+  /// crease in the sphere bends it.
   std::vector<double> meanNormalDegrees;
   /// Total candidate triangles tested, re-tests included (for the benchmark).
   std::uint64_t candidatesVisited = 0;

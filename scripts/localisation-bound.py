@@ -46,6 +46,7 @@ ALPHAS = (0.0, 0.25, 0.5, 1.0, 2.0)
 SAMPLES_PER_TRUE_EDGE = 17  # a curve sample every 1/16 of a true edge
 EDGE_POINTS = (0.0, 0.25, 0.5, 0.75, 1.0)
 SOURCE_RE = re.compile(r"#\s*noisy copy of (\S+)\.off")
+NOISY_OFF_RE = re.compile(r"_noise([0-9.]+)\.off$")  # NAME_noiseS.off, S in %
 
 
 def source_of(truth_path):
@@ -58,11 +59,6 @@ def source_of(truth_path):
             if m:
                 return os.path.join(os.path.dirname(truth_path), m.group(1) + ".off")
     raise RuntimeError("%s: no 'noisy copy of SOURCE.off' line in its header" % truth_path)
-
-
-def mesh_edges(F):
-    return np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1),
-                     axis=0)
 
 
 def best_f1(score, truth):
@@ -84,7 +80,7 @@ def bound(noisy_off):
     if F0.shape != F1.shape or (F0 != F1).any() or V0.shape != V1.shape:
         raise RuntimeError("%s: triangles differ from those of %s" % (noisy_off, clean_off))
     V0 = gd.normalize_points(V0)  # the frame of the noisy copy
-    E = mesh_edges(F0)
+    E = gd.edge_table(F0)[0]
     true_keys = set(map(tuple, np.sort(pairs, axis=1).tolist()))
     truth = np.array([(int(a), int(b)) in true_keys for a, b in E])
     mean_edge = float(np.linalg.norm(V0[E[:, 1]] - V0[E[:, 0]], axis=1).mean())
@@ -120,7 +116,7 @@ def noisy_meshes(paths):
     for p in paths:
         if os.path.isdir(p):
             out += sorted(os.path.join(p, f) for f in os.listdir(p)
-                          if re.search(r"_noise[0-9.]+\.off$", f)
+                          if NOISY_OFF_RE.search(f)
                           and os.path.isfile(os.path.join(p, f[:-4] + ".edges")))
         elif p.endswith(".off") and os.path.isfile(p):
             out.append(p)
@@ -134,7 +130,7 @@ def bounds(meshes, jobs):
     rows = []
     with concurrent.futures.ProcessPoolExecutor(max(1, jobs)) as ex:
         for path, row in zip(meshes, ex.map(bound, meshes)):
-            row["noise_pct"] = float(re.search(r"_noise([0-9.]+)\.off$", path).group(1))
+            row["noise_pct"] = float(NOISY_OFF_RE.search(path).group(1))
             rows.append(row)
             f1 = "-" if row["bound_f1"] is None else "%.4f" % row["bound_f1"]
             print("%-60s noise %5g %%  sigma/edge %6.3f  bound F1 %s" % (
