@@ -118,10 +118,10 @@ def noisy_meshes(paths):
             out += sorted(os.path.join(p, f) for f in os.listdir(p)
                           if NOISY_OFF_RE.search(f)
                           and os.path.isfile(os.path.join(p, f[:-4] + ".edges")))
-        elif p.endswith(".off") and os.path.isfile(p):
+        elif NOISY_OFF_RE.search(p) and os.path.isfile(p):
             out.append(p)
         else:
-            raise RuntimeError("%s: not a directory or an OFF file" % p)
+            raise RuntimeError("%s: not a directory or a NAME_noiseS.off file" % p)
     return out
 
 

@@ -2,8 +2,9 @@
 
 The bound is exactly 1 on a copy without noise (every feature edge lies on
 the true curves, no other edge does), falls with the noise, and matches
-between the printed rows and the CSV; a noisy copy without its source, or
-with other triangles, is a one-line error with exit status 2.
+between the printed rows and the CSV; a noisy copy without its source or
+with other triangles, and a mesh not named NAME_noiseS.off, are one-line
+errors with exit status 2.
 """
 
 import argparse
@@ -93,6 +94,10 @@ def main():
                          capture_output=True, text=True)
     check(run.returncode == 2 and "triangles differ" in run.stderr
           and len(run.stderr.strip().splitlines()) == 1, "other triangles: %r" % run.stderr)
+    run = subprocess.run([sys.executable, a.script, os.path.join(bad, "bracket.off")],
+                         capture_output=True, text=True)
+    check(run.returncode == 2 and "not a directory or a NAME_noiseS.off file" in run.stderr
+          and len(run.stderr.strip().splitlines()) == 1, "a clean mesh given: %r" % run.stderr)
     print("PASS")
 
 
