@@ -491,6 +491,9 @@ def main(argv=None):
     ap.add_argument("--first-seed", type=int, default=0,
                     help="seed of the first part (parts are seeds S, S+1, "
                     "...; default %(default)s)")
+    ap.add_argument("--seeds", metavar="S,S,...",
+                    help="seeds of the parts, instead of --parts and "
+                    "--first-seed (e.g. the threaded parts of a range)")
     ap.add_argument("--jobs", type=int, default=1,
                     help="parts meshed in parallel (output is identical)")
     ap.add_argument("--check", action="store_true",
@@ -518,9 +521,18 @@ def main(argv=None):
         ap.error("give --out DIR or --check-only DIR")
     if a.parts < 1 or a.first_seed < 0:
         ap.error("--parts must be positive, --first-seed non-negative")
+    if a.seeds is not None:
+        try:
+            seeds = [int(x) for x in a.seeds.split(",")]
+        except ValueError:
+            seeds = []
+        if not seeds or min(seeds) < 0 or len(set(seeds)) != len(seeds):
+            ap.error("--seeds: distinct non-negative integers separated by "
+                     "commas, not '%s'" % a.seeds)
+    else:
+        seeds = list(range(a.first_seed, a.first_seed + a.parts))
     out = a.out
     os.makedirs(out, exist_ok=True)
-    seeds = list(range(a.first_seed, a.first_seed + a.parts))
 
     t0 = time.time()
     from concurrent.futures import ThreadPoolExecutor

@@ -26,6 +26,13 @@ What is drawn (docs/dataset.md, "Random training parts"):
   floors or drafted walls), slots, steps, bosses (sharp, chamfered or
   rounded tops, hollow, filleted feet), ribs, grooves, cross holes,
   keyways, with sizes from under 1 % to about half of the part.
+- threads (p 0.7 on a part with a cylindrical span, a bore or a tube):
+  runs of 3 to 24 grooves (rings, not a helix) of pitch logU(1, 6) % of
+  the part, flanks, crest flats and sharp or flat roots: closely spaced
+  creases (crests of about 30 to 70 degrees, shallower where the wall is
+  thin; sharp roots twice the crest), drawn from a random stream of their own
+  after everything else, so that the rest of the part does not depend on
+  them.
 
 A build that fails (a boolean that does not give one solid, a B-rep with a
 curve whose crease angle is within 1 to 9 degrees, i.e. near the 5-degree
@@ -53,6 +60,10 @@ MIN_CURVE = 1e-4            # shortest curve, relative to the part size
 # size bounds of the meshers (elements per turn) make the element count of
 # a fillet grow as its length / radius
 MIN_FILLET = 0.004
+# threads: the chance that a part with a cylindrical span or a bore gets
+# one, and the key of their own random stream
+THREAD_CHANCE = 0.7
+THREAD_STREAM = 7
 
 
 class BuildError(RuntimeError):
@@ -339,6 +350,15 @@ class RandomPart:
         self.top_fillet = 0.0  # radius of a fillet of the top perimeter
         self.corner = 0.0    # size of the vertical edge treatments
         self.round_max = 0.0  # largest profile edge fillet / chamfer
+        self.side_used = []  # (z0, z1) of the shaft features on the spans
+        self.bore = None     # (radius, (r, z) profile) of a revolved bore
+        self.tube = None     # (R, wall, H) of a tube stock
+        self.tube_foot = 0.0  # top of its flange
+        # threads come from a stream of their own, drawn after everything
+        # else, so that the draws of the rest of the part do not depend on
+        # them
+        self.thread_rng = np.random.Generator(
+            np.random.PCG64([self.seed, THREAD_STREAM]))
 
     # ---- random draws
     def u(self, a, b):
@@ -730,6 +750,7 @@ class RandomPart:
         self.margin = 0.015 * S
         if bore:
             self.taken.append((0.0, 0.0, bore, -1e30))
+            self.bore = (bore, Q)
         # fillets / chamfers of shoulder circles
         for i in range(1, len(Q) - 1):
             r, z = Q[i]
@@ -802,6 +823,7 @@ class RandomPart:
             fl = dp.cut(occ.addCylinder(0, 0, 0, 0, 0, tf, Rf),
                         occ.addCylinder(0, 0, -1, 0, 0, tf + 2, R - t))
             self.fuse(fl)
+            self.tube_foot = tf + min(tf, t, Rf - R)  # and a foot fillet
             self.note("flange R %.3g thick %.3g", Rf, tf)
             if self.chance(0.5):
                 foot = [c for c in dp.curves_in_box(-R, -R, tf, R, R, tf)
@@ -1273,7 +1295,7 @@ class RandomPart:
         used = []
         for _ in range(int(self.rng.choice(4, p=[0.3, 0.35, 0.25, 0.1]))):
             if not self.axis:
-                return
+                break
             R, za, zb = self.axis[int(self.rng.integers(len(self.axis)))]
             kind = self.pick(["groove", "flat", "cross", "keyway", "radial"])
             m = 0.02 * S
@@ -1320,6 +1342,7 @@ class RandomPart:
                 tool = occ.addBox(c, -2 * R, z0, 2 * R, 4 * R, z1 - z0)
                 rotate_z([tool], g)
                 self.cut(tool)
+                self.side_used.append((z0, z1))
                 self.note("flat at %.1f deg to the shaft, z %.3g..%.3g",
                           math.degrees(psi), z0, z1)
             elif kind in ("cross", "radial"):
@@ -1359,8 +1382,10 @@ class RandomPart:
                                   z1 - z0)
                 rotate_z([tool], g)
                 self.cut(tool)
+                self.side_used.append((z0, z1))
                 self.note("keyway w %.3g depth %.3g, z %.3g..%.3g", w, d,
                           z0, z1)
+        self.side_used.extend(used)
 
     def tray_features(self):
         """Ribs across the tray (wall to wall) and holes through both walls;
@@ -1451,6 +1476,7 @@ class RandomPart:
                           2 * (r - ln / 2))
             self.cut(tool)
             used.append((z, r))
+        self.side_used += [(z - r, z + r) for z, r in used]
 
     def profile_features(self):
         """Holes along Y through the profile, vertical holes through the
@@ -1501,6 +1527,91 @@ class RandomPart:
                     break
 
     # ------------------------------------------------------------------
+    # ---- threads
+    def thread_profile(self, r0, outward, z0, p, n, h, fr, fc, e_max):
+        """Closed (r, z) polygon of `n` grooves of pitch `p` and depth `h`
+        cut into the cylinder of radius r0 from z0 (into the material:
+        inwards from an outer surface, outwards from a bore when
+        `outward`): flanks, a root flat of width fr (0: a sharp root) and
+        crest flats of width fc, which are the cylinder itself. The polygon
+        runs a little outside the cylinder between the grooves, so that no
+        face of the tool lies on it."""
+        fw = (p - fr - fc) / 2.0
+        slope = fw / h  # axial run of a flank per radial depth
+        e = min(0.4 * fc / slope, 0.5 * h, e_max)
+        sgn = 1.0 if outward else -1.0
+        root, out = r0 + sgn * h, r0 - sgn * e
+        pts = []
+        for i in range(n):
+            z = z0 + i * p
+            pts += [(out, z - e * slope), (root, z + fw)]
+            if fr > 0:
+                pts.append((root, z + fw + fr))
+            pts.append((out, z + 2 * fw + fr + e * slope))
+        return pts
+
+    def thread_turns(self, p, h, fr, fc):
+        """Crease angles (degrees) of the crest and root of a thread."""
+        fw = (p - fr - fc) / 2.0
+        flank = math.degrees(math.atan2(h, fw))  # flank against the axis
+        return flank, (flank if fr > 0 else 2 * flank)
+
+    def threads(self):
+        """A thread-like run of grooves (rings, not a helix) on a cylindrical
+        span, in a revolved bore or on a tube: closely spaced creases whose
+        flanks are one or two triangles wide on most meshes, as on threaded
+        shafts, nuts and serrations (docs/dataset.md)."""
+        rng = self.thread_rng
+        u = lambda a, b: float(a + (b - a) * rng.random())
+        S = self.S
+        m = 0.02 * S
+        # (into the material outwards?, radius, z range, room for the depth)
+        sites = []
+        inner = max([math.hypot(cx, cy) + cr for cx, cy, cr, cz
+                     in self.taken] + [0.0])
+        for r0, za, zb in self.axis or []:
+            # clear of shoulder fillets
+            sites.append((False, r0, za + 3 * m, zb - 3 * m, r0 - inner - m))
+        if self.bore is not None:
+            r0, Q = self.bore
+            outer = Q[Q[:, 0] > r0 + 1e-9 * S]
+            sites.append((True, r0, m, S - m,
+                          float(outer[:, 0].min()) - r0 - m))
+        if self.tube is not None:
+            R, t, H = self.tube
+            sites += [(False, R, self.tube_foot + m, H - m, t),
+                      (True, R - t, m, H - m, t)]
+        if not sites or rng.random() >= THREAD_CHANCE:
+            return
+        outward, r0, lo, hi, room = sites[int(rng.integers(len(sites)))]
+        p = S * math.exp(u(math.log(0.01), math.log(0.06)))
+        h = p * u(0.3, 0.7)
+        fc = p * u(0.08, 0.3)
+        fr = 0.0 if rng.random() < 0.4 else p * u(0.05, 0.25)
+        n_want = int(rng.integers(4, 25))
+        h = min(h, 0.4 * room)
+        crest, root = self.thread_turns(p, h, fr, fc)
+        n = min(n_want, int((hi - lo) / p))
+        if h < 0.002 * S or n < 3 or not (MIN_CREASE_DEG <= min(crest, root)
+                                          and max(crest, root) <= 170.0):
+            return
+        for _ in range(8):  # a place clear of the other side features
+            z0 = u(lo, hi - n * p)
+            z1 = z0 + n * p
+            if not any(z0 < b + m and z1 > a - m for a, b in self.side_used):
+                break
+        else:
+            return
+        rt = max(0.5 * r0, r0 - m) if outward else r0 + m
+        pts = self.thread_profile(r0, outward, z0, p, n, h, fr, fc,
+                                  0.5 * abs(rt - r0))
+        prof = [(rt, pts[0][1])] + pts + [(rt, pts[-1][1])]
+        self.cut(revolved(prof))
+        self.note("%s thread of %d grooves on R %.6g, pitch %.6g depth %.6g, "
+                  "root flat %.6g (crest %.1f, root %.1f deg), z %.3g..%.3g",
+                  "inner" if outward else "outer", n, r0, p, h, fr, crest,
+                  root, z0, z1)
+
     def build(self):
         kind = self.pick(["box", "plate", "prism", "cylinder", "revolved",
                           "tray", "tube", "profile"],
@@ -1532,6 +1643,7 @@ class RandomPart:
             self.tube_features()
         if kind == "profile":
             self.profile_features()
+        self.threads()
         _sync()
         return "; ".join(self.log)
 

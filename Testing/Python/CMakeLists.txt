@@ -41,6 +41,13 @@ add_test(NAME Python.TestTrainingSetGenerator
     --out "${CMAKE_CURRENT_BINARY_DIR}/training-test")
 set_tests_properties(Python.TestTrainingSetGenerator PROPERTIES TIMEOUT 300 LABELS python)
 
+# Threads of the random parts (scripts/random_parts.py): two threaded parts
+# built with and without their thread, from the B-reps (no meshing).
+add_test(NAME Python.TestRandomPartThreads
+  COMMAND "${FEATURELINES_GMSH_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestRandomPartThreads.py"
+    --scripts "${PROJECT_SOURCE_DIR}/scripts")
+set_tests_properties(Python.TestRandomPartThreads PROPERTIES TIMEOUT 120 LABELS python)
+
 # The Table 2 command (scripts/reproduce-table2.py --subset) into the build
 # tree: two parts, coarse, a one-point training grid (docs/results.md).
 add_test(NAME Python.ReproduceTable2
