@@ -71,6 +71,9 @@ options:
   --global-context          the mesh context as one median for the whole mesh,
                             mesh_median_dihedral_deg (default with --features invariant:
                             local_median_dihedral_deg, around each edge; docs/features.md)
+  --context-quantile Q      the quantile of the dihedral angles around each edge that the
+                            local context takes: 0.5 (default, local_median_dihedral_deg)
+                            or a whole percentage from 0.01 to 0.99 (local_qNN_dihedral_deg)
   --parallel-crease         add the feature parallel_crease_deg (docs/features.md)
   --mean-normal-angle       add the mean-normal angles mna_RR_deg (docs/features.md)
   --exact-features          tangent-plane angles over every triangle of the spheres
@@ -210,6 +213,8 @@ struct FeatureOptions
   bool meshContext = true;
   /// The set's own (local in the invariant set) unless --global-context.
   bool localContext = false;
+  /// --context-quantile, default the filter's.
+  double localContextQuantile = 0.5;
   /// Off unless --parallel-crease (in no set).
   bool parallelCrease = false;
   /// The set's own, or on with --mean-normal-angle.
@@ -244,6 +249,7 @@ struct FeatureOptions
     features->SetAngleEncoding(this->angleEncoding);
     features->SetMeshContext(this->meshContext);
     features->SetLocalContext(this->localContext);
+    features->SetLocalContextQuantile(this->localContextQuantile);
     features->SetParallelCrease(this->parallelCrease);
     features->SetMeanNormalAngle(this->meanNormalAngle);
     features->SetAbsoluteCurvatures(this->absoluteCurvatures);
@@ -388,7 +394,7 @@ int trainCommand(const std::vector<std::string>& argv)
     { "--out", "-o", "--folds", "--samples-per-mesh", "--search-samples", "--training-samples",
       "--max-support-vectors", "--feature-weight", "--log2c", "--log2g", "--auc-tolerance",
       "--seed", "--cache", "--grid-csv", "--threads", "--angles", "--features", "--curvatures",
-      "--creased-share" },
+      "--creased-share", "--context-quantile" },
     { "--group-folds", "--no-mesh-context", "--global-context", "--parallel-crease",
       "--mean-normal-angle", "--no-calibration", "--no-context-calibration", "--exact-features" });
   if (args.help())
@@ -458,9 +464,26 @@ int trainCommand(const std::vector<std::string>& argv)
   {
     throw UsageError("--curvatures must be 'signed' or 'absolute', got '" + curvatures + "'");
   }
-  const FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
+  FeatureOptions featureOptions(featureSetOption(args), angles, args.has("--no-mesh-context"),
     args.has("--global-context"), args.has("--parallel-crease"), args.has("--mean-normal-angle"),
     curvatures, args.has("--exact-features"));
+  featureOptions.localContextQuantile =
+    args.number("--context-quantile", featureOptions.localContextQuantile);
+  if (args.has("--context-quantile") && !featureOptions.localContext)
+  {
+    throw UsageError("--context-quantile needs the local context (not --global-context, and "
+                     "the invariant feature set)");
+  }
+  {
+    vtkNew<vtkEdgeFeatureVector> features;
+    featureOptions.apply(features);
+    fl::EdgeFeatureParameters parameters;
+    std::string problem;
+    if (!features->GetParameters(parameters, problem))
+    {
+      throw UsageError("--context-quantile: " + problem);
+    }
+  }
   const std::string cacheDir = args.text("--cache", "");
   if (!cacheDir.empty())
   {

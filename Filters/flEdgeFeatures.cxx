@@ -75,10 +75,23 @@ double cosDegrees(double degrees)
   return std::cos(degrees * RadiansPerDegree);
 }
 
-/// Median dihedral angle of the edges with two triangles (0 when none):
-/// flat regions dominate it, so it measures the angle that noise and
-/// tessellation give an edge that is not a crease.
-double medianInteriorDihedral(const MeshEdges& edges, const std::vector<double>& dihedral)
+/// Element q of angles, the one at index min(floor(q n), n - 1) in
+/// increasing order (q = 0.5: the upper middle); angles is reordered.
+double quantileOf(std::vector<double>& angles, double q)
+{
+  const std::size_t n = angles.size();
+  const std::size_t k = std::min(static_cast<std::size_t>(q * static_cast<double>(n)), n - 1);
+  const auto at = angles.begin() + static_cast<std::ptrdiff_t>(k);
+  std::nth_element(angles.begin(), at, angles.end());
+  return *at;
+}
+
+/// Quantile q of the dihedral angles of the edges with two triangles (0
+/// when none); the median (q = 0.5): flat regions dominate it, so it
+/// measures the angle that noise and tessellation give an edge that is not
+/// a crease.
+double interiorDihedralQuantile(
+  const MeshEdges& edges, const std::vector<double>& dihedral, double q = 0.5)
 {
   std::vector<double> interior;
   interior.reserve(dihedral.size());
@@ -89,13 +102,7 @@ double medianInteriorDihedral(const MeshEdges& edges, const std::vector<double>&
       interior.push_back(dihedral[e]);
     }
   }
-  if (interior.empty())
-  {
-    return 0.0;
-  }
-  const auto middle = interior.begin() + static_cast<std::ptrdiff_t>(interior.size() / 2);
-  std::nth_element(interior.begin(), middle, interior.end());
-  return *middle;
+  return interior.empty() ? 0.0 : quantileOf(interior, q);
 }
 
 /// The angle in degrees of a cosine, clamped to [-1, 1].
@@ -213,12 +220,47 @@ std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p)
   {
     return problem;
   }
+  // A whole percentage, so that the feature's name gives it back.
+  const double percent = 100 * p.localContextQuantile;
+  if (!(percent >= 1 && percent <= 99) || std::abs(percent - std::round(percent)) > 1e-9)
+  {
+    std::ostringstream msg;
+    msg << "the local context quantile must be a whole percentage from 0.01 to 0.99, got "
+        << p.localContextQuantile;
+    return msg.str();
+  }
   return checkSaliencyParameters(p.saliency);
 }
+
+namespace
+{
+/// The local context quantile that the last of names gives: NN / 100 for
+/// local_qNN_dihedral_deg, else 0.5.
+double contextQuantileOfNames(const std::vector<std::string>& names)
+{
+  const std::string prefix = "local_q";
+  const std::string suffix = "_dihedral_deg";
+  if (names.empty() || names.back().size() != prefix.size() + 2 + suffix.size())
+  {
+    return 0.5;
+  }
+  const std::string& last = names.back();
+  const char tens = last[prefix.size()];
+  const char ones = last[prefix.size() + 1];
+  if (last.compare(0, prefix.size(), prefix) != 0 ||
+      last.compare(prefix.size() + 2, suffix.size(), suffix) != 0 || tens < '0' || tens > '9' ||
+      ones < '0' || ones > '9' || (tens == '0' && ones == '0'))
+  {
+    return 0.5;
+  }
+  return (10 * (tens - '0') + (ones - '0')) / 100.0;
+}
+} // namespace
 
 bool matchFeatureNames(
   const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters)
 {
+  const double quantile = contextQuantileOfNames(names);
   for (EdgeFeatureSet candidate :
     { EdgeFeatureSet::Invariant, EdgeFeatureSet::Degrees, EdgeFeatureSet::Paper })
   {
@@ -239,6 +281,7 @@ bool matchFeatureNames(
                 p.angles = angles;
                 p.meshContext = context;
                 p.localContext = local;
+                p.localContextQuantile = quantile;
                 p.curvature.sign = sign;
                 p.parallelCrease = parallel;
                 p.meanNormalAngle = meanNormal;
@@ -303,8 +346,8 @@ std::vector<std::string> edgeFeatureNames(const EdgeFeatureParameters& parameter
   }
   if (parameters.meshContext)
   {
-    names.emplace_back(
-      parameters.localContext ? "local_median_dihedral_deg" : "mesh_median_dihedral_deg");
+    names.emplace_back(parameters.localContext ? localContextName(parameters.localContextQuantile)
+                                               : "mesh_median_dihedral_deg");
   }
   return names;
 }
@@ -710,19 +753,20 @@ void addCurvatureAndSaliency(const TriangleMesh& mesh, const MeshEdges& edges,
 
 /// EdgeFeatureParameters::meshContext (and localContext), from
 /// out.dihedralAngles.
-void addMeshContextColumn(
-  const MeshEdges& edges, bool local, const ColumnLayout& layout, EdgeFeatures& out)
+void addMeshContextColumn(const MeshEdges& edges, const EdgeFeatureParameters& parameters,
+  const ColumnLayout& layout, EdgeFeatures& out)
 {
-  if (local)
+  if (parameters.localContext)
   {
-    const std::vector<double> median = localMedianDihedral(edges, out.dihedralAngles);
+    const std::vector<double> median =
+      localDihedralQuantile(edges, out.dihedralAngles, parameters.localContextQuantile);
     for (std::size_t e = 0; e < edges.size(); ++e)
     {
       out.values[e * layout.count + layout.meshContext] = median[e];
     }
     return;
   }
-  const double median = medianInteriorDihedral(edges, out.dihedralAngles);
+  const double median = interiorDihedralQuantile(edges, out.dihedralAngles);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     out.values[e * layout.count + layout.meshContext] = median;
@@ -759,11 +803,11 @@ void neighbourhoodEdges(const MeshEdges& edges, std::size_t e, std::vector<std::
 }
 } // namespace
 
-std::vector<double> localMedianDihedral(
-  const MeshEdges& edges, const std::vector<double>& dihedralDegrees)
+std::vector<double> localDihedralQuantile(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees, double q)
 {
-  // NaN until the edge's neighbourhood gives a median: the mesh's median,
-  // which copies every angle, is computed only for the rare edges whose
+  // NaN until the edge's neighbourhood gives a quantile: the mesh's, which
+  // copies every angle, is computed only for the rare edges whose
   // neighbourhood has no interior edge.
   std::vector<double> out(edges.size(), std::numeric_limits<double>::quiet_NaN());
   parallelFor(0, edges.size(),
@@ -785,20 +829,35 @@ std::vector<double> localMedianDihedral(
         }
         if (!angles.empty())
         {
-          // The upper middle, as medianInteriorDihedral.
-          const auto middle = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 2);
-          std::nth_element(angles.begin(), middle, angles.end());
-          out[e] = *middle;
+          out[e] = quantileOf(angles, q);
         }
       }
     });
   if (std::any_of(out.begin(), out.end(), [](double m) { return std::isnan(m); }))
   {
-    const double fallback = medianInteriorDihedral(edges, dihedralDegrees);
+    const double fallback = interiorDihedralQuantile(edges, dihedralDegrees, q);
     std::replace_if(
       out.begin(), out.end(), [](double m) { return std::isnan(m); }, fallback);
   }
   return out;
+}
+
+std::vector<double> localMedianDihedral(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees)
+{
+  return localDihedralQuantile(edges, dihedralDegrees, 0.5);
+}
+
+std::string localContextName(double q)
+{
+  if (q == 0.5)
+  {
+    return "local_median_dihedral_deg";
+  }
+  char name[32];
+  std::snprintf(
+    name, sizeof(name), "local_q%02d_dihedral_deg", static_cast<int>(std::lround(100 * q)));
+  return name;
 }
 
 EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edges,
@@ -853,7 +912,7 @@ EdgeFeatures computeEdgeFeatures(const TriangleMesh& mesh, const MeshEdges& edge
   addCurvatureAndSaliency(mesh, edges, geometry, parameters, layout, out, report, 0.7, 0.3);
   if (layout.hasMeshContext)
   {
-    addMeshContextColumn(edges, parameters.localContext, layout, out);
+    addMeshContextColumn(edges, parameters, layout, out);
   }
   report(1.0);
   return out;

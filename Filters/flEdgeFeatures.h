@@ -93,6 +93,15 @@ struct FEATURELINESFILTERS_EXPORT EdgeFeatureParameters
   /// whole mesh cannot tell (not in the paper; docs/features.md, "Local
   /// context").
   bool localContext = false;
+  /// With localContext, the quantile of the neighbourhood's dihedral
+  /// angles that the context takes: 0.5, the median
+  /// (local_median_dihedral_deg), or a whole percentage in (0, 1), named
+  /// local_qNN_dihedral_deg (NN = 100 quantile). A low quantile reads the
+  /// angle of the neighbourhood's flattest edges: the noise floor, which
+  /// the creases of a crowded place (a thread's flanks, one triangle wide)
+  /// do not raise as they raise the median (docs/features.md, "Local
+  /// context").
+  double localContextQuantile = 0.5;
   /// Add parallel_crease_deg (before the mesh context): the largest
   /// dihedral angle, degrees, of the edges at the two opposite vertices
   /// that run within 45 degrees of the edge's direction without touching
@@ -157,8 +166,9 @@ FEATURELINESFILTERS_EXPORT EdgeFeatureParameters edgeFeatureSetParameters(EdgeFe
 /// Empty when valid, else why not.
 FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p);
 
-/// The feature set and the variant of it (angle encoding, mesh context and
-/// whether it is local, curvature sign, parallel crease, mean-normal angle)
+/// The feature set and the variant of it (angle encoding, mesh context,
+/// whether it is local and its quantile, curvature sign, parallel crease,
+/// mean-normal angle)
 /// whose edgeFeatureNames are names, as a model file lists them; false when
 /// no set gives these names. Sets are tried invariant, degrees, paper;
 /// within a set, the set's own variant first wins when two give the same
@@ -166,14 +176,24 @@ FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeat
 FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
   const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters);
 
-/// Per edge, the median (the upper one of an even count) of the dihedral
-/// angles (degrees, dihedralDegrees[e]) of the interior edges that touch
-/// the edge's endpoints or a neighbour of them; the edge itself counts. An
-/// edge without such an interior edge gets the mesh's median interior
-/// dihedral angle (0 when there is none). Depends on the topology and the
-/// angles only: invariant by rigid motion, scale and renumbering.
+/// Per edge, the quantile q of the dihedral angles (degrees,
+/// dihedralDegrees[e]) of the interior edges that touch the edge's
+/// endpoints or a neighbour of them, the edge itself included: of their n
+/// angles in increasing order, the one at index min(floor(q n), n - 1) (q
+/// = 0.5: the median, the upper one of an even count). An edge without such
+/// an interior edge gets that quantile of the mesh's interior dihedral
+/// angles (0 when there is none). Depends on the topology and the angles
+/// only: invariant by rigid motion, scale and renumbering.
+FEATURELINESFILTERS_EXPORT std::vector<double> localDihedralQuantile(
+  const MeshEdges& edges, const std::vector<double>& dihedralDegrees, double q);
+
+/// localDihedralQuantile with q = 0.5.
 FEATURELINESFILTERS_EXPORT std::vector<double> localMedianDihedral(
   const MeshEdges& edges, const std::vector<double>& dihedralDegrees);
+
+/// The name of the local context feature of quantile q:
+/// local_median_dihedral_deg for 0.5, local_qNN_dihedral_deg otherwise.
+FEATURELINESFILTERS_EXPORT std::string localContextName(double q);
 
 /// The feature names, in vector order. With the default parameters, the 43
 /// names of version EdgeFeatureVersion:
@@ -190,7 +210,8 @@ FEATURELINESFILTERS_EXPORT std::vector<double> localMedianDihedral(
 /// kinds are dihedral_deg, opposite_vertex_normals_deg,
 /// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
 /// parallelCrease appends parallel_crease_deg and meshContext then
-/// mesh_median_dihedral_deg (local_median_dihedral_deg with localContext).
+/// mesh_median_dihedral_deg (localContextName(localContextQuantile) with
+/// localContext).
 /// Names thus change with the scales, their reference and the variant of a
 /// measure, and a model refuses such
 /// features; the finer parameters (acceptance angle, minimum radii, ...) are

@@ -174,6 +174,11 @@ void vtkEdgeFeatureVector::SetLocalContext(vtkTypeBool local)
   vtkFeatureLinesSetField(this, this->Parameters.localContext, local != 0);
 }
 
+void vtkEdgeFeatureVector::SetLocalContextQuantile(double quantile)
+{
+  vtkFeatureLinesSetField(this, this->Parameters.localContextQuantile, quantile);
+}
+
 void vtkEdgeFeatureVector::SetParallelCrease(vtkTypeBool parallel)
 {
   vtkFeatureLinesSetField(this, this->Parameters.parallelCrease, parallel != 0);
@@ -215,6 +220,7 @@ void vtkEdgeFeatureVector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AngleEncoding: " << this->GetAngleEncoding() << "\n";
   os << indent << "MeshContext: " << this->GetMeshContext() << "\n";
   os << indent << "LocalContext: " << this->GetLocalContext() << "\n";
+  os << indent << "LocalContextQuantile: " << this->GetLocalContextQuantile() << "\n";
   os << indent << "ParallelCrease: " << this->GetParallelCrease() << "\n";
   os << indent << "MeanNormalAngle: " << this->GetMeanNormalAngle() << "\n";
   os << indent << "ScaleFreeCurvature: " << this->GetScaleFreeCurvature() << "\n";
@@ -357,6 +363,7 @@ int vtkEdgeFeatureVector::RequestData(
   AddParameter(output, "EdgeFeaturesMeshContext", parameters.meshContext ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesLocalContext",
     parameters.meshContext && parameters.localContext ? 1.0 : 0.0);
+  AddParameter(output, "EdgeFeaturesLocalContextQuantile", parameters.localContextQuantile);
   AddParameter(output, "EdgeFeaturesParallelCrease", parameters.parallelCrease ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesMeanNormalAngle", parameters.meanNormalAngle ? 1.0 : 0.0);
   AddParameter(output, "EdgeFeaturesScaleFreeCurvature", parameters.scaleFreeCurvature ? 1.0 : 0.0);

@@ -253,6 +253,16 @@ public:
   ///@}
 
   ///@{
+  /// The quantile of the neighbourhood's dihedral angles that the local
+  /// context takes (fl::EdgeFeatureParameters::localContextQuantile): 0.5,
+  /// the median (local_median_dihedral_deg), or a whole percentage from
+  /// 0.01 to 0.99 (local_qNN_dihedral_deg). Default 0.5; a model gives its
+  /// own.
+  void SetLocalContextQuantile(double quantile);
+  double GetLocalContextQuantile() const { return this->Parameters.localContextQuantile; }
+  ///@}
+
+  ///@{
   /// Add the feature parallel_crease_deg before the mesh context
   /// (fl::EdgeFeatureParameters::parallelCrease): off in every feature set
   /// (docs/features.md, "Parallel crease").

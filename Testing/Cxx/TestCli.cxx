@@ -135,6 +135,26 @@ TEST(SvmCli, TrainDetectAndEvaluate)
   EXPECT_NE(
     test::runCli("train --out " + creasedModel + " " + list + " --creased-share 2", output), 0);
   EXPECT_NE(output.find("--creased-share must lie in [0, 1]"), std::string::npos) << output;
+  // The local context at another quantile: in the model's feature names.
+  const std::string quantileModel = dir + "/quantile.model";
+  ASSERT_EQ(test::runCli("train --out " + quantileModel + " " + list + " --cache " + cache +
+                           capped + " --context-quantile 0.25",
+              output),
+    0)
+    << output;
+  SvmModel quantile;
+  ASSERT_TRUE(SvmModel::load(quantileModel, quantile, error)) << error;
+  EXPECT_EQ(quantile.featureNames().back(), "local_q25_dihedral_deg");
+  EXPECT_NE(
+    test::runCli("train --out " + quantileModel + " " + list + " --context-quantile 0.333", output),
+    0);
+  EXPECT_NE(output.find("local context quantile must be a whole percentage"), std::string::npos)
+    << output;
+  EXPECT_NE(test::runCli("train --out " + quantileModel + " " + list +
+                           " --context-quantile 0.25 --global-context",
+              output),
+    0);
+  EXPECT_NE(output.find("--context-quantile needs the local context"), std::string::npos) << output;
 
   // The unseen bracket: a model of two boxes ranks its edges far better than
   // chance (0.5) or a flipped sign (1 - AUC); about 0.89 here (the shipped

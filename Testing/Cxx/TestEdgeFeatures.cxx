@@ -1125,9 +1125,13 @@ TEST(EdgeFeatures, LocalMedianDihedralIsTheMedianOverTheNeighboursEdges)
   }
   const std::vector<double> local = localMedianDihedral(p.edges, angles);
   ASSERT_EQ(local.size(), n);
+  const std::vector<double> quarter = localDihedralQuantile(p.edges, angles, 0.25);
+  const std::vector<double> tenth = localDihedralQuantile(p.edges, angles, 0.1);
+  EXPECT_EQ(localDihedralQuantile(p.edges, angles, 0.5), local);
   // Reference by brute force over the edge list: the endpoints and every
   // vertex joined to one of them, then every interior edge touching those.
   int borderOnly = 0;
+  int quarterBelowMedian = 0;
   for (std::size_t e = 0; e < n; ++e)
   {
     std::vector<char> near(p.mesh.points.size(), 0);
@@ -1154,9 +1158,15 @@ TEST(EdgeFeatures, LocalMedianDihedralIsTheMedianOverTheNeighboursEdges)
     ASSERT_FALSE(ring.empty());
     std::sort(ring.begin(), ring.end());
     EXPECT_EQ(local[e], ring[ring.size() / 2]) << "edge " << e;
+    const auto at = [&](double q)
+    { return ring[std::min(static_cast<std::size_t>(q * ring.size()), ring.size() - 1)]; };
+    EXPECT_EQ(quarter[e], at(0.25)) << "edge " << e;
+    EXPECT_EQ(tenth[e], at(0.1)) << "edge " << e;
+    quarterBelowMedian += quarter[e] < local[e] ? 1 : 0;
     borderOnly += p.edges.types[e] != InteriorEdge ? 1 : 0;
   }
   EXPECT_GT(borderOnly, 0); // border edges get their interior neighbours' median too
+  EXPECT_EQ(quarterBelowMedian, static_cast<int>(n)); // distinct angles
 
   // A clean 40-degree crease between two planes: the flat edges outnumber
   // it everywhere, so the context is 0 on the crease as elsewhere, while
@@ -1250,6 +1260,33 @@ TEST(EdgeFeatures, FeatureNamesOfAModelGiveBackTheirSet)
       EXPECT_EQ(read.meshContext, written.meshContext);
       EXPECT_EQ(read.localContext, written.localContext);
     }
+  }
+  // A quantile of the local context other than the median is in the name,
+  // and the name gives it back.
+  for (double q : { 0.25, 0.01, 0.99 })
+  {
+    EdgeFeatureParameters written = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+    written.localContext = true;
+    written.localContextQuantile = q;
+    EXPECT_EQ(checkEdgeFeatureParameters(written), "");
+    const std::vector<std::string> names = edgeFeatureNames(written);
+    EXPECT_EQ(names.back(), localContextName(q));
+    EdgeFeatureSet found = EdgeFeatureSet::Paper;
+    EdgeFeatureParameters read;
+    ASSERT_TRUE(matchFeatureNames(names, found, read)) << q;
+    EXPECT_EQ(found, EdgeFeatureSet::Invariant);
+    EXPECT_TRUE(read.localContext);
+    EXPECT_DOUBLE_EQ(read.localContextQuantile, q);
+  }
+  EXPECT_EQ(localContextName(0.25), "local_q25_dihedral_deg");
+  EXPECT_EQ(localContextName(0.05), "local_q05_dihedral_deg");
+  EXPECT_EQ(localContextName(0.5), "local_median_dihedral_deg");
+  for (double bad : { 0.0, 1.0, 0.333, -0.25, std::nan("") })
+  {
+    EdgeFeatureParameters p = edgeFeatureSetParameters(EdgeFeatureSet::Invariant);
+    p.localContextQuantile = bad;
+    EXPECT_NE(checkEdgeFeatureParameters(p).find("local context quantile"), std::string::npos)
+      << bad;
   }
   EXPECT_EQ(edgeFeatureNames(edgeFeatureSetParameters(EdgeFeatureSet::Invariant)).back(),
     "local_median_dihedral_deg");
