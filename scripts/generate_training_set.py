@@ -37,6 +37,7 @@ import generate_dataset as gd  # noqa: E402
 PART_NAME = "rp%04d"
 MESHES_PER_PART = 2
 ALTERNATES = 5        # seeds tried per part (the seed, then alternates)
+THREADED = [False]    # --threaded: parts may get threads (random_parts)
 KINDS = ["frontal", "delaunay", "cadlike", "stretched"]
 KIND_P = [0.35, 0.3, 0.15, 0.2]
 # target edge counts per kind: lo (hi / lo)^(u^TARGET_POWER), u uniform.
@@ -183,7 +184,8 @@ def make_mesh(job):
         gd.set_common_options()
         gmsh.model.add(part)
         try:
-            desc = random_parts.build(bseed, brep)
+            desc = random_parts.build(bseed, brep,
+                                      threads=job.get("threaded", False))
         except random_parts.BuildError as e:
             return dict(status="rejected", reason="build: %s" % e)
         gmsh.write(cache)
@@ -304,6 +306,7 @@ def make_part(seed, out):
         rows, reason = [], None
         for k in MESH_INDICES:
             job = dict(mesh_plan(seed, k), name="%s_m%d" % (part, k),
+                       threaded=THREADED[0],
                        part=part, mesh=k, build_seed=bseed, alternate=alt,
                        out=out)
             failures = []
@@ -494,6 +497,11 @@ def main(argv=None):
     ap.add_argument("--seeds", metavar="S,S,...",
                     help="seeds of the parts, instead of --parts and "
                     "--first-seed (e.g. the threaded parts of a range)")
+    import random_parts
+    ap.add_argument("--threaded", action="store_true",
+                    help="parts may get threads (p %g where a part has a "
+                    "shaft, bore or tube; docs/dataset.md); the other parts "
+                    "are those without it" % random_parts.THREAD_CHANCE)
     ap.add_argument("--jobs", type=int, default=1,
                     help="parts meshed in parallel (output is identical)")
     ap.add_argument("--check", action="store_true",
@@ -509,6 +517,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     if a.dense:
         MESH_INDICES[:] = [DENSE_MESH]
+    THREADED[0] = a.threaded
 
     if a.worker:  # child process of gd.run_job
         rows = make_mesh(json.loads(a.worker))

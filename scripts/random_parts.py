@@ -26,7 +26,8 @@ What is drawn (docs/dataset.md, "Random training parts"):
   floors or drafted walls), slots, steps, bosses (sharp, chamfered or
   rounded tops, hollow, filleted feet), ribs, grooves, cross holes,
   keyways, with sizes from under 1 % to about half of the part.
-- threads (p 0.7 on a part with a cylindrical span, a bore or a tube):
+- with `threads` (generate_training_set.py --threaded), threads (p 0.7 on
+  a part with a cylindrical span, a bore or a tube):
   runs of 3 to 24 grooves (rings, not a helix) of pitch logU(1, 6) % of
   the part, flanks, crest flats and sharp or flat roots: closely spaced
   creases (crests of about 30 to 70 degrees, shallower where the wall is
@@ -60,8 +61,9 @@ MIN_CURVE = 1e-4            # shortest curve, relative to the part size
 # size bounds of the meshers (elements per turn) make the element count of
 # a fillet grow as its length / radius
 MIN_FILLET = 0.004
-# threads: the chance that a part with a cylindrical span or a bore gets
-# one, and the key of their own random stream
+# threads (build(..., threads=True) only): the chance that a part with a
+# cylindrical span, a bore or a tube gets one, and the key of their own
+# random stream
 THREAD_CHANCE = 0.7
 THREAD_STREAM = 7
 
@@ -331,8 +333,9 @@ def _brep_summary(size=None):
 class RandomPart:
     """One random solid; `log` collects the description."""
 
-    def __init__(self, seed):
+    def __init__(self, seed, threads=False):
         self.seed = int(seed)
+        self.with_threads = bool(threads)
         self.rng = np.random.Generator(np.random.PCG64(self.seed))
         self.log = []
         self.vol = None
@@ -1561,6 +1564,8 @@ class RandomPart:
         span, in a revolved bore or on a tube: closely spaced creases whose
         flanks are one or two triangles wide on most meshes, as on threaded
         shafts, nuts and serrations (docs/dataset.md)."""
+        if not self.with_threads:
+            return
         rng = self.thread_rng
         u = lambda a, b: float(a + (b - a) * rng.random())
         S = self.S
@@ -1648,13 +1653,15 @@ class RandomPart:
         return "; ".join(self.log)
 
 
-def build(seed, summary=None):
+def build(seed, summary=None, threads=False):
     """Builds the random part of `seed` in the current (empty) gmsh model
-    (synchronized, one volume) and returns its description.  Raises
+    (synchronized, one volume) and returns its description; with
+    `threads`, the part may get a thread (THREAD_CHANCE), and is otherwise
+    the same part as without.  Raises
     BuildError when the part cannot be built or its B-rep fails
     brep_summary's checks; `summary` (a dict) receives brep_summary's
     result."""
-    part = RandomPart(seed)
+    part = RandomPart(seed, threads)
     try:
         desc = part.build()
     except BuildError:

@@ -2,8 +2,9 @@
 Debian's /usr/bin/python3 with gmsh and numpy).
 
 Builds two threaded parts (seed 6: an outer thread with root flats; seed
-72: an inner thread with sharp roots) twice, with threads and with
-THREAD_CHANCE = 0, and checks from their B-reps:
+72: an inner thread with sharp roots) twice, with threads (build(...,
+threads=True), generate_training_set.py --threaded) and without, and checks
+from their B-reps:
   - without threads the part is the same part: the description is the
     threaded one without its thread note (threads draw from a stream of
     their own), and the volume is larger;
@@ -43,21 +44,19 @@ def check(ok, what):
         failures.append(what)
 
 
-def built(seed, chance):
-    rp.THREAD_CHANCE = chance
-    gmsh.model.add("part%d_%g" % (seed, chance))
+def built(seed, threads):
+    gmsh.model.add("part%d_%d" % (seed, threads))
     summary = {}
-    desc = rp.build(seed, summary)
+    desc = rp.build(seed, summary, threads=threads)
     gmsh.model.remove()
     return desc, summary
 
 
 gmsh.initialize()
 gmsh.option.setNumber("General.Terminal", 0)
-chance = rp.THREAD_CHANCE
 for seed, kind, flat in ((6, "outer", True), (72, "inner", False)):
-    desc, threaded = built(seed, chance)
-    plain_desc, plain = built(seed, 0.0)
+    desc, threaded = built(seed, True)
+    plain_desc, plain = built(seed, False)
     m = NOTE.search(desc)
     check(m is not None and m.group(1) == kind,
           "seed %d: an %s thread in '%s'" % (seed, kind, desc))
