@@ -945,28 +945,41 @@ std::vector<std::int32_t> edgeParts(
   return part;
 }
 
-/// Whether the part of each edge (part[e] < parts) is clean: at least
-/// CleanPartFlatShare of its edges flat.
-std::vector<std::uint8_t> cleanParts(const std::vector<std::int32_t>& part, std::size_t parts,
-  const std::vector<std::uint8_t>& flatEdges)
+/// How flat an edge is for cleanParts: 2 exactly flat (dihedral below
+/// CleanPartExactFlatAngle), 1 flat (below CleanPartFlatAngle), 0 not;
+/// perDegree 1 for a dihedral angle in degrees, toRadians(1) in radians.
+std::uint8_t flatness(double dihedral, double perDegree = 1.0)
 {
-  std::vector<std::size_t> flat(parts, 0), total(parts, 0);
+  return dihedral < CleanPartExactFlatAngle * perDegree ? 2
+         : dihedral < CleanPartFlatAngle * perDegree    ? 1
+                                                        : 0;
+}
+
+/// Whether the part of each edge (part[e] < parts) is clean: at least
+/// CleanPartFlatShare of its edges flat, or CleanPartExactFlatShare exactly
+/// flat (flatness).
+std::vector<std::uint8_t> cleanParts(const std::vector<std::int32_t>& part, std::size_t parts,
+  const std::vector<std::uint8_t>& flatness)
+{
+  std::vector<std::size_t> flat(parts, 0), exact(parts, 0), total(parts, 0);
   for (std::size_t e = 0; e < part.size(); ++e)
   {
     total[part[e]] += 1;
-    flat[part[e]] += flatEdges[e];
+    flat[part[e]] += flatness[e] != 0 ? 1 : 0;
+    exact[part[e]] += flatness[e] == 2 ? 1 : 0;
   }
   std::vector<std::uint8_t> clean(part.size());
   for (std::size_t e = 0; e < part.size(); ++e)
   {
-    clean[e] = !(static_cast<double>(flat[part[e]]) <
-                 CleanPartFlatShare * static_cast<double>(total[part[e]]));
+    const double edges = static_cast<double>(total[part[e]]);
+    clean[e] = !(static_cast<double>(flat[part[e]]) < CleanPartFlatShare * edges) ||
+               !(static_cast<double>(exact[part[e]]) < CleanPartExactFlatShare * edges);
   }
   return clean;
 }
 
 /// cleanParts of the edges of input, parts joined through its adjacent pairs
-/// (the same parts as edgeParts) and flat below CleanPartFlatAngle degrees.
+/// (the same parts as edgeParts).
 std::vector<std::uint8_t> onCleanParts(const GraphCutInput& input)
 {
   const std::size_t n = input.size();
@@ -977,11 +990,10 @@ std::vector<std::uint8_t> onCleanParts(const GraphCutInput& input)
   }
   std::vector<std::int32_t> part(n);
   std::vector<std::uint8_t> flat(n);
-  const double flatRadians = toRadians(CleanPartFlatAngle);
   for (std::size_t e = 0; e < n; ++e)
   {
     part[e] = sets.find(static_cast<std::int32_t>(e));
-    flat[e] = input.dihedralAngles[e] < flatRadians ? 1 : 0;
+    flat[e] = flatness(input.dihedralAngles[e], toRadians(1.0));
   }
   return cleanParts(part, n, flat);
 }
@@ -1003,7 +1015,7 @@ std::vector<std::uint8_t> cleanPartCreases(const std::vector<double>& dihedralDe
   std::vector<std::uint8_t> flat(out.size());
   for (std::size_t e = 0; e < out.size(); ++e)
   {
-    flat[e] = dihedralDegrees[e] < CleanPartFlatAngle ? 1 : 0;
+    flat[e] = flatness(dihedralDegrees[e]);
   }
   const std::vector<std::uint8_t> clean = cleanParts(part, static_cast<std::size_t>(parts), flat);
   for (std::size_t e = 0; e < out.size(); ++e)

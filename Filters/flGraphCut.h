@@ -178,14 +178,20 @@ FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
   std::size_t bendingScales = 0, const std::vector<double>& parallel = {});
 
 /// Clean-part creases (fl::cleanPartCreases): an edge is flat below
-/// CleanPartFlatAngle degrees; a part is clean when at least
-/// CleanPartFlatShare of its edges are flat; a candidate's tangent-plane
+/// CleanPartFlatAngle degrees, exactly flat below CleanPartExactFlatAngle;
+/// a part is clean when at least CleanPartFlatShare of its edges are flat
+/// or at least CleanPartExactFlatShare are exactly flat (a part of curved
+/// surfaces, a shaft, has few flat edges, but its planar ends are exactly
+/// flat, which noise of 0.1 % leaves 0.0 to 0.4 % of the edges); a
+/// candidate's tangent-plane
 /// angles spread over at most CleanCreaseSpread times its dihedral angle;
 /// it is a feature edge when d(e) + bias > -DefaultCleanCreaseMargin, or
 /// at any decision when it is an isolated crease of minimumAngle at every
 /// scale.
 constexpr double CleanPartFlatAngle = 0.5;
 constexpr double CleanPartFlatShare = 0.1;
+constexpr double CleanPartExactFlatAngle = 0.01;
+constexpr double CleanPartExactFlatShare = 0.01;
 constexpr double CleanCreaseSpread = 0.3;
 constexpr double DefaultCleanCreaseMargin = 0.75;
 
@@ -195,7 +201,8 @@ constexpr double DefaultCleanCreaseMargin = 0.75;
 /// edges x scales, degrees) spread over at most CleanCreaseSpread times
 /// the dihedral angle, on a connected part (edges joined through their
 /// vertices) where at least CleanPartFlatShare of the edges have a
-/// dihedral angle below CleanPartFlatAngle. Exactly flat edges are what
+/// dihedral angle below CleanPartFlatAngle, or CleanPartExactFlatShare
+/// below CleanPartExactFlatAngle. Exactly flat edges are what
 /// the planar faces of a CAD tessellation have and what noise of any
 /// amplitude destroys, so the rule is off on noisy parts. Each such edge is
 /// a CleanCreaseCandidate, or with parallel (one per edge,
@@ -220,7 +227,7 @@ constexpr std::size_t FragmentEdges = 3;
 /// term add on their own, one or two edges at a time. Border and
 /// non-manifold edges keep their label and count in their group; so do the
 /// forced features and the clean creases that hold (cleanCreaseHolds) of a
-/// clean part (CleanPartFlatShare of its edges flat, as cleanPartCreases),
+/// clean part (flat edges as in cleanPartCreases),
 /// where a short crease of a coarse mesh is one or two edges long. Returns
 /// how many labels it cleared.
 FEATURELINESFILTERS_EXPORT std::size_t removeFragments(

@@ -943,6 +943,40 @@ TEST(GraphCut, ForcedFeaturesOverrideTheSvmTermOnly)
   EXPECT_EQ(solveGraphCut(in, q).labels, solveGraphCut(creaseInput(crease, d), q).labels);
 }
 
+TEST(GraphCut, ExactlyFlatEdgesMakeACurvedPartClean)
+{
+  // One part of 200 edges (a chain), edge 0 a 40-degree crease with steady
+  // tangent-plane angles, the others facet edges of 5 degrees (a curved
+  // surface) but for 11 flat ones of 0.1 degree (5.5 % < 10 %) and, in
+  // turn, 1 or 2 exactly flat ones of 0.001 degree (0.5 % and 1 %): a
+  // clean part from 1 % exactly flat edges on, as a shaft with planar ends.
+  for (int exact : { 1, 2 })
+  {
+    std::vector<std::array<std::int32_t, 2>> vertices;
+    std::vector<double> dihedral, tpa;
+    for (std::int32_t e = 0; e < 200; ++e)
+    {
+      vertices.push_back({ e, e + 1 });
+      double angle = e == 0 ? 40.0 : 5.0;
+      if (e >= 100 && e < 111)
+      {
+        angle = 0.1;
+      }
+      else if (e >= 150 && e < 150 + exact)
+      {
+        angle = 0.001;
+      }
+      dihedral.push_back(angle);
+      const std::vector<double> scales =
+        e == 0 ? std::vector<double>{ 38, 40, 44, 48 } : std::vector<double>(4, angle);
+      tpa.insert(tpa.end(), scales.begin(), scales.end());
+    }
+    const std::vector<std::uint8_t> out = fl::cleanPartCreases(dihedral, tpa, 4, vertices);
+    EXPECT_EQ(out[0], exact == 2 ? fl::CleanCreaseCandidate : 0) << exact << " exactly flat";
+    EXPECT_EQ(std::count(out.begin(), out.end(), 0), exact == 2 ? 199 : 200);
+  }
+}
+
 TEST(GraphCut, CleanPartCreasesNeedFlatEdgesOnTheirOwnPart)
 {
   // Two parts of 10 edges: part A (vertices 0-10) has 3 flat edges (30 %),
