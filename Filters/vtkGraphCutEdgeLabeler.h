@@ -45,8 +45,9 @@
  *
  * CleanPartCreases (SVM term, default on; not in the paper): on a clean
  * part, one where at least fl::CleanPartFlatShare of the edges are flat
- * (dihedral angle below fl::CleanPartFlatAngle degrees, which noise never
- * leaves), an edge of at least PlanarCreaseAngle whose tangent-plane
+ * (dihedral angle below fl::CleanPartFlatAngle degrees) or
+ * fl::CleanPartExactFlatShare exactly flat (below
+ * fl::CleanPartExactFlatAngle), which noise does not leave, an edge of at least PlanarCreaseAngle whose tangent-plane
  * angles spread over at most fl::CleanCreaseSpread times its dihedral angle
  * is a feature edge when its decision is within fl::DefaultCleanCreaseMargin
  * of the cut (d + Bias > -margin; fl::cleanPartCreases), or at any decision

@@ -129,7 +129,7 @@
         command="SetCleanPartCreases" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>SVM+G: on a clean part (at least 10 % of its edges flat to 0.5 degrees,
-          which noise never leaves), creases of at least 30 degrees whose tangent-plane angles
+          or 1 % exactly flat, to 0.01 degree: what noise does not leave), creases of at least 30 degrees whose tangent-plane angles
           spread over at most 0.3 times the dihedral angle are feature edges when their SVM
           decision is within 0.75 of the cut, or at any decision when they are isolated (no
           edge of 0.75 of their angle beside them one triangle away) and their tangent-plane

@@ -88,7 +88,7 @@
         command="SetCleanPartCreases" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>SVM data term: on a clean part (at least 10 % of its edges flat to 0.5
-          degrees, which noise never leaves), edges of at least Planar Crease Angle whose
+          degrees, or 1 % exactly flat, to 0.01 degree: what noise does not leave), edges of at least Planar Crease Angle whose
           tangent-plane angles spread over at most 0.3 times the dihedral angle are feature
           edges when their SVM decision plus Bias is above -0.75, or at any decision when they
           are isolated (no edge of 0.75 of their angle beside them one triangle away) and their
