@@ -758,11 +758,11 @@ void addMeshContextColumn(const MeshEdges& edges, const EdgeFeatureParameters& p
 {
   if (parameters.localContext)
   {
-    const std::vector<double> median =
+    const std::vector<double> context =
       localDihedralQuantile(edges, out.dihedralAngles, parameters.localContextQuantile);
     for (std::size_t e = 0; e < edges.size(); ++e)
     {
-      out.values[e * layout.count + layout.meshContext] = median[e];
+      out.values[e * layout.count + layout.meshContext] = context[e];
     }
     return;
   }

@@ -183,11 +183,10 @@ FEATURELINESFILTERS_EXPORT std::vector<std::uint8_t> planarCreases(
 /// or at least CleanPartExactFlatShare are exactly flat (a part of curved
 /// surfaces, a shaft, has few flat edges, but its planar ends are exactly
 /// flat, which noise of 0.1 % leaves 0.0 to 0.4 % of the edges); a
-/// candidate's tangent-plane
-/// angles spread over at most CleanCreaseSpread times its dihedral angle;
-/// it is a feature edge when d(e) + bias > -DefaultCleanCreaseMargin, or
-/// at any decision when it is an isolated crease of minimumAngle at every
-/// scale.
+/// candidate's tangent-plane angles spread over at most CleanCreaseSpread
+/// times its dihedral angle; it is a feature edge when d(e) + bias >
+/// -DefaultCleanCreaseMargin, or at any decision when it is an isolated
+/// crease of minimumAngle at every scale.
 constexpr double CleanPartFlatAngle = 0.5;
 constexpr double CleanPartFlatShare = 0.1;
 constexpr double CleanPartExactFlatAngle = 0.01;
@@ -202,9 +201,9 @@ constexpr double DefaultCleanCreaseMargin = 0.75;
 /// the dihedral angle, on a connected part (edges joined through their
 /// vertices) where at least CleanPartFlatShare of the edges have a
 /// dihedral angle below CleanPartFlatAngle, or CleanPartExactFlatShare
-/// below CleanPartExactFlatAngle. Exactly flat edges are what
-/// the planar faces of a CAD tessellation have and what noise of any
-/// amplitude destroys, so the rule is off on noisy parts. Each such edge is
+/// below CleanPartExactFlatAngle. Flat edges are what the planar faces of
+/// a CAD tessellation have and what noise destroys, so the rule is off on
+/// noisy parts. Each such edge is
 /// a CleanCreaseCandidate, or with parallel (one per edge,
 /// fl::parallelCreaseAngles) an IsolatedCleanCrease when it is isolated
 /// (fl::isolatedCrease) and its tangent-plane angles are all at least

@@ -1532,13 +1532,14 @@ class RandomPart:
     # ------------------------------------------------------------------
     # ---- threads
     def thread_profile(self, r0, outward, z0, p, n, h, fr, fc, e_max):
-        """Closed (r, z) polygon of `n` grooves of pitch `p` and depth `h`
-        cut into the cylinder of radius r0 from z0 (into the material:
+        """The (r, z) points, in order of z, of `n` grooves of pitch `p` and
+        depth `h` cut into the cylinder of radius r0 from z0 (into the material:
         inwards from an outer surface, outwards from a bore when
         `outward`): flanks, a root flat of width fr (0: a sharp root) and
         crest flats of width fc, which are the cylinder itself. The polygon
         runs a little outside the cylinder between the grooves, so that no
-        face of the tool lies on it."""
+        face of the tool lies on it; the caller closes the polygon outside
+        the cylinder."""
         fw = (p - fr - fc) / 2.0
         slope = fw / h  # axial run of a flank per radial depth
         e = min(0.4 * fc / slope, 0.5 * h, e_max)
