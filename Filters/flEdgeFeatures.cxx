@@ -234,26 +234,18 @@ std::string checkEdgeFeatureParameters(const EdgeFeatureParameters& p)
 
 namespace
 {
-/// The local context quantile that the last of names gives: NN / 100 for
-/// local_qNN_dihedral_deg, else 0.5.
+/// The local context quantile that the last of names gives: the q of
+/// localContextName(q) for the whole percentages q, else 0.5.
 double contextQuantileOfNames(const std::vector<std::string>& names)
 {
-  const std::string prefix = "local_q";
-  const std::string suffix = "_dihedral_deg";
-  if (names.empty() || names.back().size() != prefix.size() + 2 + suffix.size())
+  for (int percent = 1; !names.empty() && percent <= 99; ++percent)
   {
-    return 0.5;
+    if (names.back() == localContextName(percent / 100.0))
+    {
+      return percent / 100.0;
+    }
   }
-  const std::string& last = names.back();
-  const char tens = last[prefix.size()];
-  const char ones = last[prefix.size() + 1];
-  if (last.compare(0, prefix.size(), prefix) != 0 ||
-      last.compare(prefix.size() + 2, suffix.size(), suffix) != 0 || tens < '0' || tens > '9' ||
-      ones < '0' || ones > '9' || (tens == '0' && ones == '0'))
-  {
-    return 0.5;
-  }
-  return (10 * (tens - '0') + (ones - '0')) / 100.0;
+  return 0.5;
 }
 } // namespace
 

@@ -168,11 +168,10 @@ FEATURELINESFILTERS_EXPORT std::string checkEdgeFeatureParameters(const EdgeFeat
 
 /// The feature set and the variant of it (angle encoding, mesh context,
 /// whether it is local and its quantile, curvature sign, parallel crease,
-/// mean-normal angle)
-/// whose edgeFeatureNames are names, as a model file lists them; false when
-/// no set gives these names. Sets are tried invariant, degrees, paper;
-/// within a set, the set's own variant first wins when two give the same
-/// names.
+/// mean-normal angle) whose edgeFeatureNames are names, as a model file
+/// lists them; false when no set gives these names. Sets are tried
+/// invariant, degrees, paper; within a set, the set's own variant first
+/// wins when two give the same names.
 FEATURELINESFILTERS_EXPORT bool matchFeatureNames(
   const std::vector<std::string>& names, EdgeFeatureSet& set, EdgeFeatureParameters& parameters);
 
@@ -211,11 +210,10 @@ FEATURELINESFILTERS_EXPORT std::string localContextName(double q);
 /// max_dihedral_at_vertices_deg, normal_variation_deg and tpa_RR_deg;
 /// parallelCrease appends parallel_crease_deg and meshContext then
 /// mesh_median_dihedral_deg (localContextName(localContextQuantile) with
-/// localContext).
-/// Names thus change with the scales, their reference and the variant of a
-/// measure, and a model refuses such
-/// features; the finer parameters (acceptance angle, minimum radii, ...) are
-/// recorded in the field data of vtkEdgeFeatureVector's output.
+/// localContext). Names thus change with the scales, their reference and
+/// the variant of a measure, and a model refuses such features; the finer
+/// parameters (acceptance angle, minimum radii, ...) are recorded in the
+/// field data of vtkEdgeFeatureVector's output.
 FEATURELINESFILTERS_EXPORT std::vector<std::string> edgeFeatureNames(
   const EdgeFeatureParameters& parameters = {});
 

@@ -47,12 +47,13 @@
  * part, one where at least fl::CleanPartFlatShare of the edges are flat
  * (dihedral angle below fl::CleanPartFlatAngle degrees) or
  * fl::CleanPartExactFlatShare exactly flat (below
- * fl::CleanPartExactFlatAngle), which noise does not leave, an edge of at least PlanarCreaseAngle whose tangent-plane
- * angles spread over at most fl::CleanCreaseSpread times its dihedral angle
- * is a feature edge when its decision is within fl::DefaultCleanCreaseMargin
- * of the cut (d + Bias > -margin; fl::cleanPartCreases), or at any decision
- * when it is isolated (fl::isolatedCrease) and its tangent-plane angles are
- * all at least PlanarCreaseAngle. Field data `CleanCreaseEdges` counts
+ * fl::CleanPartExactFlatAngle), which noise does not leave, an edge of at
+ * least PlanarCreaseAngle whose tangent-plane angles spread over at most
+ * fl::CleanCreaseSpread times its dihedral angle is a feature edge when its
+ * decision is within fl::DefaultCleanCreaseMargin of the cut (d + Bias >
+ * -margin; fl::cleanPartCreases), or at any decision when it is isolated
+ * (fl::isolatedCrease) and its tangent-plane angles are all at least
+ * PlanarCreaseAngle. Field data `CleanCreaseEdges` counts
  * those labelled so that are not planar creases.
  *
  * FragmentRemoval (SVM term, default on; not in the paper): after the rules
